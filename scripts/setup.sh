@@ -1,0 +1,82 @@
+#!/usr/bin/env bash
+# Install what the drins test suite and examples need on a fresh Debian 12 machine.
+# Idempotent: apt packages are installed only if missing; the Python venv at $REPO/.venv is
+# (re)populated only when scripts/requirements.txt (or the interpreter) changed.
+# Usage: bash scripts/setup.sh        (env: PYTHON=python3 to choose the interpreter)
+set -euo pipefail
+
+REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+REQ="$REPO/scripts/requirements.txt"
+VENV="$REPO/.venv"
+STAMP="$VENV/.drins-requirements.sha256"
+export DEBIAN_FRONTEND=noninteractive
+export PIP_DISABLE_PIP_VERSION_CHECK=1 PIP_NO_INPUT=1
+
+log() { printf '[setup] %s\n' "$*"; }
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then
+  if command -v sudo >/dev/null 2>&1; then SUDO="sudo -n"; else SUDO=""; fi
+fi
+
+is_installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q 'install ok installed'; }
+
+APT_UPDATED=0
+apt_install() {
+  local missing=()
+  for p in "$@"; do is_installed "$p" || missing+=("$p"); done
+  [ "${#missing[@]}" -eq 0 ] && return 0
+  if [ "$APT_UPDATED" -eq 0 ]; then
+    log "apt-get update"
+    $SUDO apt-get update -qq
+    APT_UPDATED=1
+  fi
+  log "apt-get install ${missing[*]}"
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+}
+
+# --- system packages -------------------------------------------------------------------------
+# libclang-dev: bindgen in the `fmi` crate (Rust FMU importer test); valgrind: memory checks of
+# the C master; g++/gcc: C/C++ masters; zip/unzip: inspecting FMU archives.
+apt_install libclang-dev valgrind g++ gcc make pkg-config zip unzip ca-certificates
+log "system packages ok"
+
+# --- Python interpreter ----------------------------------------------------------------------
+PYTHON="${PYTHON:-python3}"
+if ! command -v "$PYTHON" >/dev/null 2>&1; then
+  apt_install python3
+  PYTHON=/usr/bin/python3
+fi
+if ! "$PYTHON" -c 'import venv, ensurepip' >/dev/null 2>&1; then
+  # Debian's python3 needs python3-venv for ensurepip.
+  apt_install python3-venv
+  if ! "$PYTHON" -c 'import venv, ensurepip' >/dev/null 2>&1; then PYTHON=/usr/bin/python3; fi
+fi
+PYVER="$("$PYTHON" -c 'import sys; print("%d.%d" % sys.version_info[:2])')"
+case "$PYVER" in 3.1[0-9]) ;; *) log "error: need Python >= 3.10, got $PYVER ($PYTHON)"; exit 1 ;; esac
+
+# --- venv ------------------------------------------------------------------------------------
+if [ -x "$VENV/bin/python" ] && ! "$VENV/bin/python" -c 'import sys' >/dev/null 2>&1; then
+  log "broken venv at $VENV, recreating"
+  rm -rf "$VENV"
+fi
+if [ ! -x "$VENV/bin/python" ]; then
+  log "creating venv $VENV (python $PYVER)"
+  "$PYTHON" -m venv "$VENV"
+  rm -f "$STAMP"
+fi
+
+WANT="$( { sha256sum "$REQ" | cut -d' ' -f1; "$VENV/bin/python" -c 'import sys; print(sys.version)'; } | sha256sum | cut -d' ' -f1)"
+if [ -f "$STAMP" ] && [ "$(cat "$STAMP")" = "$WANT" ]; then
+  log "python packages up to date (stamp matches $REQ)"
+else
+  log "pip install -r scripts/requirements.txt"
+  "$VENV/bin/python" -m pip install -q --upgrade pip
+  "$VENV/bin/python" -m pip install -q -r "$REQ"
+  "$VENV/bin/python" -c 'import fmpy, fmpy.validation, numpy, matplotlib, dask.distributed, pytest, tqdm'
+  "$VENV/bin/fmutool" -h >/dev/null
+  echo "$WANT" > "$STAMP"
+  log "python packages installed"
+fi
+
+log "done: activate with 'source $VENV/bin/activate'"

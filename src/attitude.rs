@@ -1,0 +1,136 @@
+//! Attitude conventions and conversions (SYSTEM.md §1).
+//!
+//! - n: East-North-Up; b: Right-Forward-Up.
+//! - Heading ψ clockwise from true north, pitch θ nose-up positive, roll γ
+//!   right-side-down positive: C_b^n = R_z(−ψ) · R_x(θ) · R_y(γ).
+//! - A quaternion `q_b_n` maps b-frame vectors to n: v^n = q_b_n * v^b.
+
+use nalgebra::{Matrix3, UnitQuaternion, Vector3};
+use std::f64::consts::{PI, TAU};
+
+/// Vehicle attitude as Euler angles (rad): roll γ, pitch θ, heading ψ.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Euler {
+    pub roll_rad: f64,
+    pub pitch_rad: f64,
+    pub heading_rad: f64,
+}
+
+/// Rotation about x by `a` (rad).
+#[inline]
+pub fn rot_x(a: f64) -> UnitQuaternion<f64> {
+    UnitQuaternion::from_axis_angle(&Vector3::x_axis(), a)
+}
+/// Rotation about y by `a` (rad).
+#[inline]
+pub fn rot_y(a: f64) -> UnitQuaternion<f64> {
+    UnitQuaternion::from_axis_angle(&Vector3::y_axis(), a)
+}
+/// Rotation about z by `a` (rad).
+#[inline]
+pub fn rot_z(a: f64) -> UnitQuaternion<f64> {
+    UnitQuaternion::from_axis_angle(&Vector3::z_axis(), a)
+}
+
+/// C_b^n from Euler angles: R_z(−ψ) R_x(θ) R_y(γ), as a quaternion.
+#[inline]
+pub fn q_b_n_from_euler(e: &Euler) -> UnitQuaternion<f64> {
+    // Closed-form product of the three half-angle quaternions (faster than
+    // three generic multiplications; identical to rot_z(−ψ)*rot_x(θ)*rot_y(γ)).
+    let (sz, cz) = (-0.5 * e.heading_rad).sin_cos();
+    let (sx, cx) = (0.5 * e.pitch_rad).sin_cos();
+    let (sy, cy) = (0.5 * e.roll_rad).sin_cos();
+    // qz*qx = (cz cx, cz sx, sz sx, sz cx) in (w, i, j, k)
+    let (w1, x1, y1, z1) = (cz * cx, cz * sx, sz * sx, sz * cx);
+    // (w1 + x1 i + y1 j + z1 k) * (cy + sy j)
+    let w = w1 * cy - y1 * sy;
+    let x = x1 * cy - z1 * sy;
+    let y = w1 * sy + y1 * cy;
+    let z = z1 * cy + x1 * sy;
+    UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(w, x, y, z))
+}
+
+/// Euler angles from C_b^n; heading in [0, 2π).
+pub fn euler_from_q_b_n(q: &UnitQuaternion<f64>) -> Euler {
+    euler_from_c_b_n(&q.to_rotation_matrix().into_inner())
+}
+
+/// Euler angles from the DCM C_b^n; heading in [0, 2π).
+pub fn euler_from_c_b_n(c: &Matrix3<f64>) -> Euler {
+    // Forward axis y_b in n: [sin ψ cos θ, cos ψ cos θ, sin θ].
+    let pitch_rad = c[(2, 1)].clamp(-1.0, 1.0).asin();
+    let mut heading_rad = c[(0, 1)].atan2(c[(1, 1)]);
+    if heading_rad < 0.0 {
+        heading_rad += TAU;
+    }
+    if heading_rad >= TAU {
+        heading_rad -= TAU;
+    }
+    // Third row: [−cos θ sin γ, sin θ, cos θ cos γ].
+    let roll_rad = (-c[(2, 0)]).atan2(c[(2, 2)]);
+    Euler { roll_rad, pitch_rad, heading_rad }
+}
+
+/// Gimbal rotation C_s^b = R_y(outer) · R_z(inner) (inner = azimuth gimbal
+/// about z_s, outer = roll gimbal about the vehicle forward axis y_b).
+#[inline]
+pub fn q_s_b_from_gimbals(inner_rad: f64, outer_rad: f64) -> UnitQuaternion<f64> {
+    let (sy, cy) = (0.5 * outer_rad).sin_cos();
+    let (sz, cz) = (0.5 * inner_rad).sin_cos();
+    // (cy + sy j)(cz + sz k) = cy cz + cy sz k + sy cz j + sy sz (j k = i)
+    UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(cy * cz, sy * sz, sy * cz, cy * sz))
+}
+
+/// Wraps an angle to (−π, π].
+#[inline]
+pub fn wrap_pi(a: f64) -> f64 {
+    let mut x = (a + PI).rem_euclid(TAU) - PI;
+    if x <= -PI {
+        x += TAU;
+    }
+    x
+}
+
+/// Skew-symmetric matrix [v×].
+#[inline]
+pub fn skew(v: &Vector3<f64>) -> Matrix3<f64> {
+    Matrix3::new(0.0, -v.z, v.y, v.z, 0.0, -v.x, -v.y, v.x, 0.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn euler_closed_form_matches_product() {
+        let e = Euler { roll_rad: 0.3, pitch_rad: -0.2, heading_rad: 2.1 };
+        let q1 = q_b_n_from_euler(&e);
+        let q2 = rot_z(-e.heading_rad) * rot_x(e.pitch_rad) * rot_y(e.roll_rad);
+        assert!(q1.angle_to(&q2) < 1e-14);
+        let back = euler_from_q_b_n(&q1);
+        assert!((back.roll_rad - e.roll_rad).abs() < 1e-12);
+        assert!((back.pitch_rad - e.pitch_rad).abs() < 1e-12);
+        assert!((back.heading_rad - e.heading_rad).abs() < 1e-12);
+    }
+
+    #[test]
+    fn conventions_forward_right_up() {
+        // Heading 90° → forward axis points East.
+        let q = q_b_n_from_euler(&Euler { roll_rad: 0.0, pitch_rad: 0.0, heading_rad: PI / 2.0 });
+        let fwd = q * Vector3::y();
+        assert!((fwd - Vector3::x()).norm() < 1e-12);
+        // Pitch up → forward axis gains an Up component.
+        let q = q_b_n_from_euler(&Euler { roll_rad: 0.0, pitch_rad: 0.1, heading_rad: 0.0 });
+        assert!((q * Vector3::y()).z > 0.0);
+        // Roll positive → right side down.
+        let q = q_b_n_from_euler(&Euler { roll_rad: 0.1, pitch_rad: 0.0, heading_rad: 0.0 });
+        assert!((q * Vector3::x()).z < 0.0);
+    }
+
+    #[test]
+    fn gimbal_closed_form_matches_product() {
+        let q1 = q_s_b_from_gimbals(1.1, -0.7);
+        let q2 = rot_y(-0.7) * rot_z(1.1);
+        assert!(q1.angle_to(&q2) < 1e-14);
+    }
+}

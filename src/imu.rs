@@ -1,0 +1,349 @@
+//! IMU sensor error model, eqs (4)–(7) of Zheng et al. 2015, in the sensor
+//! frame s, applied to ideal increments.
+//!
+//! Gyros:  ε = b_g + S_g ω + (N_g − I) ω + K_g f + v_g          (eq 4, 6)
+//! Accels: ∇ = b_a + S_a f + (N_a − I) f + v_a                   (eq 5, 7)
+//!
+//! N_g is lower-triangular (eq 6: the s frame is defined by the gyro axes),
+//! N_a is full (eq 7). Biases, scale factors, misalignments and the g-dependent
+//! matrix are drawn once per run from their 1σ values; fixed per-axis biases
+//! are added on top so a closed-form check can set one error exactly. White
+//! noise is given as a root PSD (ARW in deg/√h, VRW in µg/√Hz): the increment
+//! noise over Δt is N·√Δt. An optional first-order Gauss-Markov bias
+//! instability b_{k+1} = e^{−Δt/τ} b_k + σ√(1−e^{−2Δt/τ}) w_k is off by default.
+
+use crate::error::{Error, Result};
+use crate::rng::{Rng, Stream};
+use crate::units::*;
+use nalgebra::{Matrix3, Vector3};
+use serde::{Deserialize, Serialize};
+
+macro_rules! default_fn {
+    ($name:ident, $v:expr) => {
+        fn $name() -> f64 {
+            $v
+        }
+    };
+}
+default_fn!(d_gyro_bias, 0.005);
+default_fn!(d_arw, 0.0007);
+default_fn!(d_sf, 30.0);
+default_fn!(d_mis, 20.0);
+default_fn!(d_gsens, 0.0001);
+default_fn!(d_accel_bias, 100.0);
+default_fn!(d_vrw, 50.0);
+default_fn!(d_tau, 3600.0);
+
+/// Gyro error parameters (datasheet units). Defaults = Table 1.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GyroConfig {
+    /// Constant bias, 1σ per axis (deg/h). Default 0.005.
+    #[serde(default = "d_gyro_bias")]
+    pub bias_sigma_deg_per_h: f64,
+    /// Angle random walk (deg/√h). Default 0.0007.
+    #[serde(default = "d_arw")]
+    pub arw_deg_per_sqrt_h: f64,
+    /// Scale factor error, 1σ (ppm). Default 30.
+    #[serde(default = "d_sf")]
+    pub scale_factor_sigma_ppm: f64,
+    /// Misalignment, 1σ of each β of eq (6) (arcsec). Default 20.
+    #[serde(default = "d_mis")]
+    pub misalignment_sigma_arcsec: f64,
+    /// g-dependent bias, 1σ of each entry of K_g (deg/h/g). Default 0.0001.
+    #[serde(default = "d_gsens")]
+    pub g_sensitivity_sigma_deg_per_h_per_g: f64,
+    /// Fixed bias per sensor axis added on top of the draw (deg/h).
+    #[serde(default)]
+    pub bias_deg_per_h: [f64; 3],
+    /// Gauss-Markov bias instability, 1σ (deg/h). Default 0 (off).
+    #[serde(default)]
+    pub gm_sigma_deg_per_h: f64,
+    /// Gauss-Markov correlation time (s). Default 3600.
+    #[serde(default = "d_tau")]
+    pub gm_tau_s: f64,
+}
+
+/// Accelerometer error parameters (datasheet units). Defaults = Table 1.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AccelConfig {
+    /// Constant bias, 1σ per axis (µg). Default 100.
+    #[serde(default = "d_accel_bias")]
+    pub bias_sigma_ug: f64,
+    /// Velocity random walk (µg/√Hz). Default 50.
+    #[serde(default = "d_vrw")]
+    pub vrw_ug_per_sqrt_hz: f64,
+    /// Scale factor error, 1σ (ppm). Default 30.
+    #[serde(default = "d_sf")]
+    pub scale_factor_sigma_ppm: f64,
+    /// Misalignment, 1σ of each η of eq (7) (arcsec). Default 20.
+    #[serde(default = "d_mis")]
+    pub misalignment_sigma_arcsec: f64,
+    /// Fixed bias per sensor axis added on top of the draw (µg).
+    #[serde(default)]
+    pub bias_ug: [f64; 3],
+    /// Gauss-Markov bias instability, 1σ (µg). Default 0 (off).
+    #[serde(default)]
+    pub gm_sigma_ug: f64,
+    /// Gauss-Markov correlation time (s). Default 3600.
+    #[serde(default = "d_tau")]
+    pub gm_tau_s: f64,
+}
+
+impl Default for GyroConfig {
+    fn default() -> Self {
+        serde_json::from_str("{}").expect("defaults")
+    }
+}
+impl Default for AccelConfig {
+    fn default() -> Self {
+        serde_json::from_str("{}").expect("defaults")
+    }
+}
+
+impl GyroConfig {
+    /// All error terms zero: an ideal gyro triad.
+    pub fn error_free() -> Self {
+        GyroConfig {
+            bias_sigma_deg_per_h: 0.0,
+            arw_deg_per_sqrt_h: 0.0,
+            scale_factor_sigma_ppm: 0.0,
+            misalignment_sigma_arcsec: 0.0,
+            g_sensitivity_sigma_deg_per_h_per_g: 0.0,
+            bias_deg_per_h: [0.0; 3],
+            gm_sigma_deg_per_h: 0.0,
+            gm_tau_s: 3600.0,
+        }
+    }
+}
+impl AccelConfig {
+    /// All error terms zero: an ideal accelerometer triad.
+    pub fn error_free() -> Self {
+        AccelConfig {
+            bias_sigma_ug: 0.0,
+            vrw_ug_per_sqrt_hz: 0.0,
+            scale_factor_sigma_ppm: 0.0,
+            misalignment_sigma_arcsec: 0.0,
+            bias_ug: [0.0; 3],
+            gm_sigma_ug: 0.0,
+            gm_tau_s: 3600.0,
+        }
+    }
+}
+
+/// One first-order Gauss-Markov process per axis.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+struct GaussMarkov {
+    state: Vector3<f64>,
+    phi: f64,
+    q: f64,
+}
+
+impl GaussMarkov {
+    fn new(sigma: f64, tau_s: f64, dt_s: f64, draws: &mut Rng) -> Option<Self> {
+        if sigma == 0.0 {
+            return None;
+        }
+        let phi = (-dt_s / tau_s).exp();
+        let state = Vector3::new(draws.normal(), draws.normal(), draws.normal()) * sigma;
+        Some(GaussMarkov { state, phi, q: sigma * (1.0 - phi * phi).sqrt() })
+    }
+    #[inline]
+    fn step(&mut self, rng: &mut Rng) -> Vector3<f64> {
+        let b = self.state;
+        self.state = self.state * self.phi + Vector3::new(rng.normal(), rng.normal(), rng.normal()) * self.q;
+        b
+    }
+}
+
+/// The errors of one IMU for one run (SI units), drawn from the config.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ImuErrors {
+    /// Gyro constant bias b_g (rad/s), draw + fixed.
+    pub bias_g: Vector3<f64>,
+    /// S_g + N_g − I.
+    pub m_g: Matrix3<f64>,
+    /// K_g, (rad/s)/(m/s²).
+    pub k_g: Matrix3<f64>,
+    /// Gyro increment noise σ over one tick: ARW·√Δt (rad).
+    pub dtheta_noise_rad: f64,
+    /// Accel constant bias b_a (m/s²), draw + fixed.
+    pub bias_a: Vector3<f64>,
+    /// S_a + N_a − I.
+    pub m_a: Matrix3<f64>,
+    /// Accel increment noise σ over one tick: VRW·√Δt (m/s).
+    pub dv_noise_mps: f64,
+    gm_g: Option<GaussMarkov>,
+    gm_a: Option<GaussMarkov>,
+    dt_s: f64,
+    noise: Rng,
+}
+
+fn check(field: &str, v: f64) -> Result<f64> {
+    if v.is_finite() && v >= 0.0 {
+        Ok(v)
+    } else {
+        Err(Error::config(field, format!("must be >= 0 and finite, got {v}")))
+    }
+}
+
+impl ImuErrors {
+    /// Draws the run's errors. Draws come from the `Draws` stream, noise from
+    /// the `SensorNoise` stream of `seed`.
+    pub fn new(g: &GyroConfig, a: &AccelConfig, dt_s: f64, seed: u64) -> Result<Self> {
+        check("gyro.bias_sigma_deg_per_h", g.bias_sigma_deg_per_h)?;
+        check("gyro.arw_deg_per_sqrt_h", g.arw_deg_per_sqrt_h)?;
+        check("gyro.scale_factor_sigma_ppm", g.scale_factor_sigma_ppm)?;
+        check("gyro.misalignment_sigma_arcsec", g.misalignment_sigma_arcsec)?;
+        check("gyro.g_sensitivity_sigma_deg_per_h_per_g", g.g_sensitivity_sigma_deg_per_h_per_g)?;
+        check("gyro.gm_sigma_deg_per_h", g.gm_sigma_deg_per_h)?;
+        check("accel.bias_sigma_ug", a.bias_sigma_ug)?;
+        check("accel.vrw_ug_per_sqrt_hz", a.vrw_ug_per_sqrt_hz)?;
+        check("accel.scale_factor_sigma_ppm", a.scale_factor_sigma_ppm)?;
+        check("accel.misalignment_sigma_arcsec", a.misalignment_sigma_arcsec)?;
+        check("accel.gm_sigma_ug", a.gm_sigma_ug)?;
+        for (f, v) in [("gyro.gm_tau_s", g.gm_tau_s), ("accel.gm_tau_s", a.gm_tau_s)] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(Error::config(f, format!("must be positive, got {v}")));
+            }
+        }
+        for (i, v) in g.bias_deg_per_h.iter().enumerate() {
+            crate::error::finite(&format!("gyro.bias_deg_per_h[{i}]"), *v).map_err(|e| Error::config("gyro.bias_deg_per_h", e.to_string()))?;
+        }
+        for (i, v) in a.bias_ug.iter().enumerate() {
+            crate::error::finite(&format!("accel.bias_ug[{i}]"), *v).map_err(|e| Error::config("accel.bias_ug", e.to_string()))?;
+        }
+        let mut d = Rng::new(seed, Stream::Draws);
+        let mut v3 = |s: f64| Vector3::new(d.normal() * s, d.normal() * s, d.normal() * s);
+        let bias_g = v3(g.bias_sigma_deg_per_h * DEG_PER_H) + Vector3::from(g.bias_deg_per_h) * DEG_PER_H;
+        let sf_g = v3(g.scale_factor_sigma_ppm * PPM);
+        let beta = v3(g.misalignment_sigma_arcsec * ARCSEC); // β_yz, β_zy, β_zx
+        let bias_a = v3(a.bias_sigma_ug * UG) + Vector3::from(a.bias_ug) * UG;
+        let sf_a = v3(a.scale_factor_sigma_ppm * PPM);
+        let eta1 = v3(a.misalignment_sigma_arcsec * ARCSEC); // η_xz, η_xy, η_yz
+        let eta2 = v3(a.misalignment_sigma_arcsec * ARCSEC); // η_yx, η_zy, η_zx
+        let ks = g.g_sensitivity_sigma_deg_per_h_per_g * DEG_PER_H_PER_G;
+        let k_g = Matrix3::from_fn(|_, _| d.normal() * ks);
+        // eq (6): N_g − I = [[0,0,0],[−β_yz,0,0],[−β_zy,−β_zx,0]]
+        let n_g = Matrix3::new(0.0, 0.0, 0.0, -beta.x, 0.0, 0.0, -beta.y, -beta.z, 0.0);
+        // eq (7): N_a − I = [[0,η_xz,−η_xy],[−η_yz,0,−η_yx],[η_zy,−η_zx,0]]
+        let n_a = Matrix3::new(0.0, eta1.x, -eta1.y, -eta1.z, 0.0, -eta2.x, eta2.y, -eta2.z, 0.0);
+        let gm_g = GaussMarkov::new(g.gm_sigma_deg_per_h * DEG_PER_H, g.gm_tau_s, dt_s, &mut d);
+        let gm_a = GaussMarkov::new(a.gm_sigma_ug * UG, a.gm_tau_s, dt_s, &mut d);
+        Ok(ImuErrors {
+            bias_g,
+            m_g: Matrix3::from_diagonal(&sf_g) + n_g,
+            k_g,
+            dtheta_noise_rad: g.arw_deg_per_sqrt_h * DEG_PER_SQRT_H * dt_s.sqrt(),
+            bias_a,
+            m_a: Matrix3::from_diagonal(&sf_a) + n_a,
+            dv_noise_mps: a.vrw_ug_per_sqrt_hz * UG_PER_SQRT_HZ * dt_s.sqrt(),
+            gm_g,
+            gm_a,
+            dt_s,
+            noise: Rng::new(seed, Stream::SensorNoise),
+        })
+    }
+
+    /// Measured increments from ideal ones over one tick.
+    #[inline]
+    pub fn apply(&mut self, dtheta: &Vector3<f64>, dv: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+        let dt = self.dt_s;
+        let mut g = dtheta + self.bias_g * dt + self.m_g * dtheta + self.k_g * dv;
+        let mut a = dv + self.bias_a * dt + self.m_a * dv;
+        if self.dtheta_noise_rad != 0.0 {
+            let n = &mut self.noise;
+            g += Vector3::new(n.normal(), n.normal(), n.normal()) * self.dtheta_noise_rad;
+        }
+        if self.dv_noise_mps != 0.0 {
+            let n = &mut self.noise;
+            a += Vector3::new(n.normal(), n.normal(), n.normal()) * self.dv_noise_mps;
+        }
+        if let Some(gm) = &mut self.gm_g {
+            g += gm.step(&mut self.noise) * dt;
+        }
+        if let Some(gm) = &mut self.gm_a {
+            a += gm.step(&mut self.noise) * dt;
+        }
+        (g, a)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fixed_bias_only_gives_that_bias() {
+        let mut g = GyroConfig::error_free();
+        g.bias_deg_per_h = [0.01, 0.0, 0.0];
+        let mut e = ImuErrors::new(&g, &AccelConfig::error_free(), 0.005, 1).unwrap();
+        let (dth, dv) = e.apply(&Vector3::zeros(), &Vector3::zeros());
+        assert!((dth.x - 0.01 * DEG_PER_H * 0.005).abs() < 1e-20 && dth.y == 0.0 && dv == Vector3::zeros());
+    }
+
+    #[test]
+    fn white_noise_matches_root_psd() {
+        // ARW N deg/√h → angle after T: σ = N·√(T/h).
+        let mut g = GyroConfig::error_free();
+        g.arw_deg_per_sqrt_h = 0.01;
+        let dt = 0.005;
+        let mut e = ImuErrors::new(&g, &AccelConfig::error_free(), dt, 3).unwrap();
+        let n = 400_000;
+        let mut s2 = 0.0;
+        for _ in 0..n {
+            let (d, _) = e.apply(&Vector3::zeros(), &Vector3::zeros());
+            s2 += d.x * d.x;
+        }
+        let psd_root = (s2 / n as f64 / dt).sqrt() / DEG_PER_SQRT_H;
+        assert!((psd_root - 0.01).abs() < 0.0002, "{psd_root}");
+    }
+
+    #[test]
+    fn misalignment_structure_follows_eq6_and_eq7() {
+        let mut g = GyroConfig::error_free();
+        g.misalignment_sigma_arcsec = 20.0;
+        let mut a = AccelConfig::error_free();
+        a.misalignment_sigma_arcsec = 20.0;
+        let e = ImuErrors::new(&g, &a, 0.005, 5).unwrap();
+        // Gyro: strictly lower triangular (x_s is the x gyro axis, y_s in the x-y gyro plane).
+        assert!(e.m_g[(0, 1)] == 0.0 && e.m_g[(0, 2)] == 0.0 && e.m_g[(1, 2)] == 0.0);
+        assert!(e.m_g[(1, 0)] != 0.0 && e.m_g[(2, 0)] != 0.0 && e.m_g[(2, 1)] != 0.0);
+        // Accel: all six off-diagonals, zero diagonal.
+        for i in 0..3 {
+            assert_eq!(e.m_a[(i, i)], 0.0);
+            for j in 0..3 {
+                if i != j {
+                    assert!(e.m_a[(i, j)] != 0.0);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn gauss_markov_has_its_variance() {
+        let mut g = GyroConfig::error_free();
+        g.gm_sigma_deg_per_h = 0.01;
+        g.gm_tau_s = 10.0;
+        let dt = 0.01;
+        let mut e = ImuErrors::new(&g, &AccelConfig::error_free(), dt, 9).unwrap();
+        let n = 500_000;
+        let mut s2 = 0.0;
+        for _ in 0..n {
+            let (d, _) = e.apply(&Vector3::zeros(), &Vector3::zeros());
+            let b = d.x / dt / DEG_PER_H;
+            s2 += b * b;
+        }
+        let sigma = (s2 / n as f64).sqrt();
+        assert!((sigma - 0.01).abs() < 0.0015, "{sigma}");
+    }
+
+    #[test]
+    fn negative_sigma_is_rejected_by_name() {
+        let mut g = GyroConfig::default();
+        g.arw_deg_per_sqrt_h = -1.0;
+        let e = ImuErrors::new(&g, &AccelConfig::default(), 0.005, 1).unwrap_err().to_string();
+        assert!(e.contains("gyro.arw_deg_per_sqrt_h") && e.contains("-1"), "{e}");
+    }
+}

@@ -1,0 +1,163 @@
+//! Strapdown mechanization in the ENU frame at the IMU rate, and its exact
+//! inverse (the ideal IMU).
+//!
+//! One tick k−1 → k with gyro increment Δθ_k and velocity increment Δv_k in s
+//! (Savage 1998; Titterton & Weston ch. 11; PSINS `insupdate`):
+//!
+//! - Earth terms at the state of tick k−1: ω_ie^n, ω_en^n, ω_in^n, g^n.
+//! - Velocity: Δv_sf^s = Δv + ½ Δθ×Δv + (Δθ_{k−1}×Δv + Δv_{k−1}×Δθ)/12
+//!   (rotation + two-sample sculling); Δv_sf^n = (I − ½[ω_in^n×]Δt) C_s^n Δv_sf^s;
+//!   v_k = v + Δv_sf^n + (g^n − (2ω_ie^n + ω_en^n)×v + a_damp)Δt.
+//! - Position: trapezoidal in v, radii at k−1: L += v̄_N/(R_M+h)Δt,
+//!   λ += v̄_E/((R_N+h)cos L)Δt, h += (v̄_U + ḣ_damp)Δt.
+//! - Attitude: φ = Δθ + Δθ_{k−1}×Δθ/12 (two-sample coning);
+//!   q_s^n(k) = q(−ω_in^n Δt) ⊗ q_s^n(k−1) ⊗ q(φ).
+//!
+//! [`invert`] solves these same equations for Δθ_k, Δv_k given the truth at
+//! k−1 and k (both linear systems have the closed-form inverse
+//! (I + [a×])⁻¹ b = (b − a×b + a(a·b))/(1 + |a|²)), so an error-free IMU
+//! navigates on the truth up to rounding.
+
+use crate::earth::EarthAt;
+use nalgebra::{UnitQuaternion, Vector3};
+use serde::{Deserialize, Serialize};
+
+/// Position, velocity and sensor-frame attitude: the navigation state shared
+/// by the INS and the internal truth.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Kinematics {
+    pub lat_rad: f64,
+    pub lon_rad: f64,
+    pub h_m: f64,
+    /// Ground velocity, ENU (m/s).
+    pub v_eb_n: Vector3<f64>,
+    /// C_s^n as a quaternion.
+    pub q_s_n: UnitQuaternion<f64>,
+}
+
+/// The previous tick's increments (for coning and sculling).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Increments {
+    pub dtheta_rad: Vector3<f64>,
+    pub dv_mps: Vector3<f64>,
+}
+
+/// Extra terms of the damping loops, evaluated at tick k−1.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Corrections {
+    /// Acceleration added to v̇ (m/s²).
+    pub accel_n: Vector3<f64>,
+    /// Rate added to ḣ (m/s).
+    pub h_rate_mps: f64,
+}
+
+/// (I + [a×])⁻¹ b in closed form.
+#[inline]
+fn solve_i_plus_skew(a: &Vector3<f64>, b: &Vector3<f64>) -> Vector3<f64> {
+    (b - a.cross(b) + a * a.dot(b)) / (1.0 + a.norm_squared())
+}
+
+/// Earth terms of one tick: ω_in^n and the non-specific-force acceleration
+/// g^n − (2ω_ie^n + ω_en^n) × v.
+#[inline]
+fn tick_terms(k: &Kinematics) -> (EarthAt, Vector3<f64>, Vector3<f64>) {
+    let e = EarthAt::new(k.lat_rad, k.h_m, &k.v_eb_n);
+    let w_in = e.omega_in_n();
+    let w = 2.0 * e.omega_ie_n + e.omega_en_n;
+    let a = Vector3::new(0.0, 0.0, -e.g_mps2) - w.cross(&k.v_eb_n);
+    (e, w_in, a)
+}
+
+#[inline]
+fn integrate_position(k: &mut Kinematics, e: &EarthAt, v_new: &Vector3<f64>, h_rate_extra: f64, dt_s: f64) {
+    let v_avg = (k.v_eb_n + v_new) * 0.5;
+    k.lat_rad += v_avg.y / (e.r_m_m + k.h_m) * dt_s;
+    k.lon_rad += v_avg.x / ((e.r_n_m + k.h_m) * e.cos_lat) * dt_s;
+    k.h_m += (v_avg.z + h_rate_extra) * dt_s;
+    k.v_eb_n = *v_new;
+}
+
+/// Advances `k` by one tick with measured increments (the INS).
+#[inline]
+pub fn update(k: &mut Kinematics, prev: &mut Increments, dtheta: &Vector3<f64>, dv: &Vector3<f64>, corr: &Corrections, dt_s: f64) {
+    let (e, w_in, a) = tick_terms(k);
+    let dv_sf_s = dv + 0.5 * dtheta.cross(dv) + (prev.dtheta_rad.cross(dv) + prev.dv_mps.cross(dtheta)) / 12.0;
+    let c_dv = k.q_s_n * dv_sf_s;
+    let dv_sf_n = c_dv - 0.5 * dt_s * w_in.cross(&c_dv);
+    let v_new = k.v_eb_n + dv_sf_n + (a + corr.accel_n) * dt_s;
+    integrate_position(k, &e, &v_new, corr.h_rate_mps, dt_s);
+    let phi = dtheta + prev.dtheta_rad.cross(dtheta) / 12.0;
+    let q = UnitQuaternion::from_scaled_axis(-w_in * dt_s) * k.q_s_n * UnitQuaternion::from_scaled_axis(phi);
+    k.q_s_n = UnitQuaternion::new_normalize(q.into_inner());
+    prev.dtheta_rad = *dtheta;
+    prev.dv_mps = *dv;
+}
+
+/// The ideal IMU: the increments that take `k` (truth at k−1) to velocity
+/// `v_new` and attitude `q_new` (truth at k) under [`update`]. Advances `k`
+/// to tick k (position by the same trapezoidal rule) and returns (Δθ, Δv).
+#[inline]
+pub fn invert(
+    k: &mut Kinematics,
+    prev: &mut Increments,
+    v_new: &Vector3<f64>,
+    q_new: &UnitQuaternion<f64>,
+    dt_s: f64,
+) -> (Vector3<f64>, Vector3<f64>) {
+    let (e, w_in, a) = tick_terms(k);
+    // q(φ) = q_s^n(k−1)⁻¹ ⊗ q(ω_in Δt) ⊗ q_s^n(k)
+    let q_phi = k.q_s_n.inverse() * UnitQuaternion::from_scaled_axis(w_in * dt_s) * q_new;
+    let phi = q_phi.scaled_axis();
+    // (I + [Δθ_{k−1}×]/12) Δθ = φ
+    let dtheta = solve_i_plus_skew(&(prev.dtheta_rad / 12.0), &phi);
+    // (I − ½[ω_in×]Δt) C Δv_sf^s = v_k − v − aΔt
+    let dv_sf_n = v_new - k.v_eb_n - a * dt_s;
+    let c_dv = solve_i_plus_skew(&(-0.5 * dt_s * w_in), &dv_sf_n);
+    let dv_sf_s = k.q_s_n.inverse() * c_dv;
+    // (I + [½Δθ + Δθ_{k−1}/12 ×]) Δv = Δv_sf^s − Δv_{k−1}×Δθ/12
+    let rhs = dv_sf_s - prev.dv_mps.cross(&dtheta) / 12.0;
+    let dv = solve_i_plus_skew(&(0.5 * dtheta + prev.dtheta_rad / 12.0), &rhs);
+    integrate_position(k, &e, v_new, 0.0, dt_s);
+    k.q_s_n = *q_new;
+    prev.dtheta_rad = dtheta;
+    prev.dv_mps = dv;
+    (dtheta, dv)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::attitude::{q_b_n_from_euler, Euler};
+
+    #[test]
+    fn closed_form_inverse_is_exact() {
+        let a = Vector3::new(0.1, -0.3, 0.2);
+        let b = Vector3::new(1.0, 2.0, -0.5);
+        let x = solve_i_plus_skew(&a, &b);
+        assert!((x + a.cross(&x) - b).norm() < 1e-15);
+    }
+
+    #[test]
+    fn update_undoes_invert_for_a_tumbling_accelerating_body() {
+        let dt = 0.005;
+        let mut truth = Kinematics {
+            lat_rad: 0.5,
+            lon_rad: 2.0,
+            h_m: 10.0,
+            v_eb_n: Vector3::new(3.0, 4.0, 0.1),
+            q_s_n: q_b_n_from_euler(&Euler { roll_rad: 0.1, pitch_rad: 0.05, heading_rad: 1.0 }),
+        };
+        let mut ins = truth;
+        let (mut pt, mut pi) = (Increments::default(), Increments::default());
+        for k in 1..=20_000 {
+            let t = k as f64 * dt;
+            let e = Euler { roll_rad: 0.1 + 0.2 * (t).sin(), pitch_rad: 0.05 * (0.7 * t).cos(), heading_rad: 1.0 + 0.3 * t };
+            let v = Vector3::new(3.0 + (0.1 * t).sin(), 4.0, 0.1 * (0.5 * t).cos());
+            let (dth, dv) = invert(&mut truth, &mut pt, &v, &q_b_n_from_euler(&e), dt);
+            update(&mut ins, &mut pi, &dth, &dv, &Corrections::default(), dt);
+        }
+        assert!((ins.v_eb_n - truth.v_eb_n).norm() < 1e-9);
+        assert!(ins.q_s_n.angle_to(&truth.q_s_n) < 1e-11);
+        assert!((ins.lat_rad - truth.lat_rad).abs() < 1e-13);
+    }
+}

@@ -1,0 +1,57 @@
+//! Monte Carlo campaigns: many runs of one scenario with seeds base+0..N−1,
+//! in parallel (rayon). Results are collected in seed order, so statistics do
+//! not depend on the number of threads; `--shard i/N` runs a slice of seeds.
+
+use rayon::prelude::*;
+
+/// Runs `f(seed)` for `seeds` in parallel on `threads` threads (0 = all
+/// cores) and returns the results in seed order.
+pub fn run_seeds<T: Send>(seeds: &[u64], threads: usize, f: impl Fn(u64) -> T + Sync + Send) -> Vec<T> {
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("thread pool");
+    pool.install(|| seeds.par_iter().map(|s| f(*s)).collect())
+}
+
+/// Median and quantiles of a sample (linear interpolation between order statistics).
+pub fn quantile(values: &[f64], q: f64) -> f64 {
+    let mut v: Vec<f64> = values.iter().copied().filter(|x| x.is_finite()).collect();
+    if v.is_empty() {
+        return f64::NAN;
+    }
+    v.sort_by(|a, b| a.total_cmp(b));
+    let pos = q.clamp(0.0, 1.0) * (v.len() - 1) as f64;
+    let i = pos.floor() as usize;
+    let j = (i + 1).min(v.len() - 1);
+    v[i] + (pos - i as f64) * (v[j] - v[i])
+}
+
+/// The seeds of shard `i` of `n` (0-based) out of `base..base+count`.
+pub fn shard_seeds(base: u64, count: u64, shard: u64, shards: u64) -> Vec<u64> {
+    (0..count).filter(|k| k % shards == shard).map(|k| base + k).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn quantiles() {
+        let v = [3.0, 1.0, 2.0, 4.0];
+        assert_eq!(quantile(&v, 0.5), 2.5);
+        assert_eq!(quantile(&v, 1.0), 4.0);
+        assert_eq!(quantile(&v, 0.0), 1.0);
+    }
+
+    #[test]
+    fn results_do_not_depend_on_threads() {
+        let seeds: Vec<u64> = (0..64).collect();
+        let f = |s: u64| (s as f64).sqrt() * 3.0;
+        assert_eq!(run_seeds(&seeds, 1, f), run_seeds(&seeds, 2, f));
+    }
+
+    #[test]
+    fn shards_partition_the_seeds() {
+        let mut all: Vec<u64> = (0..3).flat_map(|i| shard_seeds(100, 10, i, 3)).collect();
+        all.sort();
+        assert_eq!(all, (100..110).collect::<Vec<_>>());
+    }
+}

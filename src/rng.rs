@@ -1,0 +1,96 @@
+//! Randomness: one seeded, serializable generator per independent stream, so
+//! that a run replays bit for bit and switching one effect on (fix noise, say)
+//! never shifts the sensor noise of another (TPR and conventional runs with
+//! one seed see the very same gyro noise).
+
+use rand_core::{RngCore, SeedableRng};
+use rand_distr::{Distribution, StandardNormal};
+use rand_xoshiro::Xoshiro256PlusPlus;
+use serde::{Deserialize, Serialize};
+
+/// Independent random streams derived from the run seed.
+#[derive(Debug, Clone, Copy)]
+#[repr(u64)]
+pub enum Stream {
+    /// Constant error draws (biases, scale factors, misalignments).
+    Draws = 1,
+    /// Per-tick sensor white noise and Gauss-Markov driving noise.
+    SensorNoise = 2,
+    /// Position-fix noise.
+    Fix = 3,
+    /// Turntable encoder noise (counter based, see [`counter_normal`]).
+    Encoder = 4,
+    /// Damping reference (log) and height reference noise.
+    Reference = 5,
+}
+
+/// A seeded normal generator (xoshiro256++ with a ziggurat normal).
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Rng {
+    inner: Xoshiro256PlusPlus,
+}
+
+impl Rng {
+    pub fn new(seed: u64, stream: Stream) -> Self {
+        Rng { inner: Xoshiro256PlusPlus::seed_from_u64(splitmix(seed ^ splitmix(stream as u64))) }
+    }
+    /// A standard normal draw.
+    #[inline]
+    pub fn normal(&mut self) -> f64 {
+        StandardNormal.sample(&mut self.inner)
+    }
+    #[inline]
+    pub fn next_u64(&mut self) -> u64 {
+        self.inner.next_u64()
+    }
+}
+
+#[inline]
+fn splitmix(mut z: u64) -> u64 {
+    z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
+/// A standard normal that is a pure function of (seed, stream, counter):
+/// reading an output at tick k never changes any later random number.
+pub fn counter_normal(seed: u64, stream: Stream, counter: u64) -> f64 {
+    let h = splitmix(splitmix(seed ^ splitmix(stream as u64)) ^ counter);
+    let h2 = splitmix(h);
+    // Box–Muller on two 53-bit uniforms in (0, 1].
+    let u1 = ((h >> 11) as f64 + 1.0) / (1u64 << 53) as f64;
+    let u2 = (h2 >> 11) as f64 / (1u64 << 53) as f64;
+    (-2.0 * u1.ln()).sqrt() * (2.0 * std::f64::consts::PI * u2).cos()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn streams_are_reproducible_and_distinct() {
+        let mut a = Rng::new(7, Stream::SensorNoise);
+        let mut b = Rng::new(7, Stream::SensorNoise);
+        let mut c = Rng::new(7, Stream::Fix);
+        let xa: Vec<f64> = (0..5).map(|_| a.normal()).collect();
+        let xb: Vec<f64> = (0..5).map(|_| b.normal()).collect();
+        let xc: Vec<f64> = (0..5).map(|_| c.normal()).collect();
+        assert_eq!(xa, xb);
+        assert_ne!(xa, xc);
+    }
+
+    #[test]
+    fn counter_normal_has_unit_variance() {
+        let n = 200_000;
+        let (mut s, mut s2) = (0.0, 0.0);
+        for k in 0..n {
+            let x = counter_normal(3, Stream::Encoder, k);
+            s += x;
+            s2 += x * x;
+        }
+        let mean = s / n as f64;
+        let var = s2 / n as f64 - mean * mean;
+        assert!(mean.abs() < 0.01 && (var - 1.0).abs() < 0.02, "mean {mean} var {var}");
+    }
+}

@@ -1,0 +1,151 @@
+//! Scenario files (TOML or JSON): the run, the truth source and the simulator
+//! configuration, in one serde schema shared by the CLI and the C API.
+//!
+//! ```toml
+//! [run]
+//! duration_h = 72.0          # run length (h)
+//! comm_step_s = 1.0          # truth sample spacing handed to the core (s)
+//! output_interval_s = 60.0   # results CSV decimation (s)
+//!
+//! [truth]
+//! kind = "stationary"        # or "csv" (path = ...) or "route" (see RouteConfig)
+//! latitude_deg = 30.3947
+//! longitude_deg = 114.3494
+//!
+//! [sim]
+//! seed = 1
+//! gyro = { arw_deg_per_sqrt_h = 0.003 }
+//! reset = { method = "tpr", fix_times_h = [17.0, 21.0] }
+//! ```
+
+use crate::config::SimConfig;
+use crate::error::{Error, Result};
+use crate::truth::source::TruthSourceConfig;
+use serde::{Deserialize, Serialize};
+
+fn d_duration() -> f64 {
+    24.0
+}
+fn d_comm() -> f64 {
+    1.0
+}
+fn d_out() -> f64 {
+    60.0
+}
+
+/// Run control.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RunConfig {
+    /// Run length (h). Default 24.
+    #[serde(default = "d_duration")]
+    pub duration_h: f64,
+    /// Spacing of the truth samples handed to the core (s). Default 1.
+    #[serde(default = "d_comm")]
+    pub comm_step_s: f64,
+    /// Results CSV decimation (s). Default 60.
+    #[serde(default = "d_out")]
+    pub output_interval_s: f64,
+}
+
+impl Default for RunConfig {
+    fn default() -> Self {
+        RunConfig { duration_h: d_duration(), comm_step_s: d_comm(), output_interval_s: d_out() }
+    }
+}
+
+/// A whole scenario.
+#[derive(Debug, Clone, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub struct Scenario {
+    #[serde(default)]
+    pub run: RunConfig,
+    #[serde(default)]
+    pub truth: TruthSourceConfig,
+    #[serde(default)]
+    pub sim: SimConfig,
+}
+
+impl Scenario {
+    /// Parses TOML.
+    pub fn from_toml(text: &str, source_name: &str) -> Result<Self> {
+        let s: Scenario = toml::from_str(text).map_err(|e| Error::Parse { source_name: source_name.into(), reason: e.to_string() })?;
+        s.validate()?;
+        Ok(s)
+    }
+
+    /// Parses JSON.
+    pub fn from_json(text: &str, source_name: &str) -> Result<Self> {
+        let s: Scenario = serde_json::from_str(text).map_err(|e| Error::Parse { source_name: source_name.into(), reason: e.to_string() })?;
+        s.validate()?;
+        Ok(s)
+    }
+
+    /// Reads a `.toml` or `.json` file.
+    pub fn from_path(path: &str) -> Result<Self> {
+        let text = std::fs::read_to_string(path).map_err(|e| Error::Parse { source_name: path.into(), reason: e.to_string() })?;
+        if path.ends_with(".json") {
+            Self::from_json(&text, path)
+        } else {
+            Self::from_toml(&text, path)
+        }
+    }
+
+    pub fn validate(&self) -> Result<()> {
+        let r = &self.run;
+        for (f, v) in [("run.duration_h", r.duration_h), ("run.comm_step_s", r.comm_step_s), ("run.output_interval_s", r.output_interval_s)] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(Error::config(f, format!("must be positive, got {v}")));
+            }
+        }
+        self.sim.validate()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_parse_from_empty() {
+        let s = Scenario::from_toml("", "empty").unwrap();
+        assert_eq!(s.sim.imu_rate_hz, 200.0);
+        assert_eq!(s.sim.gyro.bias_sigma_deg_per_h, 0.005);
+        assert_eq!(s.sim.accel.vrw_ug_per_sqrt_hz, 50.0);
+        assert!(s.sim.damping.enabled && (s.sim.damping.ratio - 0.707).abs() < 1e-12);
+    }
+
+    #[test]
+    fn unknown_field_is_named() {
+        let e = Scenario::from_toml("[sim.gyro]\nbias_sigma = 1.0\n", "s.toml").unwrap_err().to_string();
+        assert!(e.contains("bias_sigma"), "{e}");
+        let e = Scenario::from_toml("[sim]\nimu_rate_hz = \"fast\"\n", "s.toml").unwrap_err().to_string();
+        assert!(e.contains("imu_rate_hz") || e.contains("fast"), "{e}");
+    }
+
+    #[test]
+    fn unknown_scheme_is_named() {
+        let e = Scenario::from_toml("[sim.turntable]\nscheme = \"triple_axis\"\n", "s.toml").unwrap_err().to_string();
+        assert!(e.contains("triple_axis"), "{e}");
+    }
+
+    #[test]
+    fn non_positive_rate_is_named() {
+        let e = Scenario::from_toml("[sim]\nimu_rate_hz = 0.0\n", "s.toml").unwrap_err().to_string();
+        assert!(e.contains("imu_rate_hz") && e.contains('0'), "{e}");
+    }
+
+    #[test]
+    fn route_parses_with_kind_tag() {
+        let s = Scenario::from_toml(
+            "[truth]\nkind = \"route\"\nstart_deg = [30.0, 114.0]\nwaypoints_deg = [[30.1, 114.0]]\n",
+            "r.toml",
+        )
+        .unwrap();
+        assert!(matches!(s.truth, TruthSourceConfig::Route(_)));
+        let e = Scenario::from_toml("[truth]\nkind = \"route\"\nstart_deg = [30.0, 114.0]\nwaypoints_deg = [[30.1, 114.0]]\nspeed = 3\n", "r.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("speed"), "{e}");
+    }
+}

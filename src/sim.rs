@@ -1,0 +1,386 @@
+//! The simulator: one struct holding everything that evolves, advanced one IMU
+//! tick at a time (SYSTEM.md §2; ARCHITECTURE.md "one IMU tick").
+
+use crate::attitude::{q_b_n_from_euler, q_s_b_from_gimbals, Euler};
+use crate::config::SimConfig;
+use crate::error::{Error, Result};
+use crate::errors::{nav_errors, vehicle_euler, NavErrors};
+use crate::imu::ImuErrors;
+use crate::mechanization::{invert, update, Corrections, Increments, Kinematics};
+use crate::reset::{Fix, ResetState};
+use crate::rng::{Rng, Stream};
+use crate::truth::{tracking_error_m, Segment, TruthSample, TruthState};
+use crate::turntable::{GimbalAngles, Turntable};
+use crate::units::{ARCMIN, HOUR_S, PPM};
+use nalgebra::{UnitQuaternion, Vector3};
+use serde::{Deserialize, Serialize};
+
+/// Magic and version of the state bytes (`to_bytes`/`from_bytes`).
+const STATE_MAGIC: &[u8; 8] = b"DRINSST\0";
+const STATE_VERSION: u32 = 1;
+
+/// Tolerance when mapping a communication time onto IMU ticks, as a fraction
+/// of a tick: a master that sums 0.1 s steps lands within ~1e-12 s of the tick
+/// boundary; 1e-6 of a 5 ms tick (5 ns) absorbs that without ever skipping a
+/// real tick.
+const TICK_SNAP: f64 = 1e-6;
+
+/// The navigation solution (SI, radians; heading in [0, 2π)).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct NavSolution {
+    pub lat_rad: f64,
+    pub lon_rad: f64,
+    pub h_m: f64,
+    pub v_eb_n: Vector3<f64>,
+    /// Vehicle attitude from the IMU attitude and the encoder readings.
+    pub euler: Euler,
+}
+
+/// Damping loop gains, fixed at construction.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+struct Damping {
+    enabled: bool,
+    /// 2ζω_s (1/s).
+    k_h: f64,
+    /// Vertical loop gains: ḣ −= k1 δh, v̇_U −= k2 δh.
+    k1: f64,
+    k2: f64,
+}
+
+/// The whole simulated system.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Simulator {
+    cfg: SimConfig,
+    dt_s: f64,
+    t0_s: f64,
+    tick: u64,
+    // Internal truth.
+    truth: Kinematics,
+    truth_prev: Increments,
+    truth_att: TruthState,
+    segment: Option<Segment>,
+    tracking_error_m: f64,
+    // Turntable and IMU.
+    turntable: Turntable,
+    gimbals: GimbalAngles,
+    imu: ImuErrors,
+    // INS.
+    ins: Kinematics,
+    ins_prev: Increments,
+    damping: Damping,
+    external_ref: Option<[f64; 2]>,
+    ref_rng: Rng,
+    // Resets.
+    reset: ResetState,
+    fix_rng: Rng,
+    fix_ticks: Vec<u64>,
+    next_fix: usize,
+    // Means of the measured rates over the last advance.
+    sum_gyro: Vector3<f64>,
+    sum_accel: Vector3<f64>,
+    sum_count: u64,
+    mean_gyro: Vector3<f64>,
+    mean_accel: Vector3<f64>,
+}
+
+impl Simulator {
+    /// Builds the simulator with the internal truth at `initial`.
+    pub fn new(cfg: &SimConfig, initial: &TruthSample) -> Result<Self> {
+        cfg.validate()?;
+        initial.validate()?;
+        let dt_s = 1.0 / cfg.imu_rate_hz;
+        let turntable = Turntable::new(&cfg.turntable, cfg.seed)?;
+        let imu = ImuErrors::new(&cfg.gyro, &cfg.accel, dt_s, cfg.seed)?;
+        let truth_att = TruthState::from_sample(initial);
+        let gimbals = turntable.angles(0.0);
+        let q_s_n = truth_att.q_b_n * q_s_b_from_gimbals(gimbals.inner_rad, gimbals.outer_rad);
+        let truth = Kinematics {
+            lat_rad: initial.lat_rad,
+            lon_rad: initial.lon_rad,
+            h_m: initial.h_m,
+            v_eb_n: Vector3::from(initial.v_eb_n),
+            q_s_n,
+        };
+        // Initial alignment error: Ĉ = exp(−[φ×]) C.
+        let phi0 = Vector3::new(cfg.align.error_east_arcmin, cfg.align.error_north_arcmin, cfg.align.error_up_arcmin) * ARCMIN;
+        let mut ins = truth;
+        ins.q_s_n = UnitQuaternion::from_scaled_axis(-phi0) * truth.q_s_n;
+        let e = crate::earth::EarthAt::new(initial.lat_rad, initial.h_m, &Vector3::zeros());
+        let tau = cfg.damping.vertical_time_constant_s;
+        let damping = Damping {
+            enabled: cfg.damping.enabled,
+            k_h: 2.0 * cfg.damping.ratio * e.schuler_rad_s(),
+            k1: 2.0 / tau,
+            // 1/τ² plus the 2g/R of the free-air gradient the loop must overcome.
+            k2: 1.0 / (tau * tau) + 2.0 * e.g_mps2 / crate::earth::A_M,
+        };
+        let fix_ticks = cfg.reset.fix_times_h.iter().map(|t| (t * HOUR_S / dt_s).round() as u64).collect();
+        Ok(Simulator {
+            cfg: cfg.clone(),
+            dt_s,
+            t0_s: initial.t_s,
+            tick: 0,
+            truth,
+            truth_prev: Increments::default(),
+            truth_att,
+            segment: None,
+            tracking_error_m: 0.0,
+            turntable,
+            gimbals,
+            imu,
+            ins,
+            ins_prev: Increments::default(),
+            damping,
+            external_ref: None,
+            ref_rng: Rng::new(cfg.seed, Stream::Reference),
+            reset: ResetState::new(cfg.reset.method),
+            fix_rng: Rng::new(cfg.seed, Stream::Fix),
+            fix_ticks,
+            next_fix: 0,
+            sum_gyro: Vector3::zeros(),
+            sum_accel: Vector3::zeros(),
+            sum_count: 0,
+            mean_gyro: Vector3::zeros(),
+            mean_accel: Vector3::zeros(),
+        })
+    }
+
+    pub fn config(&self) -> &SimConfig {
+        &self.cfg
+    }
+    /// IMU tick length (s).
+    pub fn dt_s(&self) -> f64 {
+        self.dt_s
+    }
+    /// Number of IMU ticks run.
+    pub fn tick(&self) -> u64 {
+        self.tick
+    }
+    /// Time of the current tick: t0 + k·Δt (s).
+    pub fn time_s(&self) -> f64 {
+        self.t0_s + self.tick as f64 * self.dt_s
+    }
+    /// Distance from the internal truth to the last input sample (m).
+    pub fn tracking_error_m(&self) -> f64 {
+        self.tracking_error_m
+    }
+
+    /// Runs every IMU tick up to `target.t_s`, the internal truth tracking
+    /// `target` from its own current state.
+    pub fn advance_to(&mut self, target: &TruthSample) -> Result<()> {
+        target.validate()?;
+        let t_now = self.time_s();
+        let end_tick = (((target.t_s - self.t0_s) / self.dt_s) + TICK_SNAP).floor();
+        if !(target.t_s > t_now - TICK_SNAP * self.dt_s) {
+            return Err(Error::Sequence { reason: format!("truth sample at t = {} s is before the internal time {} s", target.t_s, t_now) });
+        }
+        let end_tick = end_tick.max(self.tick as f64) as u64;
+        if target.t_s > t_now {
+            self.segment = Some(Segment::new(t_now, &self.truth_att_state(), target)?);
+        }
+        self.sum_gyro = Vector3::zeros();
+        self.sum_accel = Vector3::zeros();
+        self.sum_count = 0;
+        while self.tick < end_tick {
+            self.step();
+        }
+        if self.sum_count > 0 {
+            let n = self.sum_count as f64 * self.dt_s;
+            self.mean_gyro = self.sum_gyro / n;
+            self.mean_accel = self.sum_accel / n;
+        }
+        self.check_finite()?;
+        self.tracking_error_m = tracking_error_m(&self.truth_state(), self.time_s(), target);
+        Ok(())
+    }
+
+    fn truth_att_state(&self) -> TruthState {
+        TruthState { lat_rad: self.truth.lat_rad, lon_rad: self.truth.lon_rad, h_m: self.truth.h_m, v_eb_n: self.truth.v_eb_n, ..self.truth_att }
+    }
+
+    /// The internal truth at the current tick.
+    pub fn truth_state(&self) -> TruthState {
+        self.truth_att_state()
+    }
+
+    /// One IMU tick: internal truth → gimbals → ideal IMU → sensor errors →
+    /// damping references → mechanization → scheduled fix.
+    #[inline]
+    fn step(&mut self) {
+        let k = self.tick + 1;
+        let t_rel = k as f64 * self.dt_s;
+        let seg = self.segment.as_ref().expect("advance_to builds a segment before stepping");
+        let (v, euler, rates) = seg.eval(self.t0_s + t_rel);
+        let q_b_n = q_b_n_from_euler(&euler);
+        let g = self.turntable.angles(t_rel);
+        let q_s_n = q_b_n * q_s_b_from_gimbals(g.inner_rad, g.outer_rad);
+        // Damping references come from the truth at k−1, like the mechanization's terms.
+        let corr = self.corrections();
+        let (dtheta, dv) = invert(&mut self.truth, &mut self.truth_prev, &v, &q_s_n, self.dt_s);
+        let (dtheta_m, dv_m) = self.imu.apply(&dtheta, &dv);
+        self.sum_gyro += dtheta_m;
+        self.sum_accel += dv_m;
+        self.sum_count += 1;
+        update(&mut self.ins, &mut self.ins_prev, &dtheta_m, &dv_m, &corr, self.dt_s);
+        self.truth_att.euler = euler;
+        self.truth_att.euler_rate_rad_s = rates;
+        self.truth_att.q_b_n = q_b_n;
+        self.gimbals = g;
+        self.tick = k;
+        if self.next_fix < self.fix_ticks.len() && self.fix_ticks[self.next_fix] == k {
+            self.next_fix += 1;
+            self.scheduled_fix();
+        }
+    }
+
+    #[inline]
+    fn corrections(&mut self) -> Corrections {
+        let dh = self.ins.h_m - self.height_reference();
+        let mut accel_n = Vector3::new(0.0, 0.0, -self.damping.k2 * dh);
+        if self.damping.enabled {
+            let r = self.velocity_reference();
+            accel_n.x = -self.damping.k_h * (self.ins.v_eb_n.x - r[0]);
+            accel_n.y = -self.damping.k_h * (self.ins.v_eb_n.y - r[1]);
+        }
+        Corrections { accel_n, h_rate_mps: -self.damping.k1 * dh }
+    }
+
+    #[inline]
+    fn height_reference(&mut self) -> f64 {
+        let sigma = self.cfg.damping.height_noise_m;
+        if sigma > 0.0 {
+            self.truth.h_m + sigma * self.ref_rng.normal()
+        } else {
+            self.truth.h_m
+        }
+    }
+
+    #[inline]
+    fn velocity_reference(&mut self) -> [f64; 2] {
+        if let Some(r) = self.external_ref {
+            return r;
+        }
+        let log = &self.cfg.damping.log;
+        let s = 1.0 + log.scale_factor_ppm * PPM;
+        let mut r = [self.truth.v_eb_n.x * s + log.bias_east_mps, self.truth.v_eb_n.y * s + log.bias_north_mps];
+        if log.noise_mps > 0.0 {
+            r[0] += log.noise_mps * self.ref_rng.normal();
+            r[1] += log.noise_mps * self.ref_rng.normal();
+        }
+        r
+    }
+
+    fn scheduled_fix(&mut self) {
+        let sigma = self.cfg.reset.fix_noise_m;
+        let (n_m, e_m) = (sigma * self.fix_rng.normal(), sigma * self.fix_rng.normal());
+        let (s, c) = self.truth.lat_rad.sin_cos();
+        let (rm, rn) = crate::earth::radii(s);
+        let fix = Fix { lat_rad: self.truth.lat_rad + n_m / (rm + self.truth.h_m), lon_rad: self.truth.lon_rad + e_m / ((rn + self.truth.h_m) * c) };
+        let t = self.time_s();
+        // Scheduled fixes are validated at construction (times and Δ); the fix
+        // itself is the internal truth plus finite noise, so this cannot fail.
+        // A failure would be a bug; record it rather than panic.
+        if let Err(e) = self.reset.apply(&mut self.ins, &fix, t) {
+            debug_assert!(false, "scheduled fix failed: {e}");
+        }
+    }
+
+    /// Applies an external position fix at the current time.
+    pub fn apply_fix(&mut self, lat_rad: f64, lon_rad: f64) -> Result<()> {
+        let t = self.time_s();
+        self.reset.apply(&mut self.ins, &Fix { lat_rad, lon_rad }, t)
+    }
+
+    /// Sets (Some) or clears (None) an external horizontal damping reference
+    /// velocity [east, north] (m/s).
+    pub fn set_reference_velocity(&mut self, v: Option<[f64; 2]>) -> Result<()> {
+        if let Some(r) = v {
+            crate::error::finite("ref.v_east", r[0])?;
+            crate::error::finite("ref.v_north", r[1])?;
+        }
+        self.external_ref = v;
+        Ok(())
+    }
+
+    fn check_finite(&self) -> Result<()> {
+        let k = &self.ins;
+        let ok = k.lat_rad.is_finite() && k.lon_rad.is_finite() && k.h_m.is_finite() && k.v_eb_n.iter().all(|x| x.is_finite()) && k.q_s_n.coords.iter().all(|x| x.is_finite());
+        if ok {
+            Ok(())
+        } else {
+            Err(Error::NonFinite { what: "INS state".into(), at_tick: self.tick })
+        }
+    }
+
+    /// True gimbal angles at the current tick.
+    pub fn gimbals(&self) -> GimbalAngles {
+        self.gimbals
+    }
+    /// Encoder readings at the current tick.
+    pub fn gimbals_measured(&self) -> GimbalAngles {
+        self.turntable.measured(&self.gimbals, self.tick)
+    }
+    pub fn turntable(&self) -> &Turntable {
+        &self.turntable
+    }
+    pub fn reset_state(&self) -> &ResetState {
+        &self.reset
+    }
+    pub fn imu_errors(&self) -> &ImuErrors {
+        &self.imu
+    }
+    /// Mean measured angular rate and specific force over the last advance (s frame).
+    pub fn imu_means(&self) -> (Vector3<f64>, Vector3<f64>) {
+        (self.mean_gyro, self.mean_accel)
+    }
+    /// The INS kinematic state (sensor-frame attitude).
+    pub fn ins_kinematics(&self) -> &Kinematics {
+        &self.ins
+    }
+    /// The internal truth kinematic state (sensor-frame attitude).
+    pub fn truth_kinematics(&self) -> &Kinematics {
+        &self.truth
+    }
+
+    /// The navigation solution.
+    pub fn nav(&self) -> NavSolution {
+        let m = self.gimbals_measured();
+        NavSolution {
+            lat_rad: self.ins.lat_rad,
+            lon_rad: crate::attitude::wrap_pi(self.ins.lon_rad),
+            h_m: self.ins.h_m,
+            v_eb_n: self.ins.v_eb_n,
+            euler: vehicle_euler(&self.ins.q_s_n, m.inner_rad, m.outer_rad),
+        }
+    }
+
+    /// Every error output against the internal truth.
+    pub fn errors(&self) -> NavErrors {
+        let ins_att = self.nav().euler;
+        let mut truth_att = crate::attitude::euler_from_q_b_n(&self.truth_att.q_b_n);
+        truth_att.heading_rad = truth_att.heading_rad.rem_euclid(std::f64::consts::TAU);
+        nav_errors(&self.ins, &self.truth, &ins_att, &truth_att)
+    }
+
+    /// Serializes the whole simulator (versioned bytes).
+    pub fn to_bytes(&self) -> Vec<u8> {
+        let mut out = Vec::with_capacity(4096);
+        out.extend_from_slice(STATE_MAGIC);
+        out.extend_from_slice(&STATE_VERSION.to_le_bytes());
+        // Serializing plain data into a Vec cannot fail.
+        bincode::serialize_into(&mut out, self).expect("bincode into Vec");
+        out
+    }
+
+    /// Restores a simulator from [`to_bytes`](Self::to_bytes) output.
+    pub fn from_bytes(bytes: &[u8]) -> Result<Self> {
+        if bytes.len() < 12 || &bytes[..8] != STATE_MAGIC {
+            return Err(Error::State { reason: "not drins state bytes (bad magic)".into() });
+        }
+        let v = u32::from_le_bytes(bytes[8..12].try_into().unwrap());
+        if v != STATE_VERSION {
+            return Err(Error::State { reason: format!("state version {v}, this build reads {STATE_VERSION}") });
+        }
+        bincode::deserialize(&bytes[12..]).map_err(|e| Error::State { reason: e.to_string() })
+    }
+}

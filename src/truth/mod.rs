@@ -1,0 +1,269 @@
+//! Trajectory truth: the samples a caller hands in, and the internal truth
+//! trajectory the IMU actually senses.
+//!
+//! The caller (an FMI master, the CLI's truth source, a C tool) provides
+//! [`TruthSample`]s at communication points. Between two points the core
+//! builds a C¹ trajectory from **its own current state** toward the new sample
+//! (cubic Hermite in latitude, longitude and height with the velocities as
+//! slopes; cubic Hermite in roll, pitch and unwrapped heading with the input
+//! attitude rates as slopes when given, the secant otherwise). The internal
+//! truth is never reset: the velocity at each IMU tick is the Hermite
+//! derivative, and the position is integrated from it with exactly the
+//! trapezoidal rule of the mechanization, so the ideal IMU increments derived
+//! from it are exactly consistent with the strapdown equations. The distance
+//! between the internal truth and the inputs is reported as the tracking error.
+
+pub mod source;
+
+use crate::attitude::{q_b_n_from_euler, wrap_pi, Euler};
+use crate::earth::radii;
+use crate::error::{finite, Error, Result};
+use nalgebra::{UnitQuaternion, Vector3};
+use serde::{Deserialize, Serialize};
+
+/// Largest |latitude| the local-level (ENU) mechanization accepts (rad):
+/// the transport rate has a tan L term, and above 89.5° it is ill-conditioned.
+pub const MAX_ABS_LAT_RAD: f64 = 89.5 * crate::units::DEG;
+
+/// One truth sample handed in at a communication point (SI units, radians).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct TruthSample {
+    pub t_s: f64,
+    pub lat_rad: f64,
+    pub lon_rad: f64,
+    pub h_m: f64,
+    /// Ground velocity in ENU (m/s).
+    pub v_eb_n: [f64; 3],
+    pub euler: Euler,
+    /// Optional time derivatives of (roll, pitch, heading) in rad/s.
+    pub euler_rate_rad_s: Option<[f64; 3]>,
+}
+
+impl TruthSample {
+    /// A stationary sample at a position with a given attitude.
+    pub fn stationary(t_s: f64, lat_rad: f64, lon_rad: f64, h_m: f64, euler: Euler) -> Self {
+        TruthSample { t_s, lat_rad, lon_rad, h_m, v_eb_n: [0.0; 3], euler, euler_rate_rad_s: Some([0.0; 3]) }
+    }
+
+    /// Checks every field; the error names the field and the value.
+    pub fn validate(&self) -> Result<()> {
+        finite("truth.time", self.t_s)?;
+        finite("truth.latitude", self.lat_rad)?;
+        finite("truth.longitude", self.lon_rad)?;
+        finite("truth.height", self.h_m)?;
+        for (name, v) in ["truth.v_east", "truth.v_north", "truth.v_up"].iter().zip(self.v_eb_n) {
+            finite(name, v)?;
+        }
+        finite("truth.roll", self.euler.roll_rad)?;
+        finite("truth.pitch", self.euler.pitch_rad)?;
+        finite("truth.heading", self.euler.heading_rad)?;
+        if let Some(r) = self.euler_rate_rad_s {
+            for (name, v) in ["der(truth.roll)", "der(truth.pitch)", "der(truth.heading)"].iter().zip(r) {
+                finite(name, v)?;
+            }
+        }
+        check_latitude("truth.latitude", self.lat_rad)?;
+        if self.h_m.abs() > 1.0e5 {
+            return Err(Error::input("truth.height", format!("{} m is outside [-100 km, 100 km]", self.h_m)));
+        }
+        if self.euler.pitch_rad.abs() >= 89.0 * crate::units::DEG {
+            return Err(Error::input(
+                "truth.pitch",
+                format!("{} deg is outside (-89, 89) deg (Euler singularity)", self.euler.pitch_rad.to_degrees()),
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Latitude range check shared by truth samples and position fixes.
+pub fn check_latitude(field: &str, lat_rad: f64) -> Result<()> {
+    if lat_rad.abs() > std::f64::consts::FRAC_PI_2 {
+        return Err(Error::input(field, format!("{} deg is outside [-90, 90] deg", lat_rad.to_degrees())));
+    }
+    if lat_rad.abs() > MAX_ABS_LAT_RAD {
+        return Err(Error::input(
+            field,
+            format!("{} deg: polar latitudes beyond ±89.5 deg are not supported by the ENU mechanization", lat_rad.to_degrees()),
+        ));
+    }
+    Ok(())
+}
+
+/// The internal truth at one IMU tick.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct TruthState {
+    pub lat_rad: f64,
+    pub lon_rad: f64,
+    pub h_m: f64,
+    pub v_eb_n: Vector3<f64>,
+    /// Euler angles with the heading unwrapped (continuous, may leave [0, 2π)).
+    pub euler: Euler,
+    /// d/dt of (roll, pitch, unwrapped heading), rad/s.
+    pub euler_rate_rad_s: [f64; 3],
+    pub q_b_n: UnitQuaternion<f64>,
+}
+
+impl TruthState {
+    pub fn from_sample(s: &TruthSample) -> Self {
+        TruthState {
+            lat_rad: s.lat_rad,
+            lon_rad: s.lon_rad,
+            h_m: s.h_m,
+            v_eb_n: Vector3::from(s.v_eb_n),
+            euler: s.euler,
+            euler_rate_rad_s: s.euler_rate_rad_s.unwrap_or([0.0; 3]),
+            q_b_n: q_b_n_from_euler(&s.euler),
+        }
+    }
+}
+
+/// A cubic Hermite on [0, T]: value p0→p1, slope m0→m1 (per second).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+struct Hermite {
+    c: [f64; 4],
+}
+
+impl Hermite {
+    fn new(p0: f64, m0: f64, p1: f64, m1: f64, t_span_s: f64) -> Self {
+        let t = t_span_s;
+        let d = p1 - p0;
+        let c2 = (3.0 * d - (2.0 * m0 + m1) * t) / (t * t);
+        let c3 = (-2.0 * d + (m0 + m1) * t) / (t * t * t);
+        Hermite { c: [p0, m0, c2, c3] }
+    }
+    #[inline]
+    fn value_slope(&self, tau_s: f64) -> (f64, f64) {
+        let [c0, c1, c2, c3] = self.c;
+        let v = c0 + tau_s * (c1 + tau_s * (c2 + tau_s * c3));
+        let s = c1 + tau_s * (2.0 * c2 + tau_s * 3.0 * c3);
+        (v, s)
+    }
+}
+
+/// One communication step of internal truth, from the internal state at
+/// `t_start_s` to the input sample at `t_end_s`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Segment {
+    pub t_start_s: f64,
+    pub t_end_s: f64,
+    lat: Hermite,
+    lon: Hermite,
+    h: Hermite,
+    roll: Hermite,
+    pitch: Hermite,
+    heading: Hermite,
+    /// The target sample (kept for the tracking error).
+    pub target: TruthSample,
+}
+
+/// d(lat)/dt, d(lon)/dt (rad/s) of a ground velocity at a point.
+#[inline]
+fn geodetic_rates(lat_rad: f64, h_m: f64, v: &[f64; 3]) -> (f64, f64) {
+    let (s, c) = lat_rad.sin_cos();
+    let (rm, rn) = radii(s);
+    (v[1] / (rm + h_m), v[0] / ((rn + h_m) * c))
+}
+
+impl Segment {
+    /// Builds the segment from the internal `state` at `t_start_s` to `target`.
+    pub fn new(t_start_s: f64, state: &TruthState, target: &TruthSample) -> Result<Self> {
+        let t_span = target.t_s - t_start_s;
+        if !(t_span > 0.0) {
+            return Err(Error::Sequence {
+                reason: format!("truth sample at t = {} s is not after the internal time {} s", target.t_s, t_start_s),
+            });
+        }
+        let v0 = [state.v_eb_n.x, state.v_eb_n.y, state.v_eb_n.z];
+        let (dlat0, dlon0) = geodetic_rates(state.lat_rad, state.h_m, &v0);
+        let (dlat1, dlon1) = geodetic_rates(target.lat_rad, target.h_m, &target.v_eb_n);
+        // Longitude continuous across ±180°.
+        let lon1 = state.lon_rad + wrap_pi(target.lon_rad - state.lon_rad);
+        let heading1 = state.euler.heading_rad + wrap_pi(target.euler.heading_rad - state.euler.heading_rad);
+        let ends = [
+            (state.euler.roll_rad, target.euler.roll_rad),
+            (state.euler.pitch_rad, target.euler.pitch_rad),
+            (state.euler.heading_rad, heading1),
+        ];
+        let rate1 = match target.euler_rate_rad_s {
+            Some(r) => r,
+            None => [0, 1, 2].map(|i| (ends[i].1 - ends[i].0) / t_span),
+        };
+        let r0 = state.euler_rate_rad_s;
+        Ok(Segment {
+            t_start_s,
+            t_end_s: target.t_s,
+            lat: Hermite::new(state.lat_rad, dlat0, target.lat_rad, dlat1, t_span),
+            lon: Hermite::new(state.lon_rad, dlon0, lon1, dlon1, t_span),
+            h: Hermite::new(state.h_m, v0[2], target.h_m, target.v_eb_n[2], t_span),
+            roll: Hermite::new(ends[0].0, r0[0], ends[0].1, rate1[0], t_span),
+            pitch: Hermite::new(ends[1].0, r0[1], ends[1].1, rate1[1], t_span),
+            heading: Hermite::new(ends[2].0, r0[2], ends[2].1, rate1[2], t_span),
+            target: *target,
+        })
+    }
+
+    /// Velocity and attitude of the segment at time `t_s` (the position is
+    /// integrated by the caller). Returns (v_eb_n, euler, euler_rate).
+    #[inline]
+    pub fn eval(&self, t_s: f64) -> (Vector3<f64>, Euler, [f64; 3]) {
+        let tau = t_s - self.t_start_s;
+        let (lat, dlat) = self.lat.value_slope(tau);
+        let (_, dlon) = self.lon.value_slope(tau);
+        let (h, dh) = self.h.value_slope(tau);
+        let (s, c) = lat.sin_cos();
+        let (rm, rn) = radii(s);
+        let v = Vector3::new(dlon * (rn + h) * c, dlat * (rm + h), dh);
+        let (roll, droll) = self.roll.value_slope(tau);
+        let (pitch, dpitch) = self.pitch.value_slope(tau);
+        let (heading, dheading) = self.heading.value_slope(tau);
+        (v, Euler { roll_rad: roll, pitch_rad: pitch, heading_rad: heading }, [droll, dpitch, dheading])
+    }
+}
+
+/// Distance (m) between the internal truth position and the input sample,
+/// the input being moved along its velocity to the internal truth's time.
+pub fn tracking_error_m(state: &TruthState, state_t_s: f64, target: &TruthSample) -> f64 {
+    let dt = state_t_s - target.t_s;
+    let (dlat, dlon) = geodetic_rates(target.lat_rad, target.h_m, &target.v_eb_n);
+    let lat_in = target.lat_rad + dlat * dt;
+    let lon_in = target.lon_rad + dlon * dt;
+    let h_in = target.h_m + target.v_eb_n[2] * dt;
+    let (s, c) = state.lat_rad.sin_cos();
+    let (rm, rn) = radii(s);
+    let d_n = (state.lat_rad - lat_in) * (rm + state.h_m);
+    let d_e = wrap_pi(state.lon_rad - lon_in) * (rn + state.h_m) * c;
+    let d_u = state.h_m - h_in;
+    (d_n * d_n + d_e * d_e + d_u * d_u).sqrt()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn hermite_hits_ends_and_slopes() {
+        let h = Hermite::new(1.0, 0.5, 3.0, -0.25, 2.0);
+        let (v0, s0) = h.value_slope(0.0);
+        let (v1, s1) = h.value_slope(2.0);
+        assert!((v0 - 1.0).abs() < 1e-15 && (s0 - 0.5).abs() < 1e-15);
+        assert!((v1 - 3.0).abs() < 1e-14 && (s1 + 0.25).abs() < 1e-14);
+    }
+
+    #[test]
+    fn rejects_bad_samples() {
+        let e = Euler { roll_rad: 0.0, pitch_rad: 0.0, heading_rad: 0.0 };
+        let mut s = TruthSample::stationary(0.0, 0.5, 2.0, 0.0, e);
+        assert!(s.validate().is_ok());
+        s.lat_rad = 1.7;
+        let msg = s.validate().unwrap_err().to_string();
+        assert!(msg.contains("truth.latitude") && msg.contains("97.4"), "{msg}");
+        s.lat_rad = 0.5;
+        s.v_eb_n[1] = f64::NAN;
+        let msg = s.validate().unwrap_err().to_string();
+        assert!(msg.contains("truth.v_north") && msg.contains("NaN"), "{msg}");
+        s.v_eb_n[1] = 0.0;
+        s.h_m = f64::INFINITY;
+        assert!(s.validate().unwrap_err().to_string().contains("truth.height"));
+    }
+}

@@ -1,0 +1,601 @@
+//! Truth sources for the CLI and the C API: stationary, CSV playback, and a
+//! route generator for land vehicles and ships. Each yields [`TruthSample`]s
+//! at any time; the core's internal truth ([`super::Segment`]) tracks them.
+
+use super::TruthSample;
+use crate::attitude::{wrap_pi, Euler};
+use crate::earth::radii;
+use crate::error::{Error, Result};
+use crate::units::DEG;
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+
+/// Half-width of the central difference used for attitude rates of the route
+/// generator (s). The route's attitude is smooth at this scale; the error of
+/// the rate is O(δ²·d³ψ/dt³) ≈ 1e-10 rad/s, far below anything sensed.
+const RATE_DIFF_HALF_S: f64 = 1e-3;
+
+/// Where the trajectory truth comes from.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum TruthSourceConfig {
+    /// A vehicle at rest.
+    Stationary {
+        latitude_deg: f64,
+        longitude_deg: f64,
+        #[serde(default)]
+        height_m: f64,
+        #[serde(default)]
+        roll_deg: f64,
+        #[serde(default)]
+        pitch_deg: f64,
+        #[serde(default)]
+        heading_deg: f64,
+    },
+    /// Samples from a CSV file with columns `time_s, latitude_deg,
+    /// longitude_deg, height_m, v_east_mps, v_north_mps, v_up_mps, roll_deg,
+    /// pitch_deg, heading_deg`, linearly interpolated.
+    Csv { path: String },
+    /// A generated route (land vehicle or ship).
+    Route(RouteConfig),
+}
+
+impl Default for TruthSourceConfig {
+    fn default() -> Self {
+        // Wuhan, the start of the paper's field test (§4.3, §5).
+        TruthSourceConfig::Stationary {
+            latitude_deg: 30.3947,
+            longitude_deg: 114.3494,
+            height_m: 0.0,
+            roll_deg: 0.0,
+            pitch_deg: 0.0,
+            heading_deg: 0.0,
+        }
+    }
+}
+
+/// A sinusoidal swing: roll or pitch (deg) or heave (m).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Swing {
+    /// `roll`, `pitch` or `heave`.
+    pub axis: SwingAxis,
+    /// Amplitude: deg for roll/pitch, m for heave.
+    pub amplitude: f64,
+    /// Period (s).
+    pub period_s: f64,
+    /// Phase (deg).
+    #[serde(default)]
+    pub phase_deg: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SwingAxis {
+    Roll,
+    Pitch,
+    Heave,
+}
+
+/// A stop at a waypoint.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Stop {
+    /// Index into `waypoints_deg` (0-based) where the vehicle halts.
+    pub waypoint: usize,
+    /// Time at rest (s).
+    pub duration_s: f64,
+}
+
+fn default_cruise() -> f64 {
+    15.0
+}
+fn default_accel() -> f64 {
+    1.0
+}
+fn default_lat_accel() -> f64 {
+    2.0
+}
+fn default_grade_wavelength() -> f64 {
+    5000.0
+}
+fn default_true() -> bool {
+    true
+}
+
+/// Route generator: waypoints joined by straight legs and circular arcs, a
+/// raised-cosine speed profile between stops, road grade and swings.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RouteConfig {
+    /// Start, `[latitude, longitude]` in deg.
+    pub start_deg: [f64; 2],
+    /// Waypoints after the start, `[latitude, longitude]` in deg.
+    pub waypoints_deg: Vec<[f64; 2]>,
+    /// Mean height (m).
+    #[serde(default)]
+    pub height_m: f64,
+    /// Cruise speed (m/s).
+    #[serde(default = "default_cruise")]
+    pub cruise_speed_mps: f64,
+    /// Peak longitudinal acceleration of the raised-cosine ramps (m/s²).
+    #[serde(default = "default_accel")]
+    pub accel_mps2: f64,
+    /// Lateral acceleration that sets the turn radius R = v²/a (m/s²).
+    #[serde(default = "default_lat_accel")]
+    pub lateral_accel_mps2: f64,
+    /// Time at rest before moving off (s).
+    #[serde(default)]
+    pub initial_stop_s: f64,
+    /// Stops at waypoints.
+    #[serde(default)]
+    pub stops: Vec<Stop>,
+    /// Road-grade height undulation amplitude (m); pitch follows the grade.
+    #[serde(default)]
+    pub grade_amplitude_m: f64,
+    /// Road-grade wavelength along the track (m).
+    #[serde(default = "default_grade_wavelength")]
+    pub grade_wavelength_m: f64,
+    /// Roll/pitch/heave swings.
+    #[serde(default)]
+    pub swings: Vec<Swing>,
+    /// Scale swings by speed/cruise speed (a land vehicle at rest does not
+    /// sway); false for a ship, which rolls in the waves at rest too.
+    #[serde(default = "default_true")]
+    pub swings_scale_with_speed: bool,
+}
+
+/// A piece of the planar path (local east/north metres from the start).
+#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
+enum Piece {
+    Line { p0: [f64; 2], dir: [f64; 2] },
+    Arc { center: [f64; 2], r_m: f64, theta0: f64, sign: f64 },
+}
+
+/// One drive between two stops, in time.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
+struct Drive {
+    t0_s: f64,
+    s0_m: f64,
+    len_m: f64,
+    v_mps: f64,
+    ramp_s: f64,
+    cruise_s: f64,
+}
+
+/// The route, ready to sample.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Route {
+    cfg: RouteConfig,
+    lat0: f64,
+    lon0: f64,
+    rm0: f64,
+    rn0_cos: f64,
+    pieces: Vec<(f64, f64, Piece)>, // (s_start, length, piece)
+    drives: Vec<Drive>,
+    total_len_m: f64,
+}
+
+impl Route {
+    pub fn new(cfg: &RouteConfig) -> Result<Self> {
+        let pos = |v: f64, field: &str| -> Result<()> {
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                Err(Error::config(field, format!("must be positive, got {v}")))
+            }
+        };
+        pos(cfg.cruise_speed_mps, "truth.cruise_speed_mps")?;
+        pos(cfg.accel_mps2, "truth.accel_mps2")?;
+        pos(cfg.lateral_accel_mps2, "truth.lateral_accel_mps2")?;
+        pos(cfg.grade_wavelength_m, "truth.grade_wavelength_m")?;
+        if cfg.waypoints_deg.is_empty() {
+            return Err(Error::config("truth.waypoints_deg", "needs at least one waypoint"));
+        }
+        for sw in &cfg.swings {
+            pos(sw.period_s, "truth.swings.period_s")?;
+        }
+        let lat0 = cfg.start_deg[0] * DEG;
+        let lon0 = cfg.start_deg[1] * DEG;
+        super::check_latitude("truth.start_deg", lat0).map_err(|e| Error::config("truth.start_deg", e.to_string()))?;
+        let (rm0, rn0) = radii(lat0.sin());
+        let rn0_cos = rn0 * lat0.cos();
+        let mut pts = vec![[0.0, 0.0]];
+        for (i, w) in cfg.waypoints_deg.iter().enumerate() {
+            super::check_latitude("truth.waypoints_deg", w[0] * DEG)
+                .map_err(|e| Error::config(format!("truth.waypoints_deg[{i}]"), e.to_string()))?;
+            pts.push([wrap_pi(w[1] * DEG - lon0) * rn0_cos, (w[0] * DEG - lat0) * rm0]);
+        }
+        for i in 1..pts.len() {
+            let d = ((pts[i][0] - pts[i - 1][0]).powi(2) + (pts[i][1] - pts[i - 1][1]).powi(2)).sqrt();
+            if d < 1.0 {
+                return Err(Error::config(format!("truth.waypoints_deg[{}]", i - 1), "is less than 1 m from the previous point"));
+            }
+        }
+        let r_nominal = cfg.cruise_speed_mps.powi(2) / cfg.lateral_accel_mps2;
+        // Corner rounding: tangent length T = R tan(|α|/2), at most 45 % of each leg.
+        let n = pts.len();
+        let unit = |a: [f64; 2], b: [f64; 2]| {
+            let d = [b[0] - a[0], b[1] - a[1]];
+            let l = (d[0] * d[0] + d[1] * d[1]).sqrt();
+            ([d[0] / l, d[1] / l], l)
+        };
+        let mut corner_t = vec![0.0; n];
+        let mut corner_r = vec![0.0; n];
+        let mut corner_a = vec![0.0; n];
+        for i in 1..n - 1 {
+            let (d_in, l_in) = unit(pts[i - 1], pts[i]);
+            let (d_out, l_out) = unit(pts[i], pts[i + 1]);
+            let cross = d_in[0] * d_out[1] - d_in[1] * d_out[0];
+            let dot = d_in[0] * d_out[0] + d_in[1] * d_out[1];
+            let alpha = cross.atan2(dot); // counter-clockwise positive
+            if alpha.abs() < 1e-9 {
+                continue;
+            }
+            let half_tan = (alpha.abs() / 2.0).tan();
+            let t = (r_nominal * half_tan).min(0.45 * l_in.min(l_out));
+            corner_t[i] = t;
+            corner_r[i] = t / half_tan;
+            corner_a[i] = alpha;
+        }
+        let mut pieces = Vec::new();
+        let mut s = 0.0;
+        let mut stop_s = vec![0.0; n];
+        for i in 0..n - 1 {
+            let (d, l) = unit(pts[i], pts[i + 1]);
+            let start = [pts[i][0] + d[0] * corner_t[i], pts[i][1] + d[1] * corner_t[i]];
+            let line_len = l - corner_t[i] - corner_t[i + 1];
+            pieces.push((s, line_len, Piece::Line { p0: start, dir: d }));
+            s += line_len;
+            stop_s[i + 1] = s; // a stop at waypoint i+1 halts at the start of its arc
+            if i + 1 < n - 1 && corner_r[i + 1] > 0.0 {
+                let r = corner_r[i + 1];
+                let sign = corner_a[i + 1].signum();
+                let tp = [start[0] + d[0] * line_len, start[1] + d[1] * line_len];
+                let normal = [-d[1] * sign, d[0] * sign];
+                let center = [tp[0] + normal[0] * r, tp[1] + normal[1] * r];
+                let theta0 = (tp[1] - center[1]).atan2(tp[0] - center[0]);
+                let len = r * corner_a[i + 1].abs();
+                pieces.push((s, len, Piece::Arc { center, r_m: r, theta0, sign }));
+                s += len;
+            }
+        }
+        let total_len_m = s;
+        // Stops: along-track positions, sorted, with dwell times.
+        let mut halts: Vec<(f64, f64)> = Vec::new();
+        for st in &cfg.stops {
+            if st.waypoint >= cfg.waypoints_deg.len() {
+                return Err(Error::config("truth.stops.waypoint", format!("{} is not a waypoint index (< {})", st.waypoint, cfg.waypoints_deg.len())));
+            }
+            if !(st.duration_s >= 0.0) {
+                return Err(Error::config("truth.stops.duration_s", format!("must be >= 0, got {}", st.duration_s)));
+            }
+            halts.push((stop_s[st.waypoint + 1], st.duration_s));
+        }
+        halts.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let mut drives = Vec::new();
+        let mut t = cfg.initial_stop_s.max(0.0);
+        let mut s_prev = 0.0;
+        let mut push_drive = |s_to: f64, t: &mut f64, s_prev: &mut f64| {
+            let len = s_to - *s_prev;
+            if len > 1e-6 {
+                let mut v = cfg.cruise_speed_mps;
+                let mut ramp = v * PI / (2.0 * cfg.accel_mps2);
+                if v * ramp > len {
+                    v = (2.0 * cfg.accel_mps2 * len / PI).sqrt();
+                    ramp = v * PI / (2.0 * cfg.accel_mps2);
+                }
+                let cruise = (len - v * ramp) / v;
+                drives.push(Drive { t0_s: *t, s0_m: *s_prev, len_m: len, v_mps: v, ramp_s: ramp, cruise_s: cruise.max(0.0) });
+                *t += 2.0 * ramp + cruise.max(0.0);
+            }
+            *s_prev = s_to;
+        };
+        for (s_halt, dwell) in &halts {
+            push_drive(*s_halt, &mut t, &mut s_prev);
+            t += dwell;
+        }
+        push_drive(total_len_m, &mut t, &mut s_prev);
+        Ok(Route { cfg: cfg.clone(), lat0, lon0, rm0, rn0_cos, pieces, drives, total_len_m })
+    }
+
+    /// Time at which the vehicle reaches the end of the route (s).
+    pub fn duration_s(&self) -> f64 {
+        self.drives.last().map(|d| d.t0_s + 2.0 * d.ramp_s + d.cruise_s).unwrap_or(0.0)
+    }
+
+    /// Total path length (m).
+    pub fn length_m(&self) -> f64 {
+        self.total_len_m
+    }
+
+    /// Along-track distance and speed at `t_s`.
+    fn along_track(&self, t_s: f64) -> (f64, f64) {
+        let mut s_done = 0.0;
+        for d in &self.drives {
+            if t_s < d.t0_s {
+                return (d.s0_m, 0.0);
+            }
+            let tau = t_s - d.t0_s;
+            let total = 2.0 * d.ramp_s + d.cruise_s;
+            if tau >= total {
+                s_done = d.s0_m + d.len_m;
+                continue;
+            }
+            let ramp_up = |x: f64| 0.5 * d.v_mps * (x - d.ramp_s / PI * (PI * x / d.ramp_s).sin());
+            let speed_up = |x: f64| 0.5 * d.v_mps * (1.0 - (PI * x / d.ramp_s).cos());
+            return if tau < d.ramp_s {
+                (d.s0_m + ramp_up(tau), speed_up(tau))
+            } else if tau < d.ramp_s + d.cruise_s {
+                (d.s0_m + 0.5 * d.v_mps * d.ramp_s + d.v_mps * (tau - d.ramp_s), d.v_mps)
+            } else {
+                let back = total - tau;
+                (d.s0_m + d.len_m - ramp_up(back), speed_up(back))
+            };
+        }
+        (s_done, 0.0)
+    }
+
+    /// Planar position, unit tangent and curvature (1/m, CCW positive) at `s`.
+    fn path(&self, s_m: f64) -> ([f64; 2], [f64; 2], f64) {
+        let idx = self.pieces.partition_point(|p| p.0 <= s_m).saturating_sub(1);
+        let (s0, len, piece) = self.pieces[idx];
+        let u = (s_m - s0).clamp(0.0, len.max(0.0));
+        match piece {
+            Piece::Line { p0, dir } => ([p0[0] + dir[0] * u, p0[1] + dir[1] * u], dir, 0.0),
+            Piece::Arc { center, r_m, theta0, sign } => {
+                let th = theta0 + sign * u / r_m;
+                let (s, c) = th.sin_cos();
+                ([center[0] + r_m * c, center[1] + r_m * s], [-sign * s, sign * c], sign / r_m)
+            }
+        }
+    }
+
+    fn swing(&self, axis: SwingAxis, t_s: f64) -> (f64, f64) {
+        let mut v = 0.0;
+        let mut dv = 0.0;
+        for sw in self.cfg.swings.iter().filter(|s| s.axis == axis) {
+            let w = 2.0 * PI / sw.period_s;
+            let arg = w * t_s + sw.phase_deg * DEG;
+            v += sw.amplitude * arg.sin();
+            dv += sw.amplitude * w * arg.cos();
+        }
+        (v, dv)
+    }
+
+    /// Position, velocity and attitude (without rates) at `t_s`.
+    fn state(&self, t_s: f64) -> TruthSample {
+        let (s, sdot) = self.along_track(t_s);
+        let (p, tan, _kappa) = self.path(s);
+        let gate = if self.cfg.swings_scale_with_speed { sdot / self.cfg.cruise_speed_mps } else { 1.0 };
+        let (heave, dheave) = self.swing(SwingAxis::Heave, t_s);
+        let k = 2.0 * PI / self.cfg.grade_wavelength_m;
+        let grade_h = self.cfg.grade_amplitude_m * (k * s).sin();
+        let dh_ds = self.cfg.grade_amplitude_m * k * (k * s).cos();
+        let h = self.cfg.height_m + grade_h + gate * heave;
+        let v_up = dh_ds * sdot + gate * dheave;
+        let lat = self.lat0 + p[1] / self.rm0;
+        let lon = self.lon0 + p[0] / self.rn0_cos;
+        let (sl, cl) = lat.sin_cos();
+        let (rm, rn) = radii(sl);
+        let f_e = (rn + h) * cl / self.rn0_cos;
+        let f_n = (rm + h) / self.rm0;
+        let v_e = sdot * tan[0] * f_e;
+        let v_n = sdot * tan[1] * f_n;
+        let heading = (tan[0] * f_e).atan2(tan[1] * f_n).rem_euclid(2.0 * PI);
+        let (roll_sw, _) = self.swing(SwingAxis::Roll, t_s);
+        let (pitch_sw, _) = self.swing(SwingAxis::Pitch, t_s);
+        TruthSample {
+            t_s,
+            lat_rad: lat,
+            lon_rad: wrap_pi(lon),
+            h_m: h,
+            v_eb_n: [v_e, v_n, v_up],
+            euler: Euler {
+                roll_rad: gate * roll_sw * DEG,
+                pitch_rad: dh_ds.atan() + gate * pitch_sw * DEG,
+                heading_rad: heading,
+            },
+            euler_rate_rad_s: None,
+        }
+    }
+
+    /// Full sample with attitude rates (central differences of the smooth attitude).
+    pub fn sample(&self, t_s: f64) -> TruthSample {
+        let mut s = self.state(t_s);
+        let a = self.state(t_s + RATE_DIFF_HALF_S).euler;
+        let b = self.state(t_s - RATE_DIFF_HALF_S).euler;
+        let d = 2.0 * RATE_DIFF_HALF_S;
+        s.euler_rate_rad_s = Some([
+            (a.roll_rad - b.roll_rad) / d,
+            (a.pitch_rad - b.pitch_rad) / d,
+            wrap_pi(a.heading_rad - b.heading_rad) / d,
+        ]);
+        s
+    }
+}
+
+/// CSV playback table.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct CsvTable {
+    rows: Vec<TruthSample>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct CsvRow {
+    time_s: f64,
+    latitude_deg: f64,
+    longitude_deg: f64,
+    height_m: f64,
+    v_east_mps: f64,
+    v_north_mps: f64,
+    v_up_mps: f64,
+    roll_deg: f64,
+    pitch_deg: f64,
+    heading_deg: f64,
+}
+
+impl CsvTable {
+    pub fn from_reader<R: std::io::Read>(reader: R, source_name: &str) -> Result<Self> {
+        let mut rdr = csv::ReaderBuilder::new().trim(csv::Trim::All).comment(Some(b'#')).from_reader(reader);
+        let mut rows: Vec<TruthSample> = Vec::new();
+        for (i, rec) in rdr.deserialize::<CsvRow>().enumerate() {
+            let r = rec.map_err(|e| Error::Parse { source_name: source_name.into(), reason: format!("row {}: {e}", i + 1) })?;
+            let s = TruthSample {
+                t_s: r.time_s,
+                lat_rad: r.latitude_deg * DEG,
+                lon_rad: r.longitude_deg * DEG,
+                h_m: r.height_m,
+                v_eb_n: [r.v_east_mps, r.v_north_mps, r.v_up_mps],
+                euler: Euler { roll_rad: r.roll_deg * DEG, pitch_rad: r.pitch_deg * DEG, heading_rad: r.heading_deg * DEG },
+                euler_rate_rad_s: None,
+            };
+            s.validate().map_err(|e| Error::Parse { source_name: source_name.into(), reason: format!("row {}: {e}", i + 1) })?;
+            if let Some(prev) = rows.last() {
+                if !(s.t_s > prev.t_s) {
+                    return Err(Error::Parse {
+                        source_name: source_name.into(),
+                        reason: format!("row {}: time_s = {} is not after {}", i + 1, s.t_s, prev.t_s),
+                    });
+                }
+            }
+            rows.push(s);
+        }
+        if rows.len() < 2 {
+            return Err(Error::Parse { source_name: source_name.into(), reason: "needs at least two rows".into() });
+        }
+        Ok(CsvTable { rows })
+    }
+
+    pub fn from_path(path: &str) -> Result<Self> {
+        let f = std::fs::File::open(path).map_err(|e| Error::Parse { source_name: path.into(), reason: e.to_string() })?;
+        Self::from_reader(f, path)
+    }
+
+    pub fn duration_s(&self) -> f64 {
+        self.rows.last().unwrap().t_s - self.rows[0].t_s
+    }
+
+    /// Linear interpolation; the attitude rates are the slopes of the row pair.
+    pub fn sample(&self, t_s: f64) -> TruthSample {
+        let n = self.rows.len();
+        let i = self.rows.partition_point(|r| r.t_s <= t_s).clamp(1, n - 1);
+        let (a, b) = (&self.rows[i - 1], &self.rows[i]);
+        let span = b.t_s - a.t_s;
+        let w = ((t_s - a.t_s) / span).clamp(0.0, 1.0);
+        let lerp = |x: f64, y: f64| x + w * (y - x);
+        let dh = wrap_pi(b.euler.heading_rad - a.euler.heading_rad);
+        TruthSample {
+            t_s,
+            lat_rad: lerp(a.lat_rad, b.lat_rad),
+            lon_rad: a.lon_rad + w * wrap_pi(b.lon_rad - a.lon_rad),
+            h_m: lerp(a.h_m, b.h_m),
+            v_eb_n: [0, 1, 2].map(|k| lerp(a.v_eb_n[k], b.v_eb_n[k])),
+            euler: Euler {
+                roll_rad: lerp(a.euler.roll_rad, b.euler.roll_rad),
+                pitch_rad: lerp(a.euler.pitch_rad, b.euler.pitch_rad),
+                heading_rad: (a.euler.heading_rad + w * dh).rem_euclid(2.0 * PI),
+            },
+            euler_rate_rad_s: Some([
+                (b.euler.roll_rad - a.euler.roll_rad) / span,
+                (b.euler.pitch_rad - a.euler.pitch_rad) / span,
+                dh / span,
+            ]),
+        }
+    }
+}
+
+/// A ready-to-sample truth source.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub enum TruthSource {
+    Stationary(TruthSample),
+    Csv(CsvTable),
+    Route(Route),
+}
+
+impl TruthSource {
+    pub fn new(cfg: &TruthSourceConfig) -> Result<Self> {
+        Ok(match cfg {
+            TruthSourceConfig::Stationary { latitude_deg, longitude_deg, height_m, roll_deg, pitch_deg, heading_deg } => {
+                let s = TruthSample::stationary(
+                    0.0,
+                    latitude_deg * DEG,
+                    longitude_deg * DEG,
+                    *height_m,
+                    Euler { roll_rad: roll_deg * DEG, pitch_rad: pitch_deg * DEG, heading_rad: heading_deg * DEG },
+                );
+                s.validate().map_err(|e| Error::config("truth", e.to_string()))?;
+                TruthSource::Stationary(s)
+            }
+            TruthSourceConfig::Csv { path } => TruthSource::Csv(CsvTable::from_path(path)?),
+            TruthSourceConfig::Route(r) => TruthSource::Route(Route::new(r)?),
+        })
+    }
+
+    pub fn sample(&self, t_s: f64) -> TruthSample {
+        match self {
+            TruthSource::Stationary(s) => TruthSample { t_s, ..*s },
+            TruthSource::Csv(c) => c.sample(t_s),
+            TruthSource::Route(r) => r.sample(t_s),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn route_cfg() -> RouteConfig {
+        RouteConfig {
+            start_deg: [30.0, 114.0],
+            waypoints_deg: vec![[30.02, 114.0], [30.02, 114.03], [30.05, 114.02]],
+            height_m: 20.0,
+            cruise_speed_mps: 15.0,
+            accel_mps2: 1.0,
+            lateral_accel_mps2: 2.0,
+            initial_stop_s: 60.0,
+            stops: vec![Stop { waypoint: 0, duration_s: 120.0 }],
+            grade_amplitude_m: 5.0,
+            grade_wavelength_m: 3000.0,
+            swings: vec![Swing { axis: SwingAxis::Roll, amplitude: 1.0, period_s: 5.0, phase_deg: 0.0 }],
+            swings_scale_with_speed: true,
+        }
+    }
+
+    #[test]
+    fn route_velocity_is_derivative_of_position_and_limits_hold() {
+        let r = Route::new(&route_cfg()).unwrap();
+        let dur = r.duration_s();
+        assert!(dur > 600.0);
+        let mut max_acc: f64 = 0.0;
+        let mut t = 0.0;
+        while t < dur + 100.0 {
+            let a = r.sample(t - 0.01);
+            let b = r.sample(t + 0.01);
+            let c = r.sample(t);
+            let (sl, cl) = c.lat_rad.sin_cos();
+            let (rm, rn) = radii(sl);
+            let vn = (b.lat_rad - a.lat_rad) / 0.02 * (rm + c.h_m);
+            let ve = (b.lon_rad - a.lon_rad) / 0.02 * (rn + c.h_m) * cl;
+            assert!((vn - c.v_eb_n[1]).abs() < 1e-3 && (ve - c.v_eb_n[0]).abs() < 1e-3, "t={t}");
+            let acc = ((b.v_eb_n[0] - a.v_eb_n[0]).powi(2) + (b.v_eb_n[1] - a.v_eb_n[1]).powi(2)).sqrt() / 0.02;
+            max_acc = max_acc.max(acc);
+            t += 7.3;
+        }
+        // Longitudinal 1 m/s² and lateral 2 m/s² combine to at most ~2.3 m/s².
+        assert!(max_acc < 2.3, "max acceleration {max_acc}");
+        // Ends at the last waypoint, at rest.
+        let end = r.sample(dur + 10.0);
+        assert!((end.lat_rad.to_degrees() - 30.05).abs() < 1e-6 && (end.lon_rad.to_degrees() - 114.02).abs() < 1e-6);
+        assert!(end.v_eb_n.iter().all(|v| v.abs() < 1e-9));
+    }
+
+    #[test]
+    fn csv_rejects_unsorted_time() {
+        let csv = "time_s,latitude_deg,longitude_deg,height_m,v_east_mps,v_north_mps,v_up_mps,roll_deg,pitch_deg,heading_deg\n\
+                   0,30,114,0,0,0,0,0,0,0\n0,30,114,0,0,0,0,0,0,0\n";
+        let e = CsvTable::from_reader(csv.as_bytes(), "t.csv").unwrap_err().to_string();
+        assert!(e.contains("row 2") && e.contains("time_s"), "{e}");
+    }
+}

@@ -1,0 +1,377 @@
+//! Dual-axis turntable: inner azimuth gimbal (about z_s) and outer roll gimbal
+//! (about the vehicle forward axis y_b), C_s^b = R_y(outer)·R_z(inner), with
+//! angle encoders and rotation schedules (SYSTEM.md §2).
+//!
+//! A schedule is a cyclic list of steps; each step turns one gimbal by a signed
+//! angle with a trapezoidal rate profile (acceleration ramp, constant rate,
+//! deceleration ramp) and then dwells. Gimbal angles are exact functions of
+//! time, C¹ (continuous rate), so the gimbal rates enter the sensed angular
+//! rate through the ideal IMU.
+
+use crate::error::{Error, Result};
+use crate::rng::{counter_normal, Stream};
+use crate::units::{ARCSEC, DEG};
+use serde::{Deserialize, Serialize};
+
+/// Which gimbal a step turns.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Gimbal {
+    /// Azimuth gimbal, about z_s.
+    Inner,
+    /// Roll gimbal, about the vehicle forward axis y_b.
+    Outer,
+}
+
+/// Built-in rotation schemes (FMU enumeration values in brackets).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Scheme {
+    /// Turntable locked: a strapdown INS [0].
+    None,
+    /// Azimuth +180, −180, −180, +180 [1].
+    SingleAxis4,
+    /// The "improved 16-position" dual-axis scheme of SYSTEM.md §2 [2].
+    DualAxis16,
+    /// The user-defined `steps` list [3].
+    Custom,
+}
+
+impl Scheme {
+    pub const ALL: [Scheme; 4] = [Scheme::None, Scheme::SingleAxis4, Scheme::DualAxis16, Scheme::Custom];
+    pub fn name(self) -> &'static str {
+        match self {
+            Scheme::None => "none",
+            Scheme::SingleAxis4 => "single_axis_4",
+            Scheme::DualAxis16 => "dual_axis_16",
+            Scheme::Custom => "custom",
+        }
+    }
+}
+
+/// One user-defined step; rate, acceleration and dwell default to the
+/// turntable-wide values.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StepConfig {
+    pub gimbal: Gimbal,
+    /// Signed rotation angle (deg).
+    pub angle_deg: f64,
+    pub rate_deg_per_s: Option<f64>,
+    pub accel_deg_per_s2: Option<f64>,
+    pub dwell_s: Option<f64>,
+}
+
+fn d_rate() -> f64 {
+    10.0
+}
+fn d_accel() -> f64 {
+    10.0
+}
+fn d_dwell() -> f64 {
+    180.0
+}
+fn d_encoder() -> f64 {
+    18.0
+}
+fn d_scheme() -> Scheme {
+    Scheme::DualAxis16
+}
+
+/// Turntable configuration.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TurntableConfig {
+    /// `none`, `single_axis_4`, `dual_axis_16` (default) or `custom`.
+    #[serde(default = "d_scheme")]
+    pub scheme: Scheme,
+    /// Constant rotation rate (deg/s), default 10.
+    #[serde(default = "d_rate")]
+    pub rate_deg_per_s: f64,
+    /// Rotation acceleration (deg/s²), default 10.
+    #[serde(default = "d_accel")]
+    pub accel_deg_per_s2: f64,
+    /// Dwell after each rotation (s), default 180.
+    #[serde(default = "d_dwell")]
+    pub dwell_s: f64,
+    /// Encoder angle noise, 1σ (arcsec), default 18 (Table 1).
+    #[serde(default = "d_encoder")]
+    pub encoder_noise_arcsec: f64,
+    /// Steps of the `custom` scheme.
+    #[serde(default)]
+    pub steps: Vec<StepConfig>,
+}
+
+impl Default for TurntableConfig {
+    fn default() -> Self {
+        TurntableConfig {
+            scheme: d_scheme(),
+            rate_deg_per_s: d_rate(),
+            accel_deg_per_s2: d_accel(),
+            dwell_s: d_dwell(),
+            encoder_noise_arcsec: d_encoder(),
+            steps: Vec::new(),
+        }
+    }
+}
+
+/// The built-in step lists as (gimbal, angle in deg).
+pub fn builtin_steps(scheme: Scheme) -> Vec<(Gimbal, f64)> {
+    use Gimbal::{Inner as I, Outer as O};
+    match scheme {
+        Scheme::None | Scheme::Custom => vec![],
+        Scheme::SingleAxis4 => vec![(I, 180.0), (I, -180.0), (I, -180.0), (I, 180.0)],
+        // Gimbal angles after each step (SYSTEM.md §2 table):
+        // inner 180 180 360 360 360 540 540 720 720 540 540 360 180 180 0 0
+        // outer   0 180 180   0 -180 -180 0   0 180 180   0   0   0 -180 -180 0
+        Scheme::DualAxis16 => vec![
+            (I, 180.0),
+            (O, 180.0),
+            (I, 180.0),
+            (O, -180.0),
+            (O, -180.0),
+            (I, 180.0),
+            (O, 180.0),
+            (I, 180.0),
+            (O, 180.0),
+            (I, -180.0),
+            (O, -180.0),
+            (I, -180.0),
+            (I, -180.0),
+            (O, -180.0),
+            (I, -180.0),
+            (O, 180.0),
+        ],
+    }
+}
+
+/// A step, resolved to SI with its timing.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
+struct Step {
+    gimbal: Gimbal,
+    angle_rad: f64,
+    accel_rad_s2: f64,
+    peak_rate_rad_s: f64,
+    ramp_s: f64,
+    move_s: f64,
+    t_start_s: f64,
+    /// Gimbal angles (inner, outer) before this step, within one cycle.
+    before: [f64; 2],
+}
+
+/// The turntable: schedule + encoders. Angles are pure functions of time.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Turntable {
+    steps: Vec<Step>,
+    period_s: f64,
+    /// Net (inner, outer) change over one cycle (0 for the built-ins).
+    net: [f64; 2],
+    encoder_sigma_rad: f64,
+    seed: u64,
+}
+
+/// Gimbal angles at one instant.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct GimbalAngles {
+    pub inner_rad: f64,
+    pub outer_rad: f64,
+    /// Index of the schedule step in progress or last completed (0-based);
+    /// 0 for a locked turntable.
+    pub position: u32,
+}
+
+impl Turntable {
+    pub fn new(cfg: &TurntableConfig, seed: u64) -> Result<Self> {
+        let positive = |v: f64, field: &str| {
+            if v.is_finite() && v > 0.0 {
+                Ok(v)
+            } else {
+                Err(Error::config(field, format!("must be positive and finite, got {v}")))
+            }
+        };
+        let non_neg = |v: f64, field: &str| {
+            if v.is_finite() && v >= 0.0 {
+                Ok(v)
+            } else {
+                Err(Error::config(field, format!("must be >= 0 and finite, got {v}")))
+            }
+        };
+        positive(cfg.rate_deg_per_s, "turntable.rate_deg_per_s")?;
+        positive(cfg.accel_deg_per_s2, "turntable.accel_deg_per_s2")?;
+        non_neg(cfg.dwell_s, "turntable.dwell_s")?;
+        non_neg(cfg.encoder_noise_arcsec, "turntable.encoder_noise_arcsec")?;
+        let raw: Vec<(Gimbal, f64, f64, f64, f64)> = if cfg.scheme == Scheme::Custom {
+            if cfg.steps.is_empty() {
+                return Err(Error::config("turntable.steps", "scheme `custom` needs at least one step"));
+            }
+            cfg.steps
+                .iter()
+                .enumerate()
+                .map(|(i, s)| {
+                    let f = |n: &str| format!("turntable.steps[{i}].{n}");
+                    if !s.angle_deg.is_finite() {
+                        return Err(Error::config(f("angle_deg"), format!("must be finite, got {}", s.angle_deg)));
+                    }
+                    Ok((
+                        s.gimbal,
+                        s.angle_deg,
+                        positive(s.rate_deg_per_s.unwrap_or(cfg.rate_deg_per_s), &f("rate_deg_per_s"))?,
+                        positive(s.accel_deg_per_s2.unwrap_or(cfg.accel_deg_per_s2), &f("accel_deg_per_s2"))?,
+                        non_neg(s.dwell_s.unwrap_or(cfg.dwell_s), &f("dwell_s"))?,
+                    ))
+                })
+                .collect::<Result<_>>()?
+        } else {
+            builtin_steps(cfg.scheme)
+                .into_iter()
+                .map(|(g, a)| (g, a, cfg.rate_deg_per_s, cfg.accel_deg_per_s2, cfg.dwell_s))
+                .collect()
+        };
+        let mut steps = Vec::with_capacity(raw.len());
+        let mut t = 0.0;
+        let mut angles = [0.0, 0.0];
+        for (gimbal, angle_deg, rate, accel, dwell) in raw {
+            let angle_rad = angle_deg * DEG;
+            let accel_rad_s2 = accel * DEG;
+            let peak = (rate * DEG).min((angle_rad.abs() * accel_rad_s2).sqrt());
+            let ramp_s = peak / accel_rad_s2;
+            let move_s = if peak > 0.0 { 2.0 * ramp_s + (angle_rad.abs() - peak * ramp_s) / peak } else { 0.0 };
+            steps.push(Step { gimbal, angle_rad, accel_rad_s2, peak_rate_rad_s: peak, ramp_s, move_s, t_start_s: t, before: angles });
+            angles[gimbal as usize] += angle_rad;
+            t += move_s + dwell;
+        }
+        if !steps.is_empty() && !(t > 0.0) {
+            return Err(Error::config("turntable", "schedule has zero duration"));
+        }
+        Ok(Turntable { steps, period_s: t, net: angles, encoder_sigma_rad: cfg.encoder_noise_arcsec * ARCSEC, seed })
+    }
+
+    /// Duration of one full cycle of the schedule (s); 0 when locked.
+    pub fn period_s(&self) -> f64 {
+        self.period_s
+    }
+
+    /// Number of steps of the schedule.
+    pub fn step_count(&self) -> usize {
+        self.steps.len()
+    }
+
+    /// True gimbal angles at `t_s` (time since the start of the run).
+    #[inline]
+    pub fn angles(&self, t_s: f64) -> GimbalAngles {
+        if self.steps.is_empty() {
+            return GimbalAngles { inner_rad: 0.0, outer_rad: 0.0, position: 0 };
+        }
+        let cycles = (t_s / self.period_s).floor();
+        let tc = t_s - cycles * self.period_s;
+        let idx = self.steps.partition_point(|s| s.t_start_s <= tc).saturating_sub(1);
+        let s = &self.steps[idx];
+        let tau = tc - s.t_start_s;
+        let a = s.angle_rad.abs();
+        let moved = if tau >= s.move_s {
+            a
+        } else if tau < s.ramp_s {
+            0.5 * s.accel_rad_s2 * tau * tau
+        } else if tau < s.move_s - s.ramp_s {
+            0.5 * s.peak_rate_rad_s * s.ramp_s + s.peak_rate_rad_s * (tau - s.ramp_s)
+        } else {
+            let r = s.move_s - tau;
+            a - 0.5 * s.accel_rad_s2 * r * r
+        };
+        let mut ang = [s.before[0] + cycles * self.net[0], s.before[1] + cycles * self.net[1]];
+        ang[s.gimbal as usize] += moved * s.angle_rad.signum();
+        GimbalAngles { inner_rad: ang[0], outer_rad: ang[1], position: idx as u32 }
+    }
+
+    /// Encoder readings at tick `tick`: true angles plus white encoder noise.
+    /// The noise is a pure function of (seed, tick), so reading it never
+    /// perturbs any other random stream.
+    pub fn measured(&self, truth: &GimbalAngles, tick: u64) -> GimbalAngles {
+        if self.encoder_sigma_rad == 0.0 {
+            return *truth;
+        }
+        GimbalAngles {
+            inner_rad: truth.inner_rad + self.encoder_sigma_rad * counter_normal(self.seed, Stream::Encoder, 2 * tick),
+            outer_rad: truth.outer_rad + self.encoder_sigma_rad * counter_normal(self.seed, Stream::Encoder, 2 * tick + 1),
+            position: truth.position,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::attitude::q_s_b_from_gimbals;
+    use nalgebra::Matrix3;
+
+    fn table_16() -> Turntable {
+        Turntable::new(&TurntableConfig::default(), 1).unwrap()
+    }
+
+    #[test]
+    fn sixteen_positions_match_the_table_and_return_to_zero() {
+        let tt = table_16();
+        let inner = [180, 180, 360, 360, 360, 540, 540, 720, 720, 540, 540, 360, 180, 180, 0, 0];
+        let outer = [0, 180, 180, 0, -180, -180, 0, 0, 180, 180, 0, 0, 0, -180, -180, 0];
+        // Rotation of 180° at 10°/s with 10°/s² ramps: 1 s ramps + 17 s at rate = 19 s.
+        let move_s = 19.0;
+        for k in 0..16 {
+            let t = tt.steps[k].t_start_s + move_s + 1.0; // in the dwell after step k
+            let a = tt.angles(t);
+            assert!((a.inner_rad / DEG - inner[k] as f64).abs() < 1e-9, "step {k}: inner {}", a.inner_rad / DEG);
+            assert!((a.outer_rad / DEG - outer[k] as f64).abs() < 1e-9, "step {k}: outer {}", a.outer_rad / DEG);
+        }
+        assert!((tt.period_s() - 16.0 * (move_s + 180.0)).abs() < 1e-9);
+        let end = tt.angles(tt.period_s() * 3.0 + 0.5 * 0.0);
+        assert!(end.inner_rad.abs() < 1e-12 && end.outer_rad.abs() < 1e-12);
+    }
+
+    #[test]
+    fn mean_of_c_s_b_over_a_cycle_vanishes() {
+        // The point of the scheme: the time mean of C_s^b (and so of C_s^n for
+        // a fixed vehicle) over one cycle is ≈ 0, so constant sensor-frame
+        // biases average out.
+        let tt = table_16();
+        let n = 20_000;
+        let mut sum = Matrix3::zeros();
+        for k in 0..n {
+            let t = tt.period_s() * (k as f64 + 0.5) / n as f64;
+            let a = tt.angles(t);
+            sum += q_s_b_from_gimbals(a.inner_rad, a.outer_rad).to_rotation_matrix().into_inner();
+        }
+        let mean = sum / n as f64;
+        assert!(mean.abs().max() < 0.01, "mean C_s^b = {mean}");
+        // Negative control: the locked table has mean = I.
+        let locked = Turntable::new(&TurntableConfig { scheme: Scheme::None, ..Default::default() }, 1).unwrap();
+        let a = locked.angles(123.0);
+        assert_eq!((a.inner_rad, a.outer_rad), (0.0, 0.0));
+    }
+
+    #[test]
+    fn rate_profile_is_continuous() {
+        let tt = table_16();
+        let dt = 1e-3;
+        let mut prev = tt.angles(0.0);
+        let mut prev_rate = 0.0;
+        let mut max_rate: f64 = 0.0;
+        let mut max_jump: f64 = 0.0;
+        for k in 1..40_000 {
+            let a = tt.angles(k as f64 * dt);
+            let rate = (a.inner_rad - prev.inner_rad + a.outer_rad - prev.outer_rad) / dt;
+            max_rate = max_rate.max(rate.abs());
+            max_jump = max_jump.max((rate - prev_rate).abs());
+            prev = a;
+            prev_rate = rate;
+        }
+        assert!((max_rate / DEG - 10.0).abs() < 0.01, "peak rate {}", max_rate / DEG);
+        assert!(max_jump / DEG < 10.0 * dt * 1.01, "rate jump {} deg/s", max_jump / DEG);
+    }
+
+    #[test]
+    fn bad_config_is_named() {
+        let e = Turntable::new(&TurntableConfig { rate_deg_per_s: -1.0, ..Default::default() }, 1).unwrap_err();
+        assert!(e.to_string().contains("turntable.rate_deg_per_s") && e.to_string().contains("-1"));
+        let e = Turntable::new(&TurntableConfig { scheme: Scheme::Custom, ..Default::default() }, 1).unwrap_err();
+        assert!(e.to_string().contains("turntable.steps"));
+    }
+}
