@@ -166,32 +166,74 @@ impl Simulator {
     }
 
     /// Runs every IMU tick up to `target.t_s`, the internal truth tracking
-    /// `target` from its own current state.
+    /// `target` from its own current state. Equivalent to
+    /// [`set_target`](Self::set_target) + [`run_until`](Self::run_until)`(target.t_s)`.
     pub fn advance_to(&mut self, target: &TruthSample) -> Result<()> {
+        self.set_target(target)?;
+        self.run_until(target.t_s)?;
+        self.tracking_error_m = self.tracking_error_to(target);
+        Ok(())
+    }
+
+    /// Sets the next truth sample: the internal truth will run from its
+    /// current state toward it (a new C¹ segment starting now).
+    pub fn set_target(&mut self, target: &TruthSample) -> Result<()> {
         target.validate()?;
         let t_now = self.time_s();
-        let end_tick = (((target.t_s - self.t0_s) / self.dt_s) + TICK_SNAP).floor();
         if !(target.t_s > t_now - TICK_SNAP * self.dt_s) {
             return Err(Error::Sequence { reason: format!("truth sample at t = {} s is before the internal time {} s", target.t_s, t_now) });
         }
-        let end_tick = end_tick.max(self.tick as f64) as u64;
         if target.t_s > t_now {
             self.segment = Some(Segment::new(t_now, &self.truth_att_state(), target)?);
+        }
+        Ok(())
+    }
+
+    /// The time up to which ticks can run: the end of the current segment.
+    pub fn target_time_s(&self) -> Option<f64> {
+        self.segment.as_ref().map(|s| s.t_end_s)
+    }
+
+    /// Runs the ticks with t_k ≤ `t_s` (within a tick snap of 1e-6 tick).
+    pub fn run_until(&mut self, t_s: f64) -> Result<()> {
+        crate::error::finite("time", t_s)?;
+        let end_tick = (((t_s - self.t0_s) / self.dt_s) + TICK_SNAP).floor().max(self.tick as f64);
+        self.run_ticks((end_tick as u64).saturating_sub(self.tick))
+    }
+
+    /// Runs `n` IMU ticks toward the current target; it is an error to run
+    /// past the target's time (the truth there is unknown).
+    pub fn run_ticks(&mut self, n: u64) -> Result<()> {
+        if n == 0 {
+            return Ok(());
+        }
+        let end = self.tick + n;
+        let t_end = self.t0_s + end as f64 * self.dt_s;
+        match &self.segment {
+            Some(seg) if t_end <= seg.t_end_s + TICK_SNAP * self.dt_s => {}
+            Some(seg) => {
+                return Err(Error::Sequence {
+                    reason: format!("cannot run to t = {t_end} s: the truth is known only up to {} s (feed a later sample)", seg.t_end_s),
+                })
+            }
+            None => return Err(Error::Sequence { reason: "no truth sample after the current time has been given".into() }),
         }
         self.sum_gyro = Vector3::zeros();
         self.sum_accel = Vector3::zeros();
         self.sum_count = 0;
-        while self.tick < end_tick {
+        while self.tick < end {
             self.step();
         }
-        if self.sum_count > 0 {
-            let n = self.sum_count as f64 * self.dt_s;
-            self.mean_gyro = self.sum_gyro / n;
-            self.mean_accel = self.sum_accel / n;
-        }
-        self.check_finite()?;
-        self.tracking_error_m = tracking_error_m(&self.truth_state(), self.time_s(), target);
-        Ok(())
+        let n = self.sum_count as f64 * self.dt_s;
+        self.mean_gyro = self.sum_gyro / n;
+        self.mean_accel = self.sum_accel / n;
+        self.check_finite()
+    }
+
+    /// Distance (m) from the internal truth now to a truth sample, the sample
+    /// moved along its velocity to the current time.
+    pub fn tracking_error_to(&self, sample: &TruthSample) -> f64 {
+        tracking_error_m(&self.truth_state(), self.time_s(), sample)
     }
 
     fn truth_att_state(&self) -> TruthState {
