@@ -1,0 +1,496 @@
+//! One FMU instance in safe Rust: the FMI state machine, parameter and input
+//! storage, the step semantics, and the versioned FMU-state bytes. The
+//! `extern "C"` layer in `lib.rs` only checks pointers and delegates here.
+
+use crate::vars::{self, Access, Causality, Inputs, OutputCtx, Params, N_TRUTH};
+use drins::attitude::Euler;
+use drins::units::DEG;
+use drins::{Simulator, TruthSample};
+use serde::{Deserialize, Serialize};
+
+/// Tolerance on the communication point and on the stop time (s): masters
+/// that sum 0.1 s steps drift by ~1e-12 s per hour, 1e-6 s absorbs that and
+/// is still far below one IMU tick (5 ms).
+pub const TIME_TOL_S: f64 = 1e-6;
+
+/// Magic and version of the FMU-state bytes.
+const STATE_MAGIC: &[u8; 8] = b"DRINSFMU";
+const STATE_VERSION: u32 = 1;
+
+/// FMI 2.0 Co-Simulation states (one bit each, for the allowed-state masks).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum FmiState {
+    Instantiated = 1,
+    InitializationMode = 2,
+    StepComplete = 4,
+    StepFailed = 8,
+    Terminated = 16,
+    Error = 32,
+}
+
+pub mod mask {
+    use super::FmiState::*;
+    pub const INST: u32 = Instantiated as u32;
+    pub const INIT: u32 = InitializationMode as u32;
+    pub const STEP: u32 = StepComplete as u32;
+    pub const FAILED: u32 = StepFailed as u32;
+    pub const TERM: u32 = Terminated as u32;
+    pub const ERR: u32 = Error as u32;
+    pub const ANY: u32 = INST | INIT | STEP | FAILED | TERM | ERR;
+    pub const SETUP_EXPERIMENT: u32 = INST;
+    pub const ENTER_INIT: u32 = INST;
+    pub const EXIT_INIT: u32 = INIT;
+    pub const TERMINATE: u32 = STEP | FAILED;
+    pub const RESET: u32 = ANY;
+    pub const GET: u32 = INIT | STEP | FAILED | TERM | ERR;
+    pub const SET: u32 = INST | INIT | STEP;
+    pub const STATE: u32 = ANY;
+    pub const SET_INPUT_DER: u32 = INST | INIT | STEP;
+    pub const GET_OUTPUT_DER: u32 = STEP | FAILED | TERM | ERR;
+    pub const DIRECTIONAL: u32 = INIT | STEP | FAILED | TERM | ERR;
+    pub const DO_STEP: u32 = STEP;
+    pub const CANCEL_STEP: u32 = STEP;
+    pub const STATUS: u32 = STEP | FAILED | TERM;
+}
+
+/// Everything that evolves; this is what an FMU state holds.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Core {
+    pub state: FmiState,
+    pub start_time_s: f64,
+    pub stop_time_s: Option<f64>,
+    pub time_s: f64,
+    pub params: Params,
+    pub inputs: Inputs,
+    /// First-order input derivatives for the next step (cleared after it).
+    pub input_der: [Option<f64>; N_TRUTH],
+    /// fix.valid at the last step (rising-edge detection).
+    pub fix_valid_prev: bool,
+    pub sim: Option<Simulator>,
+    pub tracking_error_m: f64,
+}
+
+impl Default for Core {
+    fn default() -> Self {
+        Core {
+            state: FmiState::Instantiated,
+            start_time_s: 0.0,
+            stop_time_s: None,
+            time_s: 0.0,
+            params: Params::default(),
+            inputs: Inputs::default(),
+            input_der: [None; N_TRUTH],
+            fix_valid_prev: false,
+            sim: None,
+            tracking_error_m: 0.0,
+        }
+    }
+}
+
+/// A message for the log: severity and category index.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Event {
+    pub category: usize,
+    pub message: String,
+}
+
+/// One instance (safe part).
+#[derive(Debug, Default)]
+pub struct Instance {
+    pub core: Core,
+    /// Events to log (fixes, initialization), drained by the C layer.
+    pub events: Vec<Event>,
+}
+
+type R<T = ()> = Result<T, String>;
+
+/// Truth sample in SI from the inputs (FMU units) at time `t_s`.
+pub fn sample_at(inputs: &Inputs, t_s: f64, rates_rad_s: Option<[f64; 3]>) -> TruthSample {
+    let x = &inputs.truth;
+    TruthSample {
+        t_s,
+        lat_rad: x[vars::LAT] * DEG,
+        lon_rad: x[vars::LON] * DEG,
+        h_m: x[vars::HGT],
+        v_eb_n: [x[vars::VE], x[vars::VN], x[vars::VU]],
+        euler: Euler { roll_rad: x[vars::ROLL] * DEG, pitch_rad: x[vars::PITCH] * DEG, heading_rad: x[vars::HEADING] * DEG },
+        euler_rate_rad_s: rates_rad_s,
+    }
+}
+
+/// The target sample at t + h from the inputs at t: with input derivatives,
+/// x(t+h) = x(t) + h·der(x) and the attitude rates are the derivatives of the
+/// attitude inputs; without, the position moves along the input velocity and
+/// velocity and attitude are held (rates unknown).
+pub fn extrapolate(inputs: &Inputs, der: &[Option<f64>; N_TRUTH], t_s: f64, h_s: f64) -> TruthSample {
+    let x = &inputs.truth;
+    let mut y = *x;
+    // Position along the velocity where no derivative is given.
+    let (rm, rn) = drins::earth::radii((x[vars::LAT] * DEG).sin());
+    let vel_rate = [
+        x[vars::VN] / (rm + x[vars::HGT]) / DEG,
+        x[vars::VE] / ((rn + x[vars::HGT]) * (x[vars::LAT] * DEG).cos()) / DEG,
+        x[vars::VU],
+    ];
+    for i in 0..N_TRUTH {
+        y[i] = match (der[i], i) {
+            (Some(d), _) => x[i] + h_s * d,
+            (None, i) if i <= vars::HGT => x[i] + h_s * vel_rate[i],
+            (None, _) => x[i],
+        };
+    }
+    let att = [vars::ROLL, vars::PITCH, vars::HEADING];
+    let rates = if att.iter().any(|i| der[*i].is_some()) { Some(att.map(|i| der[i].unwrap_or(0.0) * DEG)) } else { None };
+    let moved = Inputs { truth: y, ..inputs.clone() };
+    sample_at(&moved, t_s + h_s, rates)
+}
+
+impl Instance {
+    pub fn new() -> Self {
+        Instance::default()
+    }
+
+    pub fn state(&self) -> FmiState {
+        self.core.state
+    }
+
+    /// Checks the per-function allowed-state mask.
+    pub fn allowed(&self, mask: u32) -> bool {
+        self.core.state as u32 & mask != 0
+    }
+
+    fn event(&mut self, category: usize, message: String) {
+        self.events.push(Event { category, message });
+    }
+
+    pub fn setup_experiment(&mut self, start_s: f64, stop_s: Option<f64>) -> R {
+        if !start_s.is_finite() {
+            return Err(format!("startTime expected finite but was {start_s}"));
+        }
+        if let Some(stop) = stop_s {
+            if !(stop.is_finite() && stop >= start_s) {
+                return Err(format!("stopTime expected >= startTime = {start_s} but was {stop}"));
+            }
+        }
+        self.core.start_time_s = start_s;
+        self.core.time_s = start_s;
+        self.core.stop_time_s = stop_s;
+        Ok(())
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> R {
+        self.core.state = FmiState::InitializationMode;
+        Ok(())
+    }
+
+    fn build(&self) -> R<Simulator> {
+        let c = &self.core;
+        let sample = sample_at(&c.inputs, c.start_time_s, None);
+        Simulator::new(&c.params.sim_config(), &sample).map_err(|e| e.to_string())
+    }
+
+    /// Builds the simulator from the parameters and the truth inputs at the start time.
+    pub fn exit_initialization_mode(&mut self) -> R {
+        let sim = self.build()?;
+        self.core.sim = Some(sim);
+        self.core.time_s = self.core.start_time_s;
+        self.core.fix_valid_prev = self.core.inputs.fix_valid;
+        self.core.tracking_error_m = 0.0;
+        self.core.state = FmiState::StepComplete;
+        self.event(crate::xml::LOG_EVENTS, format!("initialized at t = {} s (seed {})", self.core.time_s, self.core.params.cfg.seed));
+        Ok(())
+    }
+
+    pub fn terminate(&mut self) -> R {
+        self.core.state = FmiState::Terminated;
+        Ok(())
+    }
+
+    /// fmi2Reset: back to Instantiated with the start values.
+    pub fn reset(&mut self) {
+        self.core = Core::default();
+        self.events.clear();
+    }
+
+    fn var(&self, vr: u32, family: &str) -> R<&'static vars::Var> {
+        let v = vars::by_vr(vr).ok_or_else(|| format!("unknown value reference {vr}"))?;
+        if v.ty.family() != family {
+            return Err(format!("value reference {vr} ({}) is of type {} but was accessed as {family}", v.name, v.ty.family()));
+        }
+        Ok(v)
+    }
+
+    /// Reads one variable as f64 (`family` = "Real" | "Integer" | "Boolean").
+    pub fn get(&self, vr: u32, family: &str) -> R<f64> {
+        let v = self.var(vr, family)?;
+        Ok(match v.access {
+            Access::Param { get, .. } => get(&self.core.params),
+            Access::Input { get, .. } => get(&self.core.inputs),
+            Access::Output(get) => match &self.core.sim {
+                Some(sim) => get(&OutputCtx { sim, tracking_error_m: self.core.tracking_error_m }),
+                None => {
+                    // InitializationMode: outputs of the simulator as it would be built now.
+                    let sim = self.build().map_err(|e| format!("{} (vr {vr}) cannot be computed yet: {e}", v.name))?;
+                    get(&OutputCtx { sim: &sim, tracking_error_m: 0.0 })
+                }
+            },
+        })
+    }
+
+    /// Writes one variable; the value is checked against the table first.
+    pub fn set(&mut self, vr: u32, family: &str, value: f64) -> R {
+        let v = self.var(vr, family)?;
+        match v.access {
+            Access::Output(_) => return Err(format!("{} (vr {vr}) is an output and cannot be set", v.name)),
+            Access::Param { .. } if !matches!(self.core.state, FmiState::Instantiated | FmiState::InitializationMode) => {
+                return Err(format!("{} (vr {vr}) is a fixed parameter: expected Instantiated or InitializationMode but was {:?}", v.name, self.core.state))
+            }
+            _ => {}
+        }
+        vars::check_value(v, value)?;
+        match v.access {
+            Access::Param { set, .. } => set(&mut self.core.params, value),
+            Access::Input { set, .. } => set(&mut self.core.inputs, value),
+            Access::Output(_) => unreachable!("rejected above"),
+        }
+        Ok(())
+    }
+
+    pub fn set_input_derivative(&mut self, vr: u32, order: i32, value: f64) -> R {
+        let v = self.var(vr, "Real")?;
+        let idx = vars::VARS.iter().filter(|x| x.causality() == Causality::Input && x.variability() == "continuous").position(|x| x.vr == vr);
+        let Some(idx) = idx else {
+            return Err(format!("{} (vr {vr}) is not a continuous input; derivatives are accepted for truth.* only", v.name));
+        };
+        if order != 1 {
+            return Err(format!("der({}) order expected 1 but was {order}", v.name));
+        }
+        if !value.is_finite() {
+            return Err(format!("der({}) (vr {vr}) must be finite but was {value}", v.name));
+        }
+        self.core.input_der[idx] = Some(value);
+        Ok(())
+    }
+
+    /// fmi2DoStep(t, h): see the module docs of the crate and fmu/README.md.
+    pub fn do_step(&mut self, t_s: f64, h_s: f64) -> R {
+        let c = &mut self.core;
+        if !(h_s.is_finite() && h_s > 0.0) {
+            return Err(format!("communicationStepSize expected > 0 but was {h_s}"));
+        }
+        if !t_s.is_finite() || (t_s - c.time_s).abs() > TIME_TOL_S {
+            return Err(format!("currentCommunicationPoint expected {} (the end of the last step) but was {t_s}", c.time_s));
+        }
+        if let Some(stop) = c.stop_time_s {
+            if t_s + h_s > stop + TIME_TOL_S {
+                return Err(format!("currentCommunicationPoint + communicationStepSize expected <= stopTime = {stop} but was {}", t_s + h_s));
+            }
+        }
+        let sample = sample_at(&c.inputs, t_s, None);
+        sample.validate().map_err(|e| e.to_string())?;
+        let target = extrapolate(&c.inputs, &c.input_der, t_s, h_s);
+        target.validate().map_err(|e| format!("inputs extrapolated to t + h = {} s: {e}", t_s + h_s))?;
+        let sim = c.sim.as_mut().ok_or_else(|| "no simulator (not initialized)".to_string())?;
+        let mut fix_event = None;
+        if c.inputs.fix_valid && !c.fix_valid_prev {
+            sim.apply_fix(c.inputs.fix_lat_deg * DEG, c.inputs.fix_lon_deg * DEG).map_err(|e| e.to_string())?;
+            fix_event = Some(format!(
+                "external fix ({}, {}) deg applied at t = {t_s} s (reset count {})",
+                c.inputs.fix_lat_deg,
+                c.inputs.fix_lon_deg,
+                sim.reset_state().count
+            ));
+        }
+        let reference = c.inputs.ref_valid.then_some([c.inputs.ref_v_east_mps, c.inputs.ref_v_north_mps]);
+        sim.set_reference_velocity(reference).map_err(|e| e.to_string())?;
+        c.tracking_error_m = sim.tracking_error_to(&sample);
+        sim.set_target(&target).map_err(|e| e.to_string())?;
+        sim.run_until(t_s + h_s).map_err(|e| e.to_string())?;
+        c.fix_valid_prev = c.inputs.fix_valid;
+        c.input_der = [None; N_TRUTH];
+        c.time_s = t_s + h_s;
+        if let Some(m) = fix_event {
+            self.event(crate::xml::LOG_EVENTS, m);
+        }
+        Ok(())
+    }
+
+    /// Versioned bytes of the whole instance state.
+    pub fn state_bytes(&self) -> Vec<u8> {
+        Self::core_bytes(&self.core)
+    }
+
+    /// Versioned bytes of a (saved) core.
+    pub fn core_bytes(core: &Core) -> Vec<u8> {
+        let mut out = Vec::with_capacity(8192);
+        out.extend_from_slice(STATE_MAGIC);
+        out.extend_from_slice(&STATE_VERSION.to_le_bytes());
+        out.extend_from_slice(crate::xml::guid().as_bytes());
+        bincode::serialize_into(&mut out, core).expect("bincode into a Vec cannot fail");
+        out
+    }
+
+    /// Decodes [`state_bytes`](Self::state_bytes) output.
+    pub fn core_from_bytes(bytes: &[u8]) -> R<Core> {
+        let g = crate::xml::guid().as_bytes();
+        let head = 12 + g.len();
+        if bytes.len() < head || &bytes[..8] != STATE_MAGIC {
+            return Err(format!("FMU state expected to start with {:?} but it does not ({} bytes)", std::str::from_utf8(STATE_MAGIC).unwrap(), bytes.len()));
+        }
+        let v = u32::from_le_bytes(bytes[8..12].try_into().unwrap());
+        if v != STATE_VERSION {
+            return Err(format!("FMU state version expected {STATE_VERSION} but was {v}"));
+        }
+        if &bytes[12..head] != g {
+            return Err("FMU state was written by an FMU with a different GUID".into());
+        }
+        bincode::deserialize(&bytes[head..]).map_err(|e| format!("FMU state cannot be decoded: {e}"))
+    }
+
+    /// Status queries: fmi2LastSuccessfulTime.
+    pub fn last_successful_time(&self) -> f64 {
+        self.core.time_s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::vars::Type;
+
+    fn vr(name: &str) -> u32 {
+        vars::by_name(name).unwrap().vr
+    }
+
+    fn ready() -> Instance {
+        let mut i = Instance::new();
+        i.setup_experiment(0.0, None).unwrap();
+        i.enter_initialization_mode().unwrap();
+        i.set(vr("seed"), "Integer", 3.0).unwrap();
+        i.exit_initialization_mode().unwrap();
+        i
+    }
+
+    #[test]
+    fn states_follow_the_calls() {
+        let mut i = Instance::new();
+        assert_eq!(i.state(), FmiState::Instantiated);
+        assert!(i.allowed(mask::SETUP_EXPERIMENT) && !i.allowed(mask::DO_STEP));
+        i.enter_initialization_mode().unwrap();
+        assert!(i.allowed(mask::EXIT_INIT) && !i.allowed(mask::DO_STEP));
+        i.exit_initialization_mode().unwrap();
+        assert!(i.allowed(mask::DO_STEP) && i.allowed(mask::TERMINATE));
+        i.do_step(0.0, 0.1).unwrap();
+        i.terminate().unwrap();
+        assert!(!i.allowed(mask::DO_STEP) && !i.allowed(mask::TERMINATE) && i.allowed(mask::GET));
+        i.reset();
+        assert_eq!(i.state(), FmiState::Instantiated);
+    }
+
+    #[test]
+    fn bad_steps_name_the_argument() {
+        let mut i = ready();
+        assert!(i.do_step(0.0, 0.0).unwrap_err().contains("communicationStepSize expected > 0 but was 0"));
+        assert!(i.do_step(1.0, 0.1).unwrap_err().contains("currentCommunicationPoint expected 0"));
+        i.do_step(0.0, 0.1).unwrap();
+        i.do_step(0.1 + 1e-9, 0.1).unwrap();
+    }
+
+    #[test]
+    fn fixed_parameter_after_init_is_rejected() {
+        let mut i = ready();
+        let e = i.set(vr("gyro.arw"), "Real", 0.1).unwrap_err();
+        assert!(e.contains("gyro.arw") && e.contains("fixed parameter"), "{e}");
+        let e = i.set(vr("ins.latitude"), "Real", 1.0).unwrap_err();
+        assert!(e.contains("output"), "{e}");
+        assert!(i.set(vr("truth.latitude"), "Integer", 1.0).unwrap_err().contains("type Real"));
+        assert!(i.get(9999, "Real").unwrap_err().contains("unknown value reference 9999"));
+    }
+
+    #[test]
+    fn nan_input_is_rejected_at_set() {
+        let mut i = ready();
+        let e = i.set(vr("truth.height"), "Real", f64::NAN).unwrap_err();
+        assert!(e.contains("truth.height") && e.contains("NaN"), "{e}");
+        let e = i.set(vr("truth.latitude"), "Real", 95.0).unwrap_err();
+        assert!(e.contains("truth.latitude") && e.contains("95"), "{e}");
+    }
+
+    #[test]
+    fn stationary_error_free_tracks_exactly() {
+        let mut i = Instance::new();
+        i.setup_experiment(0.0, Some(100.0)).unwrap();
+        i.enter_initialization_mode().unwrap();
+        for n in ["gyro.bias_sigma", "gyro.arw", "gyro.scale_factor_sigma", "gyro.misalignment_sigma", "gyro.g_sensitivity_sigma",
+            "accel.bias_sigma", "accel.vrw", "accel.scale_factor_sigma", "accel.misalignment_sigma", "turntable.encoder_noise"] {
+            i.set(vr(n), "Real", 0.0).unwrap();
+        }
+        i.exit_initialization_mode().unwrap();
+        let mut t = 0.0;
+        for _ in 0..100 {
+            i.do_step(t, 1.0).unwrap();
+            t += 1.0;
+        }
+        assert!(i.get(vr("truth.tracking_error"), "Real").unwrap() < 1e-6);
+        assert!(i.get(vr("error.radial"), "Real").unwrap() < 1e-3);
+        assert!(i.do_step(t, 1.0).unwrap_err().contains("stopTime"));
+    }
+
+    #[test]
+    fn state_bytes_round_trip_bit_identical() {
+        let mut i = ready();
+        i.do_step(0.0, 1.0).unwrap();
+        let bytes = i.state_bytes();
+        i.do_step(1.0, 1.0).unwrap();
+        let a: Vec<f64> = vars::VARS.iter().filter(|v| v.ty == Type::Real).map(|v| i.get(v.vr, "Real").unwrap()).collect();
+        i.core = Instance::core_from_bytes(&bytes).unwrap();
+        i.do_step(1.0, 1.0).unwrap();
+        let b: Vec<f64> = vars::VARS.iter().filter(|v| v.ty == Type::Real).map(|v| i.get(v.vr, "Real").unwrap()).collect();
+        assert_eq!(a.iter().map(|x| x.to_bits()).collect::<Vec<_>>(), b.iter().map(|x| x.to_bits()).collect::<Vec<_>>());
+        assert!(Instance::core_from_bytes(&bytes[..20]).is_err());
+        assert!(Instance::core_from_bytes(b"garbage").is_err());
+    }
+
+    #[test]
+    fn fix_is_taken_on_the_rising_edge_only() {
+        let mut i = Instance::new();
+        i.enter_initialization_mode().unwrap();
+        i.set(vr("reset.method"), "Integer", 1.0).unwrap();
+        i.exit_initialization_mode().unwrap();
+        let lat = i.get(vr("truth.latitude"), "Real").unwrap();
+        let lon = i.get(vr("truth.longitude"), "Real").unwrap();
+        i.set(vr("fix.latitude"), "Real", lat).unwrap();
+        i.set(vr("fix.longitude"), "Real", lon).unwrap();
+        i.set(vr("fix.valid"), "Boolean", 1.0).unwrap();
+        i.do_step(0.0, 1.0).unwrap();
+        i.do_step(1.0, 1.0).unwrap();
+        assert_eq!(i.get(vr("reset.count"), "Integer").unwrap(), 1.0);
+        i.set(vr("fix.valid"), "Boolean", 0.0).unwrap();
+        i.do_step(2.0, 1.0).unwrap();
+        i.set(vr("fix.valid"), "Boolean", 1.0).unwrap();
+        i.do_step(3.0, 1.0).unwrap();
+        assert_eq!(i.get(vr("reset.count"), "Integer").unwrap(), 2.0);
+        assert!(i.events.iter().any(|e| e.message.contains("external fix")));
+    }
+
+    #[test]
+    fn derivatives_extrapolate_linearly_and_are_cleared() {
+        let inputs = Inputs::default();
+        let mut der = [None; N_TRUTH];
+        der[vars::HEADING] = Some(2.0);
+        der[vars::LAT] = Some(1e-4);
+        let s = extrapolate(&inputs, &der, 10.0, 0.5);
+        assert_eq!(s.t_s, 10.5);
+        assert!((s.euler.heading_rad - 1.0 * DEG).abs() < 1e-15);
+        assert!((s.lat_rad - (inputs.truth[vars::LAT] + 0.5e-4) * DEG).abs() < 1e-15);
+        assert_eq!(s.euler_rate_rad_s.unwrap()[2], 2.0 * DEG);
+        let s = extrapolate(&inputs, &[None; N_TRUTH], 10.0, 0.5);
+        assert!(s.euler_rate_rad_s.is_none());
+        let mut i = ready();
+        i.set_input_derivative(vr("truth.heading"), 1, 0.0).unwrap();
+        assert!(i.set_input_derivative(vr("fix.latitude"), 1, 0.0).is_err());
+        assert!(i.set_input_derivative(vr("truth.heading"), 2, 0.0).unwrap_err().contains("order expected 1 but was 2"));
+        i.do_step(0.0, 1.0).unwrap();
+        assert!(i.core.input_der.iter().all(|d| d.is_none()));
+    }
+}

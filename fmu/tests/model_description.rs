@@ -1,0 +1,50 @@
+//! The committed modelDescription/modelDescription.xml must equal what the
+//! variable table generates. Regenerate with
+//! `UPDATE_MODEL_DESCRIPTION=1 cargo test -p drins-fmu --test model_description`
+//! (or `cargo xtask fmu`, which writes it too).
+
+use std::path::PathBuf;
+
+fn committed() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../modelDescription/modelDescription.xml")
+}
+
+#[test]
+fn committed_model_description_is_up_to_date() {
+    let generated = drins_fmu::xml::model_description();
+    let path = committed();
+    if std::env::var_os("UPDATE_MODEL_DESCRIPTION").is_some() {
+        std::fs::write(&path, &generated).unwrap();
+    }
+    let on_disk = std::fs::read_to_string(&path).unwrap_or_default();
+    if on_disk != generated {
+        let line = on_disk.lines().zip(generated.lines()).position(|(a, b)| a != b).map(|i| i + 1);
+        panic!(
+            "{} is stale (first differing line {:?}); regenerate with UPDATE_MODEL_DESCRIPTION=1 cargo test -p drins-fmu --test model_description",
+            path.display(),
+            line
+        );
+    }
+}
+
+#[test]
+fn guid_is_in_the_xml_and_depends_on_the_table() {
+    let xml = drins_fmu::xml::model_description();
+    let guid = drins_fmu::xml::guid();
+    assert!(xml.contains(&format!("guid=\"{guid}\"")));
+    assert_eq!(guid.len(), 38);
+}
+
+#[test]
+fn model_structure_lists_every_output_once_in_order() {
+    let xml = drins_fmu::xml::model_description();
+    let outs = drins_fmu::xml::output_indices();
+    let n_out = drins_fmu::vars::VARS.iter().filter(|v| v.causality() == drins_fmu::vars::Causality::Output).count();
+    assert_eq!(outs.len(), n_out);
+    assert!(outs.windows(2).all(|w| w[0] < w[1]));
+    assert_eq!(xml.matches("<Unknown ").count(), 2 * n_out);
+    // Element order required by the schema.
+    let order = ["<CoSimulation", "<UnitDefinitions", "<TypeDefinitions", "<LogCategories", "<DefaultExperiment", "<ModelVariables", "<ModelStructure"];
+    let pos: Vec<usize> = order.iter().map(|e| xml.find(e).unwrap_or_else(|| panic!("{e} missing"))).collect();
+    assert!(pos.windows(2).all(|w| w[0] < w[1]));
+}

@@ -1,0 +1,511 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Generated from the variable table in fmu/src/vars.rs by `cargo xtask fmu` (or UPDATE_MODEL_DESCRIPTION=1 cargo test -p drins-fmu). Do not edit. -->
+<fmiModelDescription fmiVersion="2.0" modelName="DualAxisINS" guid="{cbf61d1b-200c-1555-7a94-c8271a97897a}" description="Dual-axis rotational INS simulator (Zheng et al. 2015): turntable, IMU errors, damped strapdown, TPR resets" generationTool="drins-fmu 0.1.0" variableNamingConvention="structured">
+  <CoSimulation modelIdentifier="DualAxisINS" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="deg">
+      <BaseUnit rad="1" factor="1.7453292519943295e-2"/>
+      <DisplayUnit name="rad" factor="1.7453292519943295e-2"/>
+    </Unit>
+    <Unit name="arcmin">
+      <BaseUnit rad="1" factor="2.908882086657216e-4"/>
+      <DisplayUnit name="deg" factor="1.6666666666666666e-2"/>
+      <DisplayUnit name="arcsec" factor="60"/>
+    </Unit>
+    <Unit name="arcsec">
+      <BaseUnit rad="1" factor="4.84813681109536e-6"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="km" factor="0.001"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6"/>
+      <DisplayUnit name="kn" factor="1.9438444924406046"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+      <DisplayUnit name="ug" factor="101971.62129779284"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="h" factor="2.777777777777778e-4"/>
+    </Unit>
+    <Unit name="h">
+      <BaseUnit s="1" factor="3600"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="deg/s">
+      <BaseUnit s="-1" rad="1" factor="1.7453292519943295e-2"/>
+    </Unit>
+    <Unit name="deg/s2">
+      <BaseUnit s="-2" rad="1" factor="1.7453292519943295e-2"/>
+    </Unit>
+    <Unit name="deg/h">
+      <BaseUnit s="-1" rad="1" factor="4.84813681109536e-6"/>
+    </Unit>
+    <Unit name="deg/h0.5">
+    </Unit>
+    <Unit name="deg/h/g">
+      <BaseUnit m="-1" s="1" rad="1" factor="4.94372370900905e-7"/>
+    </Unit>
+    <Unit name="ug">
+      <BaseUnit m="1" s="-2" factor="9.806649999999999e-6"/>
+    </Unit>
+    <Unit name="ug/Hz0.5">
+    </Unit>
+    <Unit name="ppm">
+      <BaseUnit factor="0.000001"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="Scheme" description="Turntable rotation scheme">
+      <Enumeration>
+        <Item name="none" value="0" description="Turntable locked: strapdown INS"/>
+        <Item name="single_axis_4" value="1" description="Azimuth +180, -180, -180, +180"/>
+        <Item name="dual_axis_16" value="2" description="Improved 16-position dual-axis scheme"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="ResetMethod" description="Position reset method">
+      <Enumeration>
+        <Item name="none" value="0" description="Fixes are ignored"/>
+        <Item name="conventional" value="1" description="Position := fix"/>
+        <Item name="tpr" value="2" description="Twice Position-fix Reset (paper section 4.2)"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Calls that return fmi2Error (always logged)"/>
+    <Category name="logStatusWarning" description="Calls that return fmi2Warning"/>
+    <Category name="logEvents" description="Position fixes, resets, initialization"/>
+    <Category name="logCalls" description="Every FMI call (verbose)"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="3600" stepSize="1"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="truth.latitude" valueReference="0" description="True geodetic latitude" causality="input" variability="continuous">
+      <Real unit="deg" min="-90" max="90" start="30.3947"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="truth.longitude" valueReference="1" description="True longitude" causality="input" variability="continuous">
+      <Real unit="deg" start="114.3494"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="truth.height" valueReference="2" description="True height above the WGS-84 ellipsoid" causality="input" variability="continuous">
+      <Real unit="m" start="25"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="truth.v_east" valueReference="3" description="True ground velocity, east" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="truth.v_north" valueReference="4" description="True ground velocity, north" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="truth.v_up" valueReference="5" description="True ground velocity, up" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="truth.roll" valueReference="6" description="True roll (right side down positive)" causality="input" variability="continuous">
+      <Real unit="deg" start="0"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="truth.pitch" valueReference="7" description="True pitch (nose up positive)" causality="input" variability="continuous">
+      <Real unit="deg" min="-89" max="89" start="0"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="truth.heading" valueReference="8" description="True heading, clockwise from north; may be unwrapped (taken modulo 360)" causality="input" variability="continuous">
+      <Real unit="deg" start="0"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="fix.latitude" valueReference="10" description="External position fix, latitude (taken on the rising edge of fix.valid)" causality="input" variability="discrete">
+      <Real unit="deg" min="-90" max="90" start="0"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="fix.longitude" valueReference="11" description="External position fix, longitude" causality="input" variability="discrete">
+      <Real unit="deg" start="0"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="fix.valid" valueReference="12" description="The fix is applied at the communication point where this turns true" causality="input" variability="discrete">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="ref.v_east" valueReference="13" description="External damping reference velocity, east (used while ref.valid)" causality="input" variability="discrete">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="ref.v_north" valueReference="14" description="External damping reference velocity, north (used while ref.valid)" causality="input" variability="discrete">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="ref.valid" valueReference="15" description="true: damp against ref.v_*; false: internal reference (truth + log error)" causality="input" variability="discrete">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="gyro.bias_sigma" valueReference="100" description="Gyro constant bias, 1 sigma per axis (drawn per run)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="deg/h" min="0" start="0.005"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="gyro.arw" valueReference="101" description="Gyro angle random walk" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="deg/h0.5" min="0" start="0.0007"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="gyro.scale_factor_sigma" valueReference="102" description="Gyro scale factor error, 1 sigma" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="ppm" min="0" start="30"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="gyro.misalignment_sigma" valueReference="103" description="Gyro misalignment, 1 sigma of each angle of eq (6)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="arcsec" min="0" start="20"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="gyro.g_sensitivity_sigma" valueReference="104" description="Gyro g-dependent bias, 1 sigma of each entry" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="deg/h/g" min="0" start="0.0001"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="gyro.bias_x" valueReference="105" description="Fixed gyro bias added on top of the draw, sensor x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="deg/h" start="0"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="gyro.bias_y" valueReference="106" description="Fixed gyro bias added on top of the draw, sensor y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="deg/h" start="0"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="gyro.bias_z" valueReference="107" description="Fixed gyro bias added on top of the draw, sensor z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="deg/h" start="0"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="gyro.gm_sigma" valueReference="108" description="Gyro Gauss-Markov bias instability, 1 sigma (0 = off)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="deg/h" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="gyro.gm_tau" valueReference="109" description="Gyro Gauss-Markov correlation time" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.001" start="3600"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="accel.bias_sigma" valueReference="110" description="Accelerometer constant bias, 1 sigma per axis (drawn per run)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="ug" min="0" start="100"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="accel.vrw" valueReference="111" description="Accelerometer velocity random walk" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="ug/Hz0.5" min="0" start="50"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="accel.scale_factor_sigma" valueReference="112" description="Accelerometer scale factor error, 1 sigma" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="ppm" min="0" start="30"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="accel.misalignment_sigma" valueReference="113" description="Accelerometer misalignment, 1 sigma of each angle of eq (7)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="arcsec" min="0" start="20"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="accel.bias_x" valueReference="114" description="Fixed accelerometer bias added on top of the draw, sensor x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="ug" start="0"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="accel.bias_y" valueReference="115" description="Fixed accelerometer bias added on top of the draw, sensor y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="ug" start="0"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="accel.bias_z" valueReference="116" description="Fixed accelerometer bias added on top of the draw, sensor z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="ug" start="0"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="accel.gm_sigma" valueReference="117" description="Accelerometer Gauss-Markov bias instability, 1 sigma (0 = off)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="ug" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="accel.gm_tau" valueReference="118" description="Accelerometer Gauss-Markov correlation time" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.001" start="3600"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="imu.rate" valueReference="119" description="IMU output rate" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" min="1" start="200"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="turntable.scheme" valueReference="120" description="Rotation scheme" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Scheme" start="2"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="turntable.rate" valueReference="121" description="Gimbal rotation rate" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="deg/s" min="0.001" start="10"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="turntable.accel" valueReference="122" description="Gimbal rotation acceleration" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="deg/s2" min="0.001" start="10"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="turntable.dwell" valueReference="123" description="Dwell after each rotation" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" start="180"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="turntable.encoder_noise" valueReference="124" description="Encoder angle noise, 1 sigma" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="arcsec" min="0" start="18"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="align.error_east" valueReference="125" description="Initial attitude error phi_E" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="arcmin" start="0"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="align.error_north" valueReference="126" description="Initial attitude error phi_N" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="arcmin" start="0"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="align.error_up" valueReference="127" description="Initial attitude error phi_U" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="arcmin" start="0"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="damping.enabled" valueReference="128" description="Horizontal velocity damping on/off" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="damping.ratio" valueReference="129" description="Damping ratio zeta" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="5" start="0.707"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="damping.log_scale_factor" valueReference="130" description="Scale factor error of the internal velocity reference (log)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="ppm" start="0"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="damping.log_bias_east" valueReference="131" description="Bias of the internal velocity reference, east" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="damping.log_bias_north" valueReference="132" description="Bias of the internal velocity reference, north" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="damping.log_noise" valueReference="133" description="White noise of the internal velocity reference, 1 sigma per tick" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="damping.height_noise" valueReference="134" description="Height reference noise, 1 sigma per tick" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="damping.vertical_time_constant" valueReference="135" description="Time constant of the vertical-channel loop" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.001" start="100"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="reset.method" valueReference="136" description="Position reset method" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="ResetMethod" start="0"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="reset.t1" valueReference="137" description="First scheduled fix (0 = none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="h" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="reset.t2" valueReference="138" description="Second scheduled fix (0 = none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="h" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="fix.noise" valueReference="139" description="Horizontal noise of the scheduled fixes, 1 sigma per axis" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="seed" valueReference="140" description="Seed of every random stream" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" start="1"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="ins.latitude" valueReference="200" description="INS latitude" causality="output" variability="continuous" initial="calculated">
+      <Real unit="deg"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="ins.longitude" valueReference="201" description="INS longitude in [-180, 180)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="deg"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="ins.height" valueReference="202" description="INS height" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="ins.v_east" valueReference="203" description="INS velocity, east" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="ins.v_north" valueReference="204" description="INS velocity, north" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="ins.v_up" valueReference="205" description="INS velocity, up" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="ins.roll" valueReference="206" description="INS vehicle roll" causality="output" variability="continuous" initial="calculated">
+      <Real unit="deg"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="ins.pitch" valueReference="207" description="INS vehicle pitch" causality="output" variability="continuous" initial="calculated">
+      <Real unit="deg"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="ins.heading" valueReference="208" description="INS vehicle heading in [0, 360)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="deg"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="error.north" valueReference="210" description="Position error north (INS - truth)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="error.east" valueReference="211" description="Position error east (INS - truth)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="error.radial" valueReference="212" description="Horizontal radial position error" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="error.phi_east" valueReference="213" description="Attitude error phi_E" causality="output" variability="continuous" initial="calculated">
+      <Real unit="arcmin"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="error.phi_north" valueReference="214" description="Attitude error phi_N" causality="output" variability="continuous" initial="calculated">
+      <Real unit="arcmin"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="error.phi_up" valueReference="215" description="Attitude error phi_U (&gt; 0: INS heading too large)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="arcmin"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="error.psi_up" valueReference="216" description="Psi-angle error psi_U = phi_U - delta-theta_U" causality="output" variability="continuous" initial="calculated">
+      <Real unit="arcmin"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="error.heading" valueReference="217" description="Vehicle heading error, INS - truth" causality="output" variability="continuous" initial="calculated">
+      <Real unit="arcmin"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="error.v_east" valueReference="218" description="Velocity error east (INS - truth)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="error.v_north" valueReference="219" description="Velocity error north (INS - truth)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="turntable.inner" valueReference="220" description="Inner (azimuth) gimbal angle, encoder reading" causality="output" variability="continuous" initial="calculated">
+      <Real unit="deg"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="turntable.outer" valueReference="221" description="Outer (roll) gimbal angle, encoder reading" causality="output" variability="continuous" initial="calculated">
+      <Real unit="deg"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="turntable.position" valueReference="222" description="Index of the current scheme position" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="tpr.azimuth_estimate" valueReference="223" description="TPR azimuth error estimate of the last reset pair (0 before the first)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="arcmin"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="reset.count" valueReference="224" description="Number of position resets applied" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="reset.last_time" valueReference="225" description="Time of the last reset (-1 before the first)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="truth.tracking_error" valueReference="226" description="Distance of the internal truth from the truth inputs at the start of the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="imu.gyro_x" valueReference="227" description="Mean measured angular rate over the last step, sensor x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="deg/h"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="imu.gyro_y" valueReference="228" description="Mean measured angular rate over the last step, sensor y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="deg/h"/>
+    </ScalarVariable>
+    <!-- index 85 -->
+    <ScalarVariable name="imu.gyro_z" valueReference="229" description="Mean measured angular rate over the last step, sensor z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="deg/h"/>
+    </ScalarVariable>
+    <!-- index 86 -->
+    <ScalarVariable name="imu.accel_x" valueReference="230" description="Mean measured specific force over the last step, sensor x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 87 -->
+    <ScalarVariable name="imu.accel_y" valueReference="231" description="Mean measured specific force over the last step, sensor y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="imu.accel_z" valueReference="232" description="Mean measured specific force over the last step, sensor z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
+      <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies=""/>
+      <Unknown index="69" dependencies=""/>
+      <Unknown index="70" dependencies=""/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies=""/>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
+      <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies=""/>
+      <Unknown index="84" dependencies=""/>
+      <Unknown index="85" dependencies=""/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
+      <Unknown index="88" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
+      <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies=""/>
+      <Unknown index="69" dependencies=""/>
+      <Unknown index="70" dependencies=""/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies=""/>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
+      <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies=""/>
+      <Unknown index="84" dependencies=""/>
+      <Unknown index="85" dependencies=""/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
+      <Unknown index="88" dependencies=""/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
