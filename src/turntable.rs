@@ -30,8 +30,10 @@ pub enum Scheme {
     /// Turntable locked: a strapdown INS [0].
     None,
     /// Azimuth +180, −180, −180, +180 [1].
+    #[serde(rename = "single_axis_4")]
     SingleAxis4,
     /// The "improved 16-position" dual-axis scheme of SYSTEM.md §2 [2].
+    #[serde(rename = "dual_axis_16")]
     DualAxis16,
     /// The user-defined `steps` list [3].
     Custom,
@@ -365,6 +367,14 @@ mod tests {
         }
         assert!((max_rate / DEG - 10.0).abs() < 0.01, "peak rate {}", max_rate / DEG);
         assert!(max_jump / DEG < 10.0 * dt * 1.01, "rate jump {} deg/s", max_jump / DEG);
+    }
+
+    #[test]
+    fn scheme_names_parse() {
+        for s in Scheme::ALL {
+            let parsed: Scheme = serde_json::from_str(&format!("\"{}\"", s.name())).unwrap();
+            assert_eq!(parsed, s);
+        }
     }
 
     #[test]
