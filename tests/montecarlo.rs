@@ -1,0 +1,86 @@
+//! The Monte Carlo runner: the statistics of a campaign do not depend on the
+//! number of threads nor on sharding (bit for bit), on a 2-h version of the
+//! §4.3 stationary TPR scenario at 20 Hz with fixes at 0.5 h and 1.5 h
+//! (Δ = 1 h, sin ΩΔ ≈ 0.26 ≥ 0.1).
+
+use drins::montecarlo::{quantile, run_seeds, shard_seeds};
+use drins::reset::ResetMethod;
+use drins::runner::run;
+use drins::units::{ARCMIN, HOUR_S};
+use drins::{Scenario, Simulator};
+
+const BASE_SEED: u64 = 11;
+const COUNT: u64 = 6;
+
+fn scenario() -> Scenario {
+    let mut s = Scenario::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/stationary_tpr/scenario.toml")).unwrap();
+    s.run.duration_h = 2.0;
+    s.sim.imu_rate_hz = 20.0;
+    s.sim.reset.method = ResetMethod::Tpr;
+    s.sim.reset.fix_times_h = vec![0.5, 1.5];
+    s.sim.reset.fix_noise_m = 5.0;
+    s
+}
+
+/// Per-seed metrics: |φ_U| just after t₂, max radial after t₂, the TPR
+/// estimate, final φ_U (as bits, so the comparison is exact).
+fn metrics(base: &Scenario, seed: u64) -> [u64; 4] {
+    let mut s = base.clone();
+    s.sim.seed = seed;
+    let t2 = s.sim.reset.fix_times_h[1] * HOUR_S;
+    let (mut after, mut max_r) = (None, 0.0f64);
+    let (sim, summary) = run(
+        &s,
+        |sim: &Simulator| {
+            let e = sim.errors();
+            if sim.time_s() >= t2 {
+                after.get_or_insert(e.phi_n.z.abs() / ARCMIN);
+                max_r = max_r.max(e.radial_m);
+            }
+        },
+        |_| {},
+    )
+    .unwrap();
+    assert_eq!(sim.reset_state().count, 2);
+    let est = sim.reset_state().azimuth_estimate_rad.expect("TPR estimate") / ARCMIN;
+    [after.unwrap().to_bits(), max_r.to_bits(), est.to_bits(), summary.final_phi_up_arcmin.to_bits()]
+}
+
+fn stats(v: &[[u64; 4]]) -> Vec<u64> {
+    (0..4)
+        .flat_map(|i| {
+            let col: Vec<f64> = v.iter().map(|m| f64::from_bits(m[i])).collect();
+            [quantile(&col, 0.5).to_bits(), quantile(&col, 0.9).to_bits()]
+        })
+        .collect()
+}
+
+#[test]
+fn statistics_do_not_depend_on_threads_or_shards() {
+    let base = scenario();
+    let seeds = shard_seeds(BASE_SEED, COUNT, 0, 1);
+    assert_eq!(seeds, (BASE_SEED..BASE_SEED + COUNT).collect::<Vec<_>>());
+    let one = run_seeds(&seeds, 1, |s| metrics(&base, s));
+    let two = run_seeds(&seeds, 2, |s| metrics(&base, s));
+    assert_eq!(one, two, "per-seed metrics, 1 vs 2 threads");
+    assert_eq!(stats(&one), stats(&two));
+
+    // The seeds really differ (the noise is seeded), so the comparison is not vacuous.
+    assert!(one.windows(2).all(|w| w[0] != w[1]), "distinct seeds gave identical runs");
+    for m in &one {
+        assert!(m.iter().all(|b| f64::from_bits(*b).is_finite()));
+    }
+
+    // Sharded 0/3, 1/3, 2/3 (run with 2, 1, 2 threads) merged by seed = unsharded.
+    let mut merged: Vec<(u64, [u64; 4])> = Vec::new();
+    for (i, threads) in [(0u64, 2usize), (1, 1), (2, 2)] {
+        let part = shard_seeds(BASE_SEED, COUNT, i, 3);
+        let r = run_seeds(&part, threads, |s| metrics(&base, s));
+        merged.extend(part.into_iter().zip(r));
+    }
+    merged.sort_by_key(|(s, _)| *s);
+    assert_eq!(merged.iter().map(|(s, _)| *s).collect::<Vec<_>>(), seeds);
+    let merged: Vec<[u64; 4]> = merged.into_iter().map(|(_, m)| m).collect();
+    assert_eq!(merged, one, "sharded and merged vs unsharded");
+    assert_eq!(stats(&merged), stats(&one));
+}
