@@ -1,2 +1,223 @@
-//! Bad use of the C API from Rust: each wrong call gets its documented
-//! status and a message naming the problem, never a crash.
+//! Bad use of the C API, called from Rust exactly as C would: each wrong call
+//! gets its documented status and a message naming the problem, never a
+//! crash; outputs are untouched on failure.
+
+use super::*;
+use drins_status::*;
+use std::ptr::{null, null_mut};
+
+fn msg(sim: *const drins_sim) -> String {
+    // SAFETY: NULL or a live handle; the string is copied at once.
+    unsafe { CStr::from_ptr(drins_sim_last_error(sim)) }.to_string_lossy().into_owned()
+}
+
+fn new(json: Option<&str>) -> (drins_status, *mut drins_sim) {
+    let c = json.map(|j| CString::new(j).unwrap());
+    let mut h = null_mut();
+    // SAFETY: valid C string or NULL, valid out pointer.
+    let st = unsafe { drins_sim_new(c.as_ref().map_or(null(), |c| c.as_ptr()), &mut h) };
+    (st, h)
+}
+
+fn wuhan(t_s: f64) -> drins_truth_sample {
+    drins_truth_sample {
+        time_s: t_s,
+        latitude_deg: 30.3947,
+        longitude_deg: 114.3494,
+        height_m: 0.0,
+        v_east_mps: 0.0,
+        v_north_mps: 0.0,
+        v_up_mps: 0.0,
+        roll_deg: 0.0,
+        pitch_deg: 0.0,
+        heading_deg: 0.0,
+        has_rates: 1,
+        roll_rate_deg_s: 0.0,
+        pitch_rate_deg_s: 0.0,
+        heading_rate_deg_s: 0.0,
+    }
+}
+
+#[test]
+fn null_handle_and_null_outputs() {
+    unsafe {
+        assert_eq!(drins_sim_step(null_mut(), 1.0), DRINS_NULL_POINTER);
+        assert!(msg(null()).contains("`sim` is NULL"), "{}", msg(null()));
+        let mut nav = drins_nav::default();
+        assert_eq!(drins_sim_get_nav(null_mut(), &mut nav), DRINS_NULL_POINTER);
+        assert_eq!(drins_sim_new(null(), null_mut()), DRINS_NULL_POINTER);
+        assert!(msg(null()).contains("`out`"), "{}", msg(null()));
+        assert_eq!(drins_sim_free(null_mut()), DRINS_OK);
+        assert_eq!(drins_version(null_mut(), null_mut(), null_mut()), DRINS_NULL_POINTER);
+
+        let (st, h) = new(None);
+        assert_eq!(st, DRINS_OK);
+        assert_eq!(drins_sim_get_nav(h, null_mut()), DRINS_NULL_POINTER);
+        assert!(msg(h).contains("`out` is NULL"), "{}", msg(h));
+        assert_eq!(drins_sim_get_errors(h, null_mut()), DRINS_NULL_POINTER);
+        assert_eq!(drins_sim_set_truth(h, null()), DRINS_NULL_POINTER);
+        assert!(msg(h).contains("`sample`"), "{}", msg(h));
+        assert_eq!(drins_sim_save_state(h, null_mut(), 0, null_mut()), DRINS_NULL_POINTER);
+        assert_eq!(drins_sim_restore_state(h, null(), 10), DRINS_NULL_POINTER);
+        drins_sim_free(h);
+    }
+}
+
+#[test]
+fn malformed_json_and_unknown_field_are_named() {
+    let (st, h) = new(Some("{\"sim\": {\"seed\": 1,"));
+    assert_eq!((st, h), (DRINS_INVALID_CONFIG, null_mut()));
+    assert!(msg(null()).contains("scenario JSON") && msg(null()).contains("EOF"), "{}", msg(null()));
+    let (st, h) = new(Some("{\"sim\": {\"gyro\": {\"bias_sigma\": 1.0}}}"));
+    assert_eq!((st, h), (DRINS_INVALID_CONFIG, null_mut()));
+    assert!(msg(null()).contains("bias_sigma"), "{}", msg(null()));
+    let (st, _) = new(Some("{\"sim\": {\"imu_rate_hz\": -5}}"));
+    assert_eq!(st, DRINS_INVALID_CONFIG);
+    assert!(msg(null()).contains("imu_rate_hz") && msg(null()).contains("-5"), "{}", msg(null()));
+    // Not UTF-8.
+    let bad = [0xffu8, 0xfe, 0];
+    let mut h = null_mut();
+    // SAFETY: NUL-terminated buffer.
+    assert_eq!(unsafe { drins_sim_new(bad.as_ptr().cast(), &mut h) }, DRINS_INVALID_CONFIG);
+    assert!(msg(null()).contains("UTF-8"));
+}
+
+#[test]
+fn non_finite_truth_is_rejected_and_named() {
+    let (_, h) = new(None);
+    unsafe {
+        let mut s = wuhan(1.0);
+        s.latitude_deg = f64::NAN;
+        assert_eq!(drins_sim_advance(h, &s), DRINS_INVALID_ARGUMENT);
+        assert!(msg(h).contains("truth.latitude") && msg(h).contains("NaN"), "{}", msg(h));
+        s = wuhan(1.0);
+        s.heading_rate_deg_s = f64::INFINITY;
+        assert_eq!(drins_sim_set_truth(h, &s), DRINS_INVALID_ARGUMENT);
+        assert!(msg(h).contains("der(truth.heading)") && msg(h).contains("inf"), "{}", msg(h));
+        s = wuhan(1.0);
+        s.latitude_deg = 95.0;
+        assert_eq!(drins_sim_advance(h, &s), DRINS_INVALID_ARGUMENT);
+        assert!(msg(h).contains("95"), "{}", msg(h));
+        assert_eq!(drins_sim_step(h, f64::NAN), DRINS_INVALID_ARGUMENT);
+        assert!(msg(h).contains("seconds"), "{}", msg(h));
+        assert_eq!(drins_sim_step(h, -1.0), DRINS_INVALID_ARGUMENT);
+        assert_eq!(drins_sim_apply_fix(h, f64::NAN, 0.0), DRINS_INVALID_ARGUMENT);
+        assert!(msg(h).contains("fix.latitude"), "{}", msg(h));
+        assert_eq!(drins_sim_set_reference_velocity(h, 1, f64::NAN, 0.0), DRINS_INVALID_ARGUMENT);
+        assert!(msg(h).contains("ref.v_east"), "{}", msg(h));
+        // Nothing ran.
+        let mut nav = drins_nav::default();
+        assert_eq!(drins_sim_get_nav(h, &mut nav), DRINS_OK);
+        assert_eq!(nav.tick, 0);
+        drins_sim_free(h);
+    }
+}
+
+#[test]
+fn sequence_errors() {
+    let (_, h) = new(None);
+    unsafe {
+        assert_eq!(drins_sim_step(h, 1.0), DRINS_SEQUENCE);
+        assert!(msg(h).contains("no truth sample"), "{}", msg(h));
+        assert_eq!(drins_sim_advance(h, &wuhan(2.0)), DRINS_OK);
+        assert_eq!(drins_sim_advance(h, &wuhan(1.0)), DRINS_SEQUENCE);
+        assert!(msg(h).contains("before the internal time"), "{}", msg(h));
+        assert_eq!(drins_sim_set_truth(h, &wuhan(3.0)), DRINS_OK);
+        assert_eq!(drins_sim_step_ticks(h, 400), DRINS_SEQUENCE);
+        assert_eq!(drins_sim_step_ticks(h, 200), DRINS_OK);
+        let mut nav = drins_nav::default();
+        drins_sim_get_nav(h, &mut nav);
+        assert_eq!(nav.tick, 600);
+        drins_sim_free(h);
+    }
+}
+
+#[test]
+fn state_buffer_too_small_reports_size_and_round_trips() {
+    let (_, h) = new(None);
+    unsafe {
+        assert_eq!(drins_sim_step_source(h, 10.0), DRINS_OK);
+        let mut need = 0usize;
+        assert_eq!(drins_sim_save_state(h, null_mut(), 0, &mut need), DRINS_BUFFER_TOO_SMALL);
+        assert!(need > 100);
+        let mut small = vec![0xAAu8; need - 1];
+        let mut got = 0usize;
+        assert_eq!(drins_sim_save_state(h, small.as_mut_ptr(), small.len(), &mut got), DRINS_BUFFER_TOO_SMALL);
+        assert_eq!(got, need);
+        assert!(small.iter().all(|&b| b == 0xAA), "buffer untouched on failure");
+        assert!(msg(h).contains(&format!("{need} bytes needed")) && msg(h).contains(&format!("{} given", need - 1)), "{}", msg(h));
+        let mut buf = vec![0u8; need + 16];
+        assert_eq!(drins_sim_save_state(h, buf.as_mut_ptr(), buf.len(), &mut got), DRINS_OK);
+        assert_eq!(got, need);
+        // Run on, restore, run again: bit-identical.
+        let mut a = drins_errors::default();
+        let mut b = drins_errors::default();
+        assert_eq!(drins_sim_step_source(h, 20.0), DRINS_OK);
+        drins_sim_get_errors(h, &mut a);
+        assert_eq!(drins_sim_restore_state(h, buf.as_ptr(), got), DRINS_OK);
+        assert_eq!(drins_sim_step_source(h, 20.0), DRINS_OK);
+        drins_sim_get_errors(h, &mut b);
+        assert_eq!(a, b);
+        // Corrupt and truncated bytes: DRINS_STATE, handle unchanged.
+        assert_eq!(drins_sim_restore_state(h, buf.as_ptr(), 5), DRINS_STATE);
+        assert!(msg(h).contains("magic"), "{}", msg(h));
+        assert_eq!(drins_sim_restore_state(h, buf.as_ptr(), got / 2), DRINS_STATE);
+        let mut c = drins_errors::default();
+        drins_sim_get_errors(h, &mut c);
+        assert_eq!(b, c);
+        drins_sim_free(h);
+    }
+}
+
+/// step_source in pieces that end between comm points equals the native runner.
+#[test]
+fn step_source_in_odd_pieces_matches_runner() {
+    // A moving vehicle, so that restarting a segment mid-way would show.
+    let json = r#"{"run": {"duration_h": 0.01, "comm_step_s": 1.0, "output_interval_s": 36.0},
+                   "truth": {"kind": "route", "start_deg": [30.0, 114.0], "waypoints_deg": [[30.01, 114.0]]}}"#;
+    let sc = Scenario::from_json(json, "t").unwrap();
+    let (sim_ref, _) = drins_core::runner::run(&sc, |_| {}, |_| {}).unwrap();
+    let (_, h) = new(Some(json));
+    unsafe {
+        let mut done = 0.0;
+        for piece in [0.3, 0.7, 2.25, 0.0, 10.0, 3.005, 19.745] {
+            assert_eq!(drins_sim_step_source(h, piece), DRINS_OK, "{}", msg(h));
+            done += piece;
+        }
+        assert!((done - 36.0f64).abs() < 1e-9);
+        let mut e = drins_errors::default();
+        let mut n = drins_nav::default();
+        drins_sim_get_errors(h, &mut e);
+        drins_sim_get_nav(h, &mut n);
+        assert_eq!(n.tick, sim_ref.tick());
+        assert_eq!(e.radial_m.to_bits(), sim_ref.errors().radial_m.to_bits());
+        assert_eq!(e.phi_up_arcmin.to_bits(), (sim_ref.errors().phi_n.z / ARCMIN).to_bits());
+        drins_sim_free(h);
+    }
+}
+
+#[test]
+fn panic_is_caught_and_poisons_the_handle() {
+    let (_, h) = new(None);
+    unsafe {
+        let st = with_sim(h, |_| panic!("boom"));
+        assert_eq!(st, DRINS_PANIC);
+        assert!(msg(h).contains("boom"), "{}", msg(h));
+        assert_eq!(drins_sim_step_source(h, 1.0), DRINS_PANIC);
+        assert!(msg(h).contains("poisoned"), "{}", msg(h));
+        drins_sim_free(h);
+    }
+    assert_eq!(guard(|| panic!("bang")), DRINS_PANIC);
+    assert!(msg(null()).contains("bang"));
+}
+
+#[test]
+fn version_is_the_crate_version() {
+    let (mut a, mut b, mut c) = (9, 9, 9);
+    // SAFETY: valid out pointers.
+    assert_eq!(unsafe { drins_version(&mut a, &mut b, &mut c) }, DRINS_OK);
+    // SAFETY: static string.
+    let s = unsafe { CStr::from_ptr(drins_version_string()) }.to_str().unwrap();
+    assert_eq!(format!("{a}.{b}.{c}"), s);
+    assert_eq!(s, env!("CARGO_PKG_VERSION"));
+}
