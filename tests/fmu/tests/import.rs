@@ -1,0 +1,82 @@
+//! FMI.md gates 5 and 6: the packaged DualAxisINS.fmu loaded by the `fmi`
+//! crate (0.8) and by a C master compiled with gcc. Both first run
+//! `cargo xtask fmu` (incremental; DRINS_SKIP_XTASK=1 uses an existing archive).
+
+use drins_fmu_import_test::{packaged_fmu, root};
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::instance::{CoSimulation, Common};
+use fmi::traits::{FmiImport, FmiStatus};
+use std::process::Command;
+use std::sync::Mutex;
+
+/// The two tests both (re)build the archive: serialize them.
+static BUILD: Mutex<()> = Mutex::new(());
+
+#[test]
+fn fmi_crate_loads_and_runs_the_packaged_fmu() {
+    let _g = BUILD.lock().unwrap_or_else(|e| e.into_inner());
+    let import: Fmi2Import = fmi::import::from_path(packaged_fmu()).expect("import DualAxisINS.fmu");
+    let md = import.model_description();
+    let vr = |n: &str| md.model_variable_by_name(n).unwrap_or_else(|_| panic!("{n}")).value_reference;
+    let (lat, radial, track, count, arw) = (vr("ins.latitude"), vr("error.radial"), vr("truth.tracking_error"), vr("reset.count"), vr("gyro.arw"));
+    let mut inst = import.instantiate_cs("rust", false, true).expect("instantiate");
+    inst.setup_experiment(None, 0.0, Some(100.0)).ok().expect("setup");
+    inst.enter_initialization_mode().ok().expect("enter init");
+    inst.set_real(&[arw], &[0.0]).ok().expect("set arw");
+    inst.exit_initialization_mode().ok().expect("exit init");
+    let mut t = 0.0;
+    for _ in 0..20 {
+        inst.do_step(t, 0.5, true).ok().expect("step");
+        t += 0.5;
+    }
+    let mut y = [0.0; 3];
+    inst.get_real(&[lat, radial, track], &mut y).ok().expect("get");
+    assert!((y[0] - 30.3947).abs() < 1e-3, "ins.latitude {}", y[0]);
+    assert!(y[1] < 10.0 && y[2] < 1e-6, "{y:?}");
+    let mut n = [7];
+    inst.get_integer(&[count], &mut n).ok().expect("get int");
+    assert_eq!(n[0], 0);
+    // state round trip through bytes
+    let st = inst.get_fmu_state().expect("get state");
+    let bytes = inst.serialize_fmu_state(&st).expect("serialize");
+    inst.do_step(t, 1.0, true).ok().expect("step");
+    let mut a = [0.0; 3];
+    inst.get_real(&[lat, radial, track], &mut a).ok().expect("get");
+    let st2 = inst.deserialize_fmu_state(&bytes).expect("deserialize");
+    inst.set_fmu_state(&st2).ok().expect("set state");
+    inst.do_step(t, 1.0, true).ok().expect("step");
+    let mut b = [0.0; 3];
+    inst.get_real(&[lat, radial, track], &mut b).ok().expect("get");
+    assert_eq!(a.map(f64::to_bits), b.map(f64::to_bits));
+    // error paths come back as Err, the process stays alive
+    assert!(inst.do_step(t, -1.0, true).is_err());
+    assert!(inst.get_real(&[9999], &mut [0.0]).is_err());
+}
+
+#[test]
+fn c_master_runs_a_few_steps() {
+    let _g = BUILD.lock().unwrap_or_else(|e| e.into_inner());
+    let fmu = packaged_fmu();
+    let work = std::env::temp_dir().join(format!("drins-c-master-{}", std::process::id()));
+    std::fs::create_dir_all(&work).unwrap();
+    let st = Command::new("unzip").args(["-q", "-o"]).arg(&fmu).arg("-d").arg(&work).status().expect("unzip");
+    assert!(st.success());
+    let exe = work.join("c_master");
+    let src = root().join("tests/fmu/c_master.c");
+    let out = Command::new("gcc").args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-O1", "-D_GNU_SOURCE", "-o"]).arg(&exe).arg(&src).args(["-ldl", "-lm"]).output().expect("gcc");
+    assert!(out.status.success(), "gcc: {}", String::from_utf8_lossy(&out.stderr));
+    let guid = drins_fmu_guid(&work.join("modelDescription.xml"));
+    let uri = format!("file://{}/resources", work.display());
+    let out = Command::new(&exe).arg(work.join("binaries/linux64/DualAxisINS.so")).arg(&guid).arg(&uri).output().expect("run c_master");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "c_master exit {:?}\n{stdout}\n{}", out.status.code(), String::from_utf8_lossy(&out.stderr));
+    assert!(stdout.contains("c_master OK"), "{stdout}");
+    assert!(stdout.contains("fmi2Instantiate: GUID expected"), "{stdout}");
+    std::fs::remove_dir_all(&work).ok();
+}
+
+fn drins_fmu_guid(md: &std::path::Path) -> String {
+    let s = std::fs::read_to_string(md).unwrap();
+    let i = s.find("guid=\"").unwrap() + 6;
+    s[i..i + s[i..].find('"').unwrap()].to_string()
+}
