@@ -51,6 +51,41 @@ pub struct Corrections {
     pub h_rate_mps: f64,
 }
 
+/// Below this |θ|² the rotation-vector exponential and logarithm use their
+/// Taylor series: for |θ| < 1e-3 the first omitted terms (θ⁶/46080 and
+/// 5θ⁶/112·…) are below 1e-22, far under the rounding of the exact forms,
+/// and the series avoid a sin/cos or atan2 per call in the hot loop.
+const SERIES_THETA2: f64 = 1e-6;
+
+/// q(θ): the unit quaternion of rotation vector θ.
+#[inline]
+pub fn quat_exp(v: &Vector3<f64>) -> UnitQuaternion<f64> {
+    let t2 = v.norm_squared();
+    if t2 < SERIES_THETA2 {
+        // cos(θ/2) = 1 − θ²/8 + θ⁴/384; sin(θ/2)/θ = 1/2 − θ²/48 + θ⁴/3840
+        let w = 1.0 - t2 / 8.0 + t2 * t2 / 384.0;
+        let s = 0.5 - t2 / 48.0 + t2 * t2 / 3840.0;
+        UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(w, v.x * s, v.y * s, v.z * s))
+    } else {
+        UnitQuaternion::from_scaled_axis(*v)
+    }
+}
+
+/// The rotation vector of a unit quaternion (shortest rotation).
+#[inline]
+pub fn quat_log(q: &UnitQuaternion<f64>) -> Vector3<f64> {
+    let c = q.as_ref().coords; // (i, j, k, w)
+    let (u, w) = if c.w >= 0.0 { (Vector3::new(c.x, c.y, c.z), c.w) } else { (Vector3::new(-c.x, -c.y, -c.z), -c.w) };
+    let u2 = u.norm_squared();
+    if u2 < SERIES_THETA2 {
+        // θ = 2 asin|u|: θ/|u| = 2(1 + |u|²/6 + 3|u|⁴/40)
+        u * (2.0 * (1.0 + u2 / 6.0 + 0.075 * u2 * u2))
+    } else {
+        let n = u2.sqrt();
+        u * (2.0 * n.atan2(w) / n)
+    }
+}
+
 /// (I + [a×])⁻¹ b in closed form.
 #[inline]
 fn solve_i_plus_skew(a: &Vector3<f64>, b: &Vector3<f64>) -> Vector3<f64> {
@@ -87,7 +122,7 @@ pub fn update(k: &mut Kinematics, prev: &mut Increments, dtheta: &Vector3<f64>, 
     let v_new = k.v_eb_n + dv_sf_n + (a + corr.accel_n) * dt_s;
     integrate_position(k, &e, &v_new, corr.h_rate_mps, dt_s);
     let phi = dtheta + prev.dtheta_rad.cross(dtheta) / 12.0;
-    let q = UnitQuaternion::from_scaled_axis(-w_in * dt_s) * k.q_s_n * UnitQuaternion::from_scaled_axis(phi);
+    let q = quat_exp(&(-w_in * dt_s)) * k.q_s_n * quat_exp(&phi);
     k.q_s_n = UnitQuaternion::new_normalize(q.into_inner());
     prev.dtheta_rad = *dtheta;
     prev.dv_mps = *dv;
@@ -106,8 +141,8 @@ pub fn invert(
 ) -> (Vector3<f64>, Vector3<f64>) {
     let (e, w_in, a) = tick_terms(k);
     // q(φ) = q_s^n(k−1)⁻¹ ⊗ q(ω_in Δt) ⊗ q_s^n(k)
-    let q_phi = k.q_s_n.inverse() * UnitQuaternion::from_scaled_axis(w_in * dt_s) * q_new;
-    let phi = q_phi.scaled_axis();
+    let q_phi = k.q_s_n.inverse() * quat_exp(&(w_in * dt_s)) * q_new;
+    let phi = quat_log(&q_phi);
     // (I + [Δθ_{k−1}×]/12) Δθ = φ
     let dtheta = solve_i_plus_skew(&(prev.dtheta_rad / 12.0), &phi);
     // (I − ½[ω_in×]Δt) C Δv_sf^s = v_k − v − aΔt
@@ -128,6 +163,18 @@ pub fn invert(
 mod tests {
     use super::*;
     use crate::attitude::{q_b_n_from_euler, Euler};
+
+    #[test]
+    fn series_exp_and_log_match_the_exact_forms() {
+        for v in [Vector3::new(1e-4, -3e-4, 2e-4), Vector3::new(9e-4, 1e-5, -2e-5), Vector3::new(0.3, -0.2, 0.1)] {
+            let exact = UnitQuaternion::from_scaled_axis(v);
+            assert!(quat_exp(&v).angle_to(&exact) < 1e-16);
+            assert!((quat_log(&exact) - v).norm() < 1e-18 + 1e-15 * v.norm());
+            // The other hemisphere of the double cover gives the same rotation vector.
+            let neg = UnitQuaternion::new_unchecked(-exact.into_inner());
+            assert!((quat_log(&neg) - v).norm() < 1e-15 * v.norm());
+        }
+    }
 
     #[test]
     fn closed_form_inverse_is_exact() {

@@ -63,6 +63,8 @@ pub struct Simulator {
     // Turntable and IMU.
     turntable: Turntable,
     gimbals: GimbalAngles,
+    /// C_s^b of `gimbals`.
+    q_s_b: UnitQuaternion<f64>,
     imu: ImuErrors,
     // INS.
     ins: Kinematics,
@@ -93,7 +95,8 @@ impl Simulator {
         let imu = ImuErrors::new(&cfg.gyro, &cfg.accel, dt_s, cfg.seed)?;
         let truth_att = TruthState::from_sample(initial);
         let gimbals = turntable.angles(0.0);
-        let q_s_n = truth_att.q_b_n * q_s_b_from_gimbals(gimbals.inner_rad, gimbals.outer_rad);
+        let q_s_b = q_s_b_from_gimbals(gimbals.inner_rad, gimbals.outer_rad);
+        let q_s_n = truth_att.q_b_n * q_s_b;
         let truth = Kinematics {
             lat_rad: initial.lat_rad,
             lon_rad: initial.lon_rad,
@@ -127,6 +130,7 @@ impl Simulator {
             tracking_error_m: 0.0,
             turntable,
             gimbals,
+            q_s_b,
             imu,
             ins,
             ins_prev: Increments::default(),
@@ -255,7 +259,11 @@ impl Simulator {
         let (v, euler, rates) = seg.eval(self.t0_s + t_rel);
         let q_b_n = q_b_n_from_euler(&euler);
         let g = self.turntable.angles(t_rel);
-        let q_s_n = q_b_n * q_s_b_from_gimbals(g.inner_rad, g.outer_rad);
+        if g.inner_rad != self.gimbals.inner_rad || g.outer_rad != self.gimbals.outer_rad {
+            // Most ticks are in a dwell: C_s^b changes only while a gimbal turns.
+            self.q_s_b = q_s_b_from_gimbals(g.inner_rad, g.outer_rad);
+        }
+        let q_s_n = q_b_n * self.q_s_b;
         // Damping references come from the truth at k−1, like the mechanization's terms.
         let corr = self.corrections();
         let (dtheta, dv) = invert(&mut self.truth, &mut self.truth_prev, &v, &q_s_n, self.dt_s);

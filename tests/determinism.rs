@@ -12,7 +12,7 @@ fn noisy_config(seed: u64) -> SimConfig {
     c.gyro.gm_sigma_deg_per_h = 0.002; // exercise every random stream
     c.damping.log.noise_mps = 0.01;
     c.reset.method = drins::reset::ResetMethod::Tpr;
-    c.reset.fix_times_h = vec![0.25, 0.45];
+    c.reset.fix_times_h = vec![0.05, 0.48]; // Δ = 0.43 h: |sin ΩΔ| = 0.11
     c.reset.fix_noise_m = 3.0;
     c
 }

@@ -155,6 +155,13 @@ pub struct Segment {
     heading: Hermite,
     /// The target sample (kept for the tracking error).
     pub target: TruthSample,
+    /// sin, cos of the start latitude and the radii there: the velocity is
+    /// mapped from the Hermite slopes with sin/cos expanded to first order in
+    /// the latitude change (≤ 1e-5 rad over a step; the omitted Δ²/2 ≈ 1e-11
+    /// is below anything sensed) and the radii held (relative change
+    /// e²·sinL·cosL·Δ ≈ 1e-8). The mapping only has to be smooth: the
+    /// position is integrated from the velocity it gives.
+    lat0: [f64; 5],
 }
 
 /// d(lat)/dt, d(lon)/dt (rad/s) of a ground velocity at a point.
@@ -200,6 +207,11 @@ impl Segment {
             pitch: Hermite::new(ends[1].0, r0[1], ends[1].1, rate1[1], t_span),
             heading: Hermite::new(ends[2].0, r0[2], ends[2].1, rate1[2], t_span),
             target: *target,
+            lat0: {
+                let (s, c) = state.lat_rad.sin_cos();
+                let (rm, rn) = radii(s);
+                [state.lat_rad, s, c, rm, rn]
+            },
         })
     }
 
@@ -211,8 +223,8 @@ impl Segment {
         let (lat, dlat) = self.lat.value_slope(tau);
         let (_, dlon) = self.lon.value_slope(tau);
         let (h, dh) = self.h.value_slope(tau);
-        let (s, c) = lat.sin_cos();
-        let (rm, rn) = radii(s);
+        let [lat0, s0, c0, rm, rn] = self.lat0;
+        let c = c0 - s0 * (lat - lat0);
         let v = Vector3::new(dlon * (rn + h) * c, dlat * (rm + h), dh);
         let (roll, droll) = self.roll.value_slope(tau);
         let (pitch, dpitch) = self.pitch.value_slope(tau);
