@@ -48,3 +48,18 @@ fn model_structure_lists_every_output_once_in_order() {
     let pos: Vec<usize> = order.iter().map(|e| xml.find(e).unwrap_or_else(|| panic!("{e} missing"))).collect();
     assert!(pos.windows(2).all(|w| w[0] < w[1]));
 }
+
+#[test]
+fn readme_variable_table_is_up_to_date() {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("README.md");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let (begin, end) = ("<!-- BEGIN VARIABLES -->\n", "<!-- END VARIABLES -->");
+    let i = text.find(begin).expect("BEGIN marker") + begin.len();
+    let j = text.find(end).expect("END marker");
+    let table = drins_fmu::xml::table_markup(false);
+    if std::env::var_os("UPDATE_MODEL_DESCRIPTION").is_some() {
+        std::fs::write(&path, format!("{}{table}{}", &text[..i], &text[j..])).unwrap();
+        return;
+    }
+    assert!(text[i..j] == table, "fmu/README.md variable table is stale; run UPDATE_MODEL_DESCRIPTION=1 cargo test -p drins-fmu --test model_description");
+}
