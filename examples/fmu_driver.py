@@ -402,7 +402,25 @@ def cosimulate(model, configs, t_end, step=1.0, record_every=60.0, fmu_path=None
                   max_tracking_error=max_track, fixes=fixes)
 
 
+def load_csv(paths: dict) -> Result:
+    """Rebuild a Result (no timing) from CSVs written by Result.write_csv: {name: path}."""
+    runs, truth, t = {}, None, None
+    for name, p in paths.items():
+        with open(p) as fh:
+            header = fh.readline().strip().split(",")
+        data = np.loadtxt(p, delimiter=",", skiprows=1, ndmin=2)
+        cols = {h: data[:, j] for j, h in enumerate(header)}
+        t = cols["time_s"]
+        truth = {k: cols["truth." + k] for k in STATE_KEYS}
+        truth["speed"] = np.hypot(truth["v_east"], truth["v_north"])
+        runs[name] = {h: v for h, v in cols.items() if not (h.startswith("time_") or h[6:] in STATE_KEYS and h.startswith("truth."))}
+    mx = {n: float(np.max(r["truth.tracking_error_max"])) for n, r in runs.items()}
+    return Result(time=t, truth=truth, runs=runs, timing={}, steps=0, max_tracking_error=mx)
+
+
 def format_timing(res: Result) -> str:
+    if not res.timing:
+        return "timing: (re-plotted from CSV)"
     t = res.timing
     n = len(res.runs)
     return ("wall %.1f s: model %.1f s, FMU calls %.1f s (%d instance(s) x %d steps, %.0f us per "
@@ -442,7 +460,8 @@ def summary(res: Result, t1_h: float, t2_h: float, windows):
         j = after[0] if after.size else len(th) - 1
         row["phi_U just after t2 [arcmin]"] = float(r["error.phi_up"][j])
         row["RMS phi_U after t2 [arcmin]"] = float(np.sqrt(np.mean(r["error.phi_up"][after] ** 2))) if after.size else float("nan")
-        row["phi_U just before t2 [arcmin]"] = float(r["error.phi_up"][max(0, (after[0] if after.size else len(th)) - 1)])
+        before = np.flatnonzero(th < t2_h - 1e-6)
+        row["phi_U just before t2 [arcmin]"] = float(r["error.phi_up"][before[-1]]) if before.size else float("nan")
         row["TPR estimate [arcmin]"] = float(r["tpr.azimuth_estimate"][-1])
         for label, a, b in windows:
             mx, rms = window_stats(res, name, a, b)
@@ -522,8 +541,24 @@ def make_plots(res: Result, out_dir, prefix, t1_h, t2_h, tail_from_h, title, sta
         vlines(ax)
         ax.grid(True, alpha=0.3)
     axs[0].legend(fontsize=8)
-    axs[0].set_title(title + ": level errors (damped)")
+    axs[0].set_title(title + ": vehicle pitch/roll errors (INS - truth, incl. encoder noise)")
     save(fig, "pitch_roll_error")
+
+    # Fig 11 (as in the paper): level errors phi_E, phi_N of the damped system
+    fig, axs = plt.subplots(2, 1, figsize=(8, 5.5), sharex=True)
+    for name in res.runs:
+        r = res.runs[name]
+        axs[0].plot(th, r["error.phi_east"], color=COLORS.get(name), lw=0.8, label=LABELS.get(name, name))
+        axs[1].plot(th, r["error.phi_north"], color=COLORS.get(name), lw=0.8, label=LABELS.get(name, name))
+    axs[0].set_ylabel("phi_E [arcmin]")
+    axs[1].set_ylabel("phi_N [arcmin]")
+    axs[1].set_xlabel("time [h]")
+    for ax in axs:
+        vlines(ax)
+        ax.grid(True, alpha=0.3)
+    axs[0].legend(fontsize=8)
+    axs[0].set_title(title + ": level attitude errors (damped)")
+    save(fig, "level_error")
 
     # Fig 12: azimuth error
     fig, ax = plt.subplots(figsize=(8, 4))

@@ -31,7 +31,7 @@ import numpy as np
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent))
 
-from fmu_driver import (METHODS, cosimulate, default_fmu_path, format_timing, gps_fixes,  # noqa: E402
+from fmu_driver import (METHODS, cosimulate, load_csv, default_fmu_path, format_timing, gps_fixes,  # noqa: E402
                         make_plots, markdown_table, summary)
 from models import Ship  # noqa: E402
 
@@ -65,6 +65,8 @@ def main(argv=None, callbacks=None):
     ap.add_argument("--record-every", type=float, default=60.0, help="record interval, s")
     ap.add_argument("--fmu", type=Path, default=default_fmu_path())
     ap.add_argument("--no-progress", action="store_true")
+    ap.add_argument("--replot", action="store_true",
+                    help="no simulation: rebuild plots and summary from the CSVs in --out")
     a = ap.parse_args(argv)
     hours = a.hours
     t1, t2 = fix_times(hours)
@@ -76,11 +78,20 @@ def main(argv=None, callbacks=None):
     print("Ship: %.4g h, external fixes at %.4g h and %.4g h, log ref x(1+%.3g) + current %s m/s, seed %d"
           % (hours, t1, t2, LOG_SCALE, CURRENT, a.seed))
     configs = {m: params(m, a.seed) for m in ("tpr", "conventional")}
-    res = cosimulate(model, configs, t_end, step=a.step, record_every=a.record_every, fmu_path=a.fmu,
-                     fixes=fixes, reference=log_reference, progress=not a.no_progress, callbacks=callbacks, desc="ship")
+    if a.replot:
+        res = load_csv({m: a.out / ("ship_%s.csv" % m) for m in configs})
+        tj = a.out / "timing.json"
+        if tj.exists():  # keep the timing of the run that wrote the CSVs
+            res.timing = {k: v for k, v in json.loads(tj.read_text()).items() if k not in ("hours", "max_tracking_error_m")}
+            res.steps = int(round(t_end / a.step))
+    else:
+        res = cosimulate(model, configs, t_end, step=a.step, record_every=a.record_every, fmu_path=a.fmu,
+                         fixes=fixes, reference=log_reference, progress=not a.no_progress, callbacks=callbacks, desc="ship")
     print(format_timing(res))
     a.out.mkdir(parents=True, exist_ok=True)
-    csvs = [res.write_csv(a.out / ("ship_%s.csv" % m), m) for m in res.runs]
+    csvs = [a.out / ("ship_%s.csv" % m) for m in res.runs]
+    if not a.replot:
+        csvs = [res.write_csv(p, m) for p, m in zip(csvs, res.runs)]
     windows = [("after t2", t2, hours)]
     rows = summary(res, t1, t2, windows)
     table = markdown_table(rows)
@@ -92,8 +103,9 @@ def main(argv=None, callbacks=None):
           % (hours, t1, t2, LOG_SCALE, CURRENT[0], CURRENT[1], a.seed),
           "", table, "", "Max truth.tracking_error: %.3g m. %s." % (max_track, format_timing(res)), ""]
     (a.out / "summary.md").write_text("\n".join(md))
-    (a.out / "timing.json").write_text(json.dumps({"hours": hours, **res.timing,
-                                                   "max_tracking_error_m": max_track}, indent=1))
+    if not a.replot:
+        (a.out / "timing.json").write_text(json.dumps({"hours": hours, **res.timing,
+                                                     "max_tracking_error_m": max_track}, indent=1))
     print()
     print(table)
     print()

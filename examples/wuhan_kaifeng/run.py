@@ -32,13 +32,14 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent))
 
-from fmu_driver import (METHODS, cosimulate, default_fmu_path, format_timing,  # noqa: E402
+from fmu_driver import (METHODS, cosimulate, load_csv, default_fmu_path, format_timing,  # noqa: E402
                         make_plots, markdown_table, summary)
 from models import LandVehicle  # noqa: E402
 
 FULL_H = 133.0
 PAPER_T1, PAPER_T2 = 72.0, 76.0
 TAIL_H = 51.0
+CSV = "wuhan_kaifeng"
 
 
 def fix_times(hours):
@@ -67,6 +68,8 @@ def main(argv=None, callbacks=None):
     ap.add_argument("--fmu", type=Path, default=default_fmu_path())
     ap.add_argument("--derivatives", choices=("secant", "exact", "none"), default="secant")
     ap.add_argument("--no-progress", action="store_true")
+    ap.add_argument("--replot", action="store_true",
+                    help="no simulation: rebuild plots and summary from the CSVs in --out")
     a = ap.parse_args(argv)
     hours = 2.0 if a.quick else a.hours
     t1, t2 = fix_times(hours)
@@ -78,12 +81,21 @@ def main(argv=None, callbacks=None):
     print("Wuhan -> Kaifeng: %.4g h, fixes at %.4g h and %.4g h (Delta = %.3g h), seed %d, FMU %s"
           % (hours, t1, t2, t2 - t1, a.seed, a.fmu))
     configs = {m: params(m, t1, t2, a.seed) for m in ("tpr", "conventional")}
-    res = cosimulate(model, configs, t_end, step=a.step, record_every=a.record_every, fmu_path=a.fmu,
-                     derivatives=a.derivatives, progress=not a.no_progress, callbacks=callbacks, desc="wuhan-kaifeng")
+    if a.replot:
+        res = load_csv({m: a.out / ("%s_%s.csv" % (CSV, m)) for m in configs})
+        tj = a.out / "timing.json"
+        if tj.exists():  # keep the timing of the run that wrote the CSVs
+            res.timing = {k: v for k, v in json.loads(tj.read_text()).items() if k not in ("hours", "max_tracking_error_m")}
+            res.steps = int(round(t_end / a.step))
+    else:
+        res = cosimulate(model, configs, t_end, step=a.step, record_every=a.record_every, fmu_path=a.fmu,
+                         derivatives=a.derivatives, progress=not a.no_progress, callbacks=callbacks, desc="wuhan-kaifeng")
     print(format_timing(res) + "; vehicle model construction %.1f s" % t_model)
 
     a.out.mkdir(parents=True, exist_ok=True)
-    csvs = [res.write_csv(a.out / ("wuhan_kaifeng_%s.csv" % m), m) for m in res.runs]
+    csvs = [a.out / ("%s_%s.csv" % (CSV, m)) for m in res.runs]
+    if not a.replot:
+        csvs = [res.write_csv(p, m) for p, m in zip(csvs, res.runs)]
     if hours - t2 >= TAIL_H:
         windows = [("last 51 h", hours - TAIL_H, hours), ("after t2", t2, hours)]
         tail_from = hours - TAIL_H
@@ -100,8 +112,9 @@ def main(argv=None, callbacks=None):
           "", table, "",
           "Max truth.tracking_error: %.3g m. %s." % (max_track, format_timing(res)), ""]
     (a.out / "summary.md").write_text("\n".join(md))
-    (a.out / "timing.json").write_text(json.dumps({"hours": hours, **res.timing,
-                                                   "max_tracking_error_m": max_track}, indent=1))
+    if not a.replot:
+        (a.out / "timing.json").write_text(json.dumps({"hours": hours, **res.timing,
+                                                     "max_tracking_error_m": max_track}, indent=1))
     print()
     print(table)
     print()

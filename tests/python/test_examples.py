@@ -37,7 +37,7 @@ def _load(name, path):
 wk = _load("wk_run", EX / "wuhan_kaifeng" / "run.py")
 ship_run = _load("ship_run", EX / "ship" / "run.py")
 
-PNG_SUFFIXES = ("trajectory", "pitch_roll_error", "azimuth_error", "latlon_error", "radial_error")
+PNG_SUFFIXES = ("trajectory", "pitch_roll_error", "level_error", "azimuth_error", "latlon_error", "radial_error")
 
 
 def _check_outputs(out, prefix, csv_prefix, res, hours, record_every=60.0):
