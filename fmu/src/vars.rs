@@ -247,34 +247,21 @@ fn b(x: bool) -> f64 {
     }
 }
 
+// Enumeration values are positions in the core's `ALL` lists (SYSTEM.md §3:
+// none = 0, single_axis_4 = 1, dual_axis_16 = 2; none = 0, conventional = 1,
+// tpr = 2). Only values listed in [`ENUMS`] pass `check_value`, so methods the
+// core adds later stay unreachable from the FMU until they get an item here.
 fn scheme_from(v: f64) -> Scheme {
-    match v as i32 {
-        0 => Scheme::None,
-        1 => Scheme::SingleAxis4,
-        _ => Scheme::DualAxis16,
-    }
+    Scheme::ALL.get(v as usize).copied().unwrap_or(Scheme::DualAxis16)
 }
 fn scheme_to(s: Scheme) -> f64 {
-    match s {
-        Scheme::None => 0.0,
-        Scheme::SingleAxis4 => 1.0,
-        Scheme::DualAxis16 => 2.0,
-        Scheme::Custom => 3.0,
-    }
+    Scheme::ALL.iter().position(|x| *x == s).unwrap_or(0) as f64
 }
 fn method_from(v: f64) -> ResetMethod {
-    match v as i32 {
-        1 => ResetMethod::Conventional,
-        2 => ResetMethod::Tpr,
-        _ => ResetMethod::None,
-    }
+    ResetMethod::ALL.get(v as usize).copied().unwrap_or(ResetMethod::None)
 }
 fn method_to(m: ResetMethod) -> f64 {
-    match m {
-        ResetMethod::None => 0.0,
-        ResetMethod::Conventional => 1.0,
-        ResetMethod::Tpr => 2.0,
-    }
+    ResetMethod::ALL.iter().position(|x| *x == m).unwrap_or(0) as f64
 }
 
 const NONNEG: Option<f64> = Some(0.0);
@@ -524,6 +511,16 @@ mod tests {
         let e = check_value(lat, 91.0).unwrap_err();
         assert!(e.contains("truth.latitude") && e.contains("91"), "{e}");
         assert!(check_value(lat, f64::NAN).unwrap_err().contains("NaN"));
+    }
+
+    #[test]
+    fn enumeration_items_match_the_core_order() {
+        for (name, v, _) in ENUMS[ENUM_SCHEME].items {
+            assert_eq!(Scheme::ALL[*v as usize].name(), *name);
+        }
+        for (name, v, _) in ENUMS[ENUM_RESET].items {
+            assert_eq!(ResetMethod::ALL[*v as usize].name(), *name);
+        }
     }
 
     #[test]
