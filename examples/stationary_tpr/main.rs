@@ -7,7 +7,7 @@
 //!     3e-3 deg/√h (the paper's §4.3 value) and 7e-4 deg/√h (Table 1).
 //!
 //! ```text
-//! cargo run --release --example stationary_tpr -- [--runs N] [--out DIR] [--quick] [--rate-check K]
+//! cargo run --release --example stationary_tpr -- [--runs N] [--out DIR] [--quick] [--rate-check K] [--skip-single]
 //! ```
 //!
 //! Writes into DIR (default examples/stationary_tpr/out/):
@@ -26,7 +26,10 @@ use std::io::Write as _;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
-const SCENARIO: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/stationary_tpr/scenario.toml");
+const SCENARIO: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/examples/stationary_tpr/scenario.toml"
+);
 const DEFAULT_OUT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/stationary_tpr/out");
 /// Windows after t₂ over which the maximum radial error is taken (h).
 const WINDOWS_H: [f64; 3] = [6.0, 27.0, 51.0];
@@ -45,7 +48,9 @@ const SERIES_EVERY_S: f64 = 300.0;
 const MC_RATE_HZ: f64 = 20.0;
 
 fn flag(args: &[String], name: &str) -> Option<String> {
-    args.iter().position(|a| a == name).and_then(|i| args.get(i + 1).cloned())
+    args.iter()
+        .position(|a| a == name)
+        .and_then(|i| args.get(i + 1).cloned())
 }
 
 /// The per-run metrics of one method.
@@ -81,7 +86,12 @@ fn run_metrics(s: &Scenario, mut series: Option<&mut Vec<[f64; 7]>>) -> Result<M
     let t2 = s.sim.reset.fix_times_h[1] * HOUR_S;
     let dt_out = s.run.output_interval_s;
     let every = (SERIES_EVERY_S / dt_out).round().max(1.0) as u64;
-    let mut m = Metrics { phi_up_after_t2: f64::NAN, phi_up_before_t2: f64::NAN, max_radial: [0.0; 3], estimate: f64::NAN };
+    let mut m = Metrics {
+        phi_up_after_t2: f64::NAN,
+        phi_up_before_t2: f64::NAN,
+        max_radial: [0.0; 3],
+        estimate: f64::NAN,
+    };
     let mut k = 0u64;
     let (sim, _) = run(
         s,
@@ -103,7 +113,15 @@ fn run_metrics(s: &Scenario, mut series: Option<&mut Vec<[f64; 7]>>) -> Result<M
             }
             if let Some(rows) = series.as_deref_mut() {
                 if k % every == 0 {
-                    rows.push([t / HOUR_S, e.phi_n.z / ARCMIN, e.north_m, e.east_m, e.radial_m, e.dlat_rad / ARCSEC, e.dlon_rad / ARCSEC]);
+                    rows.push([
+                        t / HOUR_S,
+                        e.phi_n.z / ARCMIN,
+                        e.north_m,
+                        e.east_m,
+                        e.radial_m,
+                        e.dlat_rad / ARCSEC,
+                        e.dlon_rad / ARCSEC,
+                    ]);
                 }
             }
             k += 1;
@@ -111,7 +129,10 @@ fn run_metrics(s: &Scenario, mut series: Option<&mut Vec<[f64; 7]>>) -> Result<M
         |_| {},
     )
     .map_err(|e| e.to_string())?;
-    m.estimate = sim.reset_state().azimuth_estimate_rad.map_or(f64::NAN, |x| x / ARCMIN);
+    m.estimate = sim
+        .reset_state()
+        .azimuth_estimate_rad
+        .map_or(f64::NAN, |x| x / ARCMIN);
     Ok(m)
 }
 
@@ -119,16 +140,36 @@ fn run_metrics(s: &Scenario, mut series: Option<&mut Vec<[f64; 7]>>) -> Result<M
 /// the side-by-side time series.
 fn single_pair(base: &Scenario, label: &str, path: &str) -> Result<(Metrics, Metrics), String> {
     let t = Instant::now();
-    eprintln!("[{label}] conventional + TPR, {} h at {} Hz ...", base.run.duration_h, base.sim.imu_rate_hz);
+    eprintln!(
+        "[{label}] conventional + TPR, {} h at {} Hz ...",
+        base.run.duration_h, base.sim.imu_rate_hz
+    );
     let (mut sc, mut st) = (Vec::new(), Vec::new());
     let (c, p) = std::thread::scope(|scope| {
-        let a = scope.spawn(|| run_metrics(&scenario_for(base, ResetMethod::Conventional, base.sim.seed), Some(&mut sc)));
-        let b = scope.spawn(|| run_metrics(&scenario_for(base, ResetMethod::Tpr, base.sim.seed), Some(&mut st)));
+        let a = scope.spawn(|| {
+            run_metrics(
+                &scenario_for(base, ResetMethod::Conventional, base.sim.seed),
+                Some(&mut sc),
+            )
+        });
+        let b = scope.spawn(|| {
+            run_metrics(
+                &scenario_for(base, ResetMethod::Tpr, base.sim.seed),
+                Some(&mut st),
+            )
+        });
         (a.join().expect("thread"), b.join().expect("thread"))
     });
     let (c, p) = (c?, p?);
     let mut w = csv::Writer::from_path(path).map_err(|e| format!("cannot write {path}: {e}"))?;
-    let cols = ["phi_up_arcmin", "north_m", "east_m", "radial_m", "lat_err_arcsec", "lon_err_arcsec"];
+    let cols = [
+        "phi_up_arcmin",
+        "north_m",
+        "east_m",
+        "radial_m",
+        "lat_err_arcsec",
+        "lon_err_arcsec",
+    ];
     let mut head = vec!["time_h".to_string()];
     for m in ["conv", "tpr"] {
         head.extend(cols.iter().map(|c| format!("{m}_{c}")));
@@ -154,20 +195,34 @@ fn single_pair(base: &Scenario, label: &str, path: &str) -> Result<(Metrics, Met
 }
 
 /// One Monte Carlo campaign: both methods for every seed (2·N runs on all cores).
-fn campaign(base: &Scenario, label: &str, seeds: &[u64]) -> Result<(Vec<Metrics>, Vec<Metrics>, f64), String> {
+fn campaign(
+    base: &Scenario,
+    label: &str,
+    seeds: &[u64],
+) -> Result<(Vec<Metrics>, Vec<Metrics>, f64), String> {
     let jobs: Vec<u64> = (0..2 * seeds.len() as u64).collect();
     let total = jobs.len();
     let done = AtomicUsize::new(0);
     let t = Instant::now();
-    eprintln!("[{label}] {} seeds × 2 methods at {MC_RATE_HZ} Hz on all cores ...", seeds.len());
+    eprintln!(
+        "[{label}] {} seeds × 2 methods at {MC_RATE_HZ} Hz on all cores ...",
+        seeds.len()
+    );
     let res = run_seeds(&jobs, 0, |j| {
         let seed = seeds[(j / 2) as usize];
-        let method = if j % 2 == 0 { ResetMethod::Conventional } else { ResetMethod::Tpr };
+        let method = if j % 2 == 0 {
+            ResetMethod::Conventional
+        } else {
+            ResetMethod::Tpr
+        };
         let r = run_metrics(&scenario_for(base, method, seed), None);
         let n = done.fetch_add(1, Ordering::Relaxed) + 1;
         if n % (total / 20).max(1) == 0 || n == total {
             let el = t.elapsed().as_secs_f64();
-            eprintln!("[{label}] {n}/{total} runs, {el:.0} s elapsed, eta {:.0} s", el / n as f64 * (total - n) as f64);
+            eprintln!(
+                "[{label}] {n}/{total} runs, {el:.0} s elapsed, eta {:.0} s",
+                el / n as f64 * (total - n) as f64
+            );
         }
         r
     });
@@ -181,7 +236,10 @@ fn campaign(base: &Scenario, label: &str, seeds: &[u64]) -> Result<(Vec<Metrics>
             tpr.push(m)
         }
     }
-    eprintln!("[{label}] {total} runs in {secs:.1} s ({:.2} s per run per core)", secs * rayon::current_num_threads() as f64 / total as f64);
+    eprintln!(
+        "[{label}] {total} runs in {secs:.1} s ({:.2} s per run per core)",
+        secs * rayon::current_num_threads() as f64 / total as f64
+    );
     Ok((conv, tpr, secs))
 }
 
@@ -194,7 +252,12 @@ fn column(ms: &[Metrics], i: usize) -> Vec<f64> {
         .collect()
 }
 
-const METRICS: [&str; 4] = ["|φ_U| after t₂ (′)", "max radial 6 h after t₂ (m)", "max radial 27 h after t₂ (m)", "max radial 51 h after t₂ (m)"];
+const METRICS: [&str; 4] = [
+    "|φ_U| after t₂ (′)",
+    "max radial 6 h after t₂ (m)",
+    "max radial 27 h after t₂ (m)",
+    "max radial 51 h after t₂ (m)",
+];
 
 /// The markdown table of one campaign.
 fn table(conv: &[Metrics], tpr: &[Metrics]) -> String {
@@ -203,11 +266,34 @@ fn table(conv: &[Metrics], tpr: &[Metrics]) -> String {
     let _ = writeln!(s, "|---|---:|---:|---:|---:|---:|---:|");
     for (i, name) in METRICS.iter().enumerate() {
         let (c, t) = (column(conv, i), column(tpr, i));
-        let (cm, c9, tm, t9) = (quantile(&c, 0.5), quantile(&c, 0.9), quantile(&t, 0.5), quantile(&t, 0.9));
-        let f = |x: f64| if i == 0 { format!("{x:.4}") } else { format!("{x:.1}") };
-        let _ = writeln!(s, "| {name} | {} | {} | {} | {} | {:.2} | {:.2} |", f(cm), f(c9), f(tm), f(t9), cm / tm, c9 / t9);
+        let (cm, c9, tm, t9) = (
+            quantile(&c, 0.5),
+            quantile(&c, 0.9),
+            quantile(&t, 0.5),
+            quantile(&t, 0.9),
+        );
+        let f = |x: f64| {
+            if i == 0 {
+                format!("{x:.4}")
+            } else {
+                format!("{x:.1}")
+            }
+        };
+        let _ = writeln!(
+            s,
+            "| {name} | {} | {} | {} | {} | {:.2} | {:.2} |",
+            f(cm),
+            f(c9),
+            f(tm),
+            f(t9),
+            cm / tm,
+            c9 / t9
+        );
     }
-    let err: Vec<f64> = tpr.iter().map(|m| (m.estimate - m.phi_up_before_t2).abs()).collect();
+    let err: Vec<f64> = tpr
+        .iter()
+        .map(|m| (m.estimate - m.phi_up_before_t2).abs())
+        .collect();
     let truth: Vec<f64> = tpr.iter().map(|m| m.phi_up_before_t2.abs()).collect();
     let _ = writeln!(
         s,
@@ -230,13 +316,18 @@ fn main() {
 fn real_main() -> Result<(), String> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     if args.iter().any(|a| a == "--help" || a == "-h") {
-        eprintln!("usage: stationary_tpr [--runs N] [--out DIR] [--quick] [--rate-check K]");
+        eprintln!("usage: stationary_tpr [--runs N] [--out DIR] [--quick] [--rate-check K] [--skip-single]");
         return Ok(());
     }
     let quick = args.iter().any(|a| a == "--quick");
-    let runs: u64 = flag(&args, "--runs").map(|s| s.parse().map_err(|e| format!("--runs: {e}"))).transpose()?.unwrap_or(if quick { 8 } else { 200 });
-    let rate_check: u64 =
-        flag(&args, "--rate-check").map(|s| s.parse().map_err(|e| format!("--rate-check: {e}"))).transpose()?.unwrap_or(if quick { 0 } else { 8 });
+    let runs: u64 = flag(&args, "--runs")
+        .map(|s| s.parse().map_err(|e| format!("--runs: {e}")))
+        .transpose()?
+        .unwrap_or(if quick { 8 } else { 200 });
+    let rate_check: u64 = flag(&args, "--rate-check")
+        .map(|s| s.parse().map_err(|e| format!("--rate-check: {e}")))
+        .transpose()?
+        .unwrap_or(if quick { 0 } else { 8 });
     let out = flag(&args, "--out").unwrap_or_else(|| DEFAULT_OUT.into());
     std::fs::create_dir_all(&out).map_err(|e| format!("cannot create {out}: {e}"))?;
     let base = Scenario::from_path(SCENARIO).map_err(|e| e.to_string())?;
@@ -254,31 +345,47 @@ fn real_main() -> Result<(), String> {
     if quick {
         single.sim.imu_rate_hz = MC_RATE_HZ;
     }
-    let (nc, nt) = single_pair(&noise_free(single.clone()), "noise-free", &format!("{out}/timeseries_noise_free.csv"))?;
-    let (sc, st) = single_pair(&single, "seed 1", &format!("{out}/timeseries_seed1.csv"))?;
-    let _ = writeln!(md, "## Single runs ({} Hz)\n", single.sim.imu_rate_hz);
-    let _ = writeln!(md, "| run | method | \\|φ_U\\| after t₂ (′) | max radial 6 h (m) | 27 h (m) | 51 h (m) | TPR estimate (′) | true φ_U(t₂⁻) (′) |");
-    let _ = writeln!(md, "|---|---|---:|---:|---:|---:|---:|---:|");
-    for (run_name, c, t) in [("noise-free", &nc, &nt), ("seed 1, ARW 3e-3", &sc, &st)] {
-        for (name, m) in [("conventional", c), ("TPR", t)] {
-            let _ = writeln!(
-                md,
-                "| {run_name} | {name} | {:.4} | {:.1} | {:.1} | {:.1} | {} | {:.4} |",
-                m.phi_up_after_t2,
-                m.max_radial[0],
-                m.max_radial[1],
-                m.max_radial[2],
-                if m.estimate.is_nan() { "—".to_string() } else { format!("{:.4}", m.estimate) },
-                m.phi_up_before_t2
-            );
+    let skip_single = args.iter().any(|a| a == "--skip-single");
+    let path = format!("{out}/results.md");
+    let write_md =
+        |md: &str| std::fs::write(&path, md).map_err(|e| format!("cannot write {path}: {e}"));
+    if !skip_single {
+        let (nc, nt) = single_pair(
+            &noise_free(single.clone()),
+            "noise-free",
+            &format!("{out}/timeseries_noise_free.csv"),
+        )?;
+        let (sc, st) = single_pair(&single, "seed 1", &format!("{out}/timeseries_seed1.csv"))?;
+        let _ = writeln!(md, "## Single runs ({} Hz)\n", single.sim.imu_rate_hz);
+        let _ = writeln!(md, "| run | method | \\|φ_U\\| after t₂ (′) | max radial 6 h (m) | 27 h (m) | 51 h (m) | TPR estimate (′) | true φ_U(t₂⁻) (′) |");
+        let _ = writeln!(md, "|---|---|---:|---:|---:|---:|---:|---:|");
+        for (run_name, c, t) in [("noise-free", &nc, &nt), ("seed 1, ARW 3e-3", &sc, &st)] {
+            for (name, m) in [("conventional", c), ("TPR", t)] {
+                let _ = writeln!(
+                    md,
+                    "| {run_name} | {name} | {:.4} | {:.1} | {:.1} | {:.1} | {} | {:.4} |",
+                    m.phi_up_after_t2,
+                    m.max_radial[0],
+                    m.max_radial[1],
+                    m.max_radial[2],
+                    if m.estimate.is_nan() {
+                        "—".to_string()
+                    } else {
+                        format!("{:.4}", m.estimate)
+                    },
+                    m.phi_up_before_t2
+                );
+            }
         }
+        write_md(&md)?;
     }
 
     // (c) Monte Carlo at 20 Hz.
     let mut mc = base.clone();
     mc.sim.imu_rate_hz = MC_RATE_HZ;
     let seeds: Vec<u64> = (1..=runs).collect();
-    let mut w = csv::Writer::from_path(format!("{out}/montecarlo_runs.csv")).map_err(|e| e.to_string())?;
+    let mut w =
+        csv::Writer::from_path(format!("{out}/montecarlo_runs.csv")).map_err(|e| e.to_string())?;
     w.write_record([
         "gyro_arw_deg_per_sqrt_h",
         "method",
@@ -322,7 +429,14 @@ fn real_main() -> Result<(), String> {
             s.sim.turntable.encoder_noise_arcsec
         );
         md.push_str(&table(&conv, &tpr));
-        let _ = writeln!(md, "\nCampaign wall time: {secs:.1} s for {} runs on {} threads.", 2 * seeds.len(), rayon::current_num_threads());
+        let _ = writeln!(
+            md,
+            "\nCampaign wall time: {secs:.1} s for {} runs on {} threads.",
+            2 * seeds.len(),
+            rayon::current_num_threads()
+        );
+        w.flush().map_err(|e| e.to_string())?;
+        write_md(&md)?;
     }
     w.flush().map_err(|e| e.to_string())?;
 
@@ -330,9 +444,19 @@ fn real_main() -> Result<(), String> {
     if rate_check > 0 {
         let mut rc = String::new();
         let _ = writeln!(rc, "\n## IMU rate check: 20 Hz vs 50 Hz\n");
-        let mut wr = csv::Writer::from_path(format!("{out}/rate_check.csv")).map_err(|e| e.to_string())?;
-        wr.write_record(["case", "method", "rate_hz", "phi_up_after_t2_arcmin", "max_radial_6h_m", "max_radial_27h_m", "max_radial_51h_m", "tpr_estimate_arcmin"])
-            .map_err(|e| e.to_string())?;
+        let mut wr =
+            csv::Writer::from_path(format!("{out}/rate_check.csv")).map_err(|e| e.to_string())?;
+        wr.write_record([
+            "case",
+            "method",
+            "rate_hz",
+            "phi_up_after_t2_arcmin",
+            "max_radial_6h_m",
+            "max_radial_27h_m",
+            "max_radial_51h_m",
+            "tpr_estimate_arcmin",
+        ])
+        .map_err(|e| e.to_string())?;
         let _ = writeln!(rc, "| case | method | rate (Hz) | \\|φ_U\\| after t₂ (′) | max radial 6 h (m) | 27 h (m) | 51 h (m) |");
         let _ = writeln!(rc, "|---|---|---:|---:|---:|---:|---:|");
         let check_seeds: Vec<u64> = (1..=rate_check).collect();
@@ -341,7 +465,9 @@ fn real_main() -> Result<(), String> {
             s.sim.imu_rate_hz = rate;
             let nf = noise_free(s.clone());
             let jobs = [ResetMethod::Conventional, ResetMethod::Tpr];
-            let nfm = run_seeds(&[0, 1], 0, |j| run_metrics(&scenario_for(&nf, jobs[j as usize], 1), None));
+            let nfm = run_seeds(&[0, 1], 0, |j| {
+                run_metrics(&scenario_for(&nf, jobs[j as usize], 1), None)
+            });
             let (conv, tpr, _) = campaign(&s, &format!("rate check {rate} Hz"), &check_seeds)?;
             for (name, m) in [("conventional", &nfm[0]), ("tpr", &nfm[1])] {
                 let m = m.as_ref().map_err(|e| e.clone())?;
@@ -350,29 +476,58 @@ fn real_main() -> Result<(), String> {
                     "| noise-free | {name} | {rate} | {:.5} | {:.2} | {:.2} | {:.2} |",
                     m.phi_up_after_t2, m.max_radial[0], m.max_radial[1], m.max_radial[2]
                 );
-                wr.write_record(["noise_free".into(), name.into(), format!("{rate}"), format!("{:.6}", m.phi_up_after_t2), format!("{:.4}", m.max_radial[0]), format!("{:.4}", m.max_radial[1]), format!("{:.4}", m.max_radial[2]), format!("{:.6}", m.estimate)])
-                    .map_err(|e| e.to_string())?;
+                wr.write_record([
+                    "noise_free".into(),
+                    name.into(),
+                    format!("{rate}"),
+                    format!("{:.6}", m.phi_up_after_t2),
+                    format!("{:.4}", m.max_radial[0]),
+                    format!("{:.4}", m.max_radial[1]),
+                    format!("{:.4}", m.max_radial[2]),
+                    format!("{:.6}", m.estimate),
+                ])
+                .map_err(|e| e.to_string())?;
             }
             for (name, ms) in [("conventional", &conv), ("tpr", &tpr)] {
                 for (q, qn) in [(0.5, "median"), (0.9, "P90")] {
                     let v: Vec<f64> = (0..4).map(|i| quantile(&column(ms, i), q)).collect();
-                    let _ = writeln!(rc, "| {} seeds, {qn} | {name} | {rate} | {:.4} | {:.1} | {:.1} | {:.1} |", check_seeds.len(), v[0], v[1], v[2], v[3]);
-                    wr.write_record([format!("seeds_1_{}_{qn}", check_seeds.len()), name.into(), format!("{rate}"), format!("{:.6}", v[0]), format!("{:.4}", v[1]), format!("{:.4}", v[2]), format!("{:.4}", v[3]), String::new()])
-                        .map_err(|e| e.to_string())?;
+                    let _ = writeln!(
+                        rc,
+                        "| {} seeds, {qn} | {name} | {rate} | {:.4} | {:.1} | {:.1} | {:.1} |",
+                        check_seeds.len(),
+                        v[0],
+                        v[1],
+                        v[2],
+                        v[3]
+                    );
+                    wr.write_record([
+                        format!("seeds_1_{}_{qn}", check_seeds.len()),
+                        name.into(),
+                        format!("{rate}"),
+                        format!("{:.6}", v[0]),
+                        format!("{:.4}", v[1]),
+                        format!("{:.4}", v[2]),
+                        format!("{:.4}", v[3]),
+                        String::new(),
+                    ])
+                    .map_err(|e| e.to_string())?;
                 }
             }
         }
         wr.flush().map_err(|e| e.to_string())?;
         md.push_str(&rc);
     }
-    let _ = writeln!(md, "\nTotal wall time {:.0} s.", t_all.elapsed().as_secs_f64());
+    let _ = writeln!(
+        md,
+        "\nTotal wall time {:.0} s.",
+        t_all.elapsed().as_secs_f64()
+    );
     for (arw, secs) in &timings {
         eprintln!("campaign ARW {arw}: {secs:.1} s");
     }
     print!("{md}");
     std::io::stdout().flush().ok();
-    let path = format!("{out}/results.md");
-    std::fs::write(&path, &md).map_err(|e| format!("cannot write {path}: {e}"))?;
+    write_md(&md)?;
     eprintln!("wrote {out}/ (results.md, timeseries_*.csv, montecarlo_runs.csv)");
     Ok(())
 }
