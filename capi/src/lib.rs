@@ -312,6 +312,14 @@ fn finite(field: &str, v: f64) -> Result<f64, Fail> {
     }
 }
 
+/// A step length must be finite and >= 0.
+fn step_length(seconds: f64) -> Result<f64, Fail> {
+    if finite("seconds", seconds)? < 0.0 {
+        return Err(Fail::new(drins_status::DRINS_INVALID_ARGUMENT, format!("invalid argument `seconds`: must be >= 0, got {seconds}")));
+    }
+    Ok(seconds)
+}
+
 /// Reads the scenario: NULL = all defaults.
 ///
 /// # Safety
@@ -335,7 +343,7 @@ fn sample_from_c(s: &drins_truth_sample) -> TruthSample {
         h_m: s.height_m,
         v_eb_n: [s.v_east_mps, s.v_north_mps, s.v_up_mps],
         euler: Euler { roll_rad: s.roll_deg * DEG, pitch_rad: s.pitch_deg * DEG, heading_rad: s.heading_deg * DEG },
-        euler_rate_rad_s: (s.has_rates != 0).then(|| [s.roll_rate_deg_s * DEG, s.pitch_rate_deg_s * DEG, s.heading_rate_deg_s * DEG]),
+        euler_rate_rad_s: (s.has_rates != 0).then_some([s.roll_rate_deg_s * DEG, s.pitch_rate_deg_s * DEG, s.heading_rate_deg_s * DEG]),
     }
 }
 
@@ -530,9 +538,7 @@ pub unsafe extern "C" fn drins_sim_step(sim: *mut drins_sim, seconds: f64) -> dr
     // SAFETY: forwarded caller guarantees.
     unsafe {
         with_sim(sim, |h| {
-            if !(finite("seconds", seconds)? >= 0.0) {
-                return Err(Fail::new(drins_status::DRINS_INVALID_ARGUMENT, format!("invalid argument `seconds`: must be >= 0, got {seconds}")));
-            }
+            step_length(seconds)?;
             Ok(h.sim.run_until(h.sim.time_s() + seconds)?)
         })
     }
@@ -564,9 +570,7 @@ pub unsafe extern "C" fn drins_sim_step_source(sim: *mut drins_sim, seconds: f64
     // SAFETY: forwarded caller guarantees.
     unsafe {
         with_sim(sim, |h| {
-            if !(finite("seconds", seconds)? >= 0.0) {
-                return Err(Fail::new(drins_status::DRINS_INVALID_ARGUMENT, format!("invalid argument `seconds`: must be >= 0, got {seconds}")));
-            }
+            step_length(seconds)?;
             let comm = h.scenario.run.comm_step_s;
             // Half a tick: a comm point this close to the end belongs to this step.
             let snap = 0.5 * h.sim.dt_s();
