@@ -32,14 +32,68 @@ pub fn rot_z(a: f64) -> UnitQuaternion<f64> {
     UnitQuaternion::from_axis_angle(&Vector3::z_axis(), a)
 }
 
+/// Spacing of the anchors of [`sin_cos`] (rad): 2⁻⁷, so k·h is exact.
+const ANCHOR_SCALE: f64 = 128.0;
+/// Entries of the per-thread anchor memo (a power of two).
+const MEMO_SIZE: usize = 64;
+
+#[derive(Clone, Copy)]
+struct Anchor {
+    k: i64,
+    s: f64,
+    c: f64,
+}
+
+thread_local! {
+    /// Per-thread memo of exact sin/cos at the anchors k·2⁻⁷. It only caches
+    /// values of a pure function, so results never depend on its contents.
+    static ANCHORS: [std::cell::Cell<Anchor>; MEMO_SIZE] =
+        const { [const { std::cell::Cell::new(Anchor { k: i64::MIN, s: 0.0, c: 1.0 }) }; MEMO_SIZE] };
+}
+
+/// (sin a, cos a) for the hot loop, without a libm call on most calls.
+///
+/// a = k·h + δ with h = 2⁻⁷ and k = trunc(a/h), so |δ| < 2⁻⁷ and δ is exact.
+/// sin/cos of the anchor k·h come from `f64::sin_cos` (memoized per thread),
+/// those of δ from their Taylor series through δ⁷ and δ⁸: the first omitted
+/// terms are δ⁹/9! < 3e-25 and δ¹⁰/10! < 3e-28, so the result is the exact
+/// value up to the rounding of a few operations (≤ 2 ulp, checked by a test
+/// against `f64::sin_cos`). It is a pure function of `a`: the memo never
+/// changes a result, so runs stay bit-identical across threads and restarts.
+/// Arguments with |a| ≥ 1e6 and non-finite ones go to `f64::sin_cos`.
+#[inline]
+pub fn sin_cos(a: f64) -> (f64, f64) {
+    if !(a.abs() < 1.0e6) {
+        return a.sin_cos();
+    }
+    // SAFETY: |a·128| < 1.3e8 is finite and well inside the range of i64.
+    let k: i64 = unsafe { (a * ANCHOR_SCALE).to_int_unchecked() };
+    let d = a - k as f64 * (1.0 / ANCHOR_SCALE);
+    let (s0, c0) = ANCHORS.with(|m| {
+        let cell = &m[(k as usize) & (MEMO_SIZE - 1)];
+        let e = cell.get();
+        if e.k == k {
+            (e.s, e.c)
+        } else {
+            let (s, c) = (k as f64 * (1.0 / ANCHOR_SCALE)).sin_cos();
+            cell.set(Anchor { k, s, c });
+            (s, c)
+        }
+    });
+    let d2 = d * d;
+    let sd = d + d * d2 * (-1.0 / 6.0 + d2 * (1.0 / 120.0 + d2 * (-1.0 / 5040.0)));
+    let cd = 1.0 + d2 * (-0.5 + d2 * (1.0 / 24.0 + d2 * (-1.0 / 720.0 + d2 * (1.0 / 40320.0))));
+    (s0 * cd + c0 * sd, c0 * cd - s0 * sd)
+}
+
 /// C_b^n from Euler angles: R_z(−ψ) R_x(θ) R_y(γ), as a quaternion.
 #[inline]
 pub fn q_b_n_from_euler(e: &Euler) -> UnitQuaternion<f64> {
     // Closed-form product of the three half-angle quaternions (faster than
     // three generic multiplications; identical to rot_z(−ψ)*rot_x(θ)*rot_y(γ)).
-    let (sz, cz) = (-0.5 * e.heading_rad).sin_cos();
-    let (sx, cx) = (0.5 * e.pitch_rad).sin_cos();
-    let (sy, cy) = (0.5 * e.roll_rad).sin_cos();
+    let (sz, cz) = sin_cos(-0.5 * e.heading_rad);
+    let (sx, cx) = sin_cos(0.5 * e.pitch_rad);
+    let (sy, cy) = sin_cos(0.5 * e.roll_rad);
     // qz*qx = (cz cx, cz sx, sz sx, sz cx) in (w, i, j, k)
     let (w1, x1, y1, z1) = (cz * cx, cz * sx, sz * sx, sz * cx);
     // (w1 + x1 i + y1 j + z1 k) * (cy + sy j)
@@ -75,8 +129,8 @@ pub fn euler_from_c_b_n(c: &Matrix3<f64>) -> Euler {
 /// about z_s, outer = roll gimbal about the vehicle forward axis y_b).
 #[inline]
 pub fn q_s_b_from_gimbals(inner_rad: f64, outer_rad: f64) -> UnitQuaternion<f64> {
-    let (sy, cy) = (0.5 * outer_rad).sin_cos();
-    let (sz, cz) = (0.5 * inner_rad).sin_cos();
+    let (sy, cy) = sin_cos(0.5 * outer_rad);
+    let (sz, cz) = sin_cos(0.5 * inner_rad);
     // (cy + sy j)(cz + sz k) = cy cz + cy sz k + sy cz j + sy sz (j k = i)
     UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(cy * cz, sy * sz, sy * cz, cy * sz))
 }
@@ -125,6 +179,38 @@ mod tests {
         // Roll positive → right side down.
         let q = q_b_n_from_euler(&Euler { roll_rad: 0.1, pitch_rad: 0.0, heading_rad: 0.0 });
         assert!((q * Vector3::x()).z < 0.0);
+    }
+
+    #[test]
+    fn memo_sin_cos_matches_libm_to_two_ulp() {
+        // Dense sweep over several anchors, anchor edges, signs, large unwrapped
+        // headings and tiny angles; relative error vs f64::sin_cos ≤ 2 ulp
+        // (absolute 4.5e-16 near zeros of sin/cos).
+        let mut worst: f64 = 0.0;
+        let mut check = |a: f64| {
+            let (s, c) = sin_cos(a);
+            let (s1, c1) = a.sin_cos();
+            for (x, y) in [(s, s1), (c, c1)] {
+                let err = (x - y).abs() / y.abs().max(0.5);
+                worst = worst.max(err);
+            }
+            // Pure function: a second call (memo hit) gives the same bits.
+            assert_eq!(sin_cos(a), (s, c));
+        };
+        for i in -200_000..200_000 {
+            check(i as f64 * 1.37e-4 + 1e-9);
+        }
+        for k in -300..300 {
+            let edge = k as f64 / 128.0;
+            for d in [0.0, 1e-300, 1e-17, -1e-17, 1e-12, 7.8e-3, -7.8e-3] {
+                check(edge + d);
+            }
+        }
+        for a in [1e-20, -3e-9, 12345.678, -98765.4321, 999_999.0, 2.0e6, 1e300] {
+            check(a);
+        }
+        assert!(worst < 2.0 * f64::EPSILON, "worst relative error {worst:e}");
+        assert!(sin_cos(f64::NAN).0.is_nan() && sin_cos(f64::INFINITY).1.is_nan());
     }
 
     #[test]

@@ -21,7 +21,9 @@ const M_RATIO: f64 = 0.003_449_786_506_84;
 /// Earth quantities evaluated once at a point (latitude, height) and a velocity.
 ///
 /// Everything the mechanization needs from the Earth model in one tick is
-/// computed here once, so the hot loop calls `sin`/`cos` of latitude once.
+/// computed here once: sin/cos of latitude through the memoized
+/// [`crate::attitude::sin_cos`], one square root and four divisions (the
+/// reciprocals are kept so the position update multiplies instead of dividing).
 #[derive(Debug, Clone, Copy)]
 pub struct EarthAt {
     pub sin_lat: f64,
@@ -36,6 +38,10 @@ pub struct EarthAt {
     pub omega_ie_n: Vector3<f64>,
     /// ω_en^n = [−v_N/(R_M+h), v_E/(R_N+h), v_E tan L/(R_N+h)].
     pub omega_en_n: Vector3<f64>,
+    /// 1/(R_M + h) (1/m).
+    pub inv_rm_h: f64,
+    /// 1/((R_N + h) cos L) (1/m).
+    pub inv_rn_h_cos: f64,
 }
 
 impl EarthAt {
@@ -43,17 +49,21 @@ impl EarthAt {
     /// ground velocity `v_eb_n` (ENU, m/s).
     #[inline]
     pub fn new(lat_rad: f64, h_m: f64, v_eb_n: &Vector3<f64>) -> Self {
-        let (sin_lat, cos_lat) = lat_rad.sin_cos();
-        let (r_m_m, r_n_m) = radii(sin_lat);
-        let g_mps2 = gravity(sin_lat, h_m);
+        let (sin_lat, cos_lat) = crate::attitude::sin_cos(lat_rad);
+        let s2 = sin_lat * sin_lat;
+        // Same formulas as `radii` and `gravity`, sharing 1/√(1 − e² sin²L).
+        let w2 = 1.0 - E2 * s2;
+        let inv_w = 1.0 / w2.sqrt();
+        let r_n_m = A_M * inv_w;
+        let r_m_m = r_n_m * (1.0 - E2) * (inv_w * inv_w);
+        let g0 = GAMMA_E * (1.0 + SOMIGLIANA_K * s2) * inv_w;
+        let g_mps2 = g0 * (1.0 - 2.0 / A_M * (1.0 + F + M_RATIO - 2.0 * F * s2) * h_m + 3.0 * h_m * h_m / (A_M * A_M));
         let omega_ie_n = Vector3::new(0.0, OMEGA_IE_RAD_S * cos_lat, OMEGA_IE_RAD_S * sin_lat);
-        let rn_h = r_n_m + h_m;
-        let omega_en_n = Vector3::new(
-            -v_eb_n.y / (r_m_m + h_m),
-            v_eb_n.x / rn_h,
-            v_eb_n.x * sin_lat / (cos_lat * rn_h),
-        );
-        EarthAt { sin_lat, cos_lat, r_m_m, r_n_m, g_mps2, omega_ie_n, omega_en_n }
+        let inv_rm_h = 1.0 / (r_m_m + h_m);
+        let inv_rn_h = 1.0 / (r_n_m + h_m);
+        let inv_rn_h_cos = 1.0 / ((r_n_m + h_m) * cos_lat);
+        let omega_en_n = Vector3::new(-v_eb_n.y * inv_rm_h, v_eb_n.x * inv_rn_h, v_eb_n.x * sin_lat * inv_rn_h_cos);
+        EarthAt { sin_lat, cos_lat, r_m_m, r_n_m, g_mps2, omega_ie_n, omega_en_n, inv_rm_h, inv_rn_h_cos }
     }
 
     /// ω_in^n = ω_ie^n + ω_en^n.
@@ -109,6 +119,28 @@ mod tests {
         // Free-air gradient ≈ −3.086e-6 s⁻² near the surface.
         let grad = (gravity(0.5, 100.0) - gravity(0.5, 0.0)) / 100.0;
         assert!((grad + 3.086e-6).abs() < 0.01e-6, "gradient {grad}");
+    }
+
+    #[test]
+    fn earth_at_matches_the_reference_formulas() {
+        // EarthAt shares one square root and uses reciprocals; it must agree
+        // with radii()/gravity() and the direct quotients to rounding.
+        let v = Vector3::new(12.0, -7.0, 0.3);
+        for i in -89..=89 {
+            let lat = (i as f64 + 0.37) * 0.0174;
+            for h in [-50.0, 0.0, 30.0, 8000.0] {
+                let e = EarthAt::new(lat, h, &v);
+                let (s, c) = lat.sin_cos();
+                let (rm, rn) = radii(s);
+                let rel = |a: f64, b: f64| (a - b).abs() / b.abs().max(1e-300);
+                assert!(rel(e.r_m_m, rm) < 1e-15 && rel(e.r_n_m, rn) < 1e-15, "radii at {lat}");
+                assert!(rel(e.g_mps2, gravity(s, h)) < 1e-15, "gravity at {lat}");
+                assert!(rel(e.omega_en_n.x, -v.y / (rm + h)) < 1e-15);
+                assert!(rel(e.omega_en_n.y, v.x / (rn + h)) < 1e-15);
+                assert!(rel(e.omega_en_n.z, v.x * s / (c * (rn + h))) < 1e-14);
+                assert!(rel(e.inv_rn_h_cos, 1.0 / ((rn + h) * c)) < 1e-14);
+            }
+        }
     }
 
     #[test]

@@ -57,14 +57,20 @@ pub struct Corrections {
 /// and the series avoid a sin/cos or atan2 per call in the hot loop.
 const SERIES_THETA2: f64 = 1e-6;
 
+/// 1/12 of the two-sample coning and sculling terms (a multiplication by the
+/// rounded reciprocal instead of a division: ≤ 1 ulp on a term that is itself
+/// ~1e-6 of the increment).
+const TWELFTH: f64 = 1.0 / 12.0;
+
 /// q(θ): the unit quaternion of rotation vector θ.
 #[inline]
 pub fn quat_exp(v: &Vector3<f64>) -> UnitQuaternion<f64> {
     let t2 = v.norm_squared();
     if t2 < SERIES_THETA2 {
         // cos(θ/2) = 1 − θ²/8 + θ⁴/384; sin(θ/2)/θ = 1/2 − θ²/48 + θ⁴/3840
-        let w = 1.0 - t2 / 8.0 + t2 * t2 / 384.0;
-        let s = 0.5 - t2 / 48.0 + t2 * t2 / 3840.0;
+        // (constant reciprocals: multiplications instead of divisions)
+        let w = 1.0 - t2 * (1.0 / 8.0) + t2 * t2 * (1.0 / 384.0);
+        let s = 0.5 - t2 * (1.0 / 48.0) + t2 * t2 * (1.0 / 3840.0);
         UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(w, v.x * s, v.y * s, v.z * s))
     } else {
         UnitQuaternion::from_scaled_axis(*v)
@@ -79,17 +85,32 @@ pub fn quat_log(q: &UnitQuaternion<f64>) -> Vector3<f64> {
     let u2 = u.norm_squared();
     if u2 < SERIES_THETA2 {
         // θ = 2 asin|u|: θ/|u| = 2(1 + |u|²/6 + 3|u|⁴/40)
-        u * (2.0 * (1.0 + u2 / 6.0 + 0.075 * u2 * u2))
+        u * (2.0 * (1.0 + u2 * (1.0 / 6.0) + 0.075 * u2 * u2))
     } else {
         let n = u2.sqrt();
         u * (2.0 * n.atan2(w) / n)
     }
 }
 
+/// Brings a product of unit quaternions back to unit norm. Such a product is
+/// off by ε = |q|² − 1 of a few ulp; q(3 − |q|²)/2 has |q'|² − 1 = O(ε²), so
+/// one Newton step is as good as dividing by √|q|² and needs neither a square
+/// root nor a division. Anything farther from unit norm (|ε| > 1e-8, which a
+/// tick never produces) is normalized exactly.
+#[inline]
+pub fn renormalize(q: nalgebra::Quaternion<f64>) -> UnitQuaternion<f64> {
+    let n2 = q.coords.norm_squared();
+    if (n2 - 1.0).abs() < 1e-8 {
+        UnitQuaternion::new_unchecked(q * (1.5 - 0.5 * n2))
+    } else {
+        UnitQuaternion::new_normalize(q)
+    }
+}
+
 /// (I + [a×])⁻¹ b in closed form.
 #[inline]
 fn solve_i_plus_skew(a: &Vector3<f64>, b: &Vector3<f64>) -> Vector3<f64> {
-    (b - a.cross(b) + a * a.dot(b)) / (1.0 + a.norm_squared())
+    (b - a.cross(b) + a * a.dot(b)) * (1.0 / (1.0 + a.norm_squared()))
 }
 
 /// Earth terms of one tick: ω_in^n and the non-specific-force acceleration
@@ -106,8 +127,8 @@ fn tick_terms(k: &Kinematics) -> (EarthAt, Vector3<f64>, Vector3<f64>) {
 #[inline]
 fn integrate_position(k: &mut Kinematics, e: &EarthAt, v_new: &Vector3<f64>, h_rate_extra: f64, dt_s: f64) {
     let v_avg = (k.v_eb_n + v_new) * 0.5;
-    k.lat_rad += v_avg.y / (e.r_m_m + k.h_m) * dt_s;
-    k.lon_rad += v_avg.x / ((e.r_n_m + k.h_m) * e.cos_lat) * dt_s;
+    k.lat_rad += v_avg.y * e.inv_rm_h * dt_s;
+    k.lon_rad += v_avg.x * e.inv_rn_h_cos * dt_s;
     k.h_m += (v_avg.z + h_rate_extra) * dt_s;
     k.v_eb_n = *v_new;
 }
@@ -116,14 +137,14 @@ fn integrate_position(k: &mut Kinematics, e: &EarthAt, v_new: &Vector3<f64>, h_r
 #[inline]
 pub fn update(k: &mut Kinematics, prev: &mut Increments, dtheta: &Vector3<f64>, dv: &Vector3<f64>, corr: &Corrections, dt_s: f64) {
     let (e, w_in, a) = tick_terms(k);
-    let dv_sf_s = dv + 0.5 * dtheta.cross(dv) + (prev.dtheta_rad.cross(dv) + prev.dv_mps.cross(dtheta)) / 12.0;
+    let dv_sf_s = dv + 0.5 * dtheta.cross(dv) + (prev.dtheta_rad.cross(dv) + prev.dv_mps.cross(dtheta)) * TWELFTH;
     let c_dv = k.q_s_n * dv_sf_s;
     let dv_sf_n = c_dv - 0.5 * dt_s * w_in.cross(&c_dv);
     let v_new = k.v_eb_n + dv_sf_n + (a + corr.accel_n) * dt_s;
     integrate_position(k, &e, &v_new, corr.h_rate_mps, dt_s);
-    let phi = dtheta + prev.dtheta_rad.cross(dtheta) / 12.0;
+    let phi = dtheta + prev.dtheta_rad.cross(dtheta) * TWELFTH;
     let q = quat_exp(&(-w_in * dt_s)) * k.q_s_n * quat_exp(&phi);
-    k.q_s_n = UnitQuaternion::new_normalize(q.into_inner());
+    k.q_s_n = renormalize(q.into_inner());
     prev.dtheta_rad = *dtheta;
     prev.dv_mps = *dv;
 }
@@ -144,14 +165,15 @@ pub fn invert(
     let q_phi = k.q_s_n.inverse() * quat_exp(&(w_in * dt_s)) * q_new;
     let phi = quat_log(&q_phi);
     // (I + [Δθ_{k−1}×]/12) Δθ = φ
-    let dtheta = solve_i_plus_skew(&(prev.dtheta_rad / 12.0), &phi);
+    let p12 = prev.dtheta_rad * TWELFTH;
+    let dtheta = solve_i_plus_skew(&p12, &phi);
     // (I − ½[ω_in×]Δt) C Δv_sf^s = v_k − v − aΔt
     let dv_sf_n = v_new - k.v_eb_n - a * dt_s;
     let c_dv = solve_i_plus_skew(&(-0.5 * dt_s * w_in), &dv_sf_n);
     let dv_sf_s = k.q_s_n.inverse() * c_dv;
     // (I + [½Δθ + Δθ_{k−1}/12 ×]) Δv = Δv_sf^s − Δv_{k−1}×Δθ/12
-    let rhs = dv_sf_s - prev.dv_mps.cross(&dtheta) / 12.0;
-    let dv = solve_i_plus_skew(&(0.5 * dtheta + prev.dtheta_rad / 12.0), &rhs);
+    let rhs = dv_sf_s - prev.dv_mps.cross(&dtheta) * TWELFTH;
+    let dv = solve_i_plus_skew(&(0.5 * dtheta + p12), &rhs);
     integrate_position(k, &e, v_new, 0.0, dt_s);
     k.q_s_n = *q_new;
     prev.dtheta_rad = dtheta;
@@ -173,6 +195,16 @@ mod tests {
             // The other hemisphere of the double cover gives the same rotation vector.
             let neg = UnitQuaternion::new_unchecked(-exact.into_inner());
             assert!((quat_log(&neg) - v).norm() < 1e-15 * v.norm());
+        }
+    }
+
+    #[test]
+    fn renormalize_is_unit_to_rounding() {
+        let q = UnitQuaternion::from_scaled_axis(Vector3::new(0.3, -1.2, 2.0)).into_inner();
+        for eps in [0.0, 3e-16, -7e-16, 1e-12, -5e-9, 1e-3] {
+            let r = renormalize(q * (1.0 + eps));
+            assert!((r.into_inner().norm() - 1.0).abs() < 3e-16, "eps {eps}: |q| − 1 = {:e}", r.into_inner().norm() - 1.0);
+            assert!(r.angle_to(&UnitQuaternion::new_unchecked(q)) < 1e-15);
         }
     }
 

@@ -258,7 +258,7 @@ impl Simulator {
         let seg = self.segment.as_ref().expect("advance_to builds a segment before stepping");
         let (v, euler, rates) = seg.eval(self.t0_s + t_rel);
         let q_b_n = q_b_n_from_euler(&euler);
-        let g = self.turntable.angles(t_rel);
+        let g = self.turntable.angles_near(t_rel, self.gimbals.position);
         if g.inner_rad != self.gimbals.inner_rad || g.outer_rad != self.gimbals.outer_rad {
             // Most ticks are in a dwell: C_s^b changes only while a gimbal turns.
             self.q_s_b = q_s_b_from_gimbals(g.inner_rad, g.outer_rad);

@@ -261,12 +261,28 @@ impl Turntable {
     /// True gimbal angles at `t_s` (time since the start of the run).
     #[inline]
     pub fn angles(&self, t_s: f64) -> GimbalAngles {
+        self.angles_near(t_s, u32::MAX)
+    }
+
+    /// [`angles`](Self::angles) with a guess of the step in progress (the
+    /// previous tick's `position`): when `hint` is that step the search of the
+    /// schedule is skipped. The result is identical to `angles(t_s)` for any hint.
+    #[inline]
+    pub fn angles_near(&self, t_s: f64, hint: u32) -> GimbalAngles {
         if self.steps.is_empty() {
             return GimbalAngles { inner_rad: 0.0, outer_rad: 0.0, position: 0 };
         }
-        let cycles = (t_s / self.period_s).floor();
+        let q = t_s / self.period_s;
+        // floor(q) without a libm call (exact for |q| < 2⁶³; NaN stays NaN below).
+        let tq = q as i64 as f64;
+        let cycles = if q.abs() < 9.0e18 { if tq > q { tq - 1.0 } else { tq } } else { q.floor() };
         let tc = t_s - cycles * self.period_s;
-        let idx = self.steps.partition_point(|s| s.t_start_s <= tc).saturating_sub(1);
+        let h = hint as usize;
+        let idx = if h < self.steps.len() && self.steps[h].t_start_s <= tc && self.steps.get(h + 1).is_none_or(|n| n.t_start_s > tc) {
+            h
+        } else {
+            self.steps.partition_point(|s| s.t_start_s <= tc).saturating_sub(1)
+        };
         let s = &self.steps[idx];
         let tau = tc - s.t_start_s;
         let a = s.angle_rad.abs();
@@ -367,6 +383,35 @@ mod tests {
         }
         assert!((max_rate / DEG - 10.0).abs() < 0.01, "peak rate {}", max_rate / DEG);
         assert!(max_jump / DEG < 10.0 * dt * 1.01, "rate jump {} deg/s", max_jump / DEG);
+    }
+
+    #[test]
+    fn hinted_angles_equal_searched_angles() {
+        let custom = TurntableConfig {
+            scheme: Scheme::Custom,
+            steps: vec![
+                StepConfig { gimbal: Gimbal::Inner, angle_deg: 90.0, rate_deg_per_s: None, accel_deg_per_s2: None, dwell_s: Some(0.0) },
+                StepConfig { gimbal: Gimbal::Outer, angle_deg: 0.0, rate_deg_per_s: None, accel_deg_per_s2: None, dwell_s: Some(0.0) },
+                StepConfig { gimbal: Gimbal::Outer, angle_deg: -45.0, rate_deg_per_s: None, accel_deg_per_s2: None, dwell_s: Some(3.0) },
+            ],
+            ..Default::default()
+        };
+        for tt in [table_16(), Turntable::new(&custom, 1).unwrap()] {
+            let mut prev = tt.angles(0.0);
+            for k in 0..200_000u64 {
+                let t = k as f64 * 0.0173 - 5.0;
+                let a = tt.angles_near(t, prev.position);
+                assert_eq!(a, tt.angles_near(t, u32::MAX));
+                assert_eq!(a, tt.angles_near(t, (k % 17) as u32));
+                let legacy = {
+                    let cycles = (t / tt.period_s).floor();
+                    let tc = t - cycles * tt.period_s;
+                    tt.steps.partition_point(|s| s.t_start_s <= tc).saturating_sub(1) as u32
+                };
+                assert_eq!(a.position, legacy, "t = {t}");
+                prev = a;
+            }
+        }
     }
 
     #[test]
