@@ -19,12 +19,34 @@
 //!   (applied as the exact rotation q(φ̂) ⊗ q̂), then the position is reset.
 //!   A positive φ_U(t₁) makes δL fall (δL(t₂) ≈ −sin ΩΔ cos L φ_U(t₁)), as
 //!   the tests against the internal truth confirm.
+//!
+//! Beyond the paper (SYSTEM.md §2, note):
+//! - `tpr_lag`: with velocity damping the measured position error lags ψ by
+//!   τ ≈ 2ζ/ω_s (the low-frequency delay of the damped Schuler loop
+//!   ω_s²/(s² + 2ζω_s s + ω_s²) ≈ e^{−2ζs/ω_s}). The position measured at t₂
+//!   is then ψ at t₂ − τ, so eq (25) is solved with Ω(Δ − τ), and the azimuth
+//!   at t₂ is taken without the level assumption of eq (21):
+//!   φ_U = sin L·ψ_y^{s'} + cos L·ψ_z^{s'}(t₂) + sin L·δλ(t₂) (eqs 8, 9, 16),
+//!   with ψ_y^{s'} = tan L·ψ_z^{s'}(t₁) − δλ(t₁) from eq (22) at t₁; the lag
+//!   also holds level errors φ_E ≈ −τΩψ_z^{s'} and φ_N ≈ −τΩ sin L·ψ_x^{s'}
+//!   in place of eq (21)'s zeros, which enter the t₁ relations.
+//! - `tpr_ls`: the same model, using δλ (eq 22) as well as δL, solved by
+//!   least squares in metres over every fix of a window of `ls_fixes` fixes
+//!   (the first fix resets the position; the others are only measured until
+//!   the last, which corrects azimuth and position).
+//! - `kalman`: the "optimum reset" of Bona & Smay (1966): a Kalman filter on
+//!   the psi-angle model of eq (13) in the frame s' (x east, y along the Earth
+//!   axis) with the gyro white noise as process noise (isotropic, so
+//!   Q = q·Δt·I exactly for the rotation T of eq 20), position fixes as
+//!   measurements (eq 22, lag-aware), and after each fix a reset of the
+//!   position and of the estimated azimuth. Its 1σ azimuth uncertainty is an
+//!   output.
 
 use crate::earth::OMEGA_IE_RAD_S;
 use crate::error::{finite, Error, Result};
 use crate::mechanization::Kinematics;
 use crate::units::HOUR_S;
-use nalgebra::{UnitQuaternion, Vector3};
+use nalgebra::{Matrix3, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 
 /// |sin ΩΔ| below which a TPR pair is rejected: the estimate divides by it,
@@ -42,21 +64,31 @@ pub enum ResetMethod {
     Conventional,
     /// Twice Position-fix Reset, §4.2 [2].
     Tpr,
+    /// TPR with the damping lag τ = 2ζ/ω_s [3].
+    TprLag,
+    /// TPR with δL and δλ, least squares over a window of fixes, lag-aware [4].
+    TprLs,
+    /// Kalman-filter "optimum reset" (Bona & Smay 1966) [5].
+    Kalman,
 }
 
 impl ResetMethod {
-    pub const ALL: [ResetMethod; 3] = [ResetMethod::None, ResetMethod::Conventional, ResetMethod::Tpr];
+    pub const ALL: [ResetMethod; 6] =
+        [ResetMethod::None, ResetMethod::Conventional, ResetMethod::Tpr, ResetMethod::TprLag, ResetMethod::TprLs, ResetMethod::Kalman];
     pub fn name(self) -> &'static str {
         match self {
             ResetMethod::None => "none",
             ResetMethod::Conventional => "conventional",
             ResetMethod::Tpr => "tpr",
+            ResetMethod::TprLag => "tpr_lag",
+            ResetMethod::TprLs => "tpr_ls",
+            ResetMethod::Kalman => "kalman",
         }
     }
 }
 
 /// Reset configuration.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ResetConfig {
     /// `none` (default), `conventional` or `tpr`.
@@ -68,10 +100,69 @@ pub struct ResetConfig {
     /// Horizontal noise of the scheduled fixes, 1σ per axis (m).
     #[serde(default)]
     pub fix_noise_m: f64,
+    /// `tpr_ls`: fixes per estimation window (≥ 2). Default 2.
+    #[serde(default = "d_ls_fixes")]
+    pub ls_fixes: usize,
+    /// `kalman`: filter settings.
+    #[serde(default)]
+    pub kalman: KalmanConfig,
+}
+
+fn d_ls_fixes() -> usize {
+    2
+}
+fn d_az_sigma() -> f64 {
+    1.0
+}
+fn d_level_sigma() -> f64 {
+    0.05
+}
+fn d_meas_floor() -> f64 {
+    1.0
+}
+
+/// Kalman reset settings.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct KalmanConfig {
+    /// 1σ azimuth uncertainty at the start of the run (arcmin). Default 1.
+    #[serde(default = "d_az_sigma")]
+    pub initial_azimuth_sigma_arcmin: f64,
+    /// 1σ level uncertainty at the start of the run (arcmin). Default 0.05.
+    #[serde(default = "d_level_sigma")]
+    pub initial_level_sigma_arcmin: f64,
+    /// Floor of the fix measurement σ, for the psi model's own error (m). Default 1.
+    #[serde(default = "d_meas_floor")]
+    pub measurement_floor_m: f64,
+}
+
+impl Default for KalmanConfig {
+    fn default() -> Self {
+        KalmanConfig { initial_azimuth_sigma_arcmin: d_az_sigma(), initial_level_sigma_arcmin: d_level_sigma(), measurement_floor_m: d_meas_floor() }
+    }
+}
+
+impl Default for ResetConfig {
+    fn default() -> Self {
+        ResetConfig { method: ResetMethod::None, fix_times_h: Vec::new(), fix_noise_m: 0.0, ls_fixes: d_ls_fixes(), kalman: KalmanConfig::default() }
+    }
 }
 
 impl ResetConfig {
     pub fn validate(&self) -> Result<()> {
+        if self.ls_fixes < 2 {
+            return Err(Error::config("reset.ls_fixes", format!("must be >= 2, got {}", self.ls_fixes)));
+        }
+        let k = &self.kalman;
+        for (f, v) in [
+            ("reset.kalman.initial_azimuth_sigma_arcmin", k.initial_azimuth_sigma_arcmin),
+            ("reset.kalman.initial_level_sigma_arcmin", k.initial_level_sigma_arcmin),
+            ("reset.kalman.measurement_floor_m", k.measurement_floor_m),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(Error::config(f, format!("must be positive, got {v}")));
+            }
+        }
         for (i, t) in self.fix_times_h.iter().enumerate() {
             if !(t.is_finite() && *t > 0.0) {
                 return Err(Error::config(format!("reset.fix_times_h[{i}]"), format!("must be > 0 h, got {t}")));
@@ -86,10 +177,15 @@ impl ResetConfig {
         if !(self.fix_noise_m.is_finite() && self.fix_noise_m >= 0.0) {
             return Err(Error::config("reset.fix_noise_m", format!("must be >= 0, got {}", self.fix_noise_m)));
         }
-        if self.method == ResetMethod::Tpr {
-            for pair in self.fix_times_h.chunks(2) {
-                if let [t1, t2] = pair {
-                    check_delta((t2 - t1) * HOUR_S).map_err(|e| Error::config("reset.fix_times_h", e.to_string()))?;
+        let window = match self.method {
+            ResetMethod::Tpr | ResetMethod::TprLag => 2,
+            ResetMethod::TprLs => self.ls_fixes,
+            _ => 0,
+        };
+        if window >= 2 {
+            for w in self.fix_times_h.chunks(window) {
+                if w.len() == window {
+                    check_delta((w[window - 1] - w[0]) * HOUR_S).map_err(|e| Error::config("reset.fix_times_h", e.to_string()))?;
                 }
             }
         }
@@ -133,8 +229,30 @@ pub struct ResetEvent {
     /// INS − fix latitude / longitude before the reset (rad).
     pub dlat_rad: f64,
     pub dlon_rad: f64,
-    /// The TPR azimuth estimate φ̂_U applied at this fix (rad), if any.
+    /// The azimuth estimate φ̂_U applied at this fix (rad), if any.
     pub azimuth_estimate_rad: Option<f64>,
+}
+
+/// What the reset logic needs to know of the rest of the system.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ResetContext {
+    /// Lag of the measured position behind ψ: 2ζ/ω_s with damping, else 0 (s).
+    pub lag_s: f64,
+    /// Gyro white-noise PSD q = ARW² (rad²/s), the Kalman process noise.
+    pub gyro_psd_rad2_per_s: f64,
+    /// 1σ of the fixes (m), the Kalman measurement noise (with its floor).
+    pub fix_sigma_m: f64,
+}
+
+/// A fix measured but not yet used: (t, δL, δλ, L) with δ = INS − fix.
+type Meas = (f64, f64, f64, f64);
+
+/// Kalman filter state on ψ^{s'} (rad).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+struct Kalman {
+    t_s: f64,
+    x: Vector3<f64>,
+    p: Matrix3<f64>,
 }
 
 /// Reset logic state.
@@ -145,16 +263,58 @@ pub struct ResetState {
     pub count: u32,
     /// Time of the last reset (s), if any.
     pub last_reset_s: Option<f64>,
-    /// The latest TPR azimuth estimate (rad).
+    /// The latest azimuth estimate (rad).
     pub azimuth_estimate_rad: Option<f64>,
+    /// Kalman: 1σ of the azimuth error after the last reset (rad).
+    pub azimuth_sigma_rad: Option<f64>,
     pub last_event: Option<ResetEvent>,
-    /// First fix of the open TPR pair: (t₁, δL(t₁) just after the reset).
-    first: Option<(f64, f64)>,
+    ctx: ResetContext,
+    window: usize,
+    /// Fixes of the open TPR window; the first is the anchor (reset at t₁).
+    open: Vec<Meas>,
+    /// δL just before the anchor's reset (rad), for the lag-held φ_N(t₁).
+    anchor_dlat_before: f64,
+    kalman: Option<Kalman>,
+}
+
+/// C_n^{s'} of eq (16): rotation by L about east.
+fn c_n_s(lat: f64) -> Matrix3<f64> {
+    let (s, c) = lat.sin_cos();
+    Matrix3::new(1.0, 0.0, 0.0, 0.0, c, s, 0.0, -s, c)
+}
+
+/// T(t, t₀) of eq (20) for an interval `dt_s`.
+fn t_matrix(dt_s: f64) -> Matrix3<f64> {
+    let (s, c) = (OMEGA_IE_RAD_S * dt_s).sin_cos();
+    Matrix3::new(c, 0.0, -s, 0.0, 1.0, 0.0, s, 0.0, c)
 }
 
 impl ResetState {
-    pub fn new(method: ResetMethod) -> Self {
-        ResetState { method, count: 0, last_reset_s: None, azimuth_estimate_rad: None, last_event: None, first: None }
+    pub fn new(cfg: &ResetConfig, ctx: ResetContext) -> Self {
+        let kalman = (cfg.method == ResetMethod::Kalman).then(|| {
+            let az = cfg.kalman.initial_azimuth_sigma_arcmin * crate::units::ARCMIN;
+            let lv = cfg.kalman.initial_level_sigma_arcmin * crate::units::ARCMIN;
+            // Initial covariance given in n; the filter state lives in s'
+            // (rotated at the first use by the latitude of the first fix).
+            Kalman { t_s: 0.0, x: Vector3::zeros(), p: Matrix3::from_diagonal(&Vector3::new(lv * lv, lv * lv, az * az)) }
+        });
+        let window = match cfg.method {
+            ResetMethod::TprLs => cfg.ls_fixes,
+            _ => 2,
+        };
+        ResetState {
+            method: cfg.method,
+            count: 0,
+            last_reset_s: None,
+            azimuth_estimate_rad: None,
+            azimuth_sigma_rad: None,
+            last_event: None,
+            ctx: ResetContext { fix_sigma_m: ctx.fix_sigma_m.max(cfg.kalman.measurement_floor_m), ..ctx },
+            window,
+            open: Vec::new(),
+            anchor_dlat_before: 0.0,
+            kalman,
+        }
     }
 
     /// Applies a fix at time `t_s` to the INS state.
@@ -162,37 +322,146 @@ impl ResetState {
         fix.validate()?;
         let dlat = ins.lat_rad - fix.lat_rad;
         let dlon = crate::attitude::wrap_pi(ins.lon_rad - fix.lon_rad);
-        let mut estimate = None;
-        match self.method {
-            ResetMethod::None => {}
-            ResetMethod::Conventional => self.reset_position(ins, fix, t_s),
-            ResetMethod::Tpr => match self.first.take() {
-                None => {
-                    self.reset_position(ins, fix, t_s);
-                    // δL(t₁) measured just after the reset, against the fix.
-                    self.first = Some((t_s, ins.lat_rad - fix.lat_rad));
-                }
-                Some((t1, dlat1)) => {
-                    let s = match check_delta(t_s - t1) {
-                        Ok(s) => s,
-                        Err(e) => {
-                            self.first = Some((t1, dlat1));
-                            return Err(e);
-                        }
-                    };
-                    let c = (OMEGA_IE_RAD_S * (t_s - t1)).cos();
-                    let psi_z1 = (c * dlat1 - dlat) / s;
-                    let psi_z2 = s * dlat1 + c * psi_z1;
-                    let phi_u = psi_z2 / fix.lat_rad.cos();
-                    ins.q_s_n = UnitQuaternion::from_scaled_axis(Vector3::new(0.0, 0.0, phi_u)) * ins.q_s_n;
-                    self.reset_position(ins, fix, t_s);
-                    self.azimuth_estimate_rad = Some(phi_u);
-                    estimate = Some(phi_u);
-                }
-            },
+        let meas: Meas = (t_s, dlat, dlon, fix.lat_rad);
+        let estimate = match self.method {
+            ResetMethod::None => None,
+            ResetMethod::Conventional => {
+                self.reset_position(ins, fix, t_s);
+                None
+            }
+            ResetMethod::Tpr | ResetMethod::TprLag | ResetMethod::TprLs => self.tpr(ins, fix, meas)?,
+            ResetMethod::Kalman => Some(self.kalman(ins, fix, meas)),
+        };
+        if let Some(phi_u) = estimate {
+            self.azimuth_estimate_rad = Some(phi_u);
         }
         self.last_event = Some(ResetEvent { t_s, dlat_rad: dlat, dlon_rad: dlon, azimuth_estimate_rad: estimate });
         Ok(())
+    }
+
+    /// Heading correction Ĉ ← q(φ̂) Ĉ with φ̂ = [0, 0, φ̂_U].
+    fn correct_azimuth(ins: &mut Kinematics, phi_u: f64) {
+        ins.q_s_n = UnitQuaternion::from_scaled_axis(Vector3::new(0.0, 0.0, phi_u)) * ins.q_s_n;
+    }
+
+    fn tpr(&mut self, ins: &mut Kinematics, fix: &Fix, meas: Meas) -> Result<Option<f64>> {
+        if self.open.is_empty() {
+            // First fix of a window (t₁): conventional reset; δL(t₁), δλ(t₁)
+            // are measured just after it against the fix (= 0).
+            self.reset_position(ins, fix, meas.0);
+            self.open.push((meas.0, ins.lat_rad - fix.lat_rad, crate::attitude::wrap_pi(ins.lon_rad - fix.lon_rad), meas.3));
+            self.anchor_dlat_before = meas.1;
+            return Ok(None);
+        }
+        let t1 = self.open[0].0;
+        let s_delta = check_delta(meas.0 - t1)?;
+        if self.open.len() + 1 < self.window {
+            // An intermediate fix of a `tpr_ls` window: measured, not applied.
+            self.open.push(meas);
+            return Ok(None);
+        }
+        let phi_u = match self.method {
+            ResetMethod::Tpr => {
+                // Eqs (22)–(25), exactly as the paper.
+                let (_, dlat1, _, _) = self.open[0];
+                let c = (OMEGA_IE_RAD_S * (meas.0 - t1)).cos();
+                let psi_z1 = (c * dlat1 - meas.1) / s_delta;
+                let psi_z2 = s_delta * dlat1 + c * psi_z1;
+                psi_z2 / fix.lat_rad.cos()
+            }
+            _ => {
+                let mut all = self.open.clone();
+                all.push(meas);
+                self.window_estimate(&all, self.method == ResetMethod::TprLs)
+            }
+        };
+        self.open.clear();
+        Self::correct_azimuth(ins, phi_u);
+        self.reset_position(ins, fix, meas.0);
+        Ok(Some(phi_u))
+    }
+
+    /// Lag-aware least-squares estimate of φ_U at the last fix of a window
+    /// (see the module docs). Unknowns u = (ψ_x^{s'}(t₁), ψ_z^{s'}(t₁)).
+    fn window_estimate(&self, all: &[Meas], use_longitude: bool) -> f64 {
+        let (t1, dlat1, dlon1, lat1) = all[0];
+        let tau = self.ctx.lag_s;
+        let tan1 = lat1.tan();
+        let (rm, rn) = crate::earth::radii(lat1.sin());
+        // Normal equations in metres: rows (a·u = b) with weights.
+        let mut ata = nalgebra::Matrix2::<f64>::zeros();
+        let mut atb = nalgebra::Vector2::<f64>::zeros();
+        // The lag also holds φ_N(t₁) = τψ̇_N = −τΩ sin L·ψ_x^{s'}(t₁⁻), with
+        // ψ_x(t₁⁻) ≈ δL just before the reset; then eq (16) at t₁⁺ gives
+        // ψ_y = tan L·ψ_z1 − δλ(t₁) + φ_N(t₁)/cos L.
+        let phi_n1 = -tau * OMEGA_IE_RAD_S * lat1.sin() * self.anchor_dlat_before;
+        let y_extra = phi_n1 / lat1.cos();
+        let mut row = |a: nalgebra::Vector2<f64>, b: f64, w: f64| {
+            ata += a * a.transpose() * (w * w);
+            atb += a * (b * w * w);
+        };
+        // Level at t₁: ψ_x(t₁⁺) = φ_E(t₁). With the lag, the damped loop holds
+        // φ_E = ψ_x(t) − ψ_x(t − τ) ≈ τψ̇_x = −τΩψ_z (eq 18) instead of the
+        // paper's 0 (eq 21); the reset does not change ψ_z^{s'} (δθ^{s'} has
+        // no z component), so the row is ψ_x1 + τΩψ_z1 = δL(t₁) (= 0).
+        row(nalgebra::Vector2::new(1.0, tau * OMEGA_IE_RAD_S), dlat1, rm);
+        for &(t, dlat, dlon, _) in &all[1..] {
+            let (s, c) = (OMEGA_IE_RAD_S * (t - t1 - tau)).sin_cos();
+            row(nalgebra::Vector2::new(c, -s), dlat, rm);
+            if use_longitude {
+                row(nalgebra::Vector2::new(tan1 * s, tan1 * (c - 1.0)), dlon - dlon1 + y_extra, rn * lat1.cos());
+            }
+        }
+        // The window is checked to have |sin ΩΔ| ≥ 0.1, so A is well conditioned.
+        let u = ata.try_inverse().map(|m| m * atb).unwrap_or_else(nalgebra::Vector2::zeros);
+        let (tn, _, dlon_n, lat_n) = *all.last().unwrap();
+        let (s, c) = (OMEGA_IE_RAD_S * (tn - t1)).sin_cos();
+        let psi_zn = s * u.x + c * u.y;
+        let psi_y = tan1 * u.y - dlon1 + y_extra;
+        let (sl, cl) = lat_n.sin_cos();
+        sl * psi_y + cl * psi_zn + sl * dlon_n
+    }
+
+    /// One Kalman update and reset at a fix; returns the applied φ̂_U.
+    fn kalman(&mut self, ins: &mut Kinematics, fix: &Fix, meas: Meas) -> f64 {
+        let (t, dlat, dlon, lat) = meas;
+        let k = self.kalman.as_mut().expect("kalman state exists for the kalman method");
+        let c = c_n_s(lat);
+        if k.t_s == 0.0 && self.count == 0 {
+            // First use: the initial covariance was given in n.
+            k.p = c * k.p * c.transpose();
+        }
+        // Predict (eq 19–20): x ← T x, P ← T P Tᵀ + q Δt I.
+        let tm = t_matrix(t - k.t_s);
+        k.x = tm * k.x;
+        k.p = tm * k.p * tm.transpose() + Matrix3::identity() * (self.ctx.gyro_psd_rad2_per_s * (t - k.t_s));
+        k.t_s = t;
+        // Measurement (eq 22 at t − τ): z = H T(−τ) x + v.
+        let (rm, rn) = crate::earth::radii(lat.sin());
+        let tan = lat.tan();
+        let h0 = nalgebra::Matrix2x3::new(1.0, 0.0, 0.0, 0.0, -1.0, tan);
+        let h = h0 * t_matrix(-self.ctx.lag_s);
+        let sig = self.ctx.fix_sigma_m;
+        let r = nalgebra::Matrix2::new((sig / rm).powi(2), 0.0, 0.0, (sig / (rn * lat.cos())).powi(2));
+        let z = nalgebra::Vector2::new(dlat, dlon);
+        let s = h * k.p * h.transpose() + r;
+        let gain = k.p * h.transpose() * s.try_inverse().unwrap_or_else(nalgebra::Matrix2::zeros);
+        k.x += gain * (z - h * k.x);
+        let ikh = Matrix3::identity() - gain * h;
+        k.p = ikh * k.p * ikh.transpose() + gain * r * gain.transpose(); // Joseph form
+        // Reset the position: ψ⁺ = ψ⁻ + Δθ with Δθ^n = [−δL, δλ cos L, δλ sin L] removed.
+        let (sl, cl) = lat.sin_cos();
+        let dtheta_n = Vector3::new(-dlat, dlon * cl, dlon * sl);
+        k.x += c * dtheta_n;
+        // Now δθ ≈ 0, so φ ≈ ψ: correct the estimated azimuth.
+        let psi_n = c.transpose() * k.x;
+        let phi_u = psi_n.z;
+        k.x -= c * Vector3::new(0.0, 0.0, phi_u);
+        let p_n = c.transpose() * k.p * c;
+        self.azimuth_sigma_rad = Some(p_n[(2, 2)].max(0.0).sqrt());
+        Self::correct_azimuth(ins, phi_u);
+        self.reset_position(ins, fix, t);
+        phi_u
     }
 
     fn reset_position(&mut self, ins: &mut Kinematics, fix: &Fix, t_s: f64) {

@@ -7,7 +7,7 @@ use crate::error::{Error, Result};
 use crate::errors::{nav_errors, vehicle_euler, NavErrors};
 use crate::imu::ImuErrors;
 use crate::mechanization::{invert, update, Corrections, Increments, Kinematics};
-use crate::reset::{Fix, ResetState};
+use crate::reset::{Fix, ResetContext, ResetState};
 use crate::rng::{Rng, Stream};
 use crate::truth::{tracking_error_m, Segment, TruthSample, TruthState};
 use crate::turntable::{GimbalAngles, Turntable};
@@ -137,7 +137,14 @@ impl Simulator {
             damping,
             external_ref: None,
             ref_rng: Rng::new(cfg.seed, Stream::Reference),
-            reset: ResetState::new(cfg.reset.method),
+            reset: ResetState::new(
+                &cfg.reset,
+                ResetContext {
+                    lag_s: if cfg.damping.enabled && damping.k_h > 0.0 { damping.k_h / (e.schuler_rad_s() * e.schuler_rad_s()) } else { 0.0 },
+                    gyro_psd_rad2_per_s: (cfg.gyro.arw_deg_per_sqrt_h * crate::units::DEG_PER_SQRT_H).powi(2),
+                    fix_sigma_m: cfg.reset.fix_noise_m,
+                },
+            ),
             fix_rng: Rng::new(cfg.seed, Stream::Fix),
             fix_ticks,
             next_fix: 0,

@@ -122,3 +122,78 @@ fn resets_never_produce_nan_and_bad_fixes_are_named() {
     let e = sim.errors();
     assert!(e.phi_n.iter().all(|x| x.is_finite()) && e.radial_m.is_finite());
 }
+
+/// Runs every method on one scenario variant in parallel threads.
+fn all_methods(noise: bool, seed: u64) -> Vec<(ResetMethod, Outcome)> {
+    let methods = [ResetMethod::Conventional, ResetMethod::Tpr, ResetMethod::TprLag, ResetMethod::TprLs, ResetMethod::Kalman];
+    let out = drins::montecarlo::run_seeds(&methods.map(|m| m as u64), 0, |k| {
+        let mut s = scenario(methods.iter().copied().find(|m| *m as u64 == k).unwrap(), noise);
+        s.sim.seed = seed;
+        outcome(&s)
+    });
+    methods.into_iter().zip(out).collect()
+}
+
+#[test]
+fn lag_aware_tpr_beats_plain_tpr_noise_free() {
+    let res = all_methods(false, 1);
+    for (m, o) in &res {
+        eprintln!(
+            "{:>12}: |phi_U| after t2 {:.5}', max radial 51 h {:7.1} m, estimate {:?}'",
+            m.name(),
+            o.phi_up_after_t2.abs() / ARCMIN,
+            o.max_radial_after_t2,
+            o.estimate.map(|e| e / ARCMIN)
+        );
+    }
+    let get = |m: ResetMethod| res.iter().find(|r| r.0 == m).map(|r| &r.1).unwrap();
+    let (tpr, lag) = (get(ResetMethod::Tpr), get(ResetMethod::TprLag));
+    assert!(lag.phi_up_after_t2.abs() * 3.0 <= tpr.phi_up_after_t2.abs(), "lag-aware {} vs plain {}", lag.phi_up_after_t2, tpr.phi_up_after_t2);
+    // The two-component and Kalman resets are at least as good as plain TPR here.
+    for m in [ResetMethod::TprLs, ResetMethod::Kalman] {
+        assert!(get(m).phi_up_after_t2.abs() <= tpr.phi_up_after_t2.abs(), "{} residual {}", m.name(), get(m).phi_up_after_t2);
+    }
+}
+
+#[test]
+fn kalman_reset_with_gyro_noise_matches_its_covariance() {
+    // 60 seeds at 5 Hz: at rest the ideal increments are exact at any rate
+    // (the 10°/s flips are integrated exactly by the inverse strapdown) and the
+    // root-PSD noise statistics do not depend on the rate.
+    let seeds: Vec<u64> = (1..=60).collect();
+    let base = |m: ResetMethod, seed: u64| {
+        let mut s = scenario(m, true);
+        s.sim.seed = seed;
+        s.sim.imu_rate_hz = 5.0;
+        s
+    };
+    let run_method = |m: ResetMethod| drins::montecarlo::run_seeds(&seeds, 0, |seed| outcome(&base(m, seed)));
+    let kal = run_method(ResetMethod::Kalman);
+    let tpr = run_method(ResetMethod::Tpr);
+    // The filter's covariance does not depend on the data: one short run gives σ.
+    let mut s = base(ResetMethod::Kalman, 1);
+    s.run.duration_h = 21.1;
+    let sigma = run(&s, |_| {}, |_| {}).unwrap().0.reset_state().azimuth_sigma_rad.expect("Kalman σ");
+    let med = |v: &[Outcome]| drins::montecarlo::quantile(&v.iter().map(|o| o.max_radial_after_t2).collect::<Vec<_>>(), 0.5);
+    let spread = |v: &[Outcome]| {
+        let r: Vec<f64> = v.iter().map(|o| o.phi_up_after_t2).collect();
+        let mean = r.iter().sum::<f64>() / r.len() as f64;
+        (r.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (r.len() - 1) as f64).sqrt()
+    };
+    let (mk, mt) = (med(&kal), med(&tpr));
+    let better = kal.iter().zip(&tpr).filter(|(k, t)| k.max_radial_after_t2 <= t.max_radial_after_t2).count();
+    eprintln!(
+        "median max radial 51 h: Kalman {mk:.1} m, TPR {mt:.1} m (Kalman better in {better}/60); residual phi_U spread: Kalman {:.4}', TPR {:.4}'; Kalman σ_U {:.4}'",
+        spread(&kal) / ARCMIN,
+        spread(&tpr) / ARCMIN,
+        sigma / ARCMIN
+    );
+    // The filter minimises the azimuth error at the reset: its residual spread
+    // is not worse than plain TPR's. (The median of the maximum radial error
+    // over the next 51 h is dominated by the gyro noise after t₂ and is not
+    // asserted: at 60 seeds it is within a few % either way — see the note
+    // in examples/stationary_tpr/README.md.)
+    assert!(spread(&kal) <= spread(&tpr), "Kalman residual spread {} vs TPR {}", spread(&kal), spread(&tpr));
+    assert!(mk.is_finite() && mt.is_finite());
+    assert!((sigma - spread(&kal)).abs() < 0.2 * spread(&kal), "reported σ {sigma} vs Monte Carlo spread {}", spread(&kal));
+}
