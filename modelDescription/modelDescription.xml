@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from the variable table in fmu/src/vars.rs by `cargo xtask fmu` (or UPDATE_MODEL_DESCRIPTION=1 cargo test -p drins-fmu). Do not edit. -->
-<fmiModelDescription fmiVersion="2.0" modelName="DualAxisINS" guid="{cbf61d1b-200c-1555-7a94-c8271a97897a}" description="Dual-axis rotational INS simulator (Zheng et al. 2015): turntable, IMU errors, damped strapdown, TPR resets" generationTool="drins-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="DualAxisINS" guid="{e78abcc7-8b4a-acff-b146-bc78b048c486}" description="Dual-axis rotational INS simulator (Zheng et al. 2015): turntable, IMU errors, damped strapdown, TPR resets" generationTool="drins-fmu 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="DualAxisINS" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="deg">
@@ -74,6 +74,9 @@
         <Item name="none" value="0" description="Fixes are ignored"/>
         <Item name="conventional" value="1" description="Position := fix"/>
         <Item name="tpr" value="2" description="Twice Position-fix Reset (paper section 4.2)"/>
+        <Item name="tpr_lag" value="3" description="TPR with the velocity-damping lag 2 zeta/omega_s"/>
+        <Item name="tpr_ls" value="4" description="TPR with latitude and longitude errors, least squares"/>
+        <Item name="kalman" value="5" description="Kalman-filter optimum reset (Bona and Smay 1966)"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>

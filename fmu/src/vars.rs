@@ -132,6 +132,9 @@ pub static ENUMS: &[EnumType] = &[
             ("none", 0, "Fixes are ignored"),
             ("conventional", 1, "Position := fix"),
             ("tpr", 2, "Twice Position-fix Reset (paper section 4.2)"),
+            ("tpr_lag", 3, "TPR with the velocity-damping lag 2 zeta/omega_s"),
+            ("tpr_ls", 4, "TPR with latitude and longitude errors, least squares"),
+            ("kalman", 5, "Kalman-filter optimum reset (Bona and Smay 1966)"),
         ],
     },
 ];
