@@ -432,6 +432,14 @@ def format_timing(res: Result) -> str:
 # Reporting helpers shared by examples/wuhan_kaifeng and examples/ship
 # ---------------------------------------------------------------------------------------------
 METHODS = {"tpr": 2, "conventional": 1}
+
+# Table 1 after calibration, the sensor model of the paper's analysis (eqs 10-11):
+# biases, g-dependent bias and noise at their Table 1 values (the FMU defaults),
+# scale factors and misalignments calibrated out. With the raw 30 ppm / 20"
+# every 180-degree turntable flip tilts the IMU by about pi*20" = 1' and the
+# level errors ripple by +-0.7', which the paper's Fig. 11 (< 0.1') does not show.
+CALIBRATED = {"gyro.scale_factor_sigma": 0.0, "gyro.misalignment_sigma": 0.0,
+              "accel.scale_factor_sigma": 0.0, "accel.misalignment_sigma": 0.0}
 LABELS = {"tpr": "TPR", "conventional": "conventional reset"}
 COLORS = {"tpr": "tab:red", "conventional": "tab:blue"}
 

@@ -31,7 +31,7 @@ import numpy as np
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent))
 
-from fmu_driver import (METHODS, cosimulate, load_csv, default_fmu_path, format_timing, gps_fixes,  # noqa: E402
+from fmu_driver import (CALIBRATED, METHODS, cosimulate, load_csv, default_fmu_path, format_timing, gps_fixes,  # noqa: E402
                         make_plots, markdown_table, summary)
 from models import Ship  # noqa: E402
 
@@ -51,7 +51,7 @@ def log_reference(state, t):
 
 
 def params(method, seed):
-    return {"turntable.scheme": 2, "damping.enabled": True, "damping.ratio": 0.707,
+    return {**CALIBRATED, "turntable.scheme": 2, "damping.enabled": True, "damping.ratio": 0.707,
             "reset.method": METHODS[method], "reset.t1": 0.0, "reset.t2": 0.0, "seed": seed}
 
 

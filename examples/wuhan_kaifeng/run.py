@@ -32,7 +32,7 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent))
 
-from fmu_driver import (METHODS, cosimulate, load_csv, default_fmu_path, format_timing,  # noqa: E402
+from fmu_driver import (CALIBRATED, METHODS, cosimulate, load_csv, default_fmu_path, format_timing,  # noqa: E402
                         make_plots, markdown_table, summary)
 from models import LandVehicle  # noqa: E402
 
@@ -51,7 +51,7 @@ def fix_times(hours):
 
 def params(method, t1, t2, seed):
     # Table 1 sensor values are the FMU defaults; set the scenario ones explicitly.
-    return {"turntable.scheme": 2, "damping.enabled": True, "damping.ratio": 0.707,
+    return {**CALIBRATED, "turntable.scheme": 2, "damping.enabled": True, "damping.ratio": 0.707,
             "reset.method": METHODS[method], "reset.t1": t1, "reset.t2": t2,
             "fix.noise": 3.0, "seed": seed}
 
