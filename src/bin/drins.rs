@@ -3,6 +3,7 @@
 //! ```text
 //! drins run <scenario.toml|json> [--out results.csv] [--quiet]
 //! drins montecarlo <scenario> --runs N [--seed-base S] [--threads T] [--shard i/N] [--out runs.csv]
+//! drins merge <a.csv> <b.csv> ... [--out all.csv]   # shard outputs -> one CSV sorted by seed
 //! drins defaults            # print the default scenario as TOML
 //! ```
 
@@ -15,6 +16,7 @@ fn usage() -> ExitCode {
     eprintln!(
         "usage:\n  drins run <scenario.toml|json> [--out results.csv] [--quiet]\n  \
          drins montecarlo <scenario> --runs N [--seed-base S] [--threads T] [--shard i/N] [--out runs.csv]\n  \
+         drins merge <a.csv> <b.csv> ... [--out all.csv]\n  \
          drins defaults"
     );
     ExitCode::from(2)
@@ -29,6 +31,7 @@ fn main() -> ExitCode {
     let result = match args.first().map(String::as_str) {
         Some("run") if args.len() >= 2 => cmd_run(&args[1], &args[2..]),
         Some("montecarlo") if args.len() >= 2 => cmd_montecarlo(&args[1], &args[2..]),
+        Some("merge") if args.len() >= 2 => cmd_merge(&args[1..]),
         Some("defaults") => toml::to_string(&Scenario::default()).map(|s| print!("{s}")).map_err(|e| e.to_string()),
         _ => return usage(),
     };
@@ -131,6 +134,109 @@ fn cmd_montecarlo(path: &str, rest: &[String]) -> Result<(), String> {
     }
     w.flush().map_err(|e| e.to_string())?;
     println!("runs {} (shard {shard}/{shards}), results in {out}", seeds.len());
-    println!("max radial error: median {:.1} m, 90th percentile {:.1} m", quantile(&radial, 0.5), quantile(&radial, 0.9));
+    print_stats(&radial);
     Ok(())
+}
+
+/// The statistics line shared by `montecarlo` and `merge`.
+fn print_stats(radial: &[f64]) {
+    println!("max radial error: median {:.1} m, 90th percentile {:.1} m", quantile(radial, 0.5), quantile(radial, 0.9));
+}
+
+const MC_HEADER: [&str; 5] = ["seed", "max_radial_m", "final_radial_m", "final_phi_up_arcmin", "tpr_azimuth_estimate_arcmin"];
+
+/// Rows of several `drins montecarlo` CSVs, sorted by seed. The fields are
+/// kept as written (so a merge of shards is byte-identical to the unsharded
+/// file); a seed that occurs twice, a wrong header or a bad row is an error.
+fn merge_rows(inputs: &[(String, String)]) -> Result<Vec<(u64, csv::StringRecord)>, String> {
+    let mut rows: Vec<(u64, csv::StringRecord, String)> = Vec::new();
+    for (name, text) in inputs {
+        let mut r = csv::ReaderBuilder::new().has_headers(true).from_reader(text.as_bytes());
+        let header = r.headers().map_err(|e| format!("{name}: {e}"))?.clone();
+        if header.iter().ne(MC_HEADER.iter().copied()) {
+            return Err(format!("{name}: header expected {} but was {}", MC_HEADER.join(","), header.iter().collect::<Vec<_>>().join(",")));
+        }
+        for (line, rec) in r.records().enumerate() {
+            let rec = rec.map_err(|e| format!("{name}: {e}"))?;
+            let seed: u64 = rec[0].parse().map_err(|e| format!("{name}, row {}: seed {:?}: {e}", line + 1, &rec[0]))?;
+            rec[1].parse::<f64>().map_err(|e| format!("{name}, seed {seed}: max_radial_m {:?}: {e}", &rec[1]))?;
+            rows.push((seed, rec, name.clone()));
+        }
+    }
+    rows.sort_by_key(|r| r.0);
+    for w in rows.windows(2) {
+        if w[0].0 == w[1].0 {
+            return Err(format!("seed {} occurs twice (in {} and {})", w[0].0, w[0].2, w[1].2));
+        }
+    }
+    Ok(rows.into_iter().map(|(s, r, _)| (s, r)).collect())
+}
+
+fn cmd_merge(rest: &[String]) -> Result<(), String> {
+    let out = flag(rest, "--out").unwrap_or_else(|| "montecarlo.csv".into());
+    let mut paths = Vec::new();
+    let mut i = 0;
+    while i < rest.len() {
+        if rest[i] == "--out" {
+            i += 2;
+            continue;
+        }
+        if rest[i].starts_with("--") {
+            return Err(format!("merge: unknown option {}", rest[i]));
+        }
+        paths.push(rest[i].clone());
+        i += 1;
+    }
+    if paths.is_empty() {
+        return Err("merge: no input CSVs".into());
+    }
+    let inputs = paths
+        .iter()
+        .map(|p| std::fs::read_to_string(p).map(|t| (p.clone(), t)).map_err(|e| format!("cannot read {p}: {e}")))
+        .collect::<Result<Vec<_>, _>>()?;
+    let rows = merge_rows(&inputs)?;
+    let mut w = csv::Writer::from_path(&out).map_err(|e| format!("cannot write {out}: {e}"))?;
+    w.write_record(MC_HEADER).map_err(|e| e.to_string())?;
+    let mut radial = Vec::new();
+    for (_, rec) in &rows {
+        radial.push(rec[1].parse::<f64>().map_err(|e| e.to_string())?);
+        w.write_record(rec).map_err(|e| e.to_string())?;
+    }
+    w.flush().map_err(|e| e.to_string())?;
+    println!("runs {} (merged from {} files), results in {out}", rows.len(), paths.len());
+    print_stats(&radial);
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn file(name: &str, rows: &[&str]) -> (String, String) {
+        (name.into(), format!("{}\n{}\n", MC_HEADER.join(","), rows.join("\n")))
+    }
+
+    #[test]
+    fn merge_sorts_by_seed() {
+        let a = file("a.csv", &["1,10.0,1,0.1,", "4,40.0,4,0.4,0.5"]);
+        let b = file("b.csv", &["2,20.0,2,0.2,", "3,30.0,3,0.3,0.25"]);
+        let rows = merge_rows(&[a, b]).unwrap();
+        assert_eq!(rows.iter().map(|r| r.0).collect::<Vec<_>>(), vec![1, 2, 3, 4]);
+        assert_eq!(&rows[2].1[4], "0.25");
+        assert_eq!(&rows[0].1[4], "");
+    }
+
+    #[test]
+    fn merge_rejects_duplicate_seed_naming_it() {
+        let a = file("a.csv", &["1,10.0,1,0.1,", "7,40.0,4,0.4,"]);
+        let b = file("b.csv", &["7,20.0,2,0.2,"]);
+        let e = merge_rows(&[a, b]).unwrap_err();
+        assert!(e.contains("seed 7") && e.contains("a.csv") && e.contains("b.csv"), "{e}");
+    }
+
+    #[test]
+    fn merge_rejects_wrong_header() {
+        let e = merge_rows(&[("x.csv".into(), "seed,foo\n1,2\n".into())]).unwrap_err();
+        assert!(e.contains("x.csv") && e.contains("header"), "{e}");
+    }
 }
