@@ -9,7 +9,7 @@
 //! - `--mc [--seeds S --hours H --repeat N]`: Monte Carlo scaling, S seeds of an
 //!   H-h run through `drins::montecarlo::run_seeds` with 1 and 2 threads.
 //! - `--dump PATH [--minutes M]`: writes the ideal and the noisy increments and
-//!   the truth of every tick of the first M minutes (bench/README.md format).
+//!   the truth of every tick of the first M minutes (format: see `dump`).
 //! - `--replay PATH OUT [--noisy]`: integrates the dumped increments with
 //!   `drins::mechanization::update` (no damping), prints samples/s and writes
 //!   the state at every second to OUT (for bench/strapdown_compare.py).

@@ -61,7 +61,7 @@ thread_local! {
 /// against `f64::sin_cos`). It is a pure function of `a`: the memo never
 /// changes a result, so runs stay bit-identical across threads and restarts.
 /// Arguments with |a| ≥ 1e6 and non-finite ones go to `f64::sin_cos`.
-#[inline]
+#[inline(always)]
 pub fn sin_cos(a: f64) -> (f64, f64) {
     if !(a.abs() < 1.0e6) {
         return a.sin_cos();
@@ -87,7 +87,7 @@ pub fn sin_cos(a: f64) -> (f64, f64) {
 }
 
 /// C_b^n from Euler angles: R_z(−ψ) R_x(θ) R_y(γ), as a quaternion.
-#[inline]
+#[inline(always)]
 pub fn q_b_n_from_euler(e: &Euler) -> UnitQuaternion<f64> {
     // Closed-form product of the three half-angle quaternions (faster than
     // three generic multiplications; identical to rot_z(−ψ)*rot_x(θ)*rot_y(γ)).
@@ -127,7 +127,7 @@ pub fn euler_from_c_b_n(c: &Matrix3<f64>) -> Euler {
 
 /// Gimbal rotation C_s^b = R_y(outer) · R_z(inner) (inner = azimuth gimbal
 /// about z_s, outer = roll gimbal about the vehicle forward axis y_b).
-#[inline]
+#[inline(always)]
 pub fn q_s_b_from_gimbals(inner_rad: f64, outer_rad: f64) -> UnitQuaternion<f64> {
     let (sy, cy) = sin_cos(0.5 * outer_rad);
     let (sz, cz) = sin_cos(0.5 * inner_rad);

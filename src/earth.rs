@@ -21,9 +21,11 @@ const M_RATIO: f64 = 0.003_449_786_506_84;
 /// Earth quantities evaluated once at a point (latitude, height) and a velocity.
 ///
 /// Everything the mechanization needs from the Earth model in one tick is
-/// computed here once: sin/cos of latitude through the memoized
-/// [`crate::attitude::sin_cos`], one square root and four divisions (the
-/// reciprocals are kept so the position update multiplies instead of dividing).
+/// computed here once. The latitude terms (sin L, cos L, R_M, R_N, γ₀) come
+/// from a per-thread memo of exact values at anchors 2⁻²² rad apart plus a
+/// short Taylor step (no libm call, square root or division on most ticks);
+/// then three divisions, whose reciprocals are kept so the position update
+/// multiplies instead of dividing.
 #[derive(Debug, Clone, Copy)]
 pub struct EarthAt {
     pub sin_lat: f64,
@@ -47,17 +49,13 @@ pub struct EarthAt {
 impl EarthAt {
     /// Evaluates the Earth model at latitude `lat_rad`, height `h_m` for
     /// ground velocity `v_eb_n` (ENU, m/s).
-    #[inline]
+    #[inline(always)]
     pub fn new(lat_rad: f64, h_m: f64, v_eb_n: &Vector3<f64>) -> Self {
-        let (sin_lat, cos_lat) = crate::attitude::sin_cos(lat_rad);
+        let a = LatTerms::at(lat_rad);
+        let (sin_lat, cos_lat) = (a.s, a.c);
         let s2 = sin_lat * sin_lat;
-        // Same formulas as `radii` and `gravity`, sharing 1/√(1 − e² sin²L).
-        let w2 = 1.0 - E2 * s2;
-        let inv_w = 1.0 / w2.sqrt();
-        let r_n_m = A_M * inv_w;
-        let r_m_m = r_n_m * (1.0 - E2) * (inv_w * inv_w);
-        let g0 = GAMMA_E * (1.0 + SOMIGLIANA_K * s2) * inv_w;
-        let g_mps2 = g0 * (1.0 - 2.0 / A_M * (1.0 + F + M_RATIO - 2.0 * F * s2) * h_m + 3.0 * h_m * h_m / (A_M * A_M));
+        let (r_m_m, r_n_m) = (a.r_m, a.r_n);
+        let g_mps2 = a.g0 * (1.0 - 2.0 / A_M * (1.0 + F + M_RATIO - 2.0 * F * s2) * h_m + 3.0 * h_m * h_m / (A_M * A_M));
         let omega_ie_n = Vector3::new(0.0, OMEGA_IE_RAD_S * cos_lat, OMEGA_IE_RAD_S * sin_lat);
         let inv_rm_h = 1.0 / (r_m_m + h_m);
         let inv_rn_h = 1.0 / (r_n_m + h_m);
@@ -76,6 +74,95 @@ impl EarthAt {
     #[inline]
     pub fn schuler_rad_s(&self) -> f64 {
         (self.g_mps2 / (self.r_m_m * self.r_n_m).sqrt()).sqrt()
+    }
+}
+
+/// Latitude-only terms of the Earth model: sin L, cos L, R_M, R_N and the
+/// sea-level normal gravity γ₀(L), with their first derivatives.
+#[derive(Debug, Clone, Copy)]
+struct LatTerms {
+    k: i64,
+    s: f64,
+    c: f64,
+    r_m: f64,
+    r_n: f64,
+    g0: f64,
+    dr_m: f64,
+    dr_n: f64,
+    dg0: f64,
+}
+
+/// Anchor spacing of [`LatTerms::at`]: 2⁻²² rad (≈ 1.5 m of latitude), so k·h is exact.
+const LAT_ANCHOR_SCALE: f64 = 4_194_304.0;
+/// Entries of the per-thread memo of latitude anchors (a power of two).
+const LAT_MEMO: usize = 16;
+
+thread_local! {
+    /// Per-thread memo of the exact terms at the anchors k·2⁻²². A cache of a
+    /// pure function: results never depend on what it holds.
+    static LAT_ANCHORS: [std::cell::Cell<LatTerms>; LAT_MEMO] = const {
+        [const { std::cell::Cell::new(LatTerms { k: i64::MIN, s: 0.0, c: 1.0, r_m: 0.0, r_n: 0.0, g0: 0.0, dr_m: 0.0, dr_n: 0.0, dg0: 0.0 }) }; LAT_MEMO]
+    };
+}
+
+impl LatTerms {
+    /// Exact terms and derivatives at `lat_rad` (libm sin/cos, one sqrt).
+    fn exact(k: i64, lat_rad: f64) -> Self {
+        let (s, c) = lat_rad.sin_cos();
+        let s2 = s * s;
+        let w2 = 1.0 - E2 * s2;
+        let inv_w = 1.0 / w2.sqrt();
+        let r_n = A_M * inv_w;
+        let r_m = r_n * (1.0 - E2) * (inv_w * inv_w);
+        let g0 = GAMMA_E * (1.0 + SOMIGLIANA_K * s2) * inv_w;
+        // d/dL of w⁻¹ is e² s c w⁻³.
+        let esc_w2 = E2 * s * c / w2;
+        LatTerms {
+            k,
+            s,
+            c,
+            r_m,
+            r_n,
+            g0,
+            dr_n: r_n * esc_w2,
+            dr_m: 3.0 * r_m * esc_w2,
+            dg0: 2.0 * GAMMA_E * SOMIGLIANA_K * s * c * inv_w + g0 * esc_w2,
+        }
+    }
+
+    /// The terms at `lat_rad` from the exact ones at the anchor k·2⁻²² below it
+    /// (|δ| < 2.4e-7 rad): sin/cos to second order in δ (first omitted term
+    /// δ³/6 < 2.3e-21), R_M, R_N, γ₀ to first order (omitted ½f''δ² below
+    /// 2e-16 relative; checked against `radii`/`gravity` by a test). Non-finite
+    /// or out-of-range latitudes are evaluated exactly.
+    #[inline(always)]
+    fn at(lat_rad: f64) -> Self {
+        if !(lat_rad.abs() < 2.0) {
+            return Self::exact(0, lat_rad);
+        }
+        // SAFETY: |lat·2²²| < 8.4e6 is finite and well inside the range of i64.
+        let k: i64 = unsafe { (lat_rad * LAT_ANCHOR_SCALE).to_int_unchecked() };
+        let d = lat_rad - k as f64 * (1.0 / LAT_ANCHOR_SCALE);
+        let a = LAT_ANCHORS.with(|m| {
+            let cell = &m[(k as usize) & (LAT_MEMO - 1)];
+            let e = cell.get();
+            if e.k == k {
+                e
+            } else {
+                let e = Self::exact(k, k as f64 * (1.0 / LAT_ANCHOR_SCALE));
+                cell.set(e);
+                e
+            }
+        });
+        LatTerms {
+            k,
+            s: a.s + d * (a.c - 0.5 * a.s * d),
+            c: a.c - d * (a.s + 0.5 * a.c * d),
+            r_m: a.r_m + a.dr_m * d,
+            r_n: a.r_n + a.dr_n * d,
+            g0: a.g0 + a.dg0 * d,
+            ..a
+        }
     }
 }
 
@@ -123,23 +210,34 @@ mod tests {
 
     #[test]
     fn earth_at_matches_the_reference_formulas() {
-        // EarthAt shares one square root and uses reciprocals; it must agree
-        // with radii()/gravity() and the direct quotients to rounding.
+        // EarthAt takes the latitude terms from exact anchors 2⁻²² rad apart plus
+        // a Taylor step and uses reciprocals; it must agree with radii()/gravity()
+        // and the direct quotients to a few ulp (each side rounds ~3 times).
         let v = Vector3::new(12.0, -7.0, 0.3);
-        for i in -89..=89 {
-            let lat = (i as f64 + 0.37) * 0.0174;
+        let lats = (-89..=89).map(|i| (i as f64 + 0.37) * 0.0174).chain((0..2000).map(|i| 0.5 + i as f64 * 1.3e-8)).chain([0.0, -0.0, 1.0 / 4_194_304.0, 1.2 - 1e-17]);
+        let rel = |a: f64, b: f64| (a - b).abs() / b.abs().max(1e-300);
+        let mut worst = [0.0f64; 6];
+        for lat in lats {
             for h in [-50.0, 0.0, 30.0, 8000.0] {
                 let e = EarthAt::new(lat, h, &v);
                 let (s, c) = lat.sin_cos();
                 let (rm, rn) = radii(s);
-                let rel = |a: f64, b: f64| (a - b).abs() / b.abs().max(1e-300);
-                assert!(rel(e.r_m_m, rm) < 1e-15 && rel(e.r_n_m, rn) < 1e-15, "radii at {lat}");
-                assert!(rel(e.g_mps2, gravity(s, h)) < 1e-15, "gravity at {lat}");
-                assert!(rel(e.omega_en_n.x, -v.y / (rm + h)) < 1e-15);
-                assert!(rel(e.omega_en_n.y, v.x / (rn + h)) < 1e-15);
-                assert!(rel(e.omega_en_n.z, v.x * s / (c * (rn + h))) < 1e-14);
-                assert!(rel(e.inv_rn_h_cos, 1.0 / ((rn + h) * c)) < 1e-14);
+                let errs = [
+                    rel(e.r_m_m, rm).max(rel(e.r_n_m, rn)),
+                    rel(e.g_mps2, gravity(s, h)),
+                    (e.sin_lat - s).abs().max((e.cos_lat - c).abs()),
+                    rel(e.omega_en_n.x, -v.y / (rm + h)).max(rel(e.omega_en_n.y, v.x / (rn + h))).max(rel(e.inv_rm_h, 1.0 / (rm + h))),
+                    rel(e.omega_en_n.z, v.x * s / (c * (rn + h))),
+                    rel(e.inv_rn_h_cos, 1.0 / ((rn + h) * c)),
+                ];
+                for (w, x) in worst.iter_mut().zip(errs) {
+                    *w = w.max(x);
+                }
             }
+        }
+        let limits = [2.5e-15, 2.5e-15, 3e-16, 3e-15, 1e-14, 1e-14];
+        for (k, (w, l)) in worst.iter().zip(limits).enumerate() {
+            assert!(*w < l, "quantity {k}: worst error {w:e} (limit {l:e}); all: {worst:?}");
         }
     }
 
