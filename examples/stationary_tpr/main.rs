@@ -253,7 +253,7 @@ fn column(ms: &[Metrics], i: usize) -> Vec<f64> {
 }
 
 const METRICS: [&str; 4] = [
-    "|φ_U| after t₂ (′)",
+    "\\|φ_U\\| after t₂ (′)",
     "max radial 6 h after t₂ (m)",
     "max radial 27 h after t₂ (m)",
     "max radial 51 h after t₂ (m)",
