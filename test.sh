@@ -11,5 +11,12 @@ echo "[test] building the FMU (cargo xtask fmu)"
 cargo xtask fmu
 echo "[test] cargo test --release --workspace"
 cargo test --release --workspace
-echo "[test] pytest tests/python"
-.venv/bin/python -m pytest tests/python -q -p no:cacheprovider
+# One process per file: fmpy 0.3.32 keeps a process-wide logger trampoline, and a
+# file that instantiates FMUs with a Python logger followed by one that frees it
+# can crash the interpreter; separate processes keep the files independent.
+status=0
+for f in tests/python/test_*.py; do
+  echo "[test] pytest $f"
+  .venv/bin/python -m pytest "$f" -q -p no:cacheprovider || status=1
+done
+exit $status
