@@ -55,7 +55,8 @@ impl EarthAt {
         let (sin_lat, cos_lat) = (a.s, a.c);
         let s2 = sin_lat * sin_lat;
         let (r_m_m, r_n_m) = (a.r_m, a.r_n);
-        let g_mps2 = a.g0 * (1.0 - 2.0 / A_M * (1.0 + F + M_RATIO - 2.0 * F * s2) * h_m + 3.0 * h_m * h_m / (A_M * A_M));
+        // `gravity`'s height terms with the constant quotients folded (no division).
+        let g_mps2 = a.g0 * (1.0 - (2.0 / A_M) * (1.0 + F + M_RATIO - 2.0 * F * s2) * h_m + (3.0 / (A_M * A_M)) * (h_m * h_m));
         let omega_ie_n = Vector3::new(0.0, OMEGA_IE_RAD_S * cos_lat, OMEGA_IE_RAD_S * sin_lat);
         let inv_rm_h = 1.0 / (r_m_m + h_m);
         let inv_rn_h = 1.0 / (r_n_m + h_m);

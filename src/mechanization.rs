@@ -115,7 +115,7 @@ fn solve_i_plus_skew(a: &Vector3<f64>, b: &Vector3<f64>) -> Vector3<f64> {
 
 /// Earth terms of one tick: ω_in^n and the non-specific-force acceleration
 /// g^n − (2ω_ie^n + ω_en^n) × v.
-#[inline]
+#[inline(always)]
 fn tick_terms(k: &Kinematics) -> (EarthAt, Vector3<f64>, Vector3<f64>) {
     let e = EarthAt::new(k.lat_rad, k.h_m, &k.v_eb_n);
     let w_in = e.omega_in_n();

@@ -267,7 +267,7 @@ impl Turntable {
     /// [`angles`](Self::angles) with a guess of the step in progress (the
     /// previous tick's `position`): when `hint` is that step the search of the
     /// schedule is skipped. The result is identical to `angles(t_s)` for any hint.
-    #[inline]
+    #[inline(always)]
     pub fn angles_near(&self, t_s: f64, hint: u32) -> GimbalAngles {
         if self.steps.is_empty() {
             return GimbalAngles { inner_rad: 0.0, outer_rad: 0.0, position: 0 };
