@@ -37,6 +37,7 @@ fn round_trip(damping: bool, hours: f64) {
         max_speed = max_speed.max(s.truth_kinematics().v_eb_n.norm());
         rotated |= s.gimbals().outer_rad.abs() > 90.0 * DEG;
     });
+    eprintln!("round trip (damping {damping}): max position error {max_pos:.3e} m, attitude {:.3e}\", tracking {max_track:.3e} m", max_att / ARCSEC);
     assert!(rotated && max_speed > 10.0, "the test must exercise rotation and motion");
     assert!(max_pos < 0.01, "position error {max_pos} m (damping {damping})");
     assert!(max_att < 0.1 * ARCSEC, "attitude error {}\" (damping {damping})", max_att / ARCSEC);
