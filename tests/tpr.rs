@@ -156,11 +156,11 @@ fn lag_aware_tpr_beats_plain_tpr_noise_free() {
 }
 
 #[test]
-fn kalman_reset_with_gyro_noise_matches_its_covariance() {
-    // 60 seeds at 5 Hz: at rest the ideal increments are exact at any rate
+fn kalman_reset_with_gyro_noise_matches_its_covariance_and_is_not_worse_than_tpr() {
+    // 200 seeds at 5 Hz (the campaign of examples/reset_comparison): at rest the ideal increments are exact at any rate
     // (the 10°/s flips are integrated exactly by the inverse strapdown) and the
     // root-PSD noise statistics do not depend on the rate.
-    let seeds: Vec<u64> = (1..=60).collect();
+    let seeds: Vec<u64> = (1..=200).collect();
     let base = |m: ResetMethod, seed: u64| {
         let mut s = scenario(m, true);
         s.sim.seed = seed;
@@ -183,17 +183,17 @@ fn kalman_reset_with_gyro_noise_matches_its_covariance() {
     let (mk, mt) = (med(&kal), med(&tpr));
     let better = kal.iter().zip(&tpr).filter(|(k, t)| k.max_radial_after_t2 <= t.max_radial_after_t2).count();
     eprintln!(
-        "median max radial 51 h: Kalman {mk:.1} m, TPR {mt:.1} m (Kalman better in {better}/60); residual phi_U spread: Kalman {:.4}', TPR {:.4}'; Kalman σ_U {:.4}'",
+        "median max radial 51 h: Kalman {mk:.1} m, TPR {mt:.1} m (Kalman better in {better}/200); residual phi_U spread: Kalman {:.4}', TPR {:.4}'; Kalman σ_U {:.4}'",
         spread(&kal) / ARCMIN,
         spread(&tpr) / ARCMIN,
         sigma / ARCMIN
     );
     // The filter minimises the azimuth error at the reset: its residual spread
-    // is not worse than plain TPR's. (The median of the maximum radial error
-    // over the next 51 h is dominated by the gyro noise after t₂ and is not
-    // asserted: at 60 seeds it is within a few % either way — see the note
-    // in examples/stationary_tpr/README.md.)
+    // is not worse than plain TPR's, and neither is the median of the maximum
+    // radial error over the next 51 h. That median is dominated by the gyro
+    // noise after t₂: the difference is small (−0.6 % at these 200 seeds; at
+    // 60 seeds it was +4 %), see examples/reset_comparison/README.md.
     assert!(spread(&kal) <= spread(&tpr), "Kalman residual spread {} vs TPR {}", spread(&kal), spread(&tpr));
-    assert!(mk.is_finite() && mt.is_finite());
+    assert!(mk <= mt, "Kalman median {mk} m vs TPR {mt} m");
     assert!((sigma - spread(&kal)).abs() < 0.2 * spread(&kal), "reported σ {sigma} vs Monte Carlo spread {}", spread(&kal));
 }
