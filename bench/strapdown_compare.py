@@ -1,8 +1,8 @@
 """Side-by-side: drins' strapdown vs an independent numpy strapdown integrator on the same IMU data.
 
-pyins (the reference named in issue 7) is not installable from PyPI (`pip index versions pyins`:
-no matching distribution), so the independent side is this file's own numpy integrator, written
-from Titterton & Weston / Savage without drins' code: DCM attitude (Rodrigues), ENU, WGS-84
+This is the second of two independent references: pyins itself (PyPI name `python-ins`) is
+compared in bench/pyins_compare.py; this file is a plain numpy integrator written from
+Titterton & Weston / Savage without drins' code: DCM attitude (Rodrigues), ENU, WGS-84
 Somigliana gravity with the free-air terms, two-sample coning and sculling, Earth and transport
 rate at the previous state, trapezoidal position. It is labelled "numpy-independent" in
 BENCHMARKS.md; it is NOT pyins.
