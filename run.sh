@@ -8,7 +8,7 @@
 #   ./run.sh --out /tmp/wk   # any option of examples/wuhan_kaifeng/run.py passes through
 #
 # On a fresh Debian 12 machine it installs what is missing (apt packages, the Python venv in .venv:
-# scripts/setup.sh) and builds the FMU (cargo xtask fmu; needs a Rust toolchain, https://rustup.rs).
+# scripts/setup.sh) and builds the FMU (cargo xtask fmu; needs a Rust toolchain, e.g. from rustup).
 set -euo pipefail
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 cd "$REPO"
@@ -19,7 +19,7 @@ if ! command -v cargo >/dev/null 2>&1; then
   [ -f "$HOME/.cargo/env" ] && . "$HOME/.cargo/env"
 fi
 if ! command -v cargo >/dev/null 2>&1; then
-  echo "[run] error: cargo not found; install Rust first: curl https://sh.rustup.rs -sSf | sh" >&2
+  echo "[run] error: cargo not found; install a Rust toolchain (rustup) first" >&2
   exit 1
 fi
 echo "[run] building the FMU (cargo xtask fmu)"
