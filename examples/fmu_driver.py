@@ -429,6 +429,25 @@ def format_timing(res: Result) -> str:
 
 
 # ---------------------------------------------------------------------------------------------
+def write_report(out_dir, title, run_line, table, res, hours, csvs, pngs, replot=False):
+    """Writes summary.md (and timing.json for a fresh run) and prints the run's report."""
+    import json
+    max_track = max(res.max_tracking_error.values())
+    md = ["# " + title, "", run_line, "", table, "",
+          "Max truth.tracking_error: %.3g m. %s." % (max_track, format_timing(res)), ""]
+    (out_dir / "summary.md").write_text("\n".join(md))
+    if not replot:
+        (out_dir / "timing.json").write_text(json.dumps({"hours": hours, **res.timing,
+                                                       "max_tracking_error_m": max_track}, indent=1))
+    print()
+    print(table)
+    print()
+    print("max truth.tracking_error %.3g m" % max_track)
+    print("CSV: " + ", ".join(str(p) for p in csvs))
+    print("plots: " + ", ".join(str(p) for p in pngs))
+    print("summary: %s" % (out_dir / "summary.md"))
+
+
 # Reporting helpers shared by examples/wuhan_kaifeng and examples/ship
 # ---------------------------------------------------------------------------------------------
 METHODS = {"tpr": 2, "conventional": 1}

@@ -31,7 +31,7 @@ import numpy as np
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent))
 
-from fmu_driver import (CALIBRATED, METHODS, cosimulate, load_csv, default_fmu_path, format_timing, gps_fixes,  # noqa: E402
+from fmu_driver import (CALIBRATED, METHODS, write_report, cosimulate, load_csv, default_fmu_path, format_timing, gps_fixes,  # noqa: E402
                         make_plots, markdown_table, summary)
 from models import Ship  # noqa: E402
 
@@ -96,23 +96,11 @@ def main(argv=None, callbacks=None):
     rows = summary(res, t1, t2, windows)
     table = markdown_table(rows)
     pngs = make_plots(res, a.out, "ship", t1, t2, t2, "Ship", start_label="start (30 N, 124 E)")
-    max_track = max(res.max_tracking_error.values())
-    md = ["# Ship co-simulation summary", "",
-          "Run: %.4g h, external GPS fixes (3 m) at %.4g h and %.4g h, log reference "
-          "x(1 + %.3g) + current (%.3g, %.3g) m/s E/N, seed %d."
-          % (hours, t1, t2, LOG_SCALE, CURRENT[0], CURRENT[1], a.seed),
-          "", table, "", "Max truth.tracking_error: %.3g m. %s." % (max_track, format_timing(res)), ""]
-    (a.out / "summary.md").write_text("\n".join(md))
-    if not a.replot:
-        (a.out / "timing.json").write_text(json.dumps({"hours": hours, **res.timing,
-                                                     "max_tracking_error_m": max_track}, indent=1))
-    print()
-    print(table)
-    print()
-    print("max truth.tracking_error %.3g m" % max_track)
-    print("CSV: " + ", ".join(str(p) for p in csvs))
-    print("plots: " + ", ".join(str(p) for p in pngs))
-    print("summary: %s" % (a.out / "summary.md"))
+    write_report(a.out, "Ship co-simulation summary",
+                 "Run: %.4g h, external GPS fixes (3 m) at %.4g h and %.4g h, log reference "
+                 "x(1 + %.3g) + current (%.3g, %.3g) m/s E/N, seed %d."
+                 % (hours, t1, t2, LOG_SCALE, CURRENT[0], CURRENT[1], a.seed),
+                 table, res, hours, csvs, pngs, a.replot)
     return res, rows
 
 

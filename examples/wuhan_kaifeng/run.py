@@ -32,7 +32,7 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent))
 
-from fmu_driver import (CALIBRATED, METHODS, cosimulate, load_csv, default_fmu_path, format_timing,  # noqa: E402
+from fmu_driver import (CALIBRATED, METHODS, write_report, cosimulate, load_csv, default_fmu_path, format_timing,  # noqa: E402
                         make_plots, markdown_table, summary)
 from models import LandVehicle  # noqa: E402
 
@@ -105,23 +105,10 @@ def main(argv=None, callbacks=None):
     rows = summary(res, t1, t2, windows)
     table = markdown_table(rows)
     pngs = make_plots(res, a.out, "wk", t1, t2, tail_from, "Wuhan-Kaifeng", start_label="Wuhan (start)")
-    max_track = max(res.max_tracking_error.values())
-    md = ["# Wuhan -> Kaifeng co-simulation summary", "",
-          "Run: %.4g h, fixes at %.4g h and %.4g h, scheduled fixes with 3 m noise, seed %d, "
-          "communication step %g s, derivatives %s." % (hours, t1, t2, a.seed, a.step, a.derivatives),
-          "", table, "",
-          "Max truth.tracking_error: %.3g m. %s." % (max_track, format_timing(res)), ""]
-    (a.out / "summary.md").write_text("\n".join(md))
-    if not a.replot:
-        (a.out / "timing.json").write_text(json.dumps({"hours": hours, **res.timing,
-                                                     "max_tracking_error_m": max_track}, indent=1))
-    print()
-    print(table)
-    print()
-    print("max truth.tracking_error %.3g m" % max_track)
-    print("CSV: " + ", ".join(str(p) for p in csvs))
-    print("plots: " + ", ".join(str(p) for p in pngs))
-    print("summary: %s" % (a.out / "summary.md"))
+    write_report(a.out, "Wuhan -> Kaifeng co-simulation summary",
+                 "Run: %.4g h, fixes at %.4g h and %.4g h, scheduled fixes with 3 m noise, seed %d, "
+                 "communication step %g s, derivatives %s." % (hours, t1, t2, a.seed, a.step, a.derivatives),
+                 table, res, hours, csvs, pngs, a.replot)
     return res, rows
 
 
