@@ -40,6 +40,8 @@ import types
 
 import numpy as np
 
+from strapdown_compare import load_dump  # the dump format, read in one place
+
 A = 6378137.0
 F = 1.0 / 298.257223563
 E2 = F * (2.0 - F)
@@ -97,11 +99,7 @@ def main():
     from pyins import strapdown, transform, _numba_integrate
     from pyins.util import TRAJECTORY_COLS
 
-    raw = np.fromfile(dump, dtype="<f8")
-    n, dt = int(raw[0]), raw[1]
-    hdr = raw[2:12]
-    recs = raw[16:].reshape(n, 22)
-    per_s = int(round(1.0 / dt))
+    n, dt, hdr, recs, per_s = load_dump(dump)
 
     # --- initial state in pyins' conventions
     C_s_enu = quat_to_dcm(hdr[6:10])

@@ -105,13 +105,16 @@ def pos_diff_m(a, b):
     return math.sqrt(((a[0] - b[0]) * rm) ** 2 + ((a[1] - b[1]) * A * math.cos(a[0])) ** 2 + (a[2] - b[2]) ** 2)
 
 
+def load_dump(path):
+    """Reads a `cargo bench --bench pipeline -- --dump` file: (ticks, dt, header, records, ticks per s)."""
+    raw = np.fromfile(path, dtype="<f8")
+    n, dt = int(raw[0]), raw[1]
+    return n, dt, raw[2:12], raw[16:].reshape(n, 22), int(round(1.0 / dt))
+
+
 def main():
     dump, drins_ideal, drins_noisy = sys.argv[1], sys.argv[2], sys.argv[3]
-    raw = np.fromfile(dump, dtype="<f8")
-    n, dt = int(raw[0]), raw[1]
-    hdr = raw[2:12]
-    recs = raw[16:].reshape(n, 22)
-    per_s = int(round(1.0 / dt))
+    n, dt, hdr, recs, per_s = load_dump(dump)
     truth = recs[per_s - 1::per_s, 12:22]
     for label, cols, dpath in (("ideal", slice(0, 6), drins_ideal), ("noisy", slice(6, 12), drins_noisy)):
         inc = np.ascontiguousarray(recs[:, cols])
