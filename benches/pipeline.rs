@@ -27,7 +27,13 @@ use std::io::{Read, Write};
 use std::time::Instant;
 
 fn route() -> TruthSourceConfig {
-    let base = vec![[30.45, 114.3494], [30.45, 114.42], [30.50, 114.40], [30.52, 114.30], [30.40, 114.30]];
+    let base = vec![
+        [30.45, 114.3494],
+        [30.45, 114.42],
+        [30.50, 114.40],
+        [30.52, 114.30],
+        [30.40, 114.30],
+    ];
     let mut wp = Vec::new();
     // 1000 laps of ~45 km: longer than any run (133 h at ≤ 15 m/s ≈ 7200 km).
     for _ in 0..1000 {
@@ -41,12 +47,25 @@ fn route() -> TruthSourceConfig {
         accel_mps2: 1.0,
         lateral_accel_mps2: 2.0,
         initial_stop_s: 60.0,
-        stops: vec![Stop { waypoint: 1, duration_s: 300.0 }],
+        stops: vec![Stop {
+            waypoint: 1,
+            duration_s: 300.0,
+        }],
         grade_amplitude_m: 5.0,
         grade_wavelength_m: 4000.0,
         swings: vec![
-            Swing { axis: SwingAxis::Roll, amplitude: 1.5, period_s: 4.0, phase_deg: 0.0 },
-            Swing { axis: SwingAxis::Pitch, amplitude: 0.8, period_s: 7.0, phase_deg: 30.0 },
+            Swing {
+                axis: SwingAxis::Roll,
+                amplitude: 1.5,
+                period_s: 4.0,
+                phase_deg: 0.0,
+            },
+            Swing {
+                axis: SwingAxis::Pitch,
+                amplitude: 0.8,
+                period_s: 7.0,
+                phase_deg: 30.0,
+            },
         ],
         swings_scale_with_speed: true,
     })
@@ -57,11 +76,18 @@ fn args() -> Vec<String> {
 }
 fn arg(name: &str, default: f64) -> f64 {
     let a = args();
-    a.iter().position(|x| x == name).and_then(|i| a.get(i + 1)).and_then(|v| v.parse().ok()).unwrap_or(default)
+    a.iter()
+        .position(|x| x == name)
+        .and_then(|i| a.get(i + 1))
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default)
 }
 fn arg_str(name: &str, k: usize) -> Option<String> {
     let a = args();
-    a.iter().position(|x| x == name).and_then(|i| a.get(i + k)).cloned()
+    a.iter()
+        .position(|x| x == name)
+        .and_then(|i| a.get(i + k))
+        .cloned()
 }
 fn flag(name: &str) -> bool {
     args().iter().any(|x| x == name)
@@ -116,7 +142,10 @@ fn pipeline() {
     }
     let m = median(rates);
     println!("pipeline: {hours} h moving run at 200 Hz, median of {repeat}: {:.3} M IMU samples/s per core", m / 1e6);
-    println!("  → the 133-h run at 200 Hz (95.76 M ticks) takes {:.1} s of simulator time at this rate", 133.0 * HOUR_S * 200.0 / m);
+    println!(
+        "  → the 133-h run at 200 Hz (95.76 M ticks) takes {:.1} s of simulator time at this rate",
+        133.0 * HOUR_S * 200.0 / m
+    );
 }
 
 fn monte_carlo() {
@@ -130,7 +159,10 @@ fn monte_carlo() {
         for (slot, threads) in [1usize, 2].into_iter().enumerate() {
             let t0 = Instant::now();
             let out = drins::montecarlo::run_seeds(&seeds, threads, |seed| {
-                let cfg = SimConfig { seed, ..SimConfig::default() };
+                let cfg = SimConfig {
+                    seed,
+                    ..SimConfig::default()
+                };
                 run(&source, &cfg, hours).2
             });
             let w = t0.elapsed().as_secs_f64();
@@ -155,7 +187,9 @@ fn put(out: &mut Vec<u8>, v: &[f64]) {
 }
 fn kin_row(k: &Kinematics) -> [f64; 10] {
     let q = k.q_s_n.quaternion();
-    [k.lat_rad, k.lon_rad, k.h_m, k.v_eb_n.x, k.v_eb_n.y, k.v_eb_n.z, q.w, q.i, q.j, q.k]
+    [
+        k.lat_rad, k.lon_rad, k.h_m, k.v_eb_n.x, k.v_eb_n.y, k.v_eb_n.z, q.w, q.i, q.j, q.k,
+    ]
 }
 
 /// Dump format (little-endian f64): header of 16 values [n_ticks, dt, lat, lon, h,
@@ -191,7 +225,13 @@ fn dump() {
     let mut tick = 0u64;
     for step in 1..=steps {
         let target = source.sample(step as f64 * COMM_S);
-        let state = TruthState { lat_rad: truth.lat_rad, lon_rad: truth.lon_rad, h_m: truth.h_m, v_eb_n: truth.v_eb_n, ..att };
+        let state = TruthState {
+            lat_rad: truth.lat_rad,
+            lon_rad: truth.lon_rad,
+            h_m: truth.h_m,
+            v_eb_n: truth.v_eb_n,
+            ..att
+        };
         let seg = Segment::new((step - 1) as f64 * COMM_S, &state, &target).unwrap();
         for _ in 0..per_step {
             tick += 1;
@@ -212,8 +252,14 @@ fn dump() {
             att.q_b_n = q_b_n;
         }
     }
-    std::fs::File::create(&path).and_then(|mut f| f.write_all(&out)).expect("write dump");
-    println!("dump: {tick} ticks ({minutes} min at {} Hz) → {path} ({:.1} MB)", cfg.imu_rate_hz, out.len() as f64 / 1e6);
+    std::fs::File::create(&path)
+        .and_then(|mut f| f.write_all(&out))
+        .expect("write dump");
+    println!(
+        "dump: {tick} ticks ({minutes} min at {} Hz) → {path} ({:.1} MB)",
+        cfg.imu_rate_hz,
+        out.len() as f64 / 1e6
+    );
 }
 
 fn replay() {
@@ -221,8 +267,13 @@ fn replay() {
     let out_path = arg_str("--replay", 2).expect("--replay PATH OUT");
     let noisy = flag("--noisy");
     let mut bytes = Vec::new();
-    std::fs::File::open(&path).and_then(|mut f| f.read_to_end(&mut bytes)).expect("read dump");
-    let v: Vec<f64> = bytes.chunks_exact(8).map(|c| f64::from_le_bytes(c.try_into().unwrap())).collect();
+    std::fs::File::open(&path)
+        .and_then(|mut f| f.read_to_end(&mut bytes))
+        .expect("read dump");
+    let v: Vec<f64> = bytes
+        .chunks_exact(8)
+        .map(|c| f64::from_le_bytes(c.try_into().unwrap()))
+        .collect();
     let (n, dt) = (v[0] as usize, v[1]);
     let h = &v[2..12];
     let k0 = Kinematics {
@@ -236,7 +287,10 @@ fn replay() {
     let inc: Vec<(Vector3<f64>, Vector3<f64>)> = (0..n)
         .map(|i| {
             let r = &v[16 + 22 * i + off..];
-            (Vector3::new(r[0], r[1], r[2]), Vector3::new(r[3], r[4], r[5]))
+            (
+                Vector3::new(r[0], r[1], r[2]),
+                Vector3::new(r[3], r[4], r[5]),
+            )
         })
         .collect();
     let per_s = (1.0 / dt).round() as usize;
@@ -263,8 +317,14 @@ fn replay() {
     for r in &rows {
         put(&mut out, r);
     }
-    std::fs::File::create(&out_path).and_then(|mut f| f.write_all(&out)).expect("write");
-    println!("replay: drins::mechanization::update on {n} {} ticks, median of 4: {:.3} M samples/s", if noisy { "noisy" } else { "ideal" }, median(rates) / 1e6);
+    std::fs::File::create(&out_path)
+        .and_then(|mut f| f.write_all(&out))
+        .expect("write");
+    println!(
+        "replay: drins::mechanization::update on {n} {} ticks, median of 4: {:.3} M samples/s",
+        if noisy { "noisy" } else { "ideal" },
+        median(rates) / 1e6
+    );
 }
 
 fn main() {

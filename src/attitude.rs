@@ -122,7 +122,11 @@ pub fn euler_from_c_b_n(c: &Matrix3<f64>) -> Euler {
     }
     // Third row: [−cos θ sin γ, sin θ, cos θ cos γ].
     let roll_rad = (-c[(2, 0)]).atan2(c[(2, 2)]);
-    Euler { roll_rad, pitch_rad, heading_rad }
+    Euler {
+        roll_rad,
+        pitch_rad,
+        heading_rad,
+    }
 }
 
 /// Gimbal rotation C_s^b = R_y(outer) · R_z(inner) (inner = azimuth gimbal
@@ -132,7 +136,12 @@ pub fn q_s_b_from_gimbals(inner_rad: f64, outer_rad: f64) -> UnitQuaternion<f64>
     let (sy, cy) = sin_cos(0.5 * outer_rad);
     let (sz, cz) = sin_cos(0.5 * inner_rad);
     // (cy + sy j)(cz + sz k) = cy cz + cy sz k + sy cz j + sy sz (j k = i)
-    UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(cy * cz, sy * sz, sy * cz, cy * sz))
+    UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(
+        cy * cz,
+        sy * sz,
+        sy * cz,
+        cy * sz,
+    ))
 }
 
 /// Wraps an angle to (−π, π].
@@ -157,7 +166,11 @@ mod tests {
 
     #[test]
     fn euler_closed_form_matches_product() {
-        let e = Euler { roll_rad: 0.3, pitch_rad: -0.2, heading_rad: 2.1 };
+        let e = Euler {
+            roll_rad: 0.3,
+            pitch_rad: -0.2,
+            heading_rad: 2.1,
+        };
         let q1 = q_b_n_from_euler(&e);
         let q2 = rot_z(-e.heading_rad) * rot_x(e.pitch_rad) * rot_y(e.roll_rad);
         assert!(q1.angle_to(&q2) < 1e-14);
@@ -170,14 +183,26 @@ mod tests {
     #[test]
     fn conventions_forward_right_up() {
         // Heading 90° → forward axis points East.
-        let q = q_b_n_from_euler(&Euler { roll_rad: 0.0, pitch_rad: 0.0, heading_rad: PI / 2.0 });
+        let q = q_b_n_from_euler(&Euler {
+            roll_rad: 0.0,
+            pitch_rad: 0.0,
+            heading_rad: PI / 2.0,
+        });
         let fwd = q * Vector3::y();
         assert!((fwd - Vector3::x()).norm() < 1e-12);
         // Pitch up → forward axis gains an Up component.
-        let q = q_b_n_from_euler(&Euler { roll_rad: 0.0, pitch_rad: 0.1, heading_rad: 0.0 });
+        let q = q_b_n_from_euler(&Euler {
+            roll_rad: 0.0,
+            pitch_rad: 0.1,
+            heading_rad: 0.0,
+        });
         assert!((q * Vector3::y()).z > 0.0);
         // Roll positive → right side down.
-        let q = q_b_n_from_euler(&Euler { roll_rad: 0.1, pitch_rad: 0.0, heading_rad: 0.0 });
+        let q = q_b_n_from_euler(&Euler {
+            roll_rad: 0.1,
+            pitch_rad: 0.0,
+            heading_rad: 0.0,
+        });
         assert!((q * Vector3::x()).z < 0.0);
     }
 
@@ -206,7 +231,15 @@ mod tests {
                 check(edge + d);
             }
         }
-        for a in [1e-20, -3e-9, 12345.678, -98765.4321, 999_999.0, 2.0e6, 1e300] {
+        for a in [
+            1e-20,
+            -3e-9,
+            12345.678,
+            -98765.4321,
+            999_999.0,
+            2.0e6,
+            1e300,
+        ] {
             check(a);
         }
         assert!(worst < 2.0 * f64::EPSILON, "worst relative error {worst:e}");

@@ -125,17 +125,29 @@ impl SimConfig {
     /// Validates what the component constructors do not.
     pub fn validate(&self) -> Result<()> {
         if !(self.imu_rate_hz.is_finite() && self.imu_rate_hz > 0.0) {
-            return Err(Error::config("imu_rate_hz", format!("must be positive, got {}", self.imu_rate_hz)));
+            return Err(Error::config(
+                "imu_rate_hz",
+                format!("must be positive, got {}", self.imu_rate_hz),
+            ));
         }
         if self.imu_rate_hz > 100_000.0 {
-            return Err(Error::config("imu_rate_hz", format!("{} Hz is above 100 kHz", self.imu_rate_hz)));
+            return Err(Error::config(
+                "imu_rate_hz",
+                format!("{} Hz is above 100 kHz", self.imu_rate_hz),
+            ));
         }
         let d = &self.damping;
         if !(d.ratio.is_finite() && d.ratio >= 0.0 && d.ratio <= 5.0) {
-            return Err(Error::config("damping.ratio", format!("must be in [0, 5], got {}", d.ratio)));
+            return Err(Error::config(
+                "damping.ratio",
+                format!("must be in [0, 5], got {}", d.ratio),
+            ));
         }
         if !(d.vertical_time_constant_s.is_finite() && d.vertical_time_constant_s > 0.0) {
-            return Err(Error::config("damping.vertical_time_constant_s", format!("must be positive, got {}", d.vertical_time_constant_s)));
+            return Err(Error::config(
+                "damping.vertical_time_constant_s",
+                format!("must be positive, got {}", d.vertical_time_constant_s),
+            ));
         }
         for (f, v) in [
             ("damping.height_noise_m", d.height_noise_m),
@@ -162,6 +174,9 @@ impl SimConfig {
 
     /// Parses JSON; errors name the field and the value.
     pub fn from_json(s: &str) -> Result<Self> {
-        serde_json::from_str(s).map_err(|e| Error::Parse { source_name: "JSON config".into(), reason: e.to_string() })
+        serde_json::from_str(s).map_err(|e| Error::Parse {
+            source_name: "JSON config".into(),
+            reason: e.to_string(),
+        })
     }
 }

@@ -56,13 +56,29 @@ impl EarthAt {
         let s2 = sin_lat * sin_lat;
         let (r_m_m, r_n_m) = (a.r_m, a.r_n);
         // `gravity`'s height terms with the constant quotients folded (no division).
-        let g_mps2 = a.g0 * (1.0 - (2.0 / A_M) * (1.0 + F + M_RATIO - 2.0 * F * s2) * h_m + (3.0 / (A_M * A_M)) * (h_m * h_m));
+        let g_mps2 = a.g0
+            * (1.0 - (2.0 / A_M) * (1.0 + F + M_RATIO - 2.0 * F * s2) * h_m
+                + (3.0 / (A_M * A_M)) * (h_m * h_m));
         let omega_ie_n = Vector3::new(0.0, OMEGA_IE_RAD_S * cos_lat, OMEGA_IE_RAD_S * sin_lat);
         let inv_rm_h = 1.0 / (r_m_m + h_m);
         let inv_rn_h = 1.0 / (r_n_m + h_m);
         let inv_rn_h_cos = 1.0 / ((r_n_m + h_m) * cos_lat);
-        let omega_en_n = Vector3::new(-v_eb_n.y * inv_rm_h, v_eb_n.x * inv_rn_h, v_eb_n.x * sin_lat * inv_rn_h_cos);
-        EarthAt { sin_lat, cos_lat, r_m_m, r_n_m, g_mps2, omega_ie_n, omega_en_n, inv_rm_h, inv_rn_h_cos }
+        let omega_en_n = Vector3::new(
+            -v_eb_n.y * inv_rm_h,
+            v_eb_n.x * inv_rn_h,
+            v_eb_n.x * sin_lat * inv_rn_h_cos,
+        );
+        EarthAt {
+            sin_lat,
+            cos_lat,
+            r_m_m,
+            r_n_m,
+            g_mps2,
+            omega_ie_n,
+            omega_en_n,
+            inv_rm_h,
+            inv_rn_h_cos,
+        }
     }
 
     /// ω_in^n = ω_ie^n + ω_en^n.
@@ -183,7 +199,8 @@ pub fn radii(sin_lat: f64) -> (f64, f64) {
 pub fn gravity(sin_lat: f64, h_m: f64) -> f64 {
     let s2 = sin_lat * sin_lat;
     let g0 = GAMMA_E * (1.0 + SOMIGLIANA_K * s2) / (1.0 - E2 * s2).sqrt();
-    g0 * (1.0 - 2.0 / A_M * (1.0 + F + M_RATIO - 2.0 * F * s2) * h_m + 3.0 * h_m * h_m / (A_M * A_M))
+    g0 * (1.0 - 2.0 / A_M * (1.0 + F + M_RATIO - 2.0 * F * s2) * h_m
+        + 3.0 * h_m * h_m / (A_M * A_M))
 }
 
 #[cfg(test)]
@@ -215,7 +232,10 @@ mod tests {
         // a Taylor step and uses reciprocals; it must agree with radii()/gravity()
         // and the direct quotients to a few ulp (each side rounds ~3 times).
         let v = Vector3::new(12.0, -7.0, 0.3);
-        let lats = (-89..=89).map(|i| (i as f64 + 0.37) * 0.0174).chain((0..2000).map(|i| 0.5 + i as f64 * 1.3e-8)).chain([0.0, -0.0, 1.0 / 4_194_304.0, 1.2 - 1e-17]);
+        let lats = (-89..=89)
+            .map(|i| (i as f64 + 0.37) * 0.0174)
+            .chain((0..2000).map(|i| 0.5 + i as f64 * 1.3e-8))
+            .chain([0.0, -0.0, 1.0 / 4_194_304.0, 1.2 - 1e-17]);
         let rel = |a: f64, b: f64| (a - b).abs() / b.abs().max(1e-300);
         let mut worst = [0.0f64; 6];
         for lat in lats {
@@ -227,7 +247,9 @@ mod tests {
                     rel(e.r_m_m, rm).max(rel(e.r_n_m, rn)),
                     rel(e.g_mps2, gravity(s, h)),
                     (e.sin_lat - s).abs().max((e.cos_lat - c).abs()),
-                    rel(e.omega_en_n.x, -v.y / (rm + h)).max(rel(e.omega_en_n.y, v.x / (rn + h))).max(rel(e.inv_rm_h, 1.0 / (rm + h))),
+                    rel(e.omega_en_n.x, -v.y / (rm + h))
+                        .max(rel(e.omega_en_n.y, v.x / (rn + h)))
+                        .max(rel(e.inv_rm_h, 1.0 / (rm + h))),
                     rel(e.omega_en_n.z, v.x * s / (c * (rn + h))),
                     rel(e.inv_rn_h_cos, 1.0 / ((rn + h) * c)),
                 ];
@@ -238,7 +260,10 @@ mod tests {
         }
         let limits = [2.5e-15, 2.5e-15, 3e-16, 3e-15, 1e-14, 1e-14];
         for (k, (w, l)) in worst.iter().zip(limits).enumerate() {
-            assert!(*w < l, "quantity {k}: worst error {w:e} (limit {l:e}); all: {worst:?}");
+            assert!(
+                *w < l,
+                "quantity {k}: worst error {w:e} (limit {l:e}); all: {worst:?}"
+            );
         }
     }
 

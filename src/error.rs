@@ -24,21 +24,32 @@ pub enum Error {
 
 impl Error {
     pub fn config(field: impl Into<String>, reason: impl Into<String>) -> Self {
-        Error::InvalidConfig { field: field.into(), reason: reason.into() }
+        Error::InvalidConfig {
+            field: field.into(),
+            reason: reason.into(),
+        }
     }
     pub fn input(field: impl Into<String>, reason: impl Into<String>) -> Self {
-        Error::InvalidInput { field: field.into(), reason: reason.into() }
+        Error::InvalidInput {
+            field: field.into(),
+            reason: reason.into(),
+        }
     }
 }
 
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Error::InvalidConfig { field, reason } => write!(f, "invalid config `{field}`: {reason}"),
+            Error::InvalidConfig { field, reason } => {
+                write!(f, "invalid config `{field}`: {reason}")
+            }
             Error::InvalidInput { field, reason } => write!(f, "invalid input `{field}`: {reason}"),
             Error::NonFinite { what, at_tick } => write!(f, "non-finite {what} at tick {at_tick}"),
             Error::Sequence { reason } => write!(f, "call sequence: {reason}"),
-            Error::Parse { source_name, reason } => write!(f, "cannot parse {source_name}: {reason}"),
+            Error::Parse {
+                source_name,
+                reason,
+            } => write!(f, "cannot parse {source_name}: {reason}"),
             Error::State { reason } => write!(f, "bad simulator state: {reason}"),
         }
     }

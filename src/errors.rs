@@ -43,7 +43,12 @@ pub fn phi_between(q_hat_s_n: &UnitQuaternion<f64>, q_s_n: &UnitQuaternion<f64>)
 }
 
 /// Computes every error output.
-pub fn nav_errors(ins: &Kinematics, truth: &Kinematics, ins_att: &Euler, truth_att: &Euler) -> NavErrors {
+pub fn nav_errors(
+    ins: &Kinematics,
+    truth: &Kinematics,
+    ins_att: &Euler,
+    truth_att: &Euler,
+) -> NavErrors {
     let phi_n = phi_between(&ins.q_s_n, &truth.q_s_n);
     let dlat_rad = ins.lat_rad - truth.lat_rad;
     let dlon_rad = wrap_pi(ins.lon_rad - truth.lon_rad);
@@ -85,7 +90,11 @@ mod tests {
     fn positive_phi_up_means_heading_too_large() {
         // True attitude heading 30°; the INS frame rotated by +1' about Up
         // (Ĉ = exp([φ×])⁻¹ … with φ_U > 0) must read heading 30° + 1'.
-        let truth_q = crate::attitude::q_b_n_from_euler(&Euler { roll_rad: 0.0, pitch_rad: 0.0, heading_rad: 30f64.to_radians() });
+        let truth_q = crate::attitude::q_b_n_from_euler(&Euler {
+            roll_rad: 0.0,
+            pitch_rad: 0.0,
+            heading_rad: 30f64.to_radians(),
+        });
         let phi_u = 1.0 * crate::units::ARCMIN;
         let ins_q = rot_z(-phi_u) * truth_q; // Ĉ = exp(−[φ×]) C
         let phi = phi_between(&ins_q, &truth_q);

@@ -147,12 +147,17 @@ impl GaussMarkov {
         }
         let phi = (-dt_s / tau_s).exp();
         let state = Vector3::new(draws.normal(), draws.normal(), draws.normal()) * sigma;
-        Some(GaussMarkov { state, phi, q: sigma * (1.0 - phi * phi).sqrt() })
+        Some(GaussMarkov {
+            state,
+            phi,
+            q: sigma * (1.0 - phi * phi).sqrt(),
+        })
     }
     #[inline]
     fn step(&mut self, rng: &mut Rng) -> Vector3<f64> {
         let b = self.state;
-        self.state = self.state * self.phi + Vector3::new(rng.normal(), rng.normal(), rng.normal()) * self.q;
+        self.state =
+            self.state * self.phi + Vector3::new(rng.normal(), rng.normal(), rng.normal()) * self.q;
         b
     }
 }
@@ -184,7 +189,10 @@ fn check(field: &str, v: f64) -> Result<f64> {
     if v.is_finite() && v >= 0.0 {
         Ok(v)
     } else {
-        Err(Error::config(field, format!("must be >= 0 and finite, got {v}")))
+        Err(Error::config(
+            field,
+            format!("must be >= 0 and finite, got {v}"),
+        ))
     }
 }
 
@@ -195,28 +203,43 @@ impl ImuErrors {
         check("gyro.bias_sigma_deg_per_h", g.bias_sigma_deg_per_h)?;
         check("gyro.arw_deg_per_sqrt_h", g.arw_deg_per_sqrt_h)?;
         check("gyro.scale_factor_sigma_ppm", g.scale_factor_sigma_ppm)?;
-        check("gyro.misalignment_sigma_arcsec", g.misalignment_sigma_arcsec)?;
-        check("gyro.g_sensitivity_sigma_deg_per_h_per_g", g.g_sensitivity_sigma_deg_per_h_per_g)?;
+        check(
+            "gyro.misalignment_sigma_arcsec",
+            g.misalignment_sigma_arcsec,
+        )?;
+        check(
+            "gyro.g_sensitivity_sigma_deg_per_h_per_g",
+            g.g_sensitivity_sigma_deg_per_h_per_g,
+        )?;
         check("gyro.gm_sigma_deg_per_h", g.gm_sigma_deg_per_h)?;
         check("accel.bias_sigma_ug", a.bias_sigma_ug)?;
         check("accel.vrw_ug_per_sqrt_hz", a.vrw_ug_per_sqrt_hz)?;
         check("accel.scale_factor_sigma_ppm", a.scale_factor_sigma_ppm)?;
-        check("accel.misalignment_sigma_arcsec", a.misalignment_sigma_arcsec)?;
+        check(
+            "accel.misalignment_sigma_arcsec",
+            a.misalignment_sigma_arcsec,
+        )?;
         check("accel.gm_sigma_ug", a.gm_sigma_ug)?;
-        for (f, v) in [("gyro.gm_tau_s", g.gm_tau_s), ("accel.gm_tau_s", a.gm_tau_s)] {
+        for (f, v) in [
+            ("gyro.gm_tau_s", g.gm_tau_s),
+            ("accel.gm_tau_s", a.gm_tau_s),
+        ] {
             if !(v.is_finite() && v > 0.0) {
                 return Err(Error::config(f, format!("must be positive, got {v}")));
             }
         }
         for (i, v) in g.bias_deg_per_h.iter().enumerate() {
-            crate::error::finite(&format!("gyro.bias_deg_per_h[{i}]"), *v).map_err(|e| Error::config("gyro.bias_deg_per_h", e.to_string()))?;
+            crate::error::finite(&format!("gyro.bias_deg_per_h[{i}]"), *v)
+                .map_err(|e| Error::config("gyro.bias_deg_per_h", e.to_string()))?;
         }
         for (i, v) in a.bias_ug.iter().enumerate() {
-            crate::error::finite(&format!("accel.bias_ug[{i}]"), *v).map_err(|e| Error::config("accel.bias_ug", e.to_string()))?;
+            crate::error::finite(&format!("accel.bias_ug[{i}]"), *v)
+                .map_err(|e| Error::config("accel.bias_ug", e.to_string()))?;
         }
         let mut d = Rng::new(seed, Stream::Draws);
         let mut v3 = |s: f64| Vector3::new(d.normal() * s, d.normal() * s, d.normal() * s);
-        let bias_g = v3(g.bias_sigma_deg_per_h * DEG_PER_H) + Vector3::from(g.bias_deg_per_h) * DEG_PER_H;
+        let bias_g =
+            v3(g.bias_sigma_deg_per_h * DEG_PER_H) + Vector3::from(g.bias_deg_per_h) * DEG_PER_H;
         let sf_g = v3(g.scale_factor_sigma_ppm * PPM);
         let beta = v3(g.misalignment_sigma_arcsec * ARCSEC); // β_yz, β_zy, β_zx
         let bias_a = v3(a.bias_sigma_ug * UG) + Vector3::from(a.bias_ug) * UG;
@@ -228,7 +251,9 @@ impl ImuErrors {
         // eq (6): N_g − I = [[0,0,0],[−β_yz,0,0],[−β_zy,−β_zx,0]]
         let n_g = Matrix3::new(0.0, 0.0, 0.0, -beta.x, 0.0, 0.0, -beta.y, -beta.z, 0.0);
         // eq (7): N_a − I = [[0,η_xz,−η_xy],[−η_yz,0,−η_yx],[η_zy,−η_zx,0]]
-        let n_a = Matrix3::new(0.0, eta1.x, -eta1.y, -eta1.z, 0.0, -eta2.x, eta2.y, -eta2.z, 0.0);
+        let n_a = Matrix3::new(
+            0.0, eta1.x, -eta1.y, -eta1.z, 0.0, -eta2.x, eta2.y, -eta2.z, 0.0,
+        );
         let gm_g = GaussMarkov::new(g.gm_sigma_deg_per_h * DEG_PER_H, g.gm_tau_s, dt_s, &mut d);
         let gm_a = GaussMarkov::new(a.gm_sigma_ug * UG, a.gm_tau_s, dt_s, &mut d);
         Ok(ImuErrors {
@@ -248,7 +273,11 @@ impl ImuErrors {
 
     /// Measured increments from ideal ones over one tick.
     #[inline]
-    pub fn apply(&mut self, dtheta: &Vector3<f64>, dv: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+    pub fn apply(
+        &mut self,
+        dtheta: &Vector3<f64>,
+        dv: &Vector3<f64>,
+    ) -> (Vector3<f64>, Vector3<f64>) {
         let dt = self.dt_s;
         let mut g = dtheta + self.bias_g * dt + self.m_g * dtheta + self.k_g * dv;
         let mut a = dv + self.bias_a * dt + self.m_a * dv;
@@ -280,7 +309,11 @@ mod tests {
         g.bias_deg_per_h = [0.01, 0.0, 0.0];
         let mut e = ImuErrors::new(&g, &AccelConfig::error_free(), 0.005, 1).unwrap();
         let (dth, dv) = e.apply(&Vector3::zeros(), &Vector3::zeros());
-        assert!((dth.x - 0.01 * DEG_PER_H * 0.005).abs() < 1e-20 && dth.y == 0.0 && dv == Vector3::zeros());
+        assert!(
+            (dth.x - 0.01 * DEG_PER_H * 0.005).abs() < 1e-20
+                && dth.y == 0.0
+                && dv == Vector3::zeros()
+        );
     }
 
     #[test]
@@ -343,7 +376,12 @@ mod tests {
     fn negative_sigma_is_rejected_by_name() {
         let mut g = GyroConfig::default();
         g.arw_deg_per_sqrt_h = -1.0;
-        let e = ImuErrors::new(&g, &AccelConfig::default(), 0.005, 1).unwrap_err().to_string();
-        assert!(e.contains("gyro.arw_deg_per_sqrt_h") && e.contains("-1"), "{e}");
+        let e = ImuErrors::new(&g, &AccelConfig::default(), 0.005, 1)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("gyro.arw_deg_per_sqrt_h") && e.contains("-1"),
+            "{e}"
+        );
     }
 }

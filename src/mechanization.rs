@@ -81,7 +81,11 @@ pub fn quat_exp(v: &Vector3<f64>) -> UnitQuaternion<f64> {
 #[inline]
 pub fn quat_log(q: &UnitQuaternion<f64>) -> Vector3<f64> {
     let c = q.as_ref().coords; // (i, j, k, w)
-    let (u, w) = if c.w >= 0.0 { (Vector3::new(c.x, c.y, c.z), c.w) } else { (Vector3::new(-c.x, -c.y, -c.z), -c.w) };
+    let (u, w) = if c.w >= 0.0 {
+        (Vector3::new(c.x, c.y, c.z), c.w)
+    } else {
+        (Vector3::new(-c.x, -c.y, -c.z), -c.w)
+    };
     let u2 = u.norm_squared();
     if u2 < SERIES_THETA2 {
         // θ = 2 asin|u|: θ/|u| = 2(1 + |u|²/6 + 3|u|⁴/40)
@@ -125,7 +129,13 @@ fn tick_terms(k: &Kinematics) -> (EarthAt, Vector3<f64>, Vector3<f64>) {
 }
 
 #[inline]
-fn integrate_position(k: &mut Kinematics, e: &EarthAt, v_new: &Vector3<f64>, h_rate_extra: f64, dt_s: f64) {
+fn integrate_position(
+    k: &mut Kinematics,
+    e: &EarthAt,
+    v_new: &Vector3<f64>,
+    h_rate_extra: f64,
+    dt_s: f64,
+) {
     let v_avg = (k.v_eb_n + v_new) * 0.5;
     k.lat_rad += v_avg.y * e.inv_rm_h * dt_s;
     k.lon_rad += v_avg.x * e.inv_rn_h_cos * dt_s;
@@ -135,9 +145,18 @@ fn integrate_position(k: &mut Kinematics, e: &EarthAt, v_new: &Vector3<f64>, h_r
 
 /// Advances `k` by one tick with measured increments (the INS).
 #[inline]
-pub fn update(k: &mut Kinematics, prev: &mut Increments, dtheta: &Vector3<f64>, dv: &Vector3<f64>, corr: &Corrections, dt_s: f64) {
+pub fn update(
+    k: &mut Kinematics,
+    prev: &mut Increments,
+    dtheta: &Vector3<f64>,
+    dv: &Vector3<f64>,
+    corr: &Corrections,
+    dt_s: f64,
+) {
     let (e, w_in, a) = tick_terms(k);
-    let dv_sf_s = dv + 0.5 * dtheta.cross(dv) + (prev.dtheta_rad.cross(dv) + prev.dv_mps.cross(dtheta)) * TWELFTH;
+    let dv_sf_s = dv
+        + 0.5 * dtheta.cross(dv)
+        + (prev.dtheta_rad.cross(dv) + prev.dv_mps.cross(dtheta)) * TWELFTH;
     let c_dv = k.q_s_n * dv_sf_s;
     let dv_sf_n = c_dv - 0.5 * dt_s * w_in.cross(&c_dv);
     let v_new = k.v_eb_n + dv_sf_n + (a + corr.accel_n) * dt_s;
@@ -188,7 +207,11 @@ mod tests {
 
     #[test]
     fn series_exp_and_log_match_the_exact_forms() {
-        for v in [Vector3::new(1e-4, -3e-4, 2e-4), Vector3::new(9e-4, 1e-5, -2e-5), Vector3::new(0.3, -0.2, 0.1)] {
+        for v in [
+            Vector3::new(1e-4, -3e-4, 2e-4),
+            Vector3::new(9e-4, 1e-5, -2e-5),
+            Vector3::new(0.3, -0.2, 0.1),
+        ] {
             let exact = UnitQuaternion::from_scaled_axis(v);
             assert!(quat_exp(&v).angle_to(&exact) < 1e-16);
             assert!((quat_log(&exact) - v).norm() < 1e-18 + 1e-15 * v.norm());
@@ -203,7 +226,11 @@ mod tests {
         let q = UnitQuaternion::from_scaled_axis(Vector3::new(0.3, -1.2, 2.0)).into_inner();
         for eps in [0.0, 3e-16, -7e-16, 1e-12, -5e-9, 1e-3] {
             let r = renormalize(q * (1.0 + eps));
-            assert!((r.into_inner().norm() - 1.0).abs() < 3e-16, "eps {eps}: |q| − 1 = {:e}", r.into_inner().norm() - 1.0);
+            assert!(
+                (r.into_inner().norm() - 1.0).abs() < 3e-16,
+                "eps {eps}: |q| − 1 = {:e}",
+                r.into_inner().norm() - 1.0
+            );
             assert!(r.angle_to(&UnitQuaternion::new_unchecked(q)) < 1e-15);
         }
     }
@@ -224,13 +251,21 @@ mod tests {
             lon_rad: 2.0,
             h_m: 10.0,
             v_eb_n: Vector3::new(3.0, 4.0, 0.1),
-            q_s_n: q_b_n_from_euler(&Euler { roll_rad: 0.1, pitch_rad: 0.05, heading_rad: 1.0 }),
+            q_s_n: q_b_n_from_euler(&Euler {
+                roll_rad: 0.1,
+                pitch_rad: 0.05,
+                heading_rad: 1.0,
+            }),
         };
         let mut ins = truth;
         let (mut pt, mut pi) = (Increments::default(), Increments::default());
         for k in 1..=20_000 {
             let t = k as f64 * dt;
-            let e = Euler { roll_rad: 0.1 + 0.2 * (t).sin(), pitch_rad: 0.05 * (0.7 * t).cos(), heading_rad: 1.0 + 0.3 * t };
+            let e = Euler {
+                roll_rad: 0.1 + 0.2 * (t).sin(),
+                pitch_rad: 0.05 * (0.7 * t).cos(),
+                heading_rad: 1.0 + 0.3 * t,
+            };
             let v = Vector3::new(3.0 + (0.1 * t).sin(), 4.0, 0.1 * (0.5 * t).cos());
             let (dth, dv) = invert(&mut truth, &mut pt, &v, &q_b_n_from_euler(&e), dt);
             update(&mut ins, &mut pi, &dth, &dv, &Corrections::default(), dt);

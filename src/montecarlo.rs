@@ -6,8 +6,15 @@ use rayon::prelude::*;
 
 /// Runs `f(seed)` for `seeds` in parallel on `threads` threads (0 = all
 /// cores) and returns the results in seed order.
-pub fn run_seeds<T: Send>(seeds: &[u64], threads: usize, f: impl Fn(u64) -> T + Sync + Send) -> Vec<T> {
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("thread pool");
+pub fn run_seeds<T: Send>(
+    seeds: &[u64],
+    threads: usize,
+    f: impl Fn(u64) -> T + Sync + Send,
+) -> Vec<T> {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .expect("thread pool");
     pool.install(|| seeds.par_iter().map(|s| f(*s)).collect())
 }
 
@@ -26,7 +33,10 @@ pub fn quantile(values: &[f64], q: f64) -> f64 {
 
 /// The seeds of shard `i` of `n` (0-based) out of `base..base+count`.
 pub fn shard_seeds(base: u64, count: u64, shard: u64, shards: u64) -> Vec<u64> {
-    (0..count).filter(|k| k % shards == shard).map(|k| base + k).collect()
+    (0..count)
+        .filter(|k| k % shards == shard)
+        .map(|k| base + k)
+        .collect()
 }
 
 #[cfg(test)]

@@ -77,7 +77,8 @@ impl PsiModel {
         let g_over_r = e.g_mps2 / r;
         let dpsi = -w_in.cross(&psi) - u.eps_n;
         let dg = Vector3::new(-g_over_r * dr.x, -g_over_r * dr.y, 2.0 * g_over_r * dr.z);
-        let mut ddv = u.f_n.cross(&psi) - (2.0 * e.omega_ie_n + e.omega_en_n).cross(&dv) + dg + u.nabla_n;
+        let mut ddv =
+            u.f_n.cross(&psi) - (2.0 * e.omega_ie_n + e.omega_en_n).cross(&dv) + dg + u.nabla_n;
         ddv.x -= self.gains.k_h * dv.x;
         ddv.y -= self.gains.k_h * dv.y;
         ddv.z -= self.gains.k2 * dr.z;

@@ -73,8 +73,14 @@ pub enum ResetMethod {
 }
 
 impl ResetMethod {
-    pub const ALL: [ResetMethod; 6] =
-        [ResetMethod::None, ResetMethod::Conventional, ResetMethod::Tpr, ResetMethod::TprLag, ResetMethod::TprLs, ResetMethod::Kalman];
+    pub const ALL: [ResetMethod; 6] = [
+        ResetMethod::None,
+        ResetMethod::Conventional,
+        ResetMethod::Tpr,
+        ResetMethod::TprLag,
+        ResetMethod::TprLs,
+        ResetMethod::Kalman,
+    ];
     pub fn name(self) -> &'static str {
         match self {
             ResetMethod::None => "none",
@@ -138,25 +144,44 @@ pub struct KalmanConfig {
 
 impl Default for KalmanConfig {
     fn default() -> Self {
-        KalmanConfig { initial_azimuth_sigma_arcmin: d_az_sigma(), initial_level_sigma_arcmin: d_level_sigma(), measurement_floor_m: d_meas_floor() }
+        KalmanConfig {
+            initial_azimuth_sigma_arcmin: d_az_sigma(),
+            initial_level_sigma_arcmin: d_level_sigma(),
+            measurement_floor_m: d_meas_floor(),
+        }
     }
 }
 
 impl Default for ResetConfig {
     fn default() -> Self {
-        ResetConfig { method: ResetMethod::None, fix_times_h: Vec::new(), fix_noise_m: 0.0, ls_fixes: d_ls_fixes(), kalman: KalmanConfig::default() }
+        ResetConfig {
+            method: ResetMethod::None,
+            fix_times_h: Vec::new(),
+            fix_noise_m: 0.0,
+            ls_fixes: d_ls_fixes(),
+            kalman: KalmanConfig::default(),
+        }
     }
 }
 
 impl ResetConfig {
     pub fn validate(&self) -> Result<()> {
         if self.ls_fixes < 2 {
-            return Err(Error::config("reset.ls_fixes", format!("must be >= 2, got {}", self.ls_fixes)));
+            return Err(Error::config(
+                "reset.ls_fixes",
+                format!("must be >= 2, got {}", self.ls_fixes),
+            ));
         }
         let k = &self.kalman;
         for (f, v) in [
-            ("reset.kalman.initial_azimuth_sigma_arcmin", k.initial_azimuth_sigma_arcmin),
-            ("reset.kalman.initial_level_sigma_arcmin", k.initial_level_sigma_arcmin),
+            (
+                "reset.kalman.initial_azimuth_sigma_arcmin",
+                k.initial_azimuth_sigma_arcmin,
+            ),
+            (
+                "reset.kalman.initial_level_sigma_arcmin",
+                k.initial_level_sigma_arcmin,
+            ),
             ("reset.kalman.measurement_floor_m", k.measurement_floor_m),
         ] {
             if !(v.is_finite() && v > 0.0) {
@@ -165,17 +190,26 @@ impl ResetConfig {
         }
         for (i, t) in self.fix_times_h.iter().enumerate() {
             if !(t.is_finite() && *t > 0.0) {
-                return Err(Error::config(format!("reset.fix_times_h[{i}]"), format!("must be > 0 h, got {t}")));
+                return Err(Error::config(
+                    format!("reset.fix_times_h[{i}]"),
+                    format!("must be > 0 h, got {t}"),
+                ));
             }
             if i > 0 && !(*t > self.fix_times_h[i - 1]) {
                 return Err(Error::config(
                     format!("reset.fix_times_h[{i}]"),
-                    format!("{t} h is not after the previous fix at {} h (a second fix before a first)", self.fix_times_h[i - 1]),
+                    format!(
+                        "{t} h is not after the previous fix at {} h (a second fix before a first)",
+                        self.fix_times_h[i - 1]
+                    ),
                 ));
             }
         }
         if !(self.fix_noise_m.is_finite() && self.fix_noise_m >= 0.0) {
-            return Err(Error::config("reset.fix_noise_m", format!("must be >= 0, got {}", self.fix_noise_m)));
+            return Err(Error::config(
+                "reset.fix_noise_m",
+                format!("must be >= 0, got {}", self.fix_noise_m),
+            ));
         }
         let window = match self.method {
             ResetMethod::Tpr | ResetMethod::TprLag => 2,
@@ -185,7 +219,8 @@ impl ResetConfig {
         if window >= 2 {
             for w in self.fix_times_h.chunks(window) {
                 if w.len() == window {
-                    check_delta((w[window - 1] - w[0]) * HOUR_S).map_err(|e| Error::config("reset.fix_times_h", e.to_string()))?;
+                    check_delta((w[window - 1] - w[0]) * HOUR_S)
+                        .map_err(|e| Error::config("reset.fix_times_h", e.to_string()))?;
                 }
             }
         }
@@ -296,7 +331,11 @@ impl ResetState {
             let lv = cfg.kalman.initial_level_sigma_arcmin * crate::units::ARCMIN;
             // Initial covariance given in n; the filter state lives in s'
             // (rotated at the first use by the latitude of the first fix).
-            Kalman { t_s: 0.0, x: Vector3::zeros(), p: Matrix3::from_diagonal(&Vector3::new(lv * lv, lv * lv, az * az)) }
+            Kalman {
+                t_s: 0.0,
+                x: Vector3::zeros(),
+                p: Matrix3::from_diagonal(&Vector3::new(lv * lv, lv * lv, az * az)),
+            }
         });
         let window = match cfg.method {
             ResetMethod::TprLs => cfg.ls_fixes,
@@ -309,7 +348,10 @@ impl ResetState {
             azimuth_estimate_rad: None,
             azimuth_sigma_rad: None,
             last_event: None,
-            ctx: ResetContext { fix_sigma_m: ctx.fix_sigma_m.max(cfg.kalman.measurement_floor_m), ..ctx },
+            ctx: ResetContext {
+                fix_sigma_m: ctx.fix_sigma_m.max(cfg.kalman.measurement_floor_m),
+                ..ctx
+            },
             window,
             open: Vec::new(),
             anchor_dlat_before: 0.0,
@@ -329,13 +371,20 @@ impl ResetState {
                 self.reset_position(ins, fix, t_s);
                 None
             }
-            ResetMethod::Tpr | ResetMethod::TprLag | ResetMethod::TprLs => self.tpr(ins, fix, meas)?,
+            ResetMethod::Tpr | ResetMethod::TprLag | ResetMethod::TprLs => {
+                self.tpr(ins, fix, meas)?
+            }
             ResetMethod::Kalman => Some(self.kalman(ins, fix, meas)),
         };
         if let Some(phi_u) = estimate {
             self.azimuth_estimate_rad = Some(phi_u);
         }
-        self.last_event = Some(ResetEvent { t_s, dlat_rad: dlat, dlon_rad: dlon, azimuth_estimate_rad: estimate });
+        self.last_event = Some(ResetEvent {
+            t_s,
+            dlat_rad: dlat,
+            dlon_rad: dlon,
+            azimuth_estimate_rad: estimate,
+        });
         Ok(())
     }
 
@@ -349,7 +398,12 @@ impl ResetState {
             // First fix of a window (t₁): conventional reset; δL(t₁), δλ(t₁)
             // are measured just after it against the fix (= 0).
             self.reset_position(ins, fix, meas.0);
-            self.open.push((meas.0, ins.lat_rad - fix.lat_rad, crate::attitude::wrap_pi(ins.lon_rad - fix.lon_rad), meas.3));
+            self.open.push((
+                meas.0,
+                ins.lat_rad - fix.lat_rad,
+                crate::attitude::wrap_pi(ins.lon_rad - fix.lon_rad),
+                meas.3,
+            ));
             self.anchor_dlat_before = meas.1;
             return Ok(None);
         }
@@ -409,11 +463,18 @@ impl ResetState {
             let (s, c) = (OMEGA_IE_RAD_S * (t - t1 - tau)).sin_cos();
             row(nalgebra::Vector2::new(c, -s), dlat, rm);
             if use_longitude {
-                row(nalgebra::Vector2::new(tan1 * s, tan1 * (c - 1.0)), dlon - dlon1 + y_extra, rn * lat1.cos());
+                row(
+                    nalgebra::Vector2::new(tan1 * s, tan1 * (c - 1.0)),
+                    dlon - dlon1 + y_extra,
+                    rn * lat1.cos(),
+                );
             }
         }
         // The window is checked to have |sin ΩΔ| ≥ 0.1, so A is well conditioned.
-        let u = ata.try_inverse().map(|m| m * atb).unwrap_or_else(nalgebra::Vector2::zeros);
+        let u = ata
+            .try_inverse()
+            .map(|m| m * atb)
+            .unwrap_or_else(nalgebra::Vector2::zeros);
         let (tn, _, dlon_n, lat_n) = *all.last().unwrap();
         let (s, c) = (OMEGA_IE_RAD_S * (tn - t1)).sin_cos();
         let psi_zn = s * u.x + c * u.y;
@@ -425,7 +486,10 @@ impl ResetState {
     /// One Kalman update and reset at a fix; returns the applied φ̂_U.
     fn kalman(&mut self, ins: &mut Kinematics, fix: &Fix, meas: Meas) -> f64 {
         let (t, dlat, dlon, lat) = meas;
-        let k = self.kalman.as_mut().expect("kalman state exists for the kalman method");
+        let k = self
+            .kalman
+            .as_mut()
+            .expect("kalman state exists for the kalman method");
         let c = c_n_s(lat);
         if k.t_s == 0.0 && self.count == 0 {
             // First use: the initial covariance was given in n.
@@ -434,7 +498,8 @@ impl ResetState {
         // Predict (eq 19–20): x ← T x, P ← T P Tᵀ + q Δt I.
         let tm = t_matrix(t - k.t_s);
         k.x = tm * k.x;
-        k.p = tm * k.p * tm.transpose() + Matrix3::identity() * (self.ctx.gyro_psd_rad2_per_s * (t - k.t_s));
+        k.p = tm * k.p * tm.transpose()
+            + Matrix3::identity() * (self.ctx.gyro_psd_rad2_per_s * (t - k.t_s));
         k.t_s = t;
         // Measurement (eq 22 at t − τ): z = H T(−τ) x + v.
         let (rm, rn) = crate::earth::radii(lat.sin());
@@ -442,14 +507,19 @@ impl ResetState {
         let h0 = nalgebra::Matrix2x3::new(1.0, 0.0, 0.0, 0.0, -1.0, tan);
         let h = h0 * t_matrix(-self.ctx.lag_s);
         let sig = self.ctx.fix_sigma_m;
-        let r = nalgebra::Matrix2::new((sig / rm).powi(2), 0.0, 0.0, (sig / (rn * lat.cos())).powi(2));
+        let r = nalgebra::Matrix2::new(
+            (sig / rm).powi(2),
+            0.0,
+            0.0,
+            (sig / (rn * lat.cos())).powi(2),
+        );
         let z = nalgebra::Vector2::new(dlat, dlon);
         let s = h * k.p * h.transpose() + r;
         let gain = k.p * h.transpose() * s.try_inverse().unwrap_or_else(nalgebra::Matrix2::zeros);
         k.x += gain * (z - h * k.x);
         let ikh = Matrix3::identity() - gain * h;
         k.p = ikh * k.p * ikh.transpose() + gain * r * gain.transpose(); // Joseph form
-        // Reset the position: ψ⁺ = ψ⁻ + Δθ with Δθ^n = [−δL, δλ cos L, δλ sin L] removed.
+                                                                         // Reset the position: ψ⁺ = ψ⁻ + Δθ with Δθ^n = [−δL, δλ cos L, δλ sin L] removed.
         let (sl, cl) = lat.sin_cos();
         let dtheta_n = Vector3::new(-dlat, dlon * cl, dlon * sl);
         k.x += c * dtheta_n;

@@ -32,7 +32,9 @@ pub struct Rng {
 
 impl Rng {
     pub fn new(seed: u64, stream: Stream) -> Self {
-        Rng { inner: Xoshiro256PlusPlus::seed_from_u64(splitmix(seed ^ splitmix(stream as u64))) }
+        Rng {
+            inner: Xoshiro256PlusPlus::seed_from_u64(splitmix(seed ^ splitmix(stream as u64))),
+        }
     }
     /// A standard normal draw.
     #[inline]
@@ -91,6 +93,9 @@ mod tests {
         }
         let mean = s / n as f64;
         let var = s2 / n as f64 - mean * mean;
-        assert!(mean.abs() < 0.01 && (var - 1.0).abs() < 0.02, "mean {mean} var {var}");
+        assert!(
+            mean.abs() < 0.01 && (var - 1.0).abs() < 0.02,
+            "mean {mean} var {var}"
+        );
     }
 }

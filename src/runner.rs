@@ -92,7 +92,11 @@ pub struct Summary {
 
 /// Runs `scenario`, calling `on_record` at every output interval (and at t = 0).
 /// `on_progress(done_fraction)` is called once per communication step.
-pub fn run(scenario: &Scenario, mut on_record: impl FnMut(&Simulator), mut on_progress: impl FnMut(f64)) -> Result<(Simulator, Summary)> {
+pub fn run(
+    scenario: &Scenario,
+    mut on_record: impl FnMut(&Simulator),
+    mut on_progress: impl FnMut(f64),
+) -> Result<(Simulator, Summary)> {
     scenario.validate()?;
     let source = TruthSource::new(&scenario.truth)?;
     let mut sim = Simulator::new(&scenario.sim, &source.sample(0.0))?;
@@ -107,7 +111,9 @@ pub fn run(scenario: &Scenario, mut on_record: impl FnMut(&Simulator), mut on_pr
             let e = sim.errors();
             s.max_radial_m = s.max_radial_m.max(e.radial_m);
             s.max_abs_phi_up_arcmin = s.max_abs_phi_up_arcmin.max(e.phi_n.z.abs() / ARCMIN);
-            s.max_abs_level_arcmin = s.max_abs_level_arcmin.max(e.phi_n.x.abs().max(e.phi_n.y.abs()) / ARCMIN);
+            s.max_abs_level_arcmin = s
+                .max_abs_level_arcmin
+                .max(e.phi_n.x.abs().max(e.phi_n.y.abs()) / ARCMIN);
             on_record(&sim);
         }
         s.max_tracking_error_m = s.max_tracking_error_m.max(sim.tracking_error_m());

@@ -50,7 +50,11 @@ pub struct RunConfig {
 
 impl Default for RunConfig {
     fn default() -> Self {
-        RunConfig { duration_h: d_duration(), comm_step_s: d_comm(), output_interval_s: d_out() }
+        RunConfig {
+            duration_h: d_duration(),
+            comm_step_s: d_comm(),
+            output_interval_s: d_out(),
+        }
     }
 }
 
@@ -69,21 +73,30 @@ pub struct Scenario {
 impl Scenario {
     /// Parses TOML.
     pub fn from_toml(text: &str, source_name: &str) -> Result<Self> {
-        let s: Scenario = toml::from_str(text).map_err(|e| Error::Parse { source_name: source_name.into(), reason: e.to_string() })?;
+        let s: Scenario = toml::from_str(text).map_err(|e| Error::Parse {
+            source_name: source_name.into(),
+            reason: e.to_string(),
+        })?;
         s.validate()?;
         Ok(s)
     }
 
     /// Parses JSON.
     pub fn from_json(text: &str, source_name: &str) -> Result<Self> {
-        let s: Scenario = serde_json::from_str(text).map_err(|e| Error::Parse { source_name: source_name.into(), reason: e.to_string() })?;
+        let s: Scenario = serde_json::from_str(text).map_err(|e| Error::Parse {
+            source_name: source_name.into(),
+            reason: e.to_string(),
+        })?;
         s.validate()?;
         Ok(s)
     }
 
     /// Reads a `.toml` or `.json` file.
     pub fn from_path(path: &str) -> Result<Self> {
-        let text = std::fs::read_to_string(path).map_err(|e| Error::Parse { source_name: path.into(), reason: e.to_string() })?;
+        let text = std::fs::read_to_string(path).map_err(|e| Error::Parse {
+            source_name: path.into(),
+            reason: e.to_string(),
+        })?;
         if path.ends_with(".json") {
             Self::from_json(&text, path)
         } else {
@@ -93,7 +106,11 @@ impl Scenario {
 
     pub fn validate(&self) -> Result<()> {
         let r = &self.run;
-        for (f, v) in [("run.duration_h", r.duration_h), ("run.comm_step_s", r.comm_step_s), ("run.output_interval_s", r.output_interval_s)] {
+        for (f, v) in [
+            ("run.duration_h", r.duration_h),
+            ("run.comm_step_s", r.comm_step_s),
+            ("run.output_interval_s", r.output_interval_s),
+        ] {
             if !(v.is_finite() && v > 0.0) {
                 return Err(Error::config(f, format!("must be positive, got {v}")));
             }
@@ -117,21 +134,29 @@ mod tests {
 
     #[test]
     fn unknown_field_is_named() {
-        let e = Scenario::from_toml("[sim.gyro]\nbias_sigma = 1.0\n", "s.toml").unwrap_err().to_string();
+        let e = Scenario::from_toml("[sim.gyro]\nbias_sigma = 1.0\n", "s.toml")
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("bias_sigma"), "{e}");
-        let e = Scenario::from_toml("[sim]\nimu_rate_hz = \"fast\"\n", "s.toml").unwrap_err().to_string();
+        let e = Scenario::from_toml("[sim]\nimu_rate_hz = \"fast\"\n", "s.toml")
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("imu_rate_hz") || e.contains("fast"), "{e}");
     }
 
     #[test]
     fn unknown_scheme_is_named() {
-        let e = Scenario::from_toml("[sim.turntable]\nscheme = \"triple_axis\"\n", "s.toml").unwrap_err().to_string();
+        let e = Scenario::from_toml("[sim.turntable]\nscheme = \"triple_axis\"\n", "s.toml")
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("triple_axis"), "{e}");
     }
 
     #[test]
     fn non_positive_rate_is_named() {
-        let e = Scenario::from_toml("[sim]\nimu_rate_hz = 0.0\n", "s.toml").unwrap_err().to_string();
+        let e = Scenario::from_toml("[sim]\nimu_rate_hz = 0.0\n", "s.toml")
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("imu_rate_hz") && e.contains('0'), "{e}");
     }
 

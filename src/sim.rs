@@ -105,7 +105,11 @@ impl Simulator {
             q_s_n,
         };
         // Initial alignment error: Ĉ = exp(−[φ×]) C.
-        let phi0 = Vector3::new(cfg.align.error_east_arcmin, cfg.align.error_north_arcmin, cfg.align.error_up_arcmin) * ARCMIN;
+        let phi0 = Vector3::new(
+            cfg.align.error_east_arcmin,
+            cfg.align.error_north_arcmin,
+            cfg.align.error_up_arcmin,
+        ) * ARCMIN;
         let mut ins = truth;
         ins.q_s_n = UnitQuaternion::from_scaled_axis(-phi0) * truth.q_s_n;
         let e = crate::earth::EarthAt::new(initial.lat_rad, initial.h_m, &Vector3::zeros());
@@ -117,7 +121,12 @@ impl Simulator {
             // 1/τ² plus the 2g/R of the free-air gradient the loop must overcome.
             k2: 1.0 / (tau * tau) + 2.0 * e.g_mps2 / crate::earth::A_M,
         };
-        let fix_ticks = cfg.reset.fix_times_h.iter().map(|t| (t * HOUR_S / dt_s).round() as u64).collect();
+        let fix_ticks = cfg
+            .reset
+            .fix_times_h
+            .iter()
+            .map(|t| (t * HOUR_S / dt_s).round() as u64)
+            .collect();
         Ok(Simulator {
             cfg: cfg.clone(),
             dt_s,
@@ -140,8 +149,14 @@ impl Simulator {
             reset: ResetState::new(
                 &cfg.reset,
                 ResetContext {
-                    lag_s: if cfg.damping.enabled && damping.k_h > 0.0 { damping.k_h / (e.schuler_rad_s() * e.schuler_rad_s()) } else { 0.0 },
-                    gyro_psd_rad2_per_s: (cfg.gyro.arw_deg_per_sqrt_h * crate::units::DEG_PER_SQRT_H).powi(2),
+                    lag_s: if cfg.damping.enabled && damping.k_h > 0.0 {
+                        damping.k_h / (e.schuler_rad_s() * e.schuler_rad_s())
+                    } else {
+                        0.0
+                    },
+                    gyro_psd_rad2_per_s: (cfg.gyro.arw_deg_per_sqrt_h
+                        * crate::units::DEG_PER_SQRT_H)
+                        .powi(2),
                     fix_sigma_m: cfg.reset.fix_noise_m,
                 },
             ),
@@ -192,7 +207,12 @@ impl Simulator {
         target.validate()?;
         let t_now = self.time_s();
         if !(target.t_s > t_now - TICK_SNAP * self.dt_s) {
-            return Err(Error::Sequence { reason: format!("truth sample at t = {} s is before the internal time {} s", target.t_s, t_now) });
+            return Err(Error::Sequence {
+                reason: format!(
+                    "truth sample at t = {} s is before the internal time {} s",
+                    target.t_s, t_now
+                ),
+            });
         }
         if target.t_s > t_now {
             self.segment = Some(Segment::new(t_now, &self.truth_att_state(), target)?);
@@ -208,7 +228,9 @@ impl Simulator {
     /// Runs the ticks with t_k ≤ `t_s` (within a tick snap of 1e-6 tick).
     pub fn run_until(&mut self, t_s: f64) -> Result<()> {
         crate::error::finite("time", t_s)?;
-        let end_tick = (((t_s - self.t0_s) / self.dt_s) + TICK_SNAP).floor().max(self.tick as f64);
+        let end_tick = (((t_s - self.t0_s) / self.dt_s) + TICK_SNAP)
+            .floor()
+            .max(self.tick as f64);
         self.run_ticks((end_tick as u64).saturating_sub(self.tick))
     }
 
@@ -248,7 +270,13 @@ impl Simulator {
     }
 
     fn truth_att_state(&self) -> TruthState {
-        TruthState { lat_rad: self.truth.lat_rad, lon_rad: self.truth.lon_rad, h_m: self.truth.h_m, v_eb_n: self.truth.v_eb_n, ..self.truth_att }
+        TruthState {
+            lat_rad: self.truth.lat_rad,
+            lon_rad: self.truth.lon_rad,
+            h_m: self.truth.h_m,
+            v_eb_n: self.truth.v_eb_n,
+            ..self.truth_att
+        }
     }
 
     /// The internal truth at the current tick.
@@ -262,7 +290,10 @@ impl Simulator {
     fn step(&mut self) {
         let k = self.tick + 1;
         let t_rel = k as f64 * self.dt_s;
-        let seg = self.segment.as_ref().expect("advance_to builds a segment before stepping");
+        let seg = self
+            .segment
+            .as_ref()
+            .expect("advance_to builds a segment before stepping");
         let (v, euler, rates) = seg.eval(self.t0_s + t_rel);
         let q_b_n = q_b_n_from_euler(&euler);
         let g = self.turntable.angles_near(t_rel, self.gimbals.position);
@@ -278,7 +309,14 @@ impl Simulator {
         self.sum_gyro += dtheta_m;
         self.sum_accel += dv_m;
         self.sum_count += 1;
-        update(&mut self.ins, &mut self.ins_prev, &dtheta_m, &dv_m, &corr, self.dt_s);
+        update(
+            &mut self.ins,
+            &mut self.ins_prev,
+            &dtheta_m,
+            &dv_m,
+            &corr,
+            self.dt_s,
+        );
         self.truth_att.euler = euler;
         self.truth_att.euler_rate_rad_s = rates;
         self.truth_att.q_b_n = q_b_n;
@@ -299,7 +337,10 @@ impl Simulator {
             accel_n.x = -self.damping.k_h * (self.ins.v_eb_n.x - r[0]);
             accel_n.y = -self.damping.k_h * (self.ins.v_eb_n.y - r[1]);
         }
-        Corrections { accel_n, h_rate_mps: -self.damping.k1 * dh }
+        Corrections {
+            accel_n,
+            h_rate_mps: -self.damping.k1 * dh,
+        }
     }
 
     #[inline]
@@ -319,7 +360,10 @@ impl Simulator {
         }
         let log = &self.cfg.damping.log;
         let s = 1.0 + log.scale_factor_ppm * PPM;
-        let mut r = [self.truth.v_eb_n.x * s + log.bias_east_mps, self.truth.v_eb_n.y * s + log.bias_north_mps];
+        let mut r = [
+            self.truth.v_eb_n.x * s + log.bias_east_mps,
+            self.truth.v_eb_n.y * s + log.bias_north_mps,
+        ];
         if log.noise_mps > 0.0 {
             r[0] += log.noise_mps * self.ref_rng.normal();
             r[1] += log.noise_mps * self.ref_rng.normal();
@@ -332,7 +376,10 @@ impl Simulator {
         let (n_m, e_m) = (sigma * self.fix_rng.normal(), sigma * self.fix_rng.normal());
         let (s, c) = self.truth.lat_rad.sin_cos();
         let (rm, rn) = crate::earth::radii(s);
-        let fix = Fix { lat_rad: self.truth.lat_rad + n_m / (rm + self.truth.h_m), lon_rad: self.truth.lon_rad + e_m / ((rn + self.truth.h_m) * c) };
+        let fix = Fix {
+            lat_rad: self.truth.lat_rad + n_m / (rm + self.truth.h_m),
+            lon_rad: self.truth.lon_rad + e_m / ((rn + self.truth.h_m) * c),
+        };
         let t = self.time_s();
         // Scheduled fixes are validated at construction (times and Δ); the fix
         // itself is the internal truth plus finite noise, so this cannot fail.
@@ -345,7 +392,8 @@ impl Simulator {
     /// Applies an external position fix at the current time.
     pub fn apply_fix(&mut self, lat_rad: f64, lon_rad: f64) -> Result<()> {
         let t = self.time_s();
-        self.reset.apply(&mut self.ins, &Fix { lat_rad, lon_rad }, t)
+        self.reset
+            .apply(&mut self.ins, &Fix { lat_rad, lon_rad }, t)
     }
 
     /// Sets (Some) or clears (None) an external horizontal damping reference
@@ -361,11 +409,18 @@ impl Simulator {
 
     fn check_finite(&self) -> Result<()> {
         let k = &self.ins;
-        let ok = k.lat_rad.is_finite() && k.lon_rad.is_finite() && k.h_m.is_finite() && k.v_eb_n.iter().all(|x| x.is_finite()) && k.q_s_n.coords.iter().all(|x| x.is_finite());
+        let ok = k.lat_rad.is_finite()
+            && k.lon_rad.is_finite()
+            && k.h_m.is_finite()
+            && k.v_eb_n.iter().all(|x| x.is_finite())
+            && k.q_s_n.coords.iter().all(|x| x.is_finite());
         if ok {
             Ok(())
         } else {
-            Err(Error::NonFinite { what: "INS state".into(), at_tick: self.tick })
+            Err(Error::NonFinite {
+                what: "INS state".into(),
+                at_tick: self.tick,
+            })
         }
     }
 
@@ -432,12 +487,18 @@ impl Simulator {
     /// Restores a simulator from [`to_bytes`](Self::to_bytes) output.
     pub fn from_bytes(bytes: &[u8]) -> Result<Self> {
         if bytes.len() < 12 || &bytes[..8] != STATE_MAGIC {
-            return Err(Error::State { reason: "not drins state bytes (bad magic)".into() });
+            return Err(Error::State {
+                reason: "not drins state bytes (bad magic)".into(),
+            });
         }
         let v = u32::from_le_bytes(bytes[8..12].try_into().unwrap());
         if v != STATE_VERSION {
-            return Err(Error::State { reason: format!("state version {v}, this build reads {STATE_VERSION}") });
+            return Err(Error::State {
+                reason: format!("state version {v}, this build reads {STATE_VERSION}"),
+            });
         }
-        bincode::deserialize(&bytes[12..]).map_err(|e| Error::State { reason: e.to_string() })
+        bincode::deserialize(&bytes[12..]).map_err(|e| Error::State {
+            reason: e.to_string(),
+        })
     }
 }

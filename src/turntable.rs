@@ -40,7 +40,12 @@ pub enum Scheme {
 }
 
 impl Scheme {
-    pub const ALL: [Scheme; 4] = [Scheme::None, Scheme::SingleAxis4, Scheme::DualAxis16, Scheme::Custom];
+    pub const ALL: [Scheme; 4] = [
+        Scheme::None,
+        Scheme::SingleAxis4,
+        Scheme::DualAxis16,
+        Scheme::Custom,
+    ];
     pub fn name(self) -> &'static str {
         match self {
             Scheme::None => "none",
@@ -188,14 +193,20 @@ impl Turntable {
             if v.is_finite() && v > 0.0 {
                 Ok(v)
             } else {
-                Err(Error::config(field, format!("must be positive and finite, got {v}")))
+                Err(Error::config(
+                    field,
+                    format!("must be positive and finite, got {v}"),
+                ))
             }
         };
         let non_neg = |v: f64, field: &str| {
             if v.is_finite() && v >= 0.0 {
                 Ok(v)
             } else {
-                Err(Error::config(field, format!("must be >= 0 and finite, got {v}")))
+                Err(Error::config(
+                    field,
+                    format!("must be >= 0 and finite, got {v}"),
+                ))
             }
         };
         positive(cfg.rate_deg_per_s, "turntable.rate_deg_per_s")?;
@@ -204,7 +215,10 @@ impl Turntable {
         non_neg(cfg.encoder_noise_arcsec, "turntable.encoder_noise_arcsec")?;
         let raw: Vec<(Gimbal, f64, f64, f64, f64)> = if cfg.scheme == Scheme::Custom {
             if cfg.steps.is_empty() {
-                return Err(Error::config("turntable.steps", "scheme `custom` needs at least one step"));
+                return Err(Error::config(
+                    "turntable.steps",
+                    "scheme `custom` needs at least one step",
+                ));
             }
             cfg.steps
                 .iter()
@@ -212,13 +226,22 @@ impl Turntable {
                 .map(|(i, s)| {
                     let f = |n: &str| format!("turntable.steps[{i}].{n}");
                     if !s.angle_deg.is_finite() {
-                        return Err(Error::config(f("angle_deg"), format!("must be finite, got {}", s.angle_deg)));
+                        return Err(Error::config(
+                            f("angle_deg"),
+                            format!("must be finite, got {}", s.angle_deg),
+                        ));
                     }
                     Ok((
                         s.gimbal,
                         s.angle_deg,
-                        positive(s.rate_deg_per_s.unwrap_or(cfg.rate_deg_per_s), &f("rate_deg_per_s"))?,
-                        positive(s.accel_deg_per_s2.unwrap_or(cfg.accel_deg_per_s2), &f("accel_deg_per_s2"))?,
+                        positive(
+                            s.rate_deg_per_s.unwrap_or(cfg.rate_deg_per_s),
+                            &f("rate_deg_per_s"),
+                        )?,
+                        positive(
+                            s.accel_deg_per_s2.unwrap_or(cfg.accel_deg_per_s2),
+                            &f("accel_deg_per_s2"),
+                        )?,
                         non_neg(s.dwell_s.unwrap_or(cfg.dwell_s), &f("dwell_s"))?,
                     ))
                 })
@@ -237,15 +260,34 @@ impl Turntable {
             let accel_rad_s2 = accel * DEG;
             let peak = (rate * DEG).min((angle_rad.abs() * accel_rad_s2).sqrt());
             let ramp_s = peak / accel_rad_s2;
-            let move_s = if peak > 0.0 { 2.0 * ramp_s + (angle_rad.abs() - peak * ramp_s) / peak } else { 0.0 };
-            steps.push(Step { gimbal, angle_rad, accel_rad_s2, peak_rate_rad_s: peak, ramp_s, move_s, t_start_s: t, before: angles });
+            let move_s = if peak > 0.0 {
+                2.0 * ramp_s + (angle_rad.abs() - peak * ramp_s) / peak
+            } else {
+                0.0
+            };
+            steps.push(Step {
+                gimbal,
+                angle_rad,
+                accel_rad_s2,
+                peak_rate_rad_s: peak,
+                ramp_s,
+                move_s,
+                t_start_s: t,
+                before: angles,
+            });
             angles[gimbal as usize] += angle_rad;
             t += move_s + dwell;
         }
         if !steps.is_empty() && !(t > 0.0) {
             return Err(Error::config("turntable", "schedule has zero duration"));
         }
-        Ok(Turntable { steps, period_s: t, net: angles, encoder_sigma_rad: cfg.encoder_noise_arcsec * ARCSEC, seed })
+        Ok(Turntable {
+            steps,
+            period_s: t,
+            net: angles,
+            encoder_sigma_rad: cfg.encoder_noise_arcsec * ARCSEC,
+            seed,
+        })
     }
 
     /// Duration of one full cycle of the schedule (s); 0 when locked.
@@ -270,18 +312,35 @@ impl Turntable {
     #[inline(always)]
     pub fn angles_near(&self, t_s: f64, hint: u32) -> GimbalAngles {
         if self.steps.is_empty() {
-            return GimbalAngles { inner_rad: 0.0, outer_rad: 0.0, position: 0 };
+            return GimbalAngles {
+                inner_rad: 0.0,
+                outer_rad: 0.0,
+                position: 0,
+            };
         }
         let q = t_s / self.period_s;
         // floor(q) without a libm call (exact for |q| < 2⁶³; NaN stays NaN below).
         let tq = q as i64 as f64;
-        let cycles = if q.abs() < 9.0e18 { if tq > q { tq - 1.0 } else { tq } } else { q.floor() };
+        let cycles = if q.abs() < 9.0e18 {
+            if tq > q {
+                tq - 1.0
+            } else {
+                tq
+            }
+        } else {
+            q.floor()
+        };
         let tc = t_s - cycles * self.period_s;
         let h = hint as usize;
-        let idx = if h < self.steps.len() && self.steps[h].t_start_s <= tc && self.steps.get(h + 1).is_none_or(|n| n.t_start_s > tc) {
+        let idx = if h < self.steps.len()
+            && self.steps[h].t_start_s <= tc
+            && self.steps.get(h + 1).is_none_or(|n| n.t_start_s > tc)
+        {
             h
         } else {
-            self.steps.partition_point(|s| s.t_start_s <= tc).saturating_sub(1)
+            self.steps
+                .partition_point(|s| s.t_start_s <= tc)
+                .saturating_sub(1)
         };
         let s = &self.steps[idx];
         let tau = tc - s.t_start_s;
@@ -296,9 +355,16 @@ impl Turntable {
             let r = s.move_s - tau;
             a - 0.5 * s.accel_rad_s2 * r * r
         };
-        let mut ang = [s.before[0] + cycles * self.net[0], s.before[1] + cycles * self.net[1]];
+        let mut ang = [
+            s.before[0] + cycles * self.net[0],
+            s.before[1] + cycles * self.net[1],
+        ];
         ang[s.gimbal as usize] += moved * s.angle_rad.signum();
-        GimbalAngles { inner_rad: ang[0], outer_rad: ang[1], position: idx as u32 }
+        GimbalAngles {
+            inner_rad: ang[0],
+            outer_rad: ang[1],
+            position: idx as u32,
+        }
     }
 
     /// Encoder readings at tick `tick`: true angles plus white encoder noise.
@@ -309,8 +375,10 @@ impl Turntable {
             return *truth;
         }
         GimbalAngles {
-            inner_rad: truth.inner_rad + self.encoder_sigma_rad * counter_normal(self.seed, Stream::Encoder, 2 * tick),
-            outer_rad: truth.outer_rad + self.encoder_sigma_rad * counter_normal(self.seed, Stream::Encoder, 2 * tick + 1),
+            inner_rad: truth.inner_rad
+                + self.encoder_sigma_rad * counter_normal(self.seed, Stream::Encoder, 2 * tick),
+            outer_rad: truth.outer_rad
+                + self.encoder_sigma_rad * counter_normal(self.seed, Stream::Encoder, 2 * tick + 1),
             position: truth.position,
         }
     }
@@ -329,15 +397,27 @@ mod tests {
     #[test]
     fn sixteen_positions_match_the_table_and_return_to_zero() {
         let tt = table_16();
-        let inner = [180, 180, 360, 360, 360, 540, 540, 720, 720, 540, 540, 360, 180, 180, 0, 0];
-        let outer = [0, 180, 180, 0, -180, -180, 0, 0, 180, 180, 0, 0, 0, -180, -180, 0];
+        let inner = [
+            180, 180, 360, 360, 360, 540, 540, 720, 720, 540, 540, 360, 180, 180, 0, 0,
+        ];
+        let outer = [
+            0, 180, 180, 0, -180, -180, 0, 0, 180, 180, 0, 0, 0, -180, -180, 0,
+        ];
         // Rotation of 180° at 10°/s with 10°/s² ramps: 1 s ramps + 17 s at rate = 19 s.
         let move_s = 19.0;
         for k in 0..16 {
             let t = tt.steps[k].t_start_s + move_s + 1.0; // in the dwell after step k
             let a = tt.angles(t);
-            assert!((a.inner_rad / DEG - inner[k] as f64).abs() < 1e-9, "step {k}: inner {}", a.inner_rad / DEG);
-            assert!((a.outer_rad / DEG - outer[k] as f64).abs() < 1e-9, "step {k}: outer {}", a.outer_rad / DEG);
+            assert!(
+                (a.inner_rad / DEG - inner[k] as f64).abs() < 1e-9,
+                "step {k}: inner {}",
+                a.inner_rad / DEG
+            );
+            assert!(
+                (a.outer_rad / DEG - outer[k] as f64).abs() < 1e-9,
+                "step {k}: outer {}",
+                a.outer_rad / DEG
+            );
         }
         assert!((tt.period_s() - 16.0 * (move_s + 180.0)).abs() < 1e-9);
         let end = tt.angles(tt.period_s() * 3.0 + 0.5 * 0.0);
@@ -355,12 +435,21 @@ mod tests {
         for k in 0..n {
             let t = tt.period_s() * (k as f64 + 0.5) / n as f64;
             let a = tt.angles(t);
-            sum += q_s_b_from_gimbals(a.inner_rad, a.outer_rad).to_rotation_matrix().into_inner();
+            sum += q_s_b_from_gimbals(a.inner_rad, a.outer_rad)
+                .to_rotation_matrix()
+                .into_inner();
         }
         let mean = sum / n as f64;
         assert!(mean.abs().max() < 0.01, "mean C_s^b = {mean}");
         // Negative control: the locked table has mean = I.
-        let locked = Turntable::new(&TurntableConfig { scheme: Scheme::None, ..Default::default() }, 1).unwrap();
+        let locked = Turntable::new(
+            &TurntableConfig {
+                scheme: Scheme::None,
+                ..Default::default()
+            },
+            1,
+        )
+        .unwrap();
         let a = locked.angles(123.0);
         assert_eq!((a.inner_rad, a.outer_rad), (0.0, 0.0));
     }
@@ -381,8 +470,16 @@ mod tests {
             prev = a;
             prev_rate = rate;
         }
-        assert!((max_rate / DEG - 10.0).abs() < 0.01, "peak rate {}", max_rate / DEG);
-        assert!(max_jump / DEG < 10.0 * dt * 1.01, "rate jump {} deg/s", max_jump / DEG);
+        assert!(
+            (max_rate / DEG - 10.0).abs() < 0.01,
+            "peak rate {}",
+            max_rate / DEG
+        );
+        assert!(
+            max_jump / DEG < 10.0 * dt * 1.01,
+            "rate jump {} deg/s",
+            max_jump / DEG
+        );
     }
 
     #[test]
@@ -390,9 +487,27 @@ mod tests {
         let custom = TurntableConfig {
             scheme: Scheme::Custom,
             steps: vec![
-                StepConfig { gimbal: Gimbal::Inner, angle_deg: 90.0, rate_deg_per_s: None, accel_deg_per_s2: None, dwell_s: Some(0.0) },
-                StepConfig { gimbal: Gimbal::Outer, angle_deg: 0.0, rate_deg_per_s: None, accel_deg_per_s2: None, dwell_s: Some(0.0) },
-                StepConfig { gimbal: Gimbal::Outer, angle_deg: -45.0, rate_deg_per_s: None, accel_deg_per_s2: None, dwell_s: Some(3.0) },
+                StepConfig {
+                    gimbal: Gimbal::Inner,
+                    angle_deg: 90.0,
+                    rate_deg_per_s: None,
+                    accel_deg_per_s2: None,
+                    dwell_s: Some(0.0),
+                },
+                StepConfig {
+                    gimbal: Gimbal::Outer,
+                    angle_deg: 0.0,
+                    rate_deg_per_s: None,
+                    accel_deg_per_s2: None,
+                    dwell_s: Some(0.0),
+                },
+                StepConfig {
+                    gimbal: Gimbal::Outer,
+                    angle_deg: -45.0,
+                    rate_deg_per_s: None,
+                    accel_deg_per_s2: None,
+                    dwell_s: Some(3.0),
+                },
             ],
             ..Default::default()
         };
@@ -406,7 +521,9 @@ mod tests {
                 let legacy = {
                     let cycles = (t / tt.period_s).floor();
                     let tc = t - cycles * tt.period_s;
-                    tt.steps.partition_point(|s| s.t_start_s <= tc).saturating_sub(1) as u32
+                    tt.steps
+                        .partition_point(|s| s.t_start_s <= tc)
+                        .saturating_sub(1) as u32
                 };
                 assert_eq!(a.position, legacy, "t = {t}");
                 prev = a;
@@ -424,9 +541,23 @@ mod tests {
 
     #[test]
     fn bad_config_is_named() {
-        let e = Turntable::new(&TurntableConfig { rate_deg_per_s: -1.0, ..Default::default() }, 1).unwrap_err();
+        let e = Turntable::new(
+            &TurntableConfig {
+                rate_deg_per_s: -1.0,
+                ..Default::default()
+            },
+            1,
+        )
+        .unwrap_err();
         assert!(e.to_string().contains("turntable.rate_deg_per_s") && e.to_string().contains("-1"));
-        let e = Turntable::new(&TurntableConfig { scheme: Scheme::Custom, ..Default::default() }, 1).unwrap_err();
+        let e = Turntable::new(
+            &TurntableConfig {
+                scheme: Scheme::Custom,
+                ..Default::default()
+            },
+            1,
+        )
+        .unwrap_err();
         assert!(e.to_string().contains("turntable.steps"));
     }
 }

@@ -13,7 +13,10 @@ fn msg<T: std::fmt::Debug>(r: drins::Result<T>) -> String {
 #[test]
 fn non_finite_truth_is_rejected_by_name() {
     let mut sim = Simulator::new(&SimConfig::default(), &wuhan_at_rest()).unwrap();
-    let good = TruthSample { t_s: 1.0, ..wuhan_at_rest() };
+    let good = TruthSample {
+        t_s: 1.0,
+        ..wuhan_at_rest()
+    };
     let mut s = good;
     s.lat_rad = f64::NAN;
     let m = msg(sim.advance_to(&s));
@@ -50,19 +53,32 @@ fn non_positive_imu_rate_is_rejected() {
 
 #[test]
 fn unknown_scheme_and_field_are_named() {
-    let m = msg(Scenario::from_toml("[sim.turntable]\nscheme = \"dual_axis_32\"\n", "t.toml"));
+    let m = msg(Scenario::from_toml(
+        "[sim.turntable]\nscheme = \"dual_axis_32\"\n",
+        "t.toml",
+    ));
     assert!(m.contains("dual_axis_32"), "{m}");
     let m = msg(Scenario::from_toml("[sim.damping]\nzeta = 0.7\n", "t.toml"));
     assert!(m.contains("zeta"), "{m}");
-    let m = msg(Scenario::from_json("{\"sim\": {\"seed\": \"abc\"}}", "t.json"));
+    let m = msg(Scenario::from_json(
+        "{\"sim\": {\"seed\": \"abc\"}}",
+        "t.json",
+    ));
     assert!(m.contains("abc") || m.contains("seed"), "{m}");
 }
 
 #[test]
 fn time_going_backwards_is_a_sequence_error() {
     let mut sim = Simulator::new(&SimConfig::default(), &wuhan_at_rest()).unwrap();
-    sim.advance_to(&TruthSample { t_s: 10.0, ..wuhan_at_rest() }).unwrap();
-    let m = msg(sim.advance_to(&TruthSample { t_s: 5.0, ..wuhan_at_rest() }));
+    sim.advance_to(&TruthSample {
+        t_s: 10.0,
+        ..wuhan_at_rest()
+    })
+    .unwrap();
+    let m = msg(sim.advance_to(&TruthSample {
+        t_s: 5.0,
+        ..wuhan_at_rest()
+    }));
     assert!(m.contains("5") && m.contains("before"), "{m}");
     let m = msg(sim.run_ticks(10));
     assert!(m.contains("truth is known only up to"), "{m}");
@@ -74,7 +90,10 @@ fn bad_fix_schedule_is_rejected() {
     c.reset.method = drins::reset::ResetMethod::Tpr;
     c.reset.fix_times_h = vec![21.0, 17.0];
     let m = msg(Simulator::new(&c, &wuhan_at_rest()));
-    assert!(m.contains("reset.fix_times_h[1]") && m.contains("17"), "{m}");
+    assert!(
+        m.contains("reset.fix_times_h[1]") && m.contains("17"),
+        "{m}"
+    );
     c.reset.fix_times_h = vec![17.0, 17.1];
     let m = msg(Simulator::new(&c, &wuhan_at_rest()));
     assert!(m.contains("sin ΩΔ"), "{m}");

@@ -38,12 +38,23 @@ fn north_and_up_gyro_biases_give_longitude_drift() {
         let t_end = 2.0 * sidereal_day_s();
         let sim = run_stationary(&cfg, t_end / HOUR_S, t_end, |_| {});
         let rate = sim.errors().dlon_rad / sim.time_s();
-        let expected = if axis == 1 { eps * lat().cos() } else { eps * lat().sin() };
-        assert!((rate - expected).abs() / expected < 0.02, "{name}: δλ/t = {rate:e}, expected {expected:e}");
+        let expected = if axis == 1 {
+            eps * lat().cos()
+        } else {
+            eps * lat().sin()
+        };
+        assert!(
+            (rate - expected).abs() / expected < 0.02,
+            "{name}: δλ/t = {rate:e}, expected {expected:e}"
+        );
         // Negative control: the same run without the bias stays put.
     }
     let sim = run_stationary(&quiet_config(RATE_HZ), 48.0, 48.0 * HOUR_S, |_| {});
-    assert!(sim.errors().radial_m < 1e-3, "error-free drift {}", sim.errors().radial_m);
+    assert!(
+        sim.errors().radial_m < 1e-3,
+        "error-free drift {}",
+        sim.errors().radial_m
+    );
 }
 
 #[test]
@@ -59,7 +70,12 @@ fn east_gyro_bias_gives_the_azimuth_closed_form() {
         let expected = -(eps / (OMEGA_IE_RAD_S * lat().cos())) * (1.0 - (OMEGA_IE_RAD_S * t).cos());
         worst = worst.max((s.errors().phi_n.z - expected).abs());
     });
-    assert!(worst / peak < 0.05, "worst deviation {:.2} % of the 12-h peak {:.3}'", 100.0 * worst / peak, peak / ARCMIN);
+    assert!(
+        worst / peak < 0.05,
+        "worst deviation {:.2} % of the 12-h peak {:.3}'",
+        100.0 * worst / peak,
+        peak / ARCMIN
+    );
 }
 
 /// Times of the local minima of a sampled signal, refined by a parabola.
@@ -78,7 +94,12 @@ fn minima(t: &[f64], y: &[f64]) -> Vec<f64> {
 /// oscillation plane (Ω sin L ≈ 7.7°/h): with a forcing fixed in n the
 /// velocity error is ∝ e^{−iΩ sin L·t}(sin ω_s t + i(Ω sin L/ω_s) cos ω_s t),
 /// whose magnitude has its minima exactly at multiples of T/2.
-fn schuler_check(cfg: drins::SimConfig, east: bool, period_range_min: (f64, f64), expected_swing_m: Option<f64>) {
+fn schuler_check(
+    cfg: drins::SimConfig,
+    east: bool,
+    period_range_min: (f64, f64),
+    expected_swing_m: Option<f64>,
+) {
     let (mut t, mut v2, mut y) = (Vec::new(), Vec::new(), Vec::new());
     run_stationary(&cfg, 6.0, 10.0, |s| {
         let e = s.errors();
@@ -89,13 +110,25 @@ fn schuler_check(cfg: drins::SimConfig, east: bool, period_range_min: (f64, f64)
     let z = minima(&t, &v2);
     assert!(z.len() >= 6, "need Schuler minima, got {}", z.len());
     let period_min = 2.0 * (z[z.len() - 1] - z[0]) / (z.len() - 1) as f64 / 60.0;
-    assert!(period_min >= period_range_min.0 && period_min <= period_range_min.1, "Schuler period {period_min:.3} min, expected {period_range_min:?}");
+    assert!(
+        period_min >= period_range_min.0 && period_min <= period_range_min.1,
+        "Schuler period {period_min:.3} min, expected {period_range_min:?}"
+    );
     if let Some(swing) = expected_swing_m {
         // First swing (t < 1 h), before the Foucault rotation moves it east.
-        let first: Vec<f64> = t.iter().zip(&y).filter(|(t, _)| **t < 3600.0).map(|p| *p.1).collect();
+        let first: Vec<f64> = t
+            .iter()
+            .zip(&y)
+            .filter(|(t, _)| **t < 3600.0)
+            .map(|p| *p.1)
+            .collect();
         let max = first.iter().cloned().fold(f64::MIN, f64::max);
         let min = first.iter().cloned().fold(f64::MAX, f64::min);
-        assert!(((max - min) - swing).abs() / swing < 0.03, "swing {:.1} m, expected 2R∇/g = {swing:.1} m", max - min);
+        assert!(
+            ((max - min) - swing).abs() / swing < 0.03,
+            "swing {:.1} m, expected 2R∇/g = {swing:.1} m",
+            max - min
+        );
     }
 }
 
@@ -112,7 +145,12 @@ fn accel_bias_gives_schuler_period_and_swing() {
     cfg.accel.bias_ug[0] = 100.0;
     let e = EarthAt::new(lat(), 0.0, &Vector3::zeros());
     let r = (e.r_m_m * e.r_n_m).sqrt();
-    schuler_check(cfg, true, (84.4, 84.6), Some(2.0 * r * 100.0 * UG / e.g_mps2));
+    schuler_check(
+        cfg,
+        true,
+        (84.4, 84.6),
+        Some(2.0 * r * 100.0 * UG / e.g_mps2),
+    );
 }
 
 #[test]
@@ -123,7 +161,12 @@ fn north_channel_schuler_period_follows_the_meridian_radius() {
     cfg.accel.bias_ug[1] = 100.0;
     let e = EarthAt::new(lat(), 0.0, &Vector3::zeros());
     let t = schuler_min(e.r_m_m, e.g_mps2);
-    schuler_check(cfg, false, (t * 0.999, t * 1.001), Some(2.0 * e.r_m_m * 100.0 * UG / e.g_mps2));
+    schuler_check(
+        cfg,
+        false,
+        (t * 0.999, t * 1.001),
+        Some(2.0 * e.r_m_m * 100.0 * UG / e.g_mps2),
+    );
 }
 
 #[test]

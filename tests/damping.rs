@@ -28,12 +28,16 @@ fn run(damping: bool) -> Stats {
     let mut cfg = SimConfig::default(); // Table 1, dual_axis_16, seed 1
     cfg.imu_rate_hz = 50.0; // root-PSD noise: statistics independent of the rate
     cfg.damping.enabled = damping;
-    for sf in [&mut cfg.gyro.scale_factor_sigma_ppm, &mut cfg.accel.scale_factor_sigma_ppm] {
+    for sf in [
+        &mut cfg.gyro.scale_factor_sigma_ppm,
+        &mut cfg.accel.scale_factor_sigma_ppm,
+    ] {
         *sf = 0.0;
     }
     cfg.gyro.misalignment_sigma_arcsec = 0.0;
     cfg.accel.misalignment_sigma_arcsec = 0.0;
-    let (mut lvl, mut dv2, mut pu2, mut n, mut l2): (f64, f64, f64, f64, f64) = (0.0, 0.0, 0.0, 0.0, 0.0);
+    let (mut lvl, mut dv2, mut pu2, mut n, mut l2): (f64, f64, f64, f64, f64) =
+        (0.0, 0.0, 0.0, 0.0, 0.0);
     let mut dv_hist: Vec<(f64, f64, f64)> = Vec::new();
     run_stationary(&cfg, 24.0, 60.0, |s| {
         let e = s.errors();
@@ -47,7 +51,11 @@ fn run(damping: bool) -> Stats {
             n += 1.0;
         }
     });
-    let cycle = (drins::turntable::Turntable::new(&cfg.turntable, 1).unwrap().period_s() / 60.0).round() as usize;
+    let cycle = (drins::turntable::Turntable::new(&cfg.turntable, 1)
+        .unwrap()
+        .period_s()
+        / 60.0)
+        .round() as usize;
     let (mut m2, mut m) = (0.0, 0.0);
     for w in dv_hist.windows(cycle) {
         if w[0].0 >= 6.0 * 3600.0 {
@@ -56,7 +64,13 @@ fn run(damping: bool) -> Stats {
             m += 1.0;
         }
     }
-    Stats { rms_dv_cycle_mean_after_6h: (m2 / m).sqrt(), max_level_after_6h: lvl, rms_level_after_6h: (l2 / (2.0 * n)).sqrt(), rms_dv_after_6h: (dv2 / n).sqrt(), rms_phi_up_after_6h: (pu2 / n).sqrt() }
+    Stats {
+        rms_dv_cycle_mean_after_6h: (m2 / m).sqrt(),
+        max_level_after_6h: lvl,
+        rms_level_after_6h: (l2 / (2.0 * n)).sqrt(),
+        rms_dv_after_6h: (dv2 / n).sqrt(),
+        rms_phi_up_after_6h: (pu2 / n).sqrt(),
+    }
 }
 
 #[test]
@@ -77,11 +91,25 @@ fn damping_settles_level_errors_but_not_azimuth() {
     // Fig. 11: level errors below 0.1'. The RMS is far below it; the peak
     // (seed 1: 0.107') is set by the damping's steady-state tilt 2ζε/ω_s
     // (0.094' for a 0.005 °/h gyro bias, reduced by the rotation) plus noise.
-    assert!(on.rms_level_after_6h < 0.05 * ARCMIN, "level rms {:.3}' after 6 h", on.rms_level_after_6h / ARCMIN);
-    assert!(on.max_level_after_6h < 0.15 * ARCMIN, "level max {:.3}' after 6 h", on.max_level_after_6h / ARCMIN);
-    assert!(on.max_level_after_6h * 2.0 < off.max_level_after_6h, "damping must reduce the level error");
+    assert!(
+        on.rms_level_after_6h < 0.05 * ARCMIN,
+        "level rms {:.3}' after 6 h",
+        on.rms_level_after_6h / ARCMIN
+    );
+    assert!(
+        on.max_level_after_6h < 0.15 * ARCMIN,
+        "level max {:.3}' after 6 h",
+        on.max_level_after_6h / ARCMIN
+    );
+    assert!(
+        on.max_level_after_6h * 2.0 < off.max_level_after_6h,
+        "damping must reduce the level error"
+    );
     // Schuler ripple: the cycle-averaged velocity oscillation is gone with damping.
-    eprintln!("cycle-mean dv rms {:.2e} / {:.2e} m/s", on.rms_dv_cycle_mean_after_6h, off.rms_dv_cycle_mean_after_6h);
+    eprintln!(
+        "cycle-mean dv rms {:.2e} / {:.2e} m/s",
+        on.rms_dv_cycle_mean_after_6h, off.rms_dv_cycle_mean_after_6h
+    );
     assert!(
         on.rms_dv_cycle_mean_after_6h * 5.0 < off.rms_dv_cycle_mean_after_6h,
         "Schuler ripple {:e} vs {:e} m/s",
@@ -90,5 +118,8 @@ fn damping_settles_level_errors_but_not_azimuth() {
     );
     // The azimuth error is not reduced by damping.
     let ratio = on.rms_phi_up_after_6h / off.rms_phi_up_after_6h;
-    assert!(ratio > 0.5 && ratio < 2.0, "azimuth rms ratio on/off {ratio}");
+    assert!(
+        ratio > 0.5 && ratio < 2.0,
+        "azimuth rms ratio on/off {ratio}"
+    );
 }

@@ -66,5 +66,8 @@ fn corrupt_state_bytes_are_rejected() {
     let s = Simulator::new(&SimConfig::default(), &wuhan_at_rest()).unwrap();
     let bytes = s.to_bytes();
     assert!(Simulator::from_bytes(&bytes[..bytes.len() / 2]).is_err());
-    assert!(Simulator::from_bytes(b"not a state").unwrap_err().to_string().contains("magic"));
+    assert!(Simulator::from_bytes(b"not a state")
+        .unwrap_err()
+        .to_string()
+        .contains("magic"));
 }

@@ -13,7 +13,11 @@ const BASE_SEED: u64 = 11;
 const COUNT: u64 = 6;
 
 fn scenario() -> Scenario {
-    let mut s = Scenario::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/stationary_tpr/scenario.toml")).unwrap();
+    let mut s = Scenario::from_path(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/stationary_tpr/scenario.toml"
+    ))
+    .unwrap();
     s.run.duration_h = 2.0;
     s.sim.imu_rate_hz = 20.0;
     s.sim.reset.method = ResetMethod::Tpr;
@@ -42,8 +46,17 @@ fn metrics(base: &Scenario, seed: u64) -> [u64; 4] {
     )
     .unwrap();
     assert_eq!(sim.reset_state().count, 2);
-    let est = sim.reset_state().azimuth_estimate_rad.expect("TPR estimate") / ARCMIN;
-    [after.unwrap().to_bits(), max_r.to_bits(), est.to_bits(), summary.final_phi_up_arcmin.to_bits()]
+    let est = sim
+        .reset_state()
+        .azimuth_estimate_rad
+        .expect("TPR estimate")
+        / ARCMIN;
+    [
+        after.unwrap().to_bits(),
+        max_r.to_bits(),
+        est.to_bits(),
+        summary.final_phi_up_arcmin.to_bits(),
+    ]
 }
 
 fn stats(v: &[[u64; 4]]) -> Vec<u64> {
@@ -66,7 +79,10 @@ fn statistics_do_not_depend_on_threads_or_shards() {
     assert_eq!(stats(&one), stats(&two));
 
     // The seeds really differ (the noise is seeded), so the comparison is not vacuous.
-    assert!(one.windows(2).all(|w| w[0] != w[1]), "distinct seeds gave identical runs");
+    assert!(
+        one.windows(2).all(|w| w[0] != w[1]),
+        "distinct seeds gave identical runs"
+    );
     for m in &one {
         assert!(m.iter().all(|b| f64::from_bits(*b).is_finite()));
     }

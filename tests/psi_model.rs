@@ -4,7 +4,7 @@
 mod common;
 use common::*;
 use drins::earth::EarthAt;
-use drins::psi_model::{Gains, PsiModel, Inputs};
+use drins::psi_model::{Gains, Inputs, PsiModel};
 use drins::units::*;
 use nalgebra::Vector3;
 
@@ -23,9 +23,18 @@ fn linear_psi_model_matches_full_mechanization_over_24h() {
     let nabla_n = Vector3::from(cfg.accel.bias_ug) * UG;
     let phi0 = Vector3::new(0.5, -0.4, 2.0) * ARCMIN;
     let tau = cfg.damping.vertical_time_constant_s;
-    let gains = Gains { k_h: 0.0, k1: 2.0 / tau, k2: 1.0 / (tau * tau) + 2.0 * e.g_mps2 / drins::earth::A_M };
+    let gains = Gains {
+        k_h: 0.0,
+        k1: 2.0 / tau,
+        k2: 1.0 / (tau * tau) + 2.0 * e.g_mps2 / drins::earth::A_M,
+    };
     let mut model = PsiModel::new(phi0, gains);
-    let u = Inputs { earth: e, f_n: Vector3::new(0.0, 0.0, e.g_mps2), eps_n, nabla_n };
+    let u = Inputs {
+        earth: e,
+        f_n: Vector3::new(0.0, 0.0, e.g_mps2),
+        eps_n,
+        nabla_n,
+    };
     let dt = 10.0;
     let mut mech = Vec::new();
     run_stationary(&cfg, 24.0, dt, |s| {
@@ -41,11 +50,25 @@ fn linear_psi_model_matches_full_mechanization_over_24h() {
         let dr = model.dr_n();
         lin.push([phi.x, phi.y, phi.z, dr.x, dr.y]);
     }
-    for (ch, name) in ["phi_E", "phi_N", "phi_U", "east", "north"].iter().enumerate() {
+    for (ch, name) in ["phi_E", "phi_N", "phi_U", "east", "north"]
+        .iter()
+        .enumerate()
+    {
         let peak = mech.iter().map(|m| m[ch].abs()).fold(0.0, f64::max);
-        let worst = mech.iter().zip(&lin).map(|(m, l)| (m[ch] - l[ch]).abs()).fold(0.0, f64::max);
+        let worst = mech
+            .iter()
+            .zip(&lin)
+            .map(|(m, l)| (m[ch] - l[ch]).abs())
+            .fold(0.0, f64::max);
         assert!(peak > 0.0);
-        eprintln!("{name}: peak {peak:e}, worst diff {:.3} %", 100.0 * worst / peak);
-        assert!(worst / peak < 0.05, "{name}: linear vs full differ by {:.2} % of the peak", 100.0 * worst / peak);
+        eprintln!(
+            "{name}: peak {peak:e}, worst diff {:.3} %",
+            100.0 * worst / peak
+        );
+        assert!(
+            worst / peak < 0.05,
+            "{name}: linear vs full differ by {:.2} % of the peak",
+            100.0 * worst / peak
+        );
     }
 }

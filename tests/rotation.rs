@@ -25,6 +25,12 @@ fn sixteen_position_scheme_reduces_bias_errors_tenfold() {
     let locked = max_radial_72h(Scheme::None);
     let rotating = max_radial_72h(Scheme::DualAxis16);
     eprintln!("72-h max radial error: locked {locked:.0} m, dual_axis_16 {rotating:.1} m");
-    assert!(locked > 1000.0, "the locked table must show the bias error ({locked} m)");
-    assert!(rotating * 10.0 < locked, "dual_axis_16 {rotating} m vs locked {locked} m");
+    assert!(
+        locked > 1000.0,
+        "the locked table must show the bias error ({locked} m)"
+    );
+    assert!(
+        rotating * 10.0 < locked,
+        "dual_axis_16 {rotating} m vs locked {locked} m"
+    );
 }

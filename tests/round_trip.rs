@@ -10,7 +10,9 @@ use drins::{SimConfig, Simulator};
 fn long_route() -> drins::truth::source::TruthSourceConfig {
     use drins::truth::source::TruthSourceConfig;
     // Repeat the base loop until it lasts longer than the test.
-    let TruthSourceConfig::Route(mut r) = moving_route() else { unreachable!() };
+    let TruthSourceConfig::Route(mut r) = moving_route() else {
+        unreachable!()
+    };
     let base = r.waypoints_deg.clone();
     for _ in 0..32 {
         r.waypoints_deg.extend(base.iter().cloned());
@@ -23,7 +25,10 @@ fn round_trip(damping: bool, hours: f64) {
     cfg.damping.enabled = damping;
     let source = TruthSource::new(&long_route()).unwrap();
     if let TruthSource::Route(r) = &source {
-        assert!(r.duration_s() > hours * HOUR_S, "route must last the whole test");
+        assert!(
+            r.duration_s() > hours * HOUR_S,
+            "route must last the whole test"
+        );
     }
     let mut sim = Simulator::new(&cfg, &source.sample(0.0)).unwrap();
     let (mut max_pos, mut max_att, mut max_track): (f64, f64, f64) = (0.0, 0.0, 0.0);
@@ -38,9 +43,19 @@ fn round_trip(damping: bool, hours: f64) {
         rotated |= s.gimbals().outer_rad.abs() > 90.0 * DEG;
     });
     eprintln!("round trip (damping {damping}): max position error {max_pos:.3e} m, attitude {:.3e}\", tracking {max_track:.3e} m", max_att / ARCSEC);
-    assert!(rotated && max_speed > 10.0, "the test must exercise rotation and motion");
-    assert!(max_pos < 0.01, "position error {max_pos} m (damping {damping})");
-    assert!(max_att < 0.1 * ARCSEC, "attitude error {}\" (damping {damping})", max_att / ARCSEC);
+    assert!(
+        rotated && max_speed > 10.0,
+        "the test must exercise rotation and motion"
+    );
+    assert!(
+        max_pos < 0.01,
+        "position error {max_pos} m (damping {damping})"
+    );
+    assert!(
+        max_att < 0.1 * ARCSEC,
+        "attitude error {}\" (damping {damping})",
+        max_att / ARCSEC
+    );
     assert!(max_track < 1e-3, "tracking error {max_track} m");
 }
 

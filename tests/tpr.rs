@@ -7,7 +7,11 @@ use drins::units::{ARCMIN, HOUR_S};
 use drins::{Scenario, Simulator};
 
 fn scenario(method: ResetMethod, noise: bool) -> Scenario {
-    let mut s = Scenario::from_path(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/stationary_tpr/scenario.toml")).unwrap();
+    let mut s = Scenario::from_path(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/stationary_tpr/scenario.toml"
+    ))
+    .unwrap();
     s.sim.reset.method = method;
     // 50 Hz: at rest the ideal increments are exact at any rate and the
     // root-PSD noise statistics do not depend on it.
@@ -75,11 +79,25 @@ fn noise_free_tpr_beats_conventional() {
         tpr.phi_up_before_t2 / ARCMIN
     );
     assert_eq!((conv.resets, tpr.resets), (2, 2));
-    assert!(tpr.phi_up_after_t2.abs() * 3.0 <= conv.phi_up_after_t2.abs(), "residual azimuth: TPR {} vs conventional {}", tpr.phi_up_after_t2, conv.phi_up_after_t2);
-    assert!(tpr.max_radial_after_t2 * 2.5 <= conv.max_radial_after_t2, "radial: TPR {} vs conventional {}", tpr.max_radial_after_t2, conv.max_radial_after_t2);
+    assert!(
+        tpr.phi_up_after_t2.abs() * 3.0 <= conv.phi_up_after_t2.abs(),
+        "residual azimuth: TPR {} vs conventional {}",
+        tpr.phi_up_after_t2,
+        conv.phi_up_after_t2
+    );
+    assert!(
+        tpr.max_radial_after_t2 * 2.5 <= conv.max_radial_after_t2,
+        "radial: TPR {} vs conventional {}",
+        tpr.max_radial_after_t2,
+        conv.max_radial_after_t2
+    );
     // The estimate matches the true φ_U(t₂) (just before the correction) within 25 %.
     let est = tpr.estimate.expect("TPR made an estimate");
-    assert!((est - tpr.phi_up_before_t2).abs() < 0.25 * tpr.phi_up_before_t2.abs(), "estimate {est} vs true {}", tpr.phi_up_before_t2);
+    assert!(
+        (est - tpr.phi_up_before_t2).abs() < 0.25 * tpr.phi_up_before_t2.abs(),
+        "estimate {est} vs true {}",
+        tpr.phi_up_before_t2
+    );
 }
 
 #[test]
@@ -90,12 +108,20 @@ fn conventional_reset_zeroes_position_and_keeps_attitude() {
     let (mut sim, _) = run(&s, |_| {}, |_| {}).unwrap();
     let before = sim.errors();
     let q_before = sim.ins_kinematics().q_s_n;
-    assert!(before.radial_m > 1.0, "there must be a position error to reset ({} m)", before.radial_m);
+    assert!(
+        before.radial_m > 1.0,
+        "there must be a position error to reset ({} m)",
+        before.radial_m
+    );
     let t = sim.truth_kinematics();
     let (lat, lon) = (t.lat_rad, t.lon_rad);
     sim.apply_fix(lat, lon).unwrap();
     let after = sim.errors();
-    assert!(after.radial_m < 1e-6, "position error after reset {}", after.radial_m);
+    assert!(
+        after.radial_m < 1e-6,
+        "position error after reset {}",
+        after.radial_m
+    );
     assert_eq!(sim.ins_kinematics().q_s_n, q_before, "attitude matrix kept");
     assert!((after.phi_n - before.phi_n).norm() < 1e-15, "φ unchanged");
     // ψ jumps by the old δθ: ψ⁺ = ψ⁻ + δθ⁻.
@@ -116,7 +142,21 @@ fn resets_never_produce_nan_and_bad_fixes_are_named() {
     let t = *sim.truth_kinematics();
     sim.apply_fix(t.lat_rad, t.lon_rad).unwrap();
     // A second fix 6 minutes later: sin ΩΔ ≈ 0.03 — rejected, not divided by.
-    sim.advance_to(&drins::TruthSample { t_s: sim.time_s() + 360.0, ..drins::TruthSample::stationary(0.0, t.lat_rad, t.lon_rad, 0.0, drins::attitude::Euler { roll_rad: 0.0, pitch_rad: 0.0, heading_rad: 0.0 }) }).unwrap();
+    sim.advance_to(&drins::TruthSample {
+        t_s: sim.time_s() + 360.0,
+        ..drins::TruthSample::stationary(
+            0.0,
+            t.lat_rad,
+            t.lon_rad,
+            0.0,
+            drins::attitude::Euler {
+                roll_rad: 0.0,
+                pitch_rad: 0.0,
+                heading_rad: 0.0,
+            },
+        )
+    })
+    .unwrap();
     let m = sim.apply_fix(t.lat_rad, t.lon_rad).unwrap_err().to_string();
     assert!(m.contains("sin ΩΔ") && m.contains("0.100 h"), "{m}");
     let e = sim.errors();
@@ -125,9 +165,18 @@ fn resets_never_produce_nan_and_bad_fixes_are_named() {
 
 /// Runs every method on one scenario variant in parallel threads.
 fn all_methods(noise: bool, seed: u64) -> Vec<(ResetMethod, Outcome)> {
-    let methods = [ResetMethod::Conventional, ResetMethod::Tpr, ResetMethod::TprLag, ResetMethod::TprLs, ResetMethod::Kalman];
+    let methods = [
+        ResetMethod::Conventional,
+        ResetMethod::Tpr,
+        ResetMethod::TprLag,
+        ResetMethod::TprLs,
+        ResetMethod::Kalman,
+    ];
     let out = drins::montecarlo::run_seeds(&methods.map(|m| m as u64), 0, |k| {
-        let mut s = scenario(methods.iter().copied().find(|m| *m as u64 == k).unwrap(), noise);
+        let mut s = scenario(
+            methods.iter().copied().find(|m| *m as u64 == k).unwrap(),
+            noise,
+        );
         s.sim.seed = seed;
         outcome(&s)
     });
@@ -148,10 +197,20 @@ fn lag_aware_tpr_beats_plain_tpr_noise_free() {
     }
     let get = |m: ResetMethod| res.iter().find(|r| r.0 == m).map(|r| &r.1).unwrap();
     let (tpr, lag) = (get(ResetMethod::Tpr), get(ResetMethod::TprLag));
-    assert!(lag.phi_up_after_t2.abs() * 3.0 <= tpr.phi_up_after_t2.abs(), "lag-aware {} vs plain {}", lag.phi_up_after_t2, tpr.phi_up_after_t2);
+    assert!(
+        lag.phi_up_after_t2.abs() * 3.0 <= tpr.phi_up_after_t2.abs(),
+        "lag-aware {} vs plain {}",
+        lag.phi_up_after_t2,
+        tpr.phi_up_after_t2
+    );
     // The two-component and Kalman resets are at least as good as plain TPR here.
     for m in [ResetMethod::TprLs, ResetMethod::Kalman] {
-        assert!(get(m).phi_up_after_t2.abs() <= tpr.phi_up_after_t2.abs(), "{} residual {}", m.name(), get(m).phi_up_after_t2);
+        assert!(
+            get(m).phi_up_after_t2.abs() <= tpr.phi_up_after_t2.abs(),
+            "{} residual {}",
+            m.name(),
+            get(m).phi_up_after_t2
+        );
     }
 }
 
@@ -167,21 +226,36 @@ fn kalman_reset_with_gyro_noise_matches_its_covariance_and_is_not_worse_than_tpr
         s.sim.imu_rate_hz = 5.0;
         s
     };
-    let run_method = |m: ResetMethod| drins::montecarlo::run_seeds(&seeds, 0, |seed| outcome(&base(m, seed)));
+    let run_method =
+        |m: ResetMethod| drins::montecarlo::run_seeds(&seeds, 0, |seed| outcome(&base(m, seed)));
     let kal = run_method(ResetMethod::Kalman);
     let tpr = run_method(ResetMethod::Tpr);
     // The filter's covariance does not depend on the data: one short run gives σ.
     let mut s = base(ResetMethod::Kalman, 1);
     s.run.duration_h = 21.1;
-    let sigma = run(&s, |_| {}, |_| {}).unwrap().0.reset_state().azimuth_sigma_rad.expect("Kalman σ");
-    let med = |v: &[Outcome]| drins::montecarlo::quantile(&v.iter().map(|o| o.max_radial_after_t2).collect::<Vec<_>>(), 0.5);
+    let sigma = run(&s, |_| {}, |_| {})
+        .unwrap()
+        .0
+        .reset_state()
+        .azimuth_sigma_rad
+        .expect("Kalman σ");
+    let med = |v: &[Outcome]| {
+        drins::montecarlo::quantile(
+            &v.iter().map(|o| o.max_radial_after_t2).collect::<Vec<_>>(),
+            0.5,
+        )
+    };
     let spread = |v: &[Outcome]| {
         let r: Vec<f64> = v.iter().map(|o| o.phi_up_after_t2).collect();
         let mean = r.iter().sum::<f64>() / r.len() as f64;
         (r.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (r.len() - 1) as f64).sqrt()
     };
     let (mk, mt) = (med(&kal), med(&tpr));
-    let better = kal.iter().zip(&tpr).filter(|(k, t)| k.max_radial_after_t2 <= t.max_radial_after_t2).count();
+    let better = kal
+        .iter()
+        .zip(&tpr)
+        .filter(|(k, t)| k.max_radial_after_t2 <= t.max_radial_after_t2)
+        .count();
     eprintln!(
         "median max radial 51 h: Kalman {mk:.1} m, TPR {mt:.1} m (Kalman better in {better}/200); residual phi_U spread: Kalman {:.4}', TPR {:.4}'; Kalman σ_U {:.4}'",
         spread(&kal) / ARCMIN,
@@ -193,7 +267,16 @@ fn kalman_reset_with_gyro_noise_matches_its_covariance_and_is_not_worse_than_tpr
     // radial error over the next 51 h. That median is dominated by the gyro
     // noise after t₂: the difference is small (−0.6 % at these 200 seeds; at
     // 60 seeds it was +4 %), see examples/reset_comparison/README.md.
-    assert!(spread(&kal) <= spread(&tpr), "Kalman residual spread {} vs TPR {}", spread(&kal), spread(&tpr));
+    assert!(
+        spread(&kal) <= spread(&tpr),
+        "Kalman residual spread {} vs TPR {}",
+        spread(&kal),
+        spread(&tpr)
+    );
     assert!(mk <= mt, "Kalman median {mk} m vs TPR {mt} m");
-    assert!((sigma - spread(&kal)).abs() < 0.2 * spread(&kal), "reported σ {sigma} vs Monte Carlo spread {}", spread(&kal));
+    assert!(
+        (sigma - spread(&kal)).abs() < 0.2 * spread(&kal),
+        "reported σ {sigma} vs Monte Carlo spread {}",
+        spread(&kal)
+    );
 }

@@ -209,10 +209,16 @@ struct Fail {
 
 impl Fail {
     fn new(status: drins_status, msg: impl Into<String>) -> Self {
-        Fail { status, msg: msg.into() }
+        Fail {
+            status,
+            msg: msg.into(),
+        }
     }
     fn null(what: &str) -> Self {
-        Fail::new(drins_status::DRINS_NULL_POINTER, format!("`{what}` is NULL"))
+        Fail::new(
+            drins_status::DRINS_NULL_POINTER,
+            format!("`{what}` is NULL"),
+        )
     }
 }
 
@@ -244,7 +250,11 @@ fn set_thread_error(msg: &str) {
 }
 
 fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
-    let what = p.downcast_ref::<&str>().map(|s| s.to_string()).or_else(|| p.downcast_ref::<String>().cloned()).unwrap_or_else(|| "unknown payload".into());
+    let what = p
+        .downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| p.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown payload".into());
     format!("internal error (panic caught at the C boundary): {what}")
 }
 
@@ -259,7 +269,10 @@ impl drins_sim {
 ///
 /// # Safety
 /// `sim` must be NULL or a live handle from `drins_sim_new*`.
-unsafe fn with_sim(sim: *mut drins_sim, f: impl FnOnce(&mut drins_sim) -> Result<(), Fail>) -> drins_status {
+unsafe fn with_sim(
+    sim: *mut drins_sim,
+    f: impl FnOnce(&mut drins_sim) -> Result<(), Fail>,
+) -> drins_status {
     let r = catch_unwind(AssertUnwindSafe(|| {
         // SAFETY: the caller guarantees `sim` is NULL or a live, unaliased handle.
         let Some(h) = (unsafe { sim.as_mut() }) else {
@@ -267,7 +280,10 @@ unsafe fn with_sim(sim: *mut drins_sim, f: impl FnOnce(&mut drins_sim) -> Result
             return drins_status::DRINS_NULL_POINTER;
         };
         if h.poisoned {
-            return h.record(Fail::new(drins_status::DRINS_PANIC, "the handle is poisoned by an earlier internal error; free it"));
+            return h.record(Fail::new(
+                drins_status::DRINS_PANIC,
+                "the handle is poisoned by an earlier internal error; free it",
+            ));
         }
         match f(h) {
             Ok(()) => drins_status::DRINS_OK,
@@ -308,14 +324,20 @@ fn finite(field: &str, v: f64) -> Result<f64, Fail> {
     if v.is_finite() {
         Ok(v)
     } else {
-        Err(Fail::new(drins_status::DRINS_INVALID_ARGUMENT, format!("invalid argument `{field}`: must be finite, got {v}")))
+        Err(Fail::new(
+            drins_status::DRINS_INVALID_ARGUMENT,
+            format!("invalid argument `{field}`: must be finite, got {v}"),
+        ))
     }
 }
 
 /// A step length must be finite and >= 0.
 fn step_length(seconds: f64) -> Result<f64, Fail> {
     if finite("seconds", seconds)? < 0.0 {
-        return Err(Fail::new(drins_status::DRINS_INVALID_ARGUMENT, format!("invalid argument `seconds`: must be >= 0, got {seconds}")));
+        return Err(Fail::new(
+            drins_status::DRINS_INVALID_ARGUMENT,
+            format!("invalid argument `seconds`: must be >= 0, got {seconds}"),
+        ));
     }
     Ok(seconds)
 }
@@ -329,9 +351,12 @@ unsafe fn parse_scenario(json: *const c_char) -> Result<Scenario, Fail> {
         return Ok(Scenario::default());
     }
     // SAFETY: the caller guarantees a NUL-terminated string.
-    let text = unsafe { CStr::from_ptr(json) }
-        .to_str()
-        .map_err(|e| Fail::new(drins_status::DRINS_INVALID_CONFIG, format!("cannot parse scenario JSON: not UTF-8 ({e})")))?;
+    let text = unsafe { CStr::from_ptr(json) }.to_str().map_err(|e| {
+        Fail::new(
+            drins_status::DRINS_INVALID_CONFIG,
+            format!("cannot parse scenario JSON: not UTF-8 ({e})"),
+        )
+    })?;
     Ok(Scenario::from_json(text, "scenario JSON")?)
 }
 
@@ -342,8 +367,16 @@ fn sample_from_c(s: &drins_truth_sample) -> TruthSample {
         lon_rad: s.longitude_deg * DEG,
         h_m: s.height_m,
         v_eb_n: [s.v_east_mps, s.v_north_mps, s.v_up_mps],
-        euler: Euler { roll_rad: s.roll_deg * DEG, pitch_rad: s.pitch_deg * DEG, heading_rad: s.heading_deg * DEG },
-        euler_rate_rad_s: (s.has_rates != 0).then_some([s.roll_rate_deg_s * DEG, s.pitch_rate_deg_s * DEG, s.heading_rate_deg_s * DEG]),
+        euler: Euler {
+            roll_rad: s.roll_deg * DEG,
+            pitch_rad: s.pitch_deg * DEG,
+            heading_rad: s.heading_deg * DEG,
+        },
+        euler_rate_rad_s: (s.has_rates != 0).then_some([
+            s.roll_rate_deg_s * DEG,
+            s.pitch_rate_deg_s * DEG,
+            s.heading_rate_deg_s * DEG,
+        ]),
     }
 }
 
@@ -359,7 +392,11 @@ unsafe fn read_sample(p: *const drins_truth_sample, name: &str) -> Result<TruthS
 
 /// # Safety
 /// `out` must be NULL or a valid, writable `drins_sim *` location.
-unsafe fn create(scenario: Scenario, initial: Option<TruthSample>, out: *mut *mut drins_sim) -> Result<(), Fail> {
+unsafe fn create(
+    scenario: Scenario,
+    initial: Option<TruthSample>,
+    out: *mut *mut drins_sim,
+) -> Result<(), Fail> {
     if out.is_null() {
         return Err(Fail::null("out"));
     }
@@ -367,7 +404,14 @@ unsafe fn create(scenario: Scenario, initial: Option<TruthSample>, out: *mut *mu
     let initial = initial.unwrap_or_else(|| source.sample(0.0));
     let sim = Simulator::new(&scenario.sim, &initial)?;
     let source_target = None;
-    let h = Box::new(drins_sim { scenario, source, sim, source_target, poisoned: false, last_error: RefCell::new(CString::default()) });
+    let h = Box::new(drins_sim {
+        scenario,
+        source,
+        sim,
+        source_target,
+        poisoned: false,
+        last_error: RefCell::new(CString::default()),
+    });
     // SAFETY: checked non-NULL above; the caller guarantees it is writable.
     unsafe { *out = Box::into_raw(h) };
     Ok(())
@@ -389,7 +433,10 @@ unsafe fn create(scenario: Scenario, initial: Option<TruthSample>, out: *mut *mu
 /// # Safety
 /// `json` is NULL or a NUL-terminated UTF-8 string; `out` is writable.
 #[no_mangle]
-pub unsafe extern "C" fn drins_sim_new(json: *const c_char, out: *mut *mut drins_sim) -> drins_status {
+pub unsafe extern "C" fn drins_sim_new(
+    json: *const c_char,
+    out: *mut *mut drins_sim,
+) -> drins_status {
     // SAFETY: forwarded caller guarantees.
     guard(|| unsafe { create(parse_scenario(json)?, None, out) })
 }
@@ -404,7 +451,11 @@ pub unsafe extern "C" fn drins_sim_new(json: *const c_char, out: *mut *mut drins
 /// # Safety
 /// As `drins_sim_new`; `initial` points to a readable sample.
 #[no_mangle]
-pub unsafe extern "C" fn drins_sim_new_with_truth(json: *const c_char, initial: *const drins_truth_sample, out: *mut *mut drins_sim) -> drins_status {
+pub unsafe extern "C" fn drins_sim_new_with_truth(
+    json: *const c_char,
+    initial: *const drins_truth_sample,
+    out: *mut *mut drins_sim,
+) -> drins_status {
     guard(|| {
         // SAFETY: forwarded caller guarantees.
         let initial = unsafe { read_sample(initial, "initial") }?;
@@ -457,10 +508,20 @@ pub unsafe extern "C" fn drins_sim_last_error(sim: *const drins_sim) -> *const c
 /// # Safety
 /// Each pointer is writable; NULL gives `DRINS_NULL_POINTER`.
 #[no_mangle]
-pub unsafe extern "C" fn drins_version(major: *mut u32, minor: *mut u32, patch: *mut u32) -> drins_status {
+pub unsafe extern "C" fn drins_version(
+    major: *mut u32,
+    minor: *mut u32,
+    patch: *mut u32,
+) -> drins_status {
     guard(|| {
         if major.is_null() || minor.is_null() || patch.is_null() {
-            return Err(Fail::null(if major.is_null() { "major" } else if minor.is_null() { "minor" } else { "patch" }));
+            return Err(Fail::null(if major.is_null() {
+                "major"
+            } else if minor.is_null() {
+                "minor"
+            } else {
+                "patch"
+            }));
         }
         let p = |s: &str| s.parse::<u32>().unwrap_or(0);
         // SAFETY: checked non-NULL; the caller guarantees writability.
@@ -476,10 +537,11 @@ pub unsafe extern "C" fn drins_version(major: *mut u32, minor: *mut u32, patch: 
 /// The library version as a static string, e.g. "0.1.0". Never NULL; do not free.
 #[no_mangle]
 pub extern "C" fn drins_version_string() -> *const c_char {
-    static V: &CStr = match CStr::from_bytes_with_nul(concat!(env!("CARGO_PKG_VERSION"), "\0").as_bytes()) {
-        Ok(s) => s,
-        Err(_) => c"unknown",
-    };
+    static V: &CStr =
+        match CStr::from_bytes_with_nul(concat!(env!("CARGO_PKG_VERSION"), "\0").as_bytes()) {
+            Ok(s) => s,
+            Err(_) => c"unknown",
+        };
     V.as_ptr()
 }
 
@@ -495,7 +557,10 @@ pub extern "C" fn drins_version_string() -> *const c_char {
 /// # Safety
 /// `sim` is a live handle; `sample` points to a readable sample.
 #[no_mangle]
-pub unsafe extern "C" fn drins_sim_set_truth(sim: *mut drins_sim, sample: *const drins_truth_sample) -> drins_status {
+pub unsafe extern "C" fn drins_sim_set_truth(
+    sim: *mut drins_sim,
+    sample: *const drins_truth_sample,
+) -> drins_status {
     // SAFETY: forwarded caller guarantees.
     unsafe {
         with_sim(sim, |h| {
@@ -513,7 +578,10 @@ pub unsafe extern "C" fn drins_sim_set_truth(sim: *mut drins_sim, sample: *const
 /// # Safety
 /// As `drins_sim_set_truth`.
 #[no_mangle]
-pub unsafe extern "C" fn drins_sim_advance(sim: *mut drins_sim, sample: *const drins_truth_sample) -> drins_status {
+pub unsafe extern "C" fn drins_sim_advance(
+    sim: *mut drins_sim,
+    sample: *const drins_truth_sample,
+) -> drins_status {
     // SAFETY: forwarded caller guarantees.
     unsafe {
         with_sim(sim, |h| {
@@ -612,9 +680,17 @@ pub unsafe extern "C" fn drins_sim_step_source(sim: *mut drins_sim, seconds: f64
 /// # Safety
 /// `sim` is a live handle.
 #[no_mangle]
-pub unsafe extern "C" fn drins_sim_apply_fix(sim: *mut drins_sim, latitude_deg: f64, longitude_deg: f64) -> drins_status {
+pub unsafe extern "C" fn drins_sim_apply_fix(
+    sim: *mut drins_sim,
+    latitude_deg: f64,
+    longitude_deg: f64,
+) -> drins_status {
     // SAFETY: forwarded caller guarantees.
-    unsafe { with_sim(sim, |h| Ok(h.sim.apply_fix(latitude_deg * DEG, longitude_deg * DEG)?)) }
+    unsafe {
+        with_sim(sim, |h| {
+            Ok(h.sim.apply_fix(latitude_deg * DEG, longitude_deg * DEG)?)
+        })
+    }
 }
 
 /// Sets (`valid` nonzero) or clears (`valid` = 0) an external horizontal
@@ -624,9 +700,19 @@ pub unsafe extern "C" fn drins_sim_apply_fix(sim: *mut drins_sim, latitude_deg: 
 /// # Safety
 /// `sim` is a live handle.
 #[no_mangle]
-pub unsafe extern "C" fn drins_sim_set_reference_velocity(sim: *mut drins_sim, valid: i32, v_east_mps: f64, v_north_mps: f64) -> drins_status {
+pub unsafe extern "C" fn drins_sim_set_reference_velocity(
+    sim: *mut drins_sim,
+    valid: i32,
+    v_east_mps: f64,
+    v_north_mps: f64,
+) -> drins_status {
     // SAFETY: forwarded caller guarantees.
-    unsafe { with_sim(sim, |h| Ok(h.sim.set_reference_velocity((valid != 0).then_some([v_east_mps, v_north_mps]))?)) }
+    unsafe {
+        with_sim(sim, |h| {
+            Ok(h.sim
+                .set_reference_velocity((valid != 0).then_some([v_east_mps, v_north_mps]))?)
+        })
+    }
 }
 
 /// Reads the navigation solution at the current tick into `*out`.
@@ -634,7 +720,10 @@ pub unsafe extern "C" fn drins_sim_set_reference_velocity(sim: *mut drins_sim, v
 /// # Safety
 /// `sim` is a live handle; `out` is writable.
 #[no_mangle]
-pub unsafe extern "C" fn drins_sim_get_nav(sim: *mut drins_sim, out: *mut drins_nav) -> drins_status {
+pub unsafe extern "C" fn drins_sim_get_nav(
+    sim: *mut drins_sim,
+    out: *mut drins_nav,
+) -> drins_status {
     // SAFETY: forwarded caller guarantees.
     unsafe {
         with_sim(sim, |h| {
@@ -677,7 +766,10 @@ pub unsafe extern "C" fn drins_sim_get_nav(sim: *mut drins_sim, out: *mut drins_
 /// # Safety
 /// `sim` is a live handle; `out` is writable.
 #[no_mangle]
-pub unsafe extern "C" fn drins_sim_get_errors(sim: *mut drins_sim, out: *mut drins_errors) -> drins_status {
+pub unsafe extern "C" fn drins_sim_get_errors(
+    sim: *mut drins_sim,
+    out: *mut drins_errors,
+) -> drins_status {
     // SAFETY: forwarded caller guarantees.
     unsafe {
         with_sim(sim, |h| {
@@ -724,7 +816,12 @@ pub unsafe extern "C" fn drins_sim_get_errors(sim: *mut drins_sim, out: *mut dri
 /// `sim` is a live handle; `buf` is NULL or writable for `len` bytes;
 /// `out_len` is writable.
 #[no_mangle]
-pub unsafe extern "C" fn drins_sim_save_state(sim: *mut drins_sim, buf: *mut u8, len: usize, out_len: *mut usize) -> drins_status {
+pub unsafe extern "C" fn drins_sim_save_state(
+    sim: *mut drins_sim,
+    buf: *mut u8,
+    len: usize,
+    out_len: *mut usize,
+) -> drins_status {
     // SAFETY: forwarded caller guarantees.
     unsafe {
         with_sim(sim, |h| {
@@ -736,7 +833,11 @@ pub unsafe extern "C" fn drins_sim_save_state(sim: *mut drins_sim, buf: *mut u8,
                 *out_len = bytes.len();
                 return Err(Fail::new(
                     drins_status::DRINS_BUFFER_TOO_SMALL,
-                    format!("state buffer too small: {} bytes needed, {len} given{}", bytes.len(), if buf.is_null() { " (buf is NULL)" } else { "" }),
+                    format!(
+                        "state buffer too small: {} bytes needed, {len} given{}",
+                        bytes.len(),
+                        if buf.is_null() { " (buf is NULL)" } else { "" }
+                    ),
                 ));
             }
             std::ptr::copy_nonoverlapping(bytes.as_ptr(), buf, bytes.len());
@@ -756,7 +857,11 @@ pub unsafe extern "C" fn drins_sim_save_state(sim: *mut drins_sim, buf: *mut u8,
 /// # Safety
 /// `sim` is a live handle; `buf` is readable for `len` bytes.
 #[no_mangle]
-pub unsafe extern "C" fn drins_sim_restore_state(sim: *mut drins_sim, buf: *const u8, len: usize) -> drins_status {
+pub unsafe extern "C" fn drins_sim_restore_state(
+    sim: *mut drins_sim,
+    buf: *const u8,
+    len: usize,
+) -> drins_status {
     // SAFETY: forwarded caller guarantees.
     unsafe {
         with_sim(sim, |h| {

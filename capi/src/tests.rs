@@ -8,7 +8,9 @@ use std::ptr::{null, null_mut};
 
 fn msg(sim: *const drins_sim) -> String {
     // SAFETY: NULL or a live handle; the string is copied at once.
-    unsafe { CStr::from_ptr(drins_sim_last_error(sim)) }.to_string_lossy().into_owned()
+    unsafe { CStr::from_ptr(drins_sim_last_error(sim)) }
+        .to_string_lossy()
+        .into_owned()
 }
 
 fn new(json: Option<&str>) -> (drins_status, *mut drins_sim) {
@@ -48,7 +50,10 @@ fn null_handle_and_null_outputs() {
         assert_eq!(drins_sim_new(null(), null_mut()), DRINS_NULL_POINTER);
         assert!(msg(null()).contains("`out`"), "{}", msg(null()));
         assert_eq!(drins_sim_free(null_mut()), DRINS_OK);
-        assert_eq!(drins_version(null_mut(), null_mut(), null_mut()), DRINS_NULL_POINTER);
+        assert_eq!(
+            drins_version(null_mut(), null_mut(), null_mut()),
+            DRINS_NULL_POINTER
+        );
 
         let (st, h) = new(None);
         assert_eq!(st, DRINS_OK);
@@ -57,7 +62,10 @@ fn null_handle_and_null_outputs() {
         assert_eq!(drins_sim_get_errors(h, null_mut()), DRINS_NULL_POINTER);
         assert_eq!(drins_sim_set_truth(h, null()), DRINS_NULL_POINTER);
         assert!(msg(h).contains("`sample`"), "{}", msg(h));
-        assert_eq!(drins_sim_save_state(h, null_mut(), 0, null_mut()), DRINS_NULL_POINTER);
+        assert_eq!(
+            drins_sim_save_state(h, null_mut(), 0, null_mut()),
+            DRINS_NULL_POINTER
+        );
         assert_eq!(drins_sim_restore_state(h, null(), 10), DRINS_NULL_POINTER);
         drins_sim_free(h);
     }
@@ -67,18 +75,29 @@ fn null_handle_and_null_outputs() {
 fn malformed_json_and_unknown_field_are_named() {
     let (st, h) = new(Some("{\"sim\": {\"seed\": 1,"));
     assert_eq!((st, h), (DRINS_INVALID_CONFIG, null_mut()));
-    assert!(msg(null()).contains("scenario JSON") && msg(null()).contains("EOF"), "{}", msg(null()));
+    assert!(
+        msg(null()).contains("scenario JSON") && msg(null()).contains("EOF"),
+        "{}",
+        msg(null())
+    );
     let (st, h) = new(Some("{\"sim\": {\"gyro\": {\"bias_sigma\": 1.0}}}"));
     assert_eq!((st, h), (DRINS_INVALID_CONFIG, null_mut()));
     assert!(msg(null()).contains("bias_sigma"), "{}", msg(null()));
     let (st, _) = new(Some("{\"sim\": {\"imu_rate_hz\": -5}}"));
     assert_eq!(st, DRINS_INVALID_CONFIG);
-    assert!(msg(null()).contains("imu_rate_hz") && msg(null()).contains("-5"), "{}", msg(null()));
+    assert!(
+        msg(null()).contains("imu_rate_hz") && msg(null()).contains("-5"),
+        "{}",
+        msg(null())
+    );
     // Not UTF-8.
     let bad = [0xffu8, 0xfe, 0];
     let mut h = null_mut();
     // SAFETY: NUL-terminated buffer.
-    assert_eq!(unsafe { drins_sim_new(bad.as_ptr().cast(), &mut h) }, DRINS_INVALID_CONFIG);
+    assert_eq!(
+        unsafe { drins_sim_new(bad.as_ptr().cast(), &mut h) },
+        DRINS_INVALID_CONFIG
+    );
     assert!(msg(null()).contains("UTF-8"));
 }
 
@@ -89,11 +108,19 @@ fn non_finite_truth_is_rejected_and_named() {
         let mut s = wuhan(1.0);
         s.latitude_deg = f64::NAN;
         assert_eq!(drins_sim_advance(h, &s), DRINS_INVALID_ARGUMENT);
-        assert!(msg(h).contains("truth.latitude") && msg(h).contains("NaN"), "{}", msg(h));
+        assert!(
+            msg(h).contains("truth.latitude") && msg(h).contains("NaN"),
+            "{}",
+            msg(h)
+        );
         s = wuhan(1.0);
         s.heading_rate_deg_s = f64::INFINITY;
         assert_eq!(drins_sim_set_truth(h, &s), DRINS_INVALID_ARGUMENT);
-        assert!(msg(h).contains("der(truth.heading)") && msg(h).contains("inf"), "{}", msg(h));
+        assert!(
+            msg(h).contains("der(truth.heading)") && msg(h).contains("inf"),
+            "{}",
+            msg(h)
+        );
         s = wuhan(1.0);
         s.latitude_deg = 95.0;
         assert_eq!(drins_sim_advance(h, &s), DRINS_INVALID_ARGUMENT);
@@ -101,9 +128,15 @@ fn non_finite_truth_is_rejected_and_named() {
         assert_eq!(drins_sim_step(h, f64::NAN), DRINS_INVALID_ARGUMENT);
         assert!(msg(h).contains("seconds"), "{}", msg(h));
         assert_eq!(drins_sim_step(h, -1.0), DRINS_INVALID_ARGUMENT);
-        assert_eq!(drins_sim_apply_fix(h, f64::NAN, 0.0), DRINS_INVALID_ARGUMENT);
+        assert_eq!(
+            drins_sim_apply_fix(h, f64::NAN, 0.0),
+            DRINS_INVALID_ARGUMENT
+        );
         assert!(msg(h).contains("fix.latitude"), "{}", msg(h));
-        assert_eq!(drins_sim_set_reference_velocity(h, 1, f64::NAN, 0.0), DRINS_INVALID_ARGUMENT);
+        assert_eq!(
+            drins_sim_set_reference_velocity(h, 1, f64::NAN, 0.0),
+            DRINS_INVALID_ARGUMENT
+        );
         assert!(msg(h).contains("ref.v_east"), "{}", msg(h));
         // Nothing ran.
         let mut nav = drins_nav::default();
@@ -138,16 +171,33 @@ fn state_buffer_too_small_reports_size_and_round_trips() {
     unsafe {
         assert_eq!(drins_sim_step_source(h, 10.0), DRINS_OK);
         let mut need = 0usize;
-        assert_eq!(drins_sim_save_state(h, null_mut(), 0, &mut need), DRINS_BUFFER_TOO_SMALL);
+        assert_eq!(
+            drins_sim_save_state(h, null_mut(), 0, &mut need),
+            DRINS_BUFFER_TOO_SMALL
+        );
         assert!(need > 100);
         let mut small = vec![0xAAu8; need - 1];
         let mut got = 0usize;
-        assert_eq!(drins_sim_save_state(h, small.as_mut_ptr(), small.len(), &mut got), DRINS_BUFFER_TOO_SMALL);
+        assert_eq!(
+            drins_sim_save_state(h, small.as_mut_ptr(), small.len(), &mut got),
+            DRINS_BUFFER_TOO_SMALL
+        );
         assert_eq!(got, need);
-        assert!(small.iter().all(|&b| b == 0xAA), "buffer untouched on failure");
-        assert!(msg(h).contains(&format!("{need} bytes needed")) && msg(h).contains(&format!("{} given", need - 1)), "{}", msg(h));
+        assert!(
+            small.iter().all(|&b| b == 0xAA),
+            "buffer untouched on failure"
+        );
+        assert!(
+            msg(h).contains(&format!("{need} bytes needed"))
+                && msg(h).contains(&format!("{} given", need - 1)),
+            "{}",
+            msg(h)
+        );
         let mut buf = vec![0u8; need + 16];
-        assert_eq!(drins_sim_save_state(h, buf.as_mut_ptr(), buf.len(), &mut got), DRINS_OK);
+        assert_eq!(
+            drins_sim_save_state(h, buf.as_mut_ptr(), buf.len(), &mut got),
+            DRINS_OK
+        );
         assert_eq!(got, need);
         // Run on, restore, run again: bit-identical.
         let mut a = drins_errors::default();
@@ -161,7 +211,10 @@ fn state_buffer_too_small_reports_size_and_round_trips() {
         // Corrupt and truncated bytes: DRINS_STATE, handle unchanged.
         assert_eq!(drins_sim_restore_state(h, buf.as_ptr(), 5), DRINS_STATE);
         assert!(msg(h).contains("magic"), "{}", msg(h));
-        assert_eq!(drins_sim_restore_state(h, buf.as_ptr(), got / 2), DRINS_STATE);
+        assert_eq!(
+            drins_sim_restore_state(h, buf.as_ptr(), got / 2),
+            DRINS_STATE
+        );
         let mut c = drins_errors::default();
         drins_sim_get_errors(h, &mut c);
         assert_eq!(b, c);
@@ -191,7 +244,10 @@ fn step_source_in_odd_pieces_matches_runner() {
         drins_sim_get_nav(h, &mut n);
         assert_eq!(n.tick, sim_ref.tick());
         assert_eq!(e.radial_m.to_bits(), sim_ref.errors().radial_m.to_bits());
-        assert_eq!(e.phi_up_arcmin.to_bits(), (sim_ref.errors().phi_n.z / ARCMIN).to_bits());
+        assert_eq!(
+            e.phi_up_arcmin.to_bits(),
+            (sim_ref.errors().phi_n.z / ARCMIN).to_bits()
+        );
         drins_sim_free(h);
     }
 }
@@ -217,7 +273,9 @@ fn version_is_the_crate_version() {
     // SAFETY: valid out pointers.
     assert_eq!(unsafe { drins_version(&mut a, &mut b, &mut c) }, DRINS_OK);
     // SAFETY: static string.
-    let s = unsafe { CStr::from_ptr(drins_version_string()) }.to_str().unwrap();
+    let s = unsafe { CStr::from_ptr(drins_version_string()) }
+        .to_str()
+        .unwrap();
     assert_eq!(format!("{a}.{b}.{c}"), s);
     assert_eq!(s, env!("CARGO_PKG_VERSION"));
 }

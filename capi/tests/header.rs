@@ -10,7 +10,12 @@ fn header_is_up_to_date() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR"));
     let cfg = cbindgen::Config::from_file(dir.join("cbindgen.toml")).expect("read cbindgen.toml");
     let mut out = Vec::new();
-    cbindgen::Builder::new().with_crate(dir).with_config(cfg).generate().expect("cbindgen generates the header").write(&mut out);
+    cbindgen::Builder::new()
+        .with_crate(dir)
+        .with_config(cfg)
+        .generate()
+        .expect("cbindgen generates the header")
+        .write(&mut out);
     let generated = String::from_utf8(out).expect("UTF-8 header");
     let path = dir.join("include/drins.h");
     if std::env::var_os("DRINS_BLESS").is_some() {
@@ -19,7 +24,11 @@ fn header_is_up_to_date() {
     }
     let committed = std::fs::read_to_string(&path).unwrap_or_default();
     if committed != generated {
-        let first = committed.lines().zip(generated.lines()).position(|(a, b)| a != b).unwrap_or(committed.lines().count().min(generated.lines().count()));
+        let first = committed
+            .lines()
+            .zip(generated.lines())
+            .position(|(a, b)| a != b)
+            .unwrap_or(committed.lines().count().min(generated.lines().count()));
         panic!(
             "capi/include/drins.h is stale (first difference at line {}:\n  committed: {:?}\n  generated: {:?}).\nRegenerate with: DRINS_BLESS=1 cargo test -p drins-capi --test header",
             first + 1,

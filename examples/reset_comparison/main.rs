@@ -34,8 +34,17 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
 const HERE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/reset_comparison");
-const STATIONARY: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/stationary_tpr/scenario.toml");
-const METHODS: [ResetMethod; 5] = [ResetMethod::Conventional, ResetMethod::Tpr, ResetMethod::TprLag, ResetMethod::TprLs, ResetMethod::Kalman];
+const STATIONARY: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/examples/stationary_tpr/scenario.toml"
+);
+const METHODS: [ResetMethod; 5] = [
+    ResetMethod::Conventional,
+    ResetMethod::Tpr,
+    ResetMethod::TprLag,
+    ResetMethod::TprLs,
+    ResetMethod::Kalman,
+];
 /// Windows after t₂ over which the maximum radial error is taken (h).
 const WINDOWS_H: [f64; 3] = [6.0, 27.0, 51.0];
 /// IMU rate of the stationary runs (Hz). At rest the ideal increments are
@@ -50,7 +59,9 @@ const WK_T2_H: f64 = 76.0;
 const WK_HOURS: f64 = 133.0;
 
 fn flag(args: &[String], name: &str) -> Option<String> {
-    args.iter().position(|a| a == name).and_then(|i| args.get(i + 1).cloned())
+    args.iter()
+        .position(|a| a == name)
+        .and_then(|i| args.get(i + 1).cloned())
 }
 
 /// Per-run metrics.
@@ -79,7 +90,14 @@ fn measure(s: &Scenario, keep_series: bool) -> Metrics {
     let end = s.run.duration_h * HOUR_S;
     let mut wins: Vec<f64> = WINDOWS_H.iter().map(|w| t2 + w * HOUR_S).collect();
     wins.push(end);
-    let mut m = Metrics { phi_before: f64::NAN, phi_after: f64::NAN, estimate: f64::NAN, sigma: f64::NAN, max_radial: vec![0.0; wins.len()], ..Default::default() };
+    let mut m = Metrics {
+        phi_before: f64::NAN,
+        phi_after: f64::NAN,
+        estimate: f64::NAN,
+        sigma: f64::NAN,
+        max_radial: vec![0.0; wins.len()],
+        ..Default::default()
+    };
     let (mut got_after, mut sum2, mut n2) = (false, 0.0, 0usize);
     let (sim, summary) = run(
         s,
@@ -91,7 +109,10 @@ fn measure(s: &Scenario, keep_series: bool) -> Metrics {
             } else if !got_after {
                 got_after = true;
                 m.phi_after = e.phi_n.z / ARCMIN;
-                m.sigma = sim.reset_state().azimuth_sigma_rad.map_or(f64::NAN, |x| x / ARCMIN);
+                m.sigma = sim
+                    .reset_state()
+                    .azimuth_sigma_rad
+                    .map_or(f64::NAN, |x| x / ARCMIN);
             }
             if t > t2 + 1e-6 {
                 for (k, w) in wins.iter().enumerate() {
@@ -110,13 +131,22 @@ fn measure(s: &Scenario, keep_series: bool) -> Metrics {
     )
     .unwrap_or_else(|e| panic!("run failed: {e}"));
     m.rms_radial = (sum2 / n2.max(1) as f64).sqrt();
-    m.estimate = sim.reset_state().azimuth_estimate_rad.map_or(f64::NAN, |x| x / ARCMIN);
+    m.estimate = sim
+        .reset_state()
+        .azimuth_estimate_rad
+        .map_or(f64::NAN, |x| x / ARCMIN);
     m.resets = summary.resets;
     m
 }
 
 /// Runs every (method, seed) pair in parallel, results in (seed, method) order.
-fn campaign(base: &Scenario, seeds: &[u64], threads: usize, label: &str, keep_series: bool) -> (Vec<Vec<Metrics>>, f64) {
+fn campaign(
+    base: &Scenario,
+    seeds: &[u64],
+    threads: usize,
+    label: &str,
+    keep_series: bool,
+) -> (Vec<Vec<Metrics>>, f64) {
     let jobs: Vec<u64> = (0..(seeds.len() * METHODS.len()) as u64).collect();
     let done = AtomicUsize::new(0);
     let t0 = Instant::now();
@@ -129,7 +159,10 @@ fn campaign(base: &Scenario, seeds: &[u64], threads: usize, label: &str, keep_se
         let r = measure(&s, keep_series);
         let d = done.fetch_add(1, Ordering::Relaxed) + 1;
         if d % 25 == 0 || d == n {
-            eprintln!("  {label}: {d}/{n} runs, {:.0} s", t0.elapsed().as_secs_f64());
+            eprintln!(
+                "  {label}: {d}/{n} runs, {:.0} s",
+                t0.elapsed().as_secs_f64()
+            );
         }
         r
     });
@@ -160,14 +193,27 @@ fn write_series(path: &Path, res: &[Vec<Metrics>]) {
 
 fn write_mc(path: &Path, res: &[Vec<Metrics>], seeds: &[u64]) {
     let mut f = std::io::BufWriter::new(std::fs::File::create(path).expect("MC CSV"));
-    write!(f, "method,seed,phi_before_arcmin,phi_after_arcmin,estimate_arcmin,sigma_arcmin").unwrap();
+    write!(
+        f,
+        "method,seed,phi_before_arcmin,phi_after_arcmin,estimate_arcmin,sigma_arcmin"
+    )
+    .unwrap();
     for w in WINDOWS_H {
         write!(f, ",max_radial_{w}h_m").unwrap();
     }
     writeln!(f, ",max_radial_to_end_m,rms_radial_after_t2_m,resets").unwrap();
     for (mi, runs) in res.iter().enumerate() {
         for (r, seed) in runs.iter().zip(seeds) {
-            write!(f, "{},{seed},{:.6e},{:.6e},{:.6e},{:.6e}", METHODS[mi].name(), r.phi_before, r.phi_after, r.estimate, r.sigma).unwrap();
+            write!(
+                f,
+                "{},{seed},{:.6e},{:.6e},{:.6e},{:.6e}",
+                METHODS[mi].name(),
+                r.phi_before,
+                r.phi_after,
+                r.estimate,
+                r.sigma
+            )
+            .unwrap();
             for x in &r.max_radial {
                 write!(f, ",{x:.4}").unwrap();
             }
@@ -179,7 +225,10 @@ fn write_mc(path: &Path, res: &[Vec<Metrics>], seeds: &[u64]) {
 fn mean_std(v: &[f64]) -> (f64, f64) {
     let n = v.len() as f64;
     let mean = v.iter().sum::<f64>() / n;
-    (mean, (v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0).max(1.0)).sqrt())
+    (
+        mean,
+        (v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0).max(1.0)).sqrt(),
+    )
 }
 
 /// 90 % bootstrap interval (paired resampling of seeds, fixed generator) of
@@ -229,20 +278,38 @@ fn single_table(md: &mut String, res: &[Vec<Metrics>], end_label: &str) {
 
 fn mc_tables(md: &mut String, res: &[Vec<Metrics>], with_end: bool) {
     let n = res[0].len();
-    let _ = writeln!(md, "Median / 90th percentile over {n} seeds (same seeds for every method):\n");
-    let mut head = "| method | \\|φ_U\\| after t₂ ['] | max radial 6 h [m] | 27 h [m] | 51 h [m] |".to_string();
+    let _ = writeln!(
+        md,
+        "Median / 90th percentile over {n} seeds (same seeds for every method):\n"
+    );
+    let mut head = "| method | \\|φ_U\\| after t₂ ['] | max radial 6 h [m] | 27 h [m] | 51 h [m] |"
+        .to_string();
     if with_end {
         head.push_str(" t₂ → end [m] |");
     }
     let _ = writeln!(md, "{head}");
-    let _ = writeln!(md, "|---|---|---|---|---|{}", if with_end { "---|" } else { "" });
+    let _ = writeln!(
+        md,
+        "|---|---|---|---|---|{}",
+        if with_end { "---|" } else { "" }
+    );
     let cols = if with_end { 4 } else { 3 };
     for (mi, runs) in res.iter().enumerate() {
         let abs: Vec<f64> = runs.iter().map(|r| r.phi_after.abs()).collect();
-        let mut row = format!("| {} | {:.4} / {:.4} |", METHODS[mi].name(), quantile(&abs, 0.5), quantile(&abs, 0.9));
+        let mut row = format!(
+            "| {} | {:.4} / {:.4} |",
+            METHODS[mi].name(),
+            quantile(&abs, 0.5),
+            quantile(&abs, 0.9)
+        );
         for k in 0..cols {
             let v: Vec<f64> = runs.iter().map(|r| r.max_radial[k]).collect();
-            let _ = write!(row, " {:.1} / {:.1} |", quantile(&v, 0.5), quantile(&v, 0.9));
+            let _ = write!(
+                row,
+                " {:.1} / {:.1} |",
+                quantile(&v, 0.5),
+                quantile(&v, 0.9)
+            );
         }
         let _ = writeln!(md, "{row}");
     }
@@ -263,10 +330,26 @@ fn mc_tables(md: &mut String, res: &[Vec<Metrics>], with_end: bool) {
             let rel = quantile(&m51, 0.5) / quantile(&tpr51, 0.5) - 1.0;
             let (lo, hi) = bootstrap_ratio(&m51, &tpr51);
             let b = m51.iter().zip(&tpr51).filter(|(a, t)| a < t).count();
-            (format!("{:+.1} % [{:+.1}, {:+.1}]", 100.0 * rel, 100.0 * lo, 100.0 * hi), format!("{b}/{n}"))
+            (
+                format!(
+                    "{:+.1} % [{:+.1}, {:+.1}]",
+                    100.0 * rel,
+                    100.0 * lo,
+                    100.0 * hi
+                ),
+                format!("{b}/{n}"),
+            )
         };
-        let sig_s = if sig.is_finite() { format!("{sig:.4}") } else { "—".into() };
-        let _ = writeln!(md, "| {} | {mean:+.4} | {std:.4} | {rms:.4} | {sig_s} | {cmp} | {better} |", METHODS[mi].name());
+        let sig_s = if sig.is_finite() {
+            format!("{sig:.4}")
+        } else {
+            "—".into()
+        };
+        let _ = writeln!(
+            md,
+            "| {} | {mean:+.4} | {std:.4} | {rms:.4} | {sig_s} | {cmp} | {better} |",
+            METHODS[mi].name()
+        );
     }
 }
 
@@ -274,7 +357,10 @@ fn stationary(out: &Path, runs: u64, threads: usize, mc_rate: f64) -> String {
     let mut base = Scenario::from_path(STATIONARY).expect("stationary scenario");
     base.sim.imu_rate_hz = MC_RATE_HZ;
     let mut md = String::new();
-    let _ = writeln!(md, "## §4.3 stationary (Wuhan, fixes at 17 h and 21 h, 72 h)\n");
+    let _ = writeln!(
+        md,
+        "## §4.3 stationary (Wuhan, fixes at 17 h and 21 h, 72 h)\n"
+    );
     eprintln!("stationary: noise-free runs");
     let (nf, t_nf) = campaign(&noise_free(base.clone()), &[1], threads, "noise-free", true);
     write_series(&out.join("stationary_noise_free_series.csv"), &nf);
@@ -283,13 +369,20 @@ fn stationary(out: &Path, runs: u64, threads: usize, mc_rate: f64) -> String {
     let _ = writeln!(md, "\nWall time {t_nf:.1} s for the 5 runs.\n");
     if runs > 0 {
         let seeds: Vec<u64> = (1..=runs).collect();
-        eprintln!("stationary: Monte Carlo, {runs} seeds x {} methods", METHODS.len());
+        eprintln!(
+            "stationary: Monte Carlo, {runs} seeds x {} methods",
+            METHODS.len()
+        );
         base.sim.imu_rate_hz = mc_rate;
         let (mc, wall) = campaign(&base, &seeds, threads, "stationary MC", false);
         write_mc(&out.join("stationary_montecarlo.csv"), &mc, &seeds);
         let _ = writeln!(md, "### Monte Carlo, {mc_rate} Hz (the scenario's noise: gyro ARW 3e-3 °/√h, accel VRW 20 µg/√Hz, encoders 18\")\n");
         mc_tables(&mut md, &mc, false);
-        let nthreads = if threads == 0 { rayon::current_num_threads() } else { threads };
+        let nthreads = if threads == 0 {
+            rayon::current_num_threads()
+        } else {
+            threads
+        };
         let _ = writeln!(md, "\nWall time {wall:.0} s for {} runs on {nthreads} threads (shared machine; {:.2} s of wall per run per thread).\n", runs as usize * METHODS.len(), wall * nthreads as f64 / (runs as usize * METHODS.len()) as f64);
     }
     md
@@ -345,14 +438,27 @@ fn wuhan_kaifeng(out: &Path, csv: &Path, runs: u64, threads: usize, hours: f64) 
 }
 
 fn wk_single(out: &Path, csv: &Path, threads: usize, hours: f64) -> String {
-    assert!(csv.exists(), "{} missing: run `.venv/bin/python examples/reset_comparison/make_truth_csv.py` first", csv.display());
+    assert!(
+        csv.exists(),
+        "{} missing: run `.venv/bin/python examples/reset_comparison/make_truth_csv.py` first",
+        csv.display()
+    );
     let mut md = String::new();
     eprintln!("wuhan_kaifeng: seeded runs at 200 Hz");
-    let (single, t_single) = campaign(&wk_scenario(csv, 200.0, hours), &[1], threads, "WK seed 1", true);
+    let (single, t_single) = campaign(
+        &wk_scenario(csv, 200.0, hours),
+        &[1],
+        threads,
+        "WK seed 1",
+        true,
+    );
     write_series(&out.join("wuhan_kaifeng_seed1_series.csv"), &single);
     let _ = writeln!(md, "### Seed 1, 200 Hz\n");
     single_table(&mut md, &single, "t₂ → end (57 h)");
-    let _ = writeln!(md, "\nWall time {t_single:.0} s for the 5 runs of {hours} h at 200 Hz.\n");
+    let _ = writeln!(
+        md,
+        "\nWall time {t_single:.0} s for the 5 runs of {hours} h at 200 Hz.\n"
+    );
     md
 }
 
@@ -360,12 +466,25 @@ fn wk_mc(out: &Path, csv: &Path, runs: u64, threads: usize, hours: f64) -> Strin
     let mut md = String::new();
     if runs > 0 {
         let seeds: Vec<u64> = (1..=runs).collect();
-        eprintln!("wuhan_kaifeng: Monte Carlo, {runs} seeds x {} methods at {WK_MC_RATE_HZ} Hz", METHODS.len());
-        let (mc, wall) = campaign(&wk_scenario(csv, WK_MC_RATE_HZ, hours), &seeds, threads, "WK MC", false);
+        eprintln!(
+            "wuhan_kaifeng: Monte Carlo, {runs} seeds x {} methods at {WK_MC_RATE_HZ} Hz",
+            METHODS.len()
+        );
+        let (mc, wall) = campaign(
+            &wk_scenario(csv, WK_MC_RATE_HZ, hours),
+            &seeds,
+            threads,
+            "WK MC",
+            false,
+        );
         write_mc(&out.join("wuhan_kaifeng_montecarlo.csv"), &mc, &seeds);
         let _ = writeln!(md, "### Monte Carlo, {WK_MC_RATE_HZ} Hz\n");
         mc_tables(&mut md, &mc, true);
-        let _ = writeln!(md, "\nWall time {wall:.0} s for {} runs of {hours} h.\n", runs as usize * METHODS.len());
+        let _ = writeln!(
+            md,
+            "\nWall time {wall:.0} s for {} runs of {hours} h.\n",
+            runs as usize * METHODS.len()
+        );
     }
     md
 }
@@ -376,20 +495,36 @@ fn main() {
     let wk_runs: u64 = flag(&args, "--wk-runs").map_or(20, |s| s.parse().expect("--wk-runs M"));
     let threads: usize = flag(&args, "--threads").map_or(0, |s| s.parse().expect("--threads T"));
     // Shortened Wuhan–Kaifeng runs (smoke tests and timing only: the fixes stay at 72/76 h).
-    let wk_hours: f64 = flag(&args, "--wk-hours").map_or(WK_HOURS, |s| s.parse().expect("--wk-hours H"));
+    let wk_hours: f64 =
+        flag(&args, "--wk-hours").map_or(WK_HOURS, |s| s.parse().expect("--wk-hours H"));
     // IMU rate of the stationary Monte Carlo (Hz); default MC_RATE_HZ.
-    let mc_rate: f64 = flag(&args, "--mc-rate").map_or(MC_RATE_HZ, |s| s.parse().expect("--mc-rate HZ"));
+    let mc_rate: f64 =
+        flag(&args, "--mc-rate").map_or(MC_RATE_HZ, |s| s.parse().expect("--mc-rate HZ"));
     let which = flag(&args, "--scenario").unwrap_or_else(|| "all".into());
     let out = PathBuf::from(flag(&args, "--out").unwrap_or_else(|| format!("{HERE}/out")));
-    let csv = PathBuf::from(flag(&args, "--truth-csv").unwrap_or_else(|| format!("{HERE}/out/wuhan_kaifeng_truth.csv")));
+    let csv = PathBuf::from(
+        flag(&args, "--truth-csv").unwrap_or_else(|| format!("{HERE}/out/wuhan_kaifeng_truth.csv")),
+    );
     std::fs::create_dir_all(&out).expect("output directory");
     let t0 = Instant::now();
     let jobs: Vec<(&str, String)> = match which.as_str() {
         "stationary" => vec![("stationary", stationary(&out, runs, threads, mc_rate))],
-        "wuhan_kaifeng" => vec![("wuhan_kaifeng", wuhan_kaifeng(&out, &csv, wk_runs, threads, wk_hours))],
+        "wuhan_kaifeng" => vec![(
+            "wuhan_kaifeng",
+            wuhan_kaifeng(&out, &csv, wk_runs, threads, wk_hours),
+        )],
         // Only the Wuhan–Kaifeng Monte Carlo (its own section file).
-        "wuhan_kaifeng_mc" => vec![("wuhan_kaifeng_mc", wk_mc(&out, &csv, wk_runs, threads, wk_hours))],
-        "all" => vec![("stationary", stationary(&out, runs, threads, mc_rate)), ("wuhan_kaifeng", wuhan_kaifeng(&out, &csv, wk_runs, threads, wk_hours))],
+        "wuhan_kaifeng_mc" => vec![(
+            "wuhan_kaifeng_mc",
+            wk_mc(&out, &csv, wk_runs, threads, wk_hours),
+        )],
+        "all" => vec![
+            ("stationary", stationary(&out, runs, threads, mc_rate)),
+            (
+                "wuhan_kaifeng",
+                wuhan_kaifeng(&out, &csv, wk_runs, threads, wk_hours),
+            ),
+        ],
         other => panic!("--scenario must be stationary, wuhan_kaifeng or all, got {other}"),
     };
     for (name, md) in &jobs {

@@ -113,7 +113,11 @@ pub fn sample_at(inputs: &Inputs, t_s: f64, rates_rad_s: Option<[f64; 3]>) -> Tr
         lon_rad: x[vars::LON] * DEG,
         h_m: x[vars::HGT],
         v_eb_n: [x[vars::VE], x[vars::VN], x[vars::VU]],
-        euler: Euler { roll_rad: x[vars::ROLL] * DEG, pitch_rad: x[vars::PITCH] * DEG, heading_rad: x[vars::HEADING] * DEG },
+        euler: Euler {
+            roll_rad: x[vars::ROLL] * DEG,
+            pitch_rad: x[vars::PITCH] * DEG,
+            heading_rad: x[vars::HEADING] * DEG,
+        },
         euler_rate_rad_s: rates_rad_s,
     }
 }
@@ -122,7 +126,12 @@ pub fn sample_at(inputs: &Inputs, t_s: f64, rates_rad_s: Option<[f64; 3]>) -> Tr
 /// x(t+h) = x(t) + h·der(x) and the attitude rates are the derivatives of the
 /// attitude inputs; without, the position moves along the input velocity and
 /// velocity and attitude are held (rates unknown).
-pub fn extrapolate(inputs: &Inputs, der: &[Option<f64>; N_TRUTH], t_s: f64, h_s: f64) -> TruthSample {
+pub fn extrapolate(
+    inputs: &Inputs,
+    der: &[Option<f64>; N_TRUTH],
+    t_s: f64,
+    h_s: f64,
+) -> TruthSample {
     let x = &inputs.truth;
     let mut y = *x;
     // Position along the velocity where no derivative is given.
@@ -140,8 +149,15 @@ pub fn extrapolate(inputs: &Inputs, der: &[Option<f64>; N_TRUTH], t_s: f64, h_s:
         };
     }
     let att = [vars::ROLL, vars::PITCH, vars::HEADING];
-    let rates = if att.iter().any(|i| der[*i].is_some()) { Some(att.map(|i| der[i].unwrap_or(0.0) * DEG)) } else { None };
-    let moved = Inputs { truth: y, ..inputs.clone() };
+    let rates = if att.iter().any(|i| der[*i].is_some()) {
+        Some(att.map(|i| der[i].unwrap_or(0.0) * DEG))
+    } else {
+        None
+    };
+    let moved = Inputs {
+        truth: y,
+        ..inputs.clone()
+    };
     sample_at(&moved, t_s + h_s, rates)
 }
 
@@ -169,7 +185,9 @@ impl Instance {
         }
         if let Some(stop) = stop_s {
             if !(stop.is_finite() && stop >= start_s) {
-                return Err(format!("stopTime expected >= startTime = {start_s} but was {stop}"));
+                return Err(format!(
+                    "stopTime expected >= startTime = {start_s} but was {stop}"
+                ));
             }
         }
         self.core.start_time_s = start_s;
@@ -197,7 +215,13 @@ impl Instance {
         self.core.fix_valid_prev = self.core.inputs.fix_valid;
         self.core.tracking_error_m = 0.0;
         self.core.state = FmiState::StepComplete;
-        self.event(crate::xml::LOG_EVENTS, format!("initialized at t = {} s (seed {})", self.core.time_s, self.core.params.cfg.seed));
+        self.event(
+            crate::xml::LOG_EVENTS,
+            format!(
+                "initialized at t = {} s (seed {})",
+                self.core.time_s, self.core.params.cfg.seed
+            ),
+        );
         Ok(())
     }
 
@@ -215,7 +239,11 @@ impl Instance {
     fn var(&self, vr: u32, family: &str) -> R<&'static vars::Var> {
         let v = vars::by_vr(vr).ok_or_else(|| format!("unknown value reference {vr}"))?;
         if v.ty.family() != family {
-            return Err(format!("value reference {vr} ({}) is of type {} but was accessed as {family}", v.name, v.ty.family()));
+            return Err(format!(
+                "value reference {vr} ({}) is of type {} but was accessed as {family}",
+                v.name,
+                v.ty.family()
+            ));
         }
         Ok(v)
     }
@@ -227,11 +255,19 @@ impl Instance {
             Access::Param { get, .. } => get(&self.core.params),
             Access::Input { get, .. } => get(&self.core.inputs),
             Access::Output(get) => match &self.core.sim {
-                Some(sim) => get(&OutputCtx { sim, tracking_error_m: self.core.tracking_error_m }),
+                Some(sim) => get(&OutputCtx {
+                    sim,
+                    tracking_error_m: self.core.tracking_error_m,
+                }),
                 None => {
                     // InitializationMode: outputs of the simulator as it would be built now.
-                    let sim = self.build().map_err(|e| format!("{} (vr {vr}) cannot be computed yet: {e}", v.name))?;
-                    get(&OutputCtx { sim: &sim, tracking_error_m: 0.0 })
+                    let sim = self
+                        .build()
+                        .map_err(|e| format!("{} (vr {vr}) cannot be computed yet: {e}", v.name))?;
+                    get(&OutputCtx {
+                        sim: &sim,
+                        tracking_error_m: 0.0,
+                    })
                 }
             },
         })
@@ -258,15 +294,24 @@ impl Instance {
 
     pub fn set_input_derivative(&mut self, vr: u32, order: i32, value: f64) -> R {
         let v = self.var(vr, "Real")?;
-        let idx = vars::VARS.iter().filter(|x| x.causality() == Causality::Input && x.variability() == "continuous").position(|x| x.vr == vr);
+        let idx = vars::VARS
+            .iter()
+            .filter(|x| x.causality() == Causality::Input && x.variability() == "continuous")
+            .position(|x| x.vr == vr);
         let Some(idx) = idx else {
-            return Err(format!("{} (vr {vr}) is not a continuous input; derivatives are accepted for truth.* only", v.name));
+            return Err(format!(
+                "{} (vr {vr}) is not a continuous input; derivatives are accepted for truth.* only",
+                v.name
+            ));
         };
         if order != 1 {
             return Err(format!("der({}) order expected 1 but was {order}", v.name));
         }
         if !value.is_finite() {
-            return Err(format!("der({}) (vr {vr}) must be finite but was {value}", v.name));
+            return Err(format!(
+                "der({}) (vr {vr}) must be finite but was {value}",
+                v.name
+            ));
         }
         self.core.input_der[idx] = Some(value);
         Ok(())
@@ -279,7 +324,10 @@ impl Instance {
             return Err(format!("communicationStepSize expected > 0 but was {h_s}"));
         }
         if !t_s.is_finite() || (t_s - c.time_s).abs() > TIME_TOL_S {
-            return Err(format!("currentCommunicationPoint expected {} (the end of the last step) but was {t_s}", c.time_s));
+            return Err(format!(
+                "currentCommunicationPoint expected {} (the end of the last step) but was {t_s}",
+                c.time_s
+            ));
         }
         if let Some(stop) = c.stop_time_s {
             if t_s + h_s > stop + TIME_TOL_S {
@@ -289,11 +337,17 @@ impl Instance {
         let sample = sample_at(&c.inputs, t_s, None);
         sample.validate().map_err(|e| e.to_string())?;
         let target = extrapolate(&c.inputs, &c.input_der, t_s, h_s);
-        target.validate().map_err(|e| format!("inputs extrapolated to t + h = {} s: {e}", t_s + h_s))?;
-        let sim = c.sim.as_mut().ok_or_else(|| "no simulator (not initialized)".to_string())?;
+        target
+            .validate()
+            .map_err(|e| format!("inputs extrapolated to t + h = {} s: {e}", t_s + h_s))?;
+        let sim = c
+            .sim
+            .as_mut()
+            .ok_or_else(|| "no simulator (not initialized)".to_string())?;
         let mut fix_event = None;
         if c.inputs.fix_valid && !c.fix_valid_prev {
-            sim.apply_fix(c.inputs.fix_lat_deg * DEG, c.inputs.fix_lon_deg * DEG).map_err(|e| e.to_string())?;
+            sim.apply_fix(c.inputs.fix_lat_deg * DEG, c.inputs.fix_lon_deg * DEG)
+                .map_err(|e| e.to_string())?;
             fix_event = Some(format!(
                 "external fix ({}, {}) deg applied at t = {t_s} s (reset count {})",
                 c.inputs.fix_lat_deg,
@@ -301,8 +355,12 @@ impl Instance {
                 sim.reset_state().count
             ));
         }
-        let reference = c.inputs.ref_valid.then_some([c.inputs.ref_v_east_mps, c.inputs.ref_v_north_mps]);
-        sim.set_reference_velocity(reference).map_err(|e| e.to_string())?;
+        let reference = c
+            .inputs
+            .ref_valid
+            .then_some([c.inputs.ref_v_east_mps, c.inputs.ref_v_north_mps]);
+        sim.set_reference_velocity(reference)
+            .map_err(|e| e.to_string())?;
         c.tracking_error_m = sim.tracking_error_to(&sample);
         sim.set_target(&target).map_err(|e| e.to_string())?;
         sim.run_until(t_s + h_s).map_err(|e| e.to_string())?;
@@ -335,16 +393,23 @@ impl Instance {
         let g = crate::xml::guid().as_bytes();
         let head = 12 + g.len();
         if bytes.len() < head || &bytes[..8] != STATE_MAGIC {
-            return Err(format!("FMU state expected to start with {:?} but it does not ({} bytes)", std::str::from_utf8(STATE_MAGIC).unwrap(), bytes.len()));
+            return Err(format!(
+                "FMU state expected to start with {:?} but it does not ({} bytes)",
+                std::str::from_utf8(STATE_MAGIC).unwrap(),
+                bytes.len()
+            ));
         }
         let v = u32::from_le_bytes(bytes[8..12].try_into().unwrap());
         if v != STATE_VERSION {
-            return Err(format!("FMU state version expected {STATE_VERSION} but was {v}"));
+            return Err(format!(
+                "FMU state version expected {STATE_VERSION} but was {v}"
+            ));
         }
         if &bytes[12..head] != g {
             return Err("FMU state was written by an FMU with a different GUID".into());
         }
-        bincode::deserialize(&bytes[head..]).map_err(|e| format!("FMU state cannot be decoded: {e}"))
+        bincode::deserialize(&bytes[head..])
+            .map_err(|e| format!("FMU state cannot be decoded: {e}"))
     }
 
     /// Status queries: fmi2LastSuccessfulTime.
@@ -390,8 +455,14 @@ mod tests {
     #[test]
     fn bad_steps_name_the_argument() {
         let mut i = ready();
-        assert!(i.do_step(0.0, 0.0).unwrap_err().contains("communicationStepSize expected > 0 but was 0"));
-        assert!(i.do_step(1.0, 0.1).unwrap_err().contains("currentCommunicationPoint expected 0"));
+        assert!(i
+            .do_step(0.0, 0.0)
+            .unwrap_err()
+            .contains("communicationStepSize expected > 0 but was 0"));
+        assert!(i
+            .do_step(1.0, 0.1)
+            .unwrap_err()
+            .contains("currentCommunicationPoint expected 0"));
         i.do_step(0.0, 0.1).unwrap();
         i.do_step(0.1 + 1e-9, 0.1).unwrap();
     }
@@ -400,11 +471,20 @@ mod tests {
     fn fixed_parameter_after_init_is_rejected() {
         let mut i = ready();
         let e = i.set(vr("gyro.arw"), "Real", 0.1).unwrap_err();
-        assert!(e.contains("gyro.arw") && e.contains("fixed parameter"), "{e}");
+        assert!(
+            e.contains("gyro.arw") && e.contains("fixed parameter"),
+            "{e}"
+        );
         let e = i.set(vr("ins.latitude"), "Real", 1.0).unwrap_err();
         assert!(e.contains("output"), "{e}");
-        assert!(i.set(vr("truth.latitude"), "Integer", 1.0).unwrap_err().contains("type Real"));
-        assert!(i.get(9999, "Real").unwrap_err().contains("unknown value reference 9999"));
+        assert!(i
+            .set(vr("truth.latitude"), "Integer", 1.0)
+            .unwrap_err()
+            .contains("type Real"));
+        assert!(i
+            .get(9999, "Real")
+            .unwrap_err()
+            .contains("unknown value reference 9999"));
     }
 
     #[test]
@@ -421,8 +501,18 @@ mod tests {
         let mut i = Instance::new();
         i.setup_experiment(0.0, Some(100.0)).unwrap();
         i.enter_initialization_mode().unwrap();
-        for n in ["gyro.bias_sigma", "gyro.arw", "gyro.scale_factor_sigma", "gyro.misalignment_sigma", "gyro.g_sensitivity_sigma",
-            "accel.bias_sigma", "accel.vrw", "accel.scale_factor_sigma", "accel.misalignment_sigma", "turntable.encoder_noise"] {
+        for n in [
+            "gyro.bias_sigma",
+            "gyro.arw",
+            "gyro.scale_factor_sigma",
+            "gyro.misalignment_sigma",
+            "gyro.g_sensitivity_sigma",
+            "accel.bias_sigma",
+            "accel.vrw",
+            "accel.scale_factor_sigma",
+            "accel.misalignment_sigma",
+            "turntable.encoder_noise",
+        ] {
             i.set(vr(n), "Real", 0.0).unwrap();
         }
         i.exit_initialization_mode().unwrap();
@@ -442,11 +532,22 @@ mod tests {
         i.do_step(0.0, 1.0).unwrap();
         let bytes = i.state_bytes();
         i.do_step(1.0, 1.0).unwrap();
-        let a: Vec<f64> = vars::VARS.iter().filter(|v| v.ty == Type::Real).map(|v| i.get(v.vr, "Real").unwrap()).collect();
+        let a: Vec<f64> = vars::VARS
+            .iter()
+            .filter(|v| v.ty == Type::Real)
+            .map(|v| i.get(v.vr, "Real").unwrap())
+            .collect();
         i.core = Instance::core_from_bytes(&bytes).unwrap();
         i.do_step(1.0, 1.0).unwrap();
-        let b: Vec<f64> = vars::VARS.iter().filter(|v| v.ty == Type::Real).map(|v| i.get(v.vr, "Real").unwrap()).collect();
-        assert_eq!(a.iter().map(|x| x.to_bits()).collect::<Vec<_>>(), b.iter().map(|x| x.to_bits()).collect::<Vec<_>>());
+        let b: Vec<f64> = vars::VARS
+            .iter()
+            .filter(|v| v.ty == Type::Real)
+            .map(|v| i.get(v.vr, "Real").unwrap())
+            .collect();
+        assert_eq!(
+            a.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+            b.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
+        );
         assert!(Instance::core_from_bytes(&bytes[..20]).is_err());
         assert!(Instance::core_from_bytes(b"garbage").is_err());
     }
@@ -489,7 +590,10 @@ mod tests {
         let mut i = ready();
         i.set_input_derivative(vr("truth.heading"), 1, 0.0).unwrap();
         assert!(i.set_input_derivative(vr("fix.latitude"), 1, 0.0).is_err());
-        assert!(i.set_input_derivative(vr("truth.heading"), 2, 0.0).unwrap_err().contains("order expected 1 but was 2"));
+        assert!(i
+            .set_input_derivative(vr("truth.heading"), 2, 0.0)
+            .unwrap_err()
+            .contains("order expected 1 but was 2"));
         i.do_step(0.0, 1.0).unwrap();
         assert!(i.core.input_der.iter().all(|d| d.is_none()));
     }

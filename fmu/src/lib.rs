@@ -57,8 +57,19 @@ fn status_name(s: FmiState) -> &'static str {
 
 fn mask_names(m: u32) -> String {
     use FmiState::*;
-    let all = [Instantiated, InitializationMode, StepComplete, StepFailed, Terminated, Error];
-    all.iter().filter(|s| m & (**s as u32) != 0).map(|s| status_name(*s)).collect::<Vec<_>>().join(" or ")
+    let all = [
+        Instantiated,
+        InitializationMode,
+        StepComplete,
+        StepFailed,
+        Terminated,
+        Error,
+    ];
+    all.iter()
+        .filter(|s| m & (**s as u32) != 0)
+        .map(|s| status_name(*s))
+        .collect::<Vec<_>>()
+        .join(" or ")
 }
 
 impl Component {
@@ -67,12 +78,21 @@ impl Component {
         if !enabled {
             return;
         }
-        let Some(logger) = self.callbacks.logger else { return };
+        let Some(logger) = self.callbacks.logger else {
+            return;
+        };
         let cat = CString::new(xml::LOG_CATEGORIES[category].0).unwrap_or_default();
         let msg = CString::new(msg.replace('\0', "\\0")).unwrap_or_default();
         // SAFETY: the master gave us this logger; "%s" with a NUL-terminated string.
         unsafe {
-            logger(self.callbacks.component_environment, self.name.as_ptr(), status as c_int, cat.as_ptr(), c"%s".as_ptr(), msg.as_ptr());
+            logger(
+                self.callbacks.component_environment,
+                self.name.as_ptr(),
+                status as c_int,
+                cat.as_ptr(),
+                c"%s".as_ptr(),
+                msg.as_ptr(),
+            );
         }
     }
 
@@ -86,7 +106,12 @@ impl Component {
 type CallResult = Result<Fmi2Status, String>;
 
 /// The common shape of every entry point with a component.
-fn call(c: Fmi2Component, fname: &str, allowed: u32, f: impl FnOnce(&mut Component) -> CallResult) -> Fmi2Status {
+fn call(
+    c: Fmi2Component,
+    fname: &str,
+    allowed: u32,
+    f: impl FnOnce(&mut Component) -> CallResult,
+) -> Fmi2Status {
     if c.is_null() {
         return Fmi2Status::Error;
     }
@@ -94,7 +119,11 @@ fn call(c: Fmi2Component, fname: &str, allowed: u32, f: impl FnOnce(&mut Compone
     let comp = unsafe { &mut *(c as *mut Component) };
     let r = catch_unwind(AssertUnwindSafe(|| {
         if !comp.inst.allowed(allowed) {
-            let m = format!("{fname}: Illegal call sequence: expected state {} but was {}", mask_names(allowed), status_name(comp.inst.state()));
+            let m = format!(
+                "{fname}: Illegal call sequence: expected state {} but was {}",
+                mask_names(allowed),
+                status_name(comp.inst.state())
+            );
             comp.log(Fmi2Status::Error, xml::LOG_ERROR, &m);
             return Fmi2Status::Error;
         }
@@ -107,16 +136,28 @@ fn call(c: Fmi2Component, fname: &str, allowed: u32, f: impl FnOnce(&mut Compone
             Err(msg) => {
                 comp.inst.events.clear();
                 comp.inst.core.state = FmiState::Error;
-                comp.log(Fmi2Status::Error, xml::LOG_ERROR, &format!("{fname}: {msg}"));
+                comp.log(
+                    Fmi2Status::Error,
+                    xml::LOG_ERROR,
+                    &format!("{fname}: {msg}"),
+                );
                 Fmi2Status::Error
             }
         }
     }));
     r.unwrap_or_else(|p| {
-        let what = p.downcast_ref::<&str>().map(|s| s.to_string()).or_else(|| p.downcast_ref::<String>().cloned()).unwrap_or_default();
+        let what = p
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| p.downcast_ref::<String>().cloned())
+            .unwrap_or_default();
         let _ = catch_unwind(AssertUnwindSafe(|| {
             comp.inst.core.state = FmiState::Error;
-            comp.log(Fmi2Status::Fatal, xml::LOG_ERROR, &format!("{fname}: internal error (panic): {what}"));
+            comp.log(
+                Fmi2Status::Fatal,
+                xml::LOG_ERROR,
+                &format!("{fname}: internal error (panic): {what}"),
+            );
         }));
         Fmi2Status::Fatal
     })
@@ -127,7 +168,9 @@ unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Str
     if n == 0 {
         Ok(&[])
     } else if p.is_null() {
-        Err(format!("{what} expected a non-NULL array but was NULL with nvr = {n}"))
+        Err(format!(
+            "{what} expected a non-NULL array but was NULL with nvr = {n}"
+        ))
     } else {
         Ok(std::slice::from_raw_parts(p, n))
     }
@@ -136,7 +179,9 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T
     if n == 0 {
         Ok(&mut [])
     } else if p.is_null() {
-        Err(format!("{what} expected a non-NULL array but was NULL with nvr = {n}"))
+        Err(format!(
+            "{what} expected a non-NULL array but was NULL with nvr = {n}"
+        ))
     } else {
         Ok(std::slice::from_raw_parts_mut(p, n))
     }
@@ -197,7 +242,14 @@ unsafe fn log_early(cb: &Fmi2CallbackFunctions, name: &str, msg: &str) {
     if let Some(logger) = cb.logger {
         let n = CString::new(name).unwrap_or_default();
         let m = CString::new(msg.replace('\0', "\\0")).unwrap_or_default();
-        logger(cb.component_environment, n.as_ptr(), Fmi2Status::Error as c_int, c"logStatusError".as_ptr(), c"%s".as_ptr(), m.as_ptr());
+        logger(
+            cb.component_environment,
+            n.as_ptr(),
+            Fmi2Status::Error as c_int,
+            c"logStatusError".as_ptr(),
+            c"%s".as_ptr(),
+            m.as_ptr(),
+        );
     }
 }
 
@@ -218,16 +270,30 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let cb = *functions;
         let name = cstr(instance_name).unwrap_or_default();
         if name.is_empty() {
-            log_early(&cb, "?", "fmi2Instantiate: instanceName expected a non-empty string but was NULL or empty");
+            log_early(
+                &cb,
+                "?",
+                "fmi2Instantiate: instanceName expected a non-empty string but was NULL or empty",
+            );
             return std::ptr::null_mut();
         }
         if fmu_type != FMI2_CO_SIMULATION {
-            log_early(&cb, &name, &format!("fmi2Instantiate: fmuType expected fmi2CoSimulation (1) but was {fmu_type}"));
+            log_early(
+                &cb,
+                &name,
+                &format!(
+                    "fmi2Instantiate: fmuType expected fmi2CoSimulation (1) but was {fmu_type}"
+                ),
+            );
             return std::ptr::null_mut();
         }
         let g = cstr(guid).unwrap_or_else(|| "NULL".into());
         if g != xml::guid() {
-            log_early(&cb, &name, &format!("fmi2Instantiate: GUID expected {} but was {g}", xml::guid()));
+            log_early(
+                &cb,
+                &name,
+                &format!("fmi2Instantiate: GUID expected {} but was {g}", xml::guid()),
+            );
             return std::ptr::null_mut();
         }
         let resource_dir = cstr(resource_location).and_then(|u| parse_resource_uri(&u));
@@ -253,7 +319,12 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetDebugLogging(c: Fmi2Component, logging_on: Fmi2Boolean, n: usize, categories: *const Fmi2String) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: Fmi2Component,
+    logging_on: Fmi2Boolean,
+    n: usize,
+    categories: *const Fmi2String,
+) -> Fmi2Status {
     call(c, "fmi2SetDebugLogging", mask::ANY, |comp| {
         let cats = slice(categories, n, "categories")?;
         let on = logging_on != FMI2_FALSE;
@@ -266,7 +337,16 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(c: Fmi2Component, logging_on: Fmi2B
             let i = xml::LOG_CATEGORIES
                 .iter()
                 .position(|(n, _)| *n == name)
-                .ok_or_else(|| format!("category expected one of {} but was {name:?}", xml::LOG_CATEGORIES.iter().map(|c| c.0).collect::<Vec<_>>().join(", ")))?;
+                .ok_or_else(|| {
+                    format!(
+                        "category expected one of {} but was {name:?}",
+                        xml::LOG_CATEGORIES
+                            .iter()
+                            .map(|c| c.0)
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    )
+                })?;
             new[i] = on;
         }
         comp.categories = new;
@@ -285,24 +365,35 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     stop_time: f64,
 ) -> Fmi2Status {
     call(c, "fmi2SetupExperiment", mask::SETUP_EXPERIMENT, |comp| {
-        comp.inst.setup_experiment(start_time, (stop_time_defined != FMI2_FALSE).then_some(stop_time))?;
+        comp.inst.setup_experiment(
+            start_time,
+            (stop_time_defined != FMI2_FALSE).then_some(stop_time),
+        )?;
         Ok(Fmi2Status::Ok)
     })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> Fmi2Status {
-    call(c, "fmi2EnterInitializationMode", mask::ENTER_INIT, |comp| comp.inst.enter_initialization_mode().map(|_| Fmi2Status::Ok))
+    call(c, "fmi2EnterInitializationMode", mask::ENTER_INIT, |comp| {
+        comp.inst
+            .enter_initialization_mode()
+            .map(|_| Fmi2Status::Ok)
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Status {
-    call(c, "fmi2ExitInitializationMode", mask::EXIT_INIT, |comp| comp.inst.exit_initialization_mode().map(|_| Fmi2Status::Ok))
+    call(c, "fmi2ExitInitializationMode", mask::EXIT_INIT, |comp| {
+        comp.inst.exit_initialization_mode().map(|_| Fmi2Status::Ok)
+    })
 }
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Terminate(c: Fmi2Component) -> Fmi2Status {
-    call(c, "fmi2Terminate", mask::TERMINATE, |comp| comp.inst.terminate().map(|_| Fmi2Status::Ok))
+    call(c, "fmi2Terminate", mask::TERMINATE, |comp| {
+        comp.inst.terminate().map(|_| Fmi2Status::Ok)
+    })
 }
 
 #[no_mangle]
@@ -315,12 +406,23 @@ pub unsafe extern "C" fn fmi2Reset(c: Fmi2Component) -> Fmi2Status {
 
 // ------------------------------------------------------------------ get/set
 
-unsafe fn get_values<T: Copy>(c: Fmi2Component, fname: &str, family: &'static str, vr: *const Fmi2ValueReference, n: usize, out: *mut T, conv: fn(f64) -> T) -> Fmi2Status {
+unsafe fn get_values<T: Copy>(
+    c: Fmi2Component,
+    fname: &str,
+    family: &'static str,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    out: *mut T,
+    conv: fn(f64) -> T,
+) -> Fmi2Status {
     call(c, fname, mask::GET, |comp| {
         let vrs = slice(vr, n, "vr")?;
         let out = slice_mut(out, n, "value")?;
         // Outputs are written only on success.
-        let vals = vrs.iter().map(|v| comp.inst.get(*v, family)).collect::<Result<Vec<f64>, String>>()?;
+        let vals = vrs
+            .iter()
+            .map(|v| comp.inst.get(*v, family))
+            .collect::<Result<Vec<f64>, String>>()?;
         for (o, v) in out.iter_mut().zip(vals) {
             *o = conv(v);
         }
@@ -328,7 +430,15 @@ unsafe fn get_values<T: Copy>(c: Fmi2Component, fname: &str, family: &'static st
     })
 }
 
-unsafe fn set_values<T: Copy>(c: Fmi2Component, fname: &str, family: &'static str, vr: *const Fmi2ValueReference, n: usize, vals: *const T, conv: fn(T) -> f64) -> Fmi2Status {
+unsafe fn set_values<T: Copy>(
+    c: Fmi2Component,
+    fname: &str,
+    family: &'static str,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    vals: *const T,
+    conv: fn(T) -> f64,
+) -> Fmi2Status {
     call(c, fname, mask::SET, |comp| {
         let vrs = slice(vr, n, "vr")?;
         let vals = slice(vals, n, "value")?;
@@ -340,36 +450,92 @@ unsafe fn set_values<T: Copy>(c: Fmi2Component, fname: &str, family: &'static st
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetReal(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, value: *mut f64) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2GetReal(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    value: *mut f64,
+) -> Fmi2Status {
     get_values(c, "fmi2GetReal", "Real", vr, n, value, |x| x)
 }
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetInteger(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, value: *mut Fmi2Integer) -> Fmi2Status {
-    get_values(c, "fmi2GetInteger", "Integer", vr, n, value, |x| x as Fmi2Integer)
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    value: *mut Fmi2Integer,
+) -> Fmi2Status {
+    get_values(c, "fmi2GetInteger", "Integer", vr, n, value, |x| {
+        x as Fmi2Integer
+    })
 }
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetBoolean(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, value: *mut Fmi2Boolean) -> Fmi2Status {
-    get_values(c, "fmi2GetBoolean", "Boolean", vr, n, value, |x| if x != 0.0 { FMI2_TRUE } else { FMI2_FALSE })
+pub unsafe extern "C" fn fmi2GetBoolean(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    value: *mut Fmi2Boolean,
+) -> Fmi2Status {
+    get_values(c, "fmi2GetBoolean", "Boolean", vr, n, value, |x| {
+        if x != 0.0 {
+            FMI2_TRUE
+        } else {
+            FMI2_FALSE
+        }
+    })
 }
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetString(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, value: *mut Fmi2String) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2GetString(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    value: *mut Fmi2String,
+) -> Fmi2Status {
     // There are no String variables: any VR is unknown as a String.
-    get_values(c, "fmi2GetString", "String", vr, n, value, |_| std::ptr::null())
+    get_values(c, "fmi2GetString", "String", vr, n, value, |_| {
+        std::ptr::null()
+    })
 }
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetReal(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, value: *const f64) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2SetReal(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    value: *const f64,
+) -> Fmi2Status {
     set_values(c, "fmi2SetReal", "Real", vr, n, value, |x| x)
 }
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetInteger(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, value: *const Fmi2Integer) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    value: *const Fmi2Integer,
+) -> Fmi2Status {
     set_values(c, "fmi2SetInteger", "Integer", vr, n, value, |x| x as f64)
 }
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetBoolean(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, value: *const Fmi2Boolean) -> Fmi2Status {
-    set_values(c, "fmi2SetBoolean", "Boolean", vr, n, value, |x| if x != FMI2_FALSE { 1.0 } else { 0.0 })
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    value: *const Fmi2Boolean,
+) -> Fmi2Status {
+    set_values(c, "fmi2SetBoolean", "Boolean", vr, n, value, |x| {
+        if x != FMI2_FALSE {
+            1.0
+        } else {
+            0.0
+        }
+    })
 }
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetString(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, value: *const Fmi2String) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2SetString(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    value: *const Fmi2String,
+) -> Fmi2Status {
     set_values(c, "fmi2SetString", "String", vr, n, value, |_| 0.0)
 }
 
@@ -393,7 +559,10 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuSt
             return Err("FMUstate pointer expected non-NULL but was NULL".into());
         }
         if (*state).is_null() {
-            *state = Box::into_raw(Box::new(SavedState { tag: SAVED_TAG, core: comp.inst.core.clone() })) as Fmi2FmuState;
+            *state = Box::into_raw(Box::new(SavedState {
+                tag: SAVED_TAG,
+                core: comp.inst.core.clone(),
+            })) as Fmi2FmuState;
         } else {
             saved(*state)?.core = comp.inst.core.clone();
         }
@@ -411,7 +580,10 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) 
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2FreeFMUstate(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: Fmi2Component,
+    state: *mut Fmi2FmuState,
+) -> Fmi2Status {
     call(c, "fmi2FreeFMUstate", mask::STATE, |_| {
         if state.is_null() || (*state).is_null() {
             return Ok(Fmi2Status::Ok);
@@ -424,7 +596,11 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: Fmi2Component, state: *mut Fmi2FmuS
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: Fmi2Component, state: Fmi2FmuState, size: *mut usize) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: Fmi2Component,
+    state: Fmi2FmuState,
+    size: *mut usize,
+) -> Fmi2Status {
     call(c, "fmi2SerializedFMUstateSize", mask::STATE, |_| {
         if size.is_null() {
             return Err("size pointer expected non-NULL but was NULL".into());
@@ -435,11 +611,19 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: Fmi2Component, state: Fmi
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(c: Fmi2Component, state: Fmi2FmuState, bytes: *mut Fmi2Byte, size: usize) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: Fmi2Component,
+    state: Fmi2FmuState,
+    bytes: *mut Fmi2Byte,
+    size: usize,
+) -> Fmi2Status {
     call(c, "fmi2SerializeFMUstate", mask::STATE, |_| {
         let b = Instance::core_bytes(&saved(state)?.core);
         if size < b.len() {
-            return Err(format!("size expected >= {} (fmi2SerializedFMUstateSize) but was {size}", b.len()));
+            return Err(format!(
+                "size expected >= {} (fmi2SerializedFMUstateSize) but was {size}",
+                b.len()
+            ));
         }
         let out = slice_mut(bytes as *mut u8, b.len(), "serializedState")?;
         out.copy_from_slice(&b);
@@ -448,7 +632,12 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(c: Fmi2Component, state: Fmi2FmuS
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: Fmi2Component, bytes: *const Fmi2Byte, size: usize, state: *mut Fmi2FmuState) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: Fmi2Component,
+    bytes: *const Fmi2Byte,
+    size: usize,
+    state: *mut Fmi2FmuState,
+) -> Fmi2Status {
     call(c, "fmi2DeSerializeFMUstate", mask::STATE, |_| {
         if state.is_null() {
             return Err("FMUstate pointer expected non-NULL but was NULL".into());
@@ -456,7 +645,10 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: Fmi2Component, bytes: *const
         let b = slice(bytes as *const u8, size, "serializedState")?;
         let core = Instance::core_from_bytes(b)?;
         if (*state).is_null() {
-            *state = Box::into_raw(Box::new(SavedState { tag: SAVED_TAG, core })) as Fmi2FmuState;
+            *state = Box::into_raw(Box::new(SavedState {
+                tag: SAVED_TAG,
+                core,
+            })) as Fmi2FmuState;
         } else {
             saved(*state)?.core = core;
         }
@@ -474,37 +666,69 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     _dvk: *const f64,
     _dvu: *mut f64,
 ) -> Fmi2Status {
-    call(c, "fmi2GetDirectionalDerivative", mask::DIRECTIONAL, |_| Err("directional derivatives expected providesDirectionalDerivative = true but it is false".into()))
+    call(c, "fmi2GetDirectionalDerivative", mask::DIRECTIONAL, |_| {
+        Err(
+            "directional derivatives expected providesDirectionalDerivative = true but it is false"
+                .into(),
+        )
+    })
 }
 
 // ------------------------------------------------------------------ co-simulation
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetRealInputDerivatives(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, order: *const Fmi2Integer, value: *const f64) -> Fmi2Status {
-    call(c, "fmi2SetRealInputDerivatives", mask::SET_INPUT_DER, |comp| {
-        let vrs = slice(vr, n, "vr")?;
-        let ord = slice(order, n, "order")?;
-        let vals = slice(value, n, "value")?;
-        for ((v, o), x) in vrs.iter().zip(ord).zip(vals) {
-            comp.inst.set_input_derivative(*v, *o, *x)?;
-        }
-        Ok(Fmi2Status::Ok)
-    })
-}
-
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(c: Fmi2Component, _vr: *const Fmi2ValueReference, n: usize, _order: *const Fmi2Integer, _value: *mut f64) -> Fmi2Status {
-    call(c, "fmi2GetRealOutputDerivatives", mask::GET_OUTPUT_DER, |_| {
-        if n == 0 {
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    order: *const Fmi2Integer,
+    value: *const f64,
+) -> Fmi2Status {
+    call(
+        c,
+        "fmi2SetRealInputDerivatives",
+        mask::SET_INPUT_DER,
+        |comp| {
+            let vrs = slice(vr, n, "vr")?;
+            let ord = slice(order, n, "order")?;
+            let vals = slice(value, n, "value")?;
+            for ((v, o), x) in vrs.iter().zip(ord).zip(vals) {
+                comp.inst.set_input_derivative(*v, *o, *x)?;
+            }
             Ok(Fmi2Status::Ok)
-        } else {
-            Err("output derivatives expected maxOutputDerivativeOrder >= 1 but it is 0".into())
-        }
-    })
+        },
+    )
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2DoStep(c: Fmi2Component, t: f64, h: f64, _no_set_prior: Fmi2Boolean) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: Fmi2Component,
+    _vr: *const Fmi2ValueReference,
+    n: usize,
+    _order: *const Fmi2Integer,
+    _value: *mut f64,
+) -> Fmi2Status {
+    call(
+        c,
+        "fmi2GetRealOutputDerivatives",
+        mask::GET_OUTPUT_DER,
+        |_| {
+            if n == 0 {
+                Ok(Fmi2Status::Ok)
+            } else {
+                Err("output derivatives expected maxOutputDerivativeOrder >= 1 but it is 0".into())
+            }
+        },
+    )
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DoStep(
+    c: Fmi2Component,
+    t: f64,
+    h: f64,
+    _no_set_prior: Fmi2Boolean,
+) -> Fmi2Status {
     call(c, "fmi2DoStep", mask::DO_STEP, |comp| {
         comp.inst.do_step(t, h)?;
         Ok(Fmi2Status::Ok)
@@ -513,21 +737,37 @@ pub unsafe extern "C" fn fmi2DoStep(c: Fmi2Component, t: f64, h: f64, _no_set_pr
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
-    call(c, "fmi2CancelStep", mask::CANCEL_STEP, |_| Err("an asynchronous step expected (canRunAsynchronuously = true) but steps are synchronous".into()))
+    call(c, "fmi2CancelStep", mask::CANCEL_STEP, |_| {
+        Err("an asynchronous step expected (canRunAsynchronuously = true) but steps are synchronous".into())
+    })
 }
 
 fn discard(fname: &str, kind: c_int, comp: &Component) -> CallResult {
-    comp.log(Fmi2Status::Discard, xml::LOG_WARNING, &format!("{fname}: status kind {kind} is not provided"));
+    comp.log(
+        Fmi2Status::Discard,
+        xml::LOG_WARNING,
+        &format!("{fname}: status kind {kind} is not provided"),
+    );
     Ok(Fmi2Status::Discard)
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetStatus(c: Fmi2Component, kind: c_int, _value: *mut c_int) -> Fmi2Status {
-    call(c, "fmi2GetStatus", mask::STATUS, |comp| discard("fmi2GetStatus", kind, comp))
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: Fmi2Component,
+    kind: c_int,
+    _value: *mut c_int,
+) -> Fmi2Status {
+    call(c, "fmi2GetStatus", mask::STATUS, |comp| {
+        discard("fmi2GetStatus", kind, comp)
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealStatus(c: Fmi2Component, kind: c_int, value: *mut f64) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2GetRealStatus(
+    c: Fmi2Component,
+    kind: c_int,
+    value: *mut f64,
+) -> Fmi2Status {
     call(c, "fmi2GetRealStatus", mask::STATUS, |comp| {
         if kind != FMI2_LAST_SUCCESSFUL_TIME {
             return discard("fmi2GetRealStatus", kind, comp);
@@ -541,12 +781,22 @@ pub unsafe extern "C" fn fmi2GetRealStatus(c: Fmi2Component, kind: c_int, value:
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(c: Fmi2Component, kind: c_int, _value: *mut Fmi2Integer) -> Fmi2Status {
-    call(c, "fmi2GetIntegerStatus", mask::STATUS, |comp| discard("fmi2GetIntegerStatus", kind, comp))
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: Fmi2Component,
+    kind: c_int,
+    _value: *mut Fmi2Integer,
+) -> Fmi2Status {
+    call(c, "fmi2GetIntegerStatus", mask::STATUS, |comp| {
+        discard("fmi2GetIntegerStatus", kind, comp)
+    })
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(c: Fmi2Component, kind: c_int, value: *mut Fmi2Boolean) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: Fmi2Component,
+    kind: c_int,
+    value: *mut Fmi2Boolean,
+) -> Fmi2Status {
     call(c, "fmi2GetBooleanStatus", mask::STATUS, |comp| {
         if kind != FMI2_TERMINATED {
             return discard("fmi2GetBooleanStatus", kind, comp);
@@ -561,8 +811,14 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(c: Fmi2Component, kind: c_int, val
 }
 
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetStringStatus(c: Fmi2Component, kind: c_int, _value: *mut Fmi2String) -> Fmi2Status {
-    call(c, "fmi2GetStringStatus", mask::STATUS, |comp| discard("fmi2GetStringStatus", kind, comp))
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: Fmi2Component,
+    kind: c_int,
+    _value: *mut Fmi2String,
+) -> Fmi2Status {
+    call(c, "fmi2GetStringStatus", mask::STATUS, |comp| {
+        discard("fmi2GetStringStatus", kind, comp)
+    })
 }
 
 #[cfg(test)]
@@ -571,9 +827,24 @@ mod tests {
 
     #[test]
     fn resource_uris() {
-        assert_eq!(parse_resource_uri("file:///tmp/a%20b/resources").unwrap().to_str().unwrap(), "/tmp/a b/resources");
-        assert_eq!(parse_resource_uri("file:/tmp/x").unwrap().to_str().unwrap(), "/tmp/x");
-        assert_eq!(parse_resource_uri("file://localhost/tmp/x").unwrap().to_str().unwrap(), "/tmp/x");
+        assert_eq!(
+            parse_resource_uri("file:///tmp/a%20b/resources")
+                .unwrap()
+                .to_str()
+                .unwrap(),
+            "/tmp/a b/resources"
+        );
+        assert_eq!(
+            parse_resource_uri("file:/tmp/x").unwrap().to_str().unwrap(),
+            "/tmp/x"
+        );
+        assert_eq!(
+            parse_resource_uri("file://localhost/tmp/x")
+                .unwrap()
+                .to_str()
+                .unwrap(),
+            "/tmp/x"
+        );
         assert!(parse_resource_uri("http://x/y").is_none());
         assert!(parse_resource_uri("file://host/x").is_none());
         assert!(parse_resource_uri("file:///a%2").is_none());

@@ -49,9 +49,16 @@ pub enum Causality {
 #[derive(Clone, Copy)]
 pub enum Access {
     /// A fixed parameter: settable in Instantiated and InitializationMode only.
-    Param { get: fn(&Params) -> f64, set: fn(&mut Params, f64) },
+    Param {
+        get: fn(&Params) -> f64,
+        set: fn(&mut Params, f64),
+    },
     /// An input: settable until termination; `discrete` = piecewise constant.
-    Input { get: fn(&Inputs) -> f64, set: fn(&mut Inputs, f64), discrete: bool },
+    Input {
+        get: fn(&Inputs) -> f64,
+        set: fn(&mut Inputs, f64),
+        discrete: bool,
+    },
     /// A calculated output.
     Output(fn(&OutputCtx) -> f64),
 }
@@ -82,7 +89,9 @@ impl Var {
     pub fn variability(&self) -> &'static str {
         match self.access {
             Access::Param { .. } => "fixed",
-            Access::Input { discrete: false, .. } => "continuous",
+            Access::Input {
+                discrete: false, ..
+            } => "continuous",
             Access::Input { discrete: true, .. } => "discrete",
             Access::Output(_) if self.ty == Type::Real => "continuous",
             Access::Output(_) => "discrete",
@@ -132,9 +141,21 @@ pub static ENUMS: &[EnumType] = &[
             ("none", 0, "Fixes are ignored"),
             ("conventional", 1, "Position := fix"),
             ("tpr", 2, "Twice Position-fix Reset (paper section 4.2)"),
-            ("tpr_lag", 3, "TPR with the velocity-damping lag 2 zeta/omega_s"),
-            ("tpr_ls", 4, "TPR with latitude and longitude errors, least squares"),
-            ("kalman", 5, "Kalman-filter optimum reset (Bona and Smay 1966)"),
+            (
+                "tpr_lag",
+                3,
+                "TPR with the velocity-damping lag 2 zeta/omega_s",
+            ),
+            (
+                "tpr_ls",
+                4,
+                "TPR with latitude and longitude errors, least squares",
+            ),
+            (
+                "kalman",
+                5,
+                "Kalman-filter optimum reset (Bona and Smay 1966)",
+            ),
         ],
     },
 ];
@@ -153,23 +174,91 @@ const fn exps(m: i32, s: i32, rad: i32) -> [i32; 8] {
 }
 
 pub static UNITS: &[Unit] = &[
-    Unit { name: "deg", base: Some((exps(0, 0, 1), DEG)), display: &[("rad", DEG)] },
-    Unit { name: "arcmin", base: Some((exps(0, 0, 1), ARCMIN)), display: &[("deg", 1.0 / 60.0), ("arcsec", 60.0)] },
-    Unit { name: "arcsec", base: Some((exps(0, 0, 1), drins::units::ARCSEC)), display: &[] },
-    Unit { name: "m", base: Some((exps(1, 0, 0), 1.0)), display: &[("km", 1e-3)] },
-    Unit { name: "m/s", base: Some((exps(1, -1, 0), 1.0)), display: &[("km/h", 3.6), ("kn", 3600.0 / 1852.0)] },
-    Unit { name: "m/s2", base: Some((exps(1, -2, 0), 1.0)), display: &[("ug", 1.0 / drins::units::UG)] },
-    Unit { name: "s", base: Some((exps(0, 1, 0), 1.0)), display: &[("h", 1.0 / 3600.0)] },
-    Unit { name: "h", base: Some((exps(0, 1, 0), 3600.0)), display: &[] },
-    Unit { name: "Hz", base: Some((exps(0, -1, 0), 1.0)), display: &[] },
-    Unit { name: "deg/s", base: Some((exps(0, -1, 1), DEG)), display: &[] },
-    Unit { name: "deg/s2", base: Some((exps(0, -2, 1), DEG)), display: &[] },
-    Unit { name: "deg/h", base: Some((exps(0, -1, 1), DEG_PER_H)), display: &[] },
-    Unit { name: "deg/h0.5", base: None, display: &[] },
-    Unit { name: "deg/h/g", base: Some((exps(-1, 1, 1), drins::units::DEG_PER_H_PER_G)), display: &[] },
-    Unit { name: "ug", base: Some((exps(1, -2, 0), drins::units::UG)), display: &[] },
-    Unit { name: "ug/Hz0.5", base: None, display: &[] },
-    Unit { name: "ppm", base: Some(([0; 8], 1e-6)), display: &[] },
+    Unit {
+        name: "deg",
+        base: Some((exps(0, 0, 1), DEG)),
+        display: &[("rad", DEG)],
+    },
+    Unit {
+        name: "arcmin",
+        base: Some((exps(0, 0, 1), ARCMIN)),
+        display: &[("deg", 1.0 / 60.0), ("arcsec", 60.0)],
+    },
+    Unit {
+        name: "arcsec",
+        base: Some((exps(0, 0, 1), drins::units::ARCSEC)),
+        display: &[],
+    },
+    Unit {
+        name: "m",
+        base: Some((exps(1, 0, 0), 1.0)),
+        display: &[("km", 1e-3)],
+    },
+    Unit {
+        name: "m/s",
+        base: Some((exps(1, -1, 0), 1.0)),
+        display: &[("km/h", 3.6), ("kn", 3600.0 / 1852.0)],
+    },
+    Unit {
+        name: "m/s2",
+        base: Some((exps(1, -2, 0), 1.0)),
+        display: &[("ug", 1.0 / drins::units::UG)],
+    },
+    Unit {
+        name: "s",
+        base: Some((exps(0, 1, 0), 1.0)),
+        display: &[("h", 1.0 / 3600.0)],
+    },
+    Unit {
+        name: "h",
+        base: Some((exps(0, 1, 0), 3600.0)),
+        display: &[],
+    },
+    Unit {
+        name: "Hz",
+        base: Some((exps(0, -1, 0), 1.0)),
+        display: &[],
+    },
+    Unit {
+        name: "deg/s",
+        base: Some((exps(0, -1, 1), DEG)),
+        display: &[],
+    },
+    Unit {
+        name: "deg/s2",
+        base: Some((exps(0, -2, 1), DEG)),
+        display: &[],
+    },
+    Unit {
+        name: "deg/h",
+        base: Some((exps(0, -1, 1), DEG_PER_H)),
+        display: &[],
+    },
+    Unit {
+        name: "deg/h0.5",
+        base: None,
+        display: &[],
+    },
+    Unit {
+        name: "deg/h/g",
+        base: Some((exps(-1, 1, 1), drins::units::DEG_PER_H_PER_G)),
+        display: &[],
+    },
+    Unit {
+        name: "ug",
+        base: Some((exps(1, -2, 0), drins::units::UG)),
+        display: &[],
+    },
+    Unit {
+        name: "ug/Hz0.5",
+        base: None,
+        display: &[],
+    },
+    Unit {
+        name: "ppm",
+        base: Some(([0; 8], 1e-6)),
+        display: &[],
+    },
 ];
 
 /// Parameters: the simulator configuration plus the scheduled fix times.
@@ -183,7 +272,11 @@ pub struct Params {
 
 impl Default for Params {
     fn default() -> Self {
-        Params { cfg: SimConfig::default(), reset_t1_h: 0.0, reset_t2_h: 0.0 }
+        Params {
+            cfg: SimConfig::default(),
+            reset_t1_h: 0.0,
+            reset_t2_h: 0.0,
+        }
     }
 }
 
@@ -191,7 +284,10 @@ impl Params {
     /// The configuration the simulator is built from.
     pub fn sim_config(&self) -> SimConfig {
         let mut cfg = self.cfg.clone();
-        cfg.reset.fix_times_h = [self.reset_t1_h, self.reset_t2_h].into_iter().filter(|t| *t != 0.0).collect();
+        cfg.reset.fix_times_h = [self.reset_t1_h, self.reset_t2_h]
+            .into_iter()
+            .filter(|t| *t != 0.0)
+            .collect();
         cfg
     }
 }
@@ -255,13 +351,19 @@ fn b(x: bool) -> f64 {
 // tpr = 2). Only values listed in [`ENUMS`] pass `check_value`, so methods the
 // core adds later stay unreachable from the FMU until they get an item here.
 fn scheme_from(v: f64) -> Scheme {
-    Scheme::ALL.get(v as usize).copied().unwrap_or(Scheme::DualAxis16)
+    Scheme::ALL
+        .get(v as usize)
+        .copied()
+        .unwrap_or(Scheme::DualAxis16)
 }
 fn scheme_to(s: Scheme) -> f64 {
     Scheme::ALL.iter().position(|x| *x == s).unwrap_or(0) as f64
 }
 fn method_from(v: f64) -> ResetMethod {
-    ResetMethod::ALL.get(v as usize).copied().unwrap_or(ResetMethod::None)
+    ResetMethod::ALL
+        .get(v as usize)
+        .copied()
+        .unwrap_or(ResetMethod::None)
 }
 fn method_to(m: ResetMethod) -> f64 {
     ResetMethod::ALL.iter().position(|x| *x == m).unwrap_or(0) as f64
@@ -279,12 +381,42 @@ const fn pr(
     get: fn(&Params) -> f64,
     set: fn(&mut Params, f64),
 ) -> Var {
-    Var { name, vr, ty: Type::Real, unit: Some(unit), min, max: None, description, access: Access::Param { get, set } }
+    Var {
+        name,
+        vr,
+        ty: Type::Real,
+        unit: Some(unit),
+        min,
+        max: None,
+        description,
+        access: Access::Param { get, set },
+    }
 }
 /// A continuous Real truth input.
-const fn truth_in(name: &'static str, vr: u32, unit: &'static str, min: Option<f64>, max: Option<f64>, i: usize, description: &'static str) -> Var {
+const fn truth_in(
+    name: &'static str,
+    vr: u32,
+    unit: &'static str,
+    min: Option<f64>,
+    max: Option<f64>,
+    i: usize,
+    description: &'static str,
+) -> Var {
     // Non-capturing closures cannot see `i`; dispatch through a per-index table.
-    Var { name, vr, ty: Type::Real, unit: Some(unit), min, max, description, access: Access::Input { get: TRUTH_GET[i], set: TRUTH_SET[i], discrete: false } }
+    Var {
+        name,
+        vr,
+        ty: Type::Real,
+        unit: Some(unit),
+        min,
+        max,
+        description,
+        access: Access::Input {
+            get: TRUTH_GET[i],
+            set: TRUTH_SET[i],
+            discrete: false,
+        },
+    }
 }
 macro_rules! truth_acc {
     ($($i:literal),*) => {
@@ -295,112 +427,793 @@ macro_rules! truth_acc {
 truth_acc!(0, 1, 2, 3, 4, 5, 6, 7, 8);
 
 /// A Real output.
-const fn out(name: &'static str, vr: u32, unit: &'static str, description: &'static str, get: fn(&OutputCtx) -> f64) -> Var {
-    Var { name, vr, ty: Type::Real, unit: Some(unit), min: None, max: None, description, access: Access::Output(get) }
+const fn out(
+    name: &'static str,
+    vr: u32,
+    unit: &'static str,
+    description: &'static str,
+    get: fn(&OutputCtx) -> f64,
+) -> Var {
+    Var {
+        name,
+        vr,
+        ty: Type::Real,
+        unit: Some(unit),
+        min: None,
+        max: None,
+        description,
+        access: Access::Output(get),
+    }
 }
 
 /// The table. Order = order in ModelVariables (index = position + 1).
 /// Value references are unique across all types.
 pub static VARS: &[Var] = &[
     // ---- inputs: truth (continuous, take input derivatives) ----
-    truth_in("truth.latitude", 0, "deg", Some(-90.0), Some(90.0), LAT, "True geodetic latitude"),
-    truth_in("truth.longitude", 1, "deg", None, None, LON, "True longitude"),
-    truth_in("truth.height", 2, "m", None, None, HGT, "True height above the WGS-84 ellipsoid"),
-    truth_in("truth.v_east", 3, "m/s", None, None, VE, "True ground velocity, east"),
-    truth_in("truth.v_north", 4, "m/s", None, None, VN, "True ground velocity, north"),
-    truth_in("truth.v_up", 5, "m/s", None, None, VU, "True ground velocity, up"),
-    truth_in("truth.roll", 6, "deg", None, None, ROLL, "True roll (right side down positive)"),
-    truth_in("truth.pitch", 7, "deg", Some(-89.0), Some(89.0), PITCH, "True pitch (nose up positive)"),
-    truth_in("truth.heading", 8, "deg", None, None, HEADING, "True heading, clockwise from north; may be unwrapped (taken modulo 360)"),
+    truth_in(
+        "truth.latitude",
+        0,
+        "deg",
+        Some(-90.0),
+        Some(90.0),
+        LAT,
+        "True geodetic latitude",
+    ),
+    truth_in(
+        "truth.longitude",
+        1,
+        "deg",
+        None,
+        None,
+        LON,
+        "True longitude",
+    ),
+    truth_in(
+        "truth.height",
+        2,
+        "m",
+        None,
+        None,
+        HGT,
+        "True height above the WGS-84 ellipsoid",
+    ),
+    truth_in(
+        "truth.v_east",
+        3,
+        "m/s",
+        None,
+        None,
+        VE,
+        "True ground velocity, east",
+    ),
+    truth_in(
+        "truth.v_north",
+        4,
+        "m/s",
+        None,
+        None,
+        VN,
+        "True ground velocity, north",
+    ),
+    truth_in(
+        "truth.v_up",
+        5,
+        "m/s",
+        None,
+        None,
+        VU,
+        "True ground velocity, up",
+    ),
+    truth_in(
+        "truth.roll",
+        6,
+        "deg",
+        None,
+        None,
+        ROLL,
+        "True roll (right side down positive)",
+    ),
+    truth_in(
+        "truth.pitch",
+        7,
+        "deg",
+        Some(-89.0),
+        Some(89.0),
+        PITCH,
+        "True pitch (nose up positive)",
+    ),
+    truth_in(
+        "truth.heading",
+        8,
+        "deg",
+        None,
+        None,
+        HEADING,
+        "True heading, clockwise from north; may be unwrapped (taken modulo 360)",
+    ),
     // ---- inputs: external fix and damping reference (discrete) ----
-    Var { name: "fix.latitude", vr: 10, ty: Type::Real, unit: Some("deg"), min: Some(-90.0), max: Some(90.0), description: "External position fix, latitude (taken on the rising edge of fix.valid)", access: Access::Input { get: |x| x.fix_lat_deg, set: |x, v| x.fix_lat_deg = v, discrete: true } },
-    Var { name: "fix.longitude", vr: 11, ty: Type::Real, unit: Some("deg"), min: None, max: None, description: "External position fix, longitude", access: Access::Input { get: |x| x.fix_lon_deg, set: |x, v| x.fix_lon_deg = v, discrete: true } },
-    Var { name: "fix.valid", vr: 12, ty: Type::Boolean, unit: None, min: None, max: None, description: "The fix is applied at the communication point where this turns true", access: Access::Input { get: |x| b(x.fix_valid), set: |x, v| x.fix_valid = v != 0.0, discrete: true } },
-    Var { name: "ref.v_east", vr: 13, ty: Type::Real, unit: Some("m/s"), min: None, max: None, description: "External damping reference velocity, east (used while ref.valid)", access: Access::Input { get: |x| x.ref_v_east_mps, set: |x, v| x.ref_v_east_mps = v, discrete: true } },
-    Var { name: "ref.v_north", vr: 14, ty: Type::Real, unit: Some("m/s"), min: None, max: None, description: "External damping reference velocity, north (used while ref.valid)", access: Access::Input { get: |x| x.ref_v_north_mps, set: |x, v| x.ref_v_north_mps = v, discrete: true } },
-    Var { name: "ref.valid", vr: 15, ty: Type::Boolean, unit: None, min: None, max: None, description: "true: damp against ref.v_*; false: internal reference (truth + log error)", access: Access::Input { get: |x| b(x.ref_valid), set: |x, v| x.ref_valid = v != 0.0, discrete: true } },
+    Var {
+        name: "fix.latitude",
+        vr: 10,
+        ty: Type::Real,
+        unit: Some("deg"),
+        min: Some(-90.0),
+        max: Some(90.0),
+        description: "External position fix, latitude (taken on the rising edge of fix.valid)",
+        access: Access::Input {
+            get: |x| x.fix_lat_deg,
+            set: |x, v| x.fix_lat_deg = v,
+            discrete: true,
+        },
+    },
+    Var {
+        name: "fix.longitude",
+        vr: 11,
+        ty: Type::Real,
+        unit: Some("deg"),
+        min: None,
+        max: None,
+        description: "External position fix, longitude",
+        access: Access::Input {
+            get: |x| x.fix_lon_deg,
+            set: |x, v| x.fix_lon_deg = v,
+            discrete: true,
+        },
+    },
+    Var {
+        name: "fix.valid",
+        vr: 12,
+        ty: Type::Boolean,
+        unit: None,
+        min: None,
+        max: None,
+        description: "The fix is applied at the communication point where this turns true",
+        access: Access::Input {
+            get: |x| b(x.fix_valid),
+            set: |x, v| x.fix_valid = v != 0.0,
+            discrete: true,
+        },
+    },
+    Var {
+        name: "ref.v_east",
+        vr: 13,
+        ty: Type::Real,
+        unit: Some("m/s"),
+        min: None,
+        max: None,
+        description: "External damping reference velocity, east (used while ref.valid)",
+        access: Access::Input {
+            get: |x| x.ref_v_east_mps,
+            set: |x, v| x.ref_v_east_mps = v,
+            discrete: true,
+        },
+    },
+    Var {
+        name: "ref.v_north",
+        vr: 14,
+        ty: Type::Real,
+        unit: Some("m/s"),
+        min: None,
+        max: None,
+        description: "External damping reference velocity, north (used while ref.valid)",
+        access: Access::Input {
+            get: |x| x.ref_v_north_mps,
+            set: |x, v| x.ref_v_north_mps = v,
+            discrete: true,
+        },
+    },
+    Var {
+        name: "ref.valid",
+        vr: 15,
+        ty: Type::Boolean,
+        unit: None,
+        min: None,
+        max: None,
+        description: "true: damp against ref.v_*; false: internal reference (truth + log error)",
+        access: Access::Input {
+            get: |x| b(x.ref_valid),
+            set: |x, v| x.ref_valid = v != 0.0,
+            discrete: true,
+        },
+    },
     // ---- parameters: gyro (Table 1) ----
-    pr("gyro.bias_sigma", 100, "deg/h", NONNEG, "Gyro constant bias, 1 sigma per axis (drawn per run)", |p| p.cfg.gyro.bias_sigma_deg_per_h, |p, v| p.cfg.gyro.bias_sigma_deg_per_h = v),
-    pr("gyro.arw", 101, "deg/h0.5", NONNEG, "Gyro angle random walk", |p| p.cfg.gyro.arw_deg_per_sqrt_h, |p, v| p.cfg.gyro.arw_deg_per_sqrt_h = v),
-    pr("gyro.scale_factor_sigma", 102, "ppm", NONNEG, "Gyro scale factor error, 1 sigma", |p| p.cfg.gyro.scale_factor_sigma_ppm, |p, v| p.cfg.gyro.scale_factor_sigma_ppm = v),
-    pr("gyro.misalignment_sigma", 103, "arcsec", NONNEG, "Gyro misalignment, 1 sigma of each angle of eq (6)", |p| p.cfg.gyro.misalignment_sigma_arcsec, |p, v| p.cfg.gyro.misalignment_sigma_arcsec = v),
-    pr("gyro.g_sensitivity_sigma", 104, "deg/h/g", NONNEG, "Gyro g-dependent bias, 1 sigma of each entry", |p| p.cfg.gyro.g_sensitivity_sigma_deg_per_h_per_g, |p, v| p.cfg.gyro.g_sensitivity_sigma_deg_per_h_per_g = v),
-    pr("gyro.bias_x", 105, "deg/h", None, "Fixed gyro bias added on top of the draw, sensor x", |p| p.cfg.gyro.bias_deg_per_h[0], |p, v| p.cfg.gyro.bias_deg_per_h[0] = v),
-    pr("gyro.bias_y", 106, "deg/h", None, "Fixed gyro bias added on top of the draw, sensor y", |p| p.cfg.gyro.bias_deg_per_h[1], |p, v| p.cfg.gyro.bias_deg_per_h[1] = v),
-    pr("gyro.bias_z", 107, "deg/h", None, "Fixed gyro bias added on top of the draw, sensor z", |p| p.cfg.gyro.bias_deg_per_h[2], |p, v| p.cfg.gyro.bias_deg_per_h[2] = v),
-    pr("gyro.gm_sigma", 108, "deg/h", NONNEG, "Gyro Gauss-Markov bias instability, 1 sigma (0 = off)", |p| p.cfg.gyro.gm_sigma_deg_per_h, |p, v| p.cfg.gyro.gm_sigma_deg_per_h = v),
-    pr("gyro.gm_tau", 109, "s", Some(1e-3), "Gyro Gauss-Markov correlation time", |p| p.cfg.gyro.gm_tau_s, |p, v| p.cfg.gyro.gm_tau_s = v),
+    pr(
+        "gyro.bias_sigma",
+        100,
+        "deg/h",
+        NONNEG,
+        "Gyro constant bias, 1 sigma per axis (drawn per run)",
+        |p| p.cfg.gyro.bias_sigma_deg_per_h,
+        |p, v| p.cfg.gyro.bias_sigma_deg_per_h = v,
+    ),
+    pr(
+        "gyro.arw",
+        101,
+        "deg/h0.5",
+        NONNEG,
+        "Gyro angle random walk",
+        |p| p.cfg.gyro.arw_deg_per_sqrt_h,
+        |p, v| p.cfg.gyro.arw_deg_per_sqrt_h = v,
+    ),
+    pr(
+        "gyro.scale_factor_sigma",
+        102,
+        "ppm",
+        NONNEG,
+        "Gyro scale factor error, 1 sigma",
+        |p| p.cfg.gyro.scale_factor_sigma_ppm,
+        |p, v| p.cfg.gyro.scale_factor_sigma_ppm = v,
+    ),
+    pr(
+        "gyro.misalignment_sigma",
+        103,
+        "arcsec",
+        NONNEG,
+        "Gyro misalignment, 1 sigma of each angle of eq (6)",
+        |p| p.cfg.gyro.misalignment_sigma_arcsec,
+        |p, v| p.cfg.gyro.misalignment_sigma_arcsec = v,
+    ),
+    pr(
+        "gyro.g_sensitivity_sigma",
+        104,
+        "deg/h/g",
+        NONNEG,
+        "Gyro g-dependent bias, 1 sigma of each entry",
+        |p| p.cfg.gyro.g_sensitivity_sigma_deg_per_h_per_g,
+        |p, v| p.cfg.gyro.g_sensitivity_sigma_deg_per_h_per_g = v,
+    ),
+    pr(
+        "gyro.bias_x",
+        105,
+        "deg/h",
+        None,
+        "Fixed gyro bias added on top of the draw, sensor x",
+        |p| p.cfg.gyro.bias_deg_per_h[0],
+        |p, v| p.cfg.gyro.bias_deg_per_h[0] = v,
+    ),
+    pr(
+        "gyro.bias_y",
+        106,
+        "deg/h",
+        None,
+        "Fixed gyro bias added on top of the draw, sensor y",
+        |p| p.cfg.gyro.bias_deg_per_h[1],
+        |p, v| p.cfg.gyro.bias_deg_per_h[1] = v,
+    ),
+    pr(
+        "gyro.bias_z",
+        107,
+        "deg/h",
+        None,
+        "Fixed gyro bias added on top of the draw, sensor z",
+        |p| p.cfg.gyro.bias_deg_per_h[2],
+        |p, v| p.cfg.gyro.bias_deg_per_h[2] = v,
+    ),
+    pr(
+        "gyro.gm_sigma",
+        108,
+        "deg/h",
+        NONNEG,
+        "Gyro Gauss-Markov bias instability, 1 sigma (0 = off)",
+        |p| p.cfg.gyro.gm_sigma_deg_per_h,
+        |p, v| p.cfg.gyro.gm_sigma_deg_per_h = v,
+    ),
+    pr(
+        "gyro.gm_tau",
+        109,
+        "s",
+        Some(1e-3),
+        "Gyro Gauss-Markov correlation time",
+        |p| p.cfg.gyro.gm_tau_s,
+        |p, v| p.cfg.gyro.gm_tau_s = v,
+    ),
     // ---- parameters: accelerometer ----
-    pr("accel.bias_sigma", 110, "ug", NONNEG, "Accelerometer constant bias, 1 sigma per axis (drawn per run)", |p| p.cfg.accel.bias_sigma_ug, |p, v| p.cfg.accel.bias_sigma_ug = v),
-    pr("accel.vrw", 111, "ug/Hz0.5", NONNEG, "Accelerometer velocity random walk", |p| p.cfg.accel.vrw_ug_per_sqrt_hz, |p, v| p.cfg.accel.vrw_ug_per_sqrt_hz = v),
-    pr("accel.scale_factor_sigma", 112, "ppm", NONNEG, "Accelerometer scale factor error, 1 sigma", |p| p.cfg.accel.scale_factor_sigma_ppm, |p, v| p.cfg.accel.scale_factor_sigma_ppm = v),
-    pr("accel.misalignment_sigma", 113, "arcsec", NONNEG, "Accelerometer misalignment, 1 sigma of each angle of eq (7)", |p| p.cfg.accel.misalignment_sigma_arcsec, |p, v| p.cfg.accel.misalignment_sigma_arcsec = v),
-    pr("accel.bias_x", 114, "ug", None, "Fixed accelerometer bias added on top of the draw, sensor x", |p| p.cfg.accel.bias_ug[0], |p, v| p.cfg.accel.bias_ug[0] = v),
-    pr("accel.bias_y", 115, "ug", None, "Fixed accelerometer bias added on top of the draw, sensor y", |p| p.cfg.accel.bias_ug[1], |p, v| p.cfg.accel.bias_ug[1] = v),
-    pr("accel.bias_z", 116, "ug", None, "Fixed accelerometer bias added on top of the draw, sensor z", |p| p.cfg.accel.bias_ug[2], |p, v| p.cfg.accel.bias_ug[2] = v),
-    pr("accel.gm_sigma", 117, "ug", NONNEG, "Accelerometer Gauss-Markov bias instability, 1 sigma (0 = off)", |p| p.cfg.accel.gm_sigma_ug, |p, v| p.cfg.accel.gm_sigma_ug = v),
-    pr("accel.gm_tau", 118, "s", Some(1e-3), "Accelerometer Gauss-Markov correlation time", |p| p.cfg.accel.gm_tau_s, |p, v| p.cfg.accel.gm_tau_s = v),
-    pr("imu.rate", 119, "Hz", Some(1.0), "IMU output rate", |p| p.cfg.imu_rate_hz, |p, v| p.cfg.imu_rate_hz = v),
+    pr(
+        "accel.bias_sigma",
+        110,
+        "ug",
+        NONNEG,
+        "Accelerometer constant bias, 1 sigma per axis (drawn per run)",
+        |p| p.cfg.accel.bias_sigma_ug,
+        |p, v| p.cfg.accel.bias_sigma_ug = v,
+    ),
+    pr(
+        "accel.vrw",
+        111,
+        "ug/Hz0.5",
+        NONNEG,
+        "Accelerometer velocity random walk",
+        |p| p.cfg.accel.vrw_ug_per_sqrt_hz,
+        |p, v| p.cfg.accel.vrw_ug_per_sqrt_hz = v,
+    ),
+    pr(
+        "accel.scale_factor_sigma",
+        112,
+        "ppm",
+        NONNEG,
+        "Accelerometer scale factor error, 1 sigma",
+        |p| p.cfg.accel.scale_factor_sigma_ppm,
+        |p, v| p.cfg.accel.scale_factor_sigma_ppm = v,
+    ),
+    pr(
+        "accel.misalignment_sigma",
+        113,
+        "arcsec",
+        NONNEG,
+        "Accelerometer misalignment, 1 sigma of each angle of eq (7)",
+        |p| p.cfg.accel.misalignment_sigma_arcsec,
+        |p, v| p.cfg.accel.misalignment_sigma_arcsec = v,
+    ),
+    pr(
+        "accel.bias_x",
+        114,
+        "ug",
+        None,
+        "Fixed accelerometer bias added on top of the draw, sensor x",
+        |p| p.cfg.accel.bias_ug[0],
+        |p, v| p.cfg.accel.bias_ug[0] = v,
+    ),
+    pr(
+        "accel.bias_y",
+        115,
+        "ug",
+        None,
+        "Fixed accelerometer bias added on top of the draw, sensor y",
+        |p| p.cfg.accel.bias_ug[1],
+        |p, v| p.cfg.accel.bias_ug[1] = v,
+    ),
+    pr(
+        "accel.bias_z",
+        116,
+        "ug",
+        None,
+        "Fixed accelerometer bias added on top of the draw, sensor z",
+        |p| p.cfg.accel.bias_ug[2],
+        |p, v| p.cfg.accel.bias_ug[2] = v,
+    ),
+    pr(
+        "accel.gm_sigma",
+        117,
+        "ug",
+        NONNEG,
+        "Accelerometer Gauss-Markov bias instability, 1 sigma (0 = off)",
+        |p| p.cfg.accel.gm_sigma_ug,
+        |p, v| p.cfg.accel.gm_sigma_ug = v,
+    ),
+    pr(
+        "accel.gm_tau",
+        118,
+        "s",
+        Some(1e-3),
+        "Accelerometer Gauss-Markov correlation time",
+        |p| p.cfg.accel.gm_tau_s,
+        |p, v| p.cfg.accel.gm_tau_s = v,
+    ),
+    pr(
+        "imu.rate",
+        119,
+        "Hz",
+        Some(1.0),
+        "IMU output rate",
+        |p| p.cfg.imu_rate_hz,
+        |p, v| p.cfg.imu_rate_hz = v,
+    ),
     // ---- parameters: turntable ----
-    Var { name: "turntable.scheme", vr: 120, ty: Type::Enum(ENUM_SCHEME), unit: None, min: None, max: None, description: "Rotation scheme", access: Access::Param { get: |p| scheme_to(p.cfg.turntable.scheme), set: |p, v| p.cfg.turntable.scheme = scheme_from(v) } },
-    pr("turntable.rate", 121, "deg/s", Some(1e-3), "Gimbal rotation rate", |p| p.cfg.turntable.rate_deg_per_s, |p, v| p.cfg.turntable.rate_deg_per_s = v),
-    pr("turntable.accel", 122, "deg/s2", Some(1e-3), "Gimbal rotation acceleration", |p| p.cfg.turntable.accel_deg_per_s2, |p, v| p.cfg.turntable.accel_deg_per_s2 = v),
-    pr("turntable.dwell", 123, "s", NONNEG, "Dwell after each rotation", |p| p.cfg.turntable.dwell_s, |p, v| p.cfg.turntable.dwell_s = v),
-    pr("turntable.encoder_noise", 124, "arcsec", NONNEG, "Encoder angle noise, 1 sigma", |p| p.cfg.turntable.encoder_noise_arcsec, |p, v| p.cfg.turntable.encoder_noise_arcsec = v),
+    Var {
+        name: "turntable.scheme",
+        vr: 120,
+        ty: Type::Enum(ENUM_SCHEME),
+        unit: None,
+        min: None,
+        max: None,
+        description: "Rotation scheme",
+        access: Access::Param {
+            get: |p| scheme_to(p.cfg.turntable.scheme),
+            set: |p, v| p.cfg.turntable.scheme = scheme_from(v),
+        },
+    },
+    pr(
+        "turntable.rate",
+        121,
+        "deg/s",
+        Some(1e-3),
+        "Gimbal rotation rate",
+        |p| p.cfg.turntable.rate_deg_per_s,
+        |p, v| p.cfg.turntable.rate_deg_per_s = v,
+    ),
+    pr(
+        "turntable.accel",
+        122,
+        "deg/s2",
+        Some(1e-3),
+        "Gimbal rotation acceleration",
+        |p| p.cfg.turntable.accel_deg_per_s2,
+        |p, v| p.cfg.turntable.accel_deg_per_s2 = v,
+    ),
+    pr(
+        "turntable.dwell",
+        123,
+        "s",
+        NONNEG,
+        "Dwell after each rotation",
+        |p| p.cfg.turntable.dwell_s,
+        |p, v| p.cfg.turntable.dwell_s = v,
+    ),
+    pr(
+        "turntable.encoder_noise",
+        124,
+        "arcsec",
+        NONNEG,
+        "Encoder angle noise, 1 sigma",
+        |p| p.cfg.turntable.encoder_noise_arcsec,
+        |p, v| p.cfg.turntable.encoder_noise_arcsec = v,
+    ),
     // ---- parameters: alignment ----
-    pr("align.error_east", 125, "arcmin", None, "Initial attitude error phi_E", |p| p.cfg.align.error_east_arcmin, |p, v| p.cfg.align.error_east_arcmin = v),
-    pr("align.error_north", 126, "arcmin", None, "Initial attitude error phi_N", |p| p.cfg.align.error_north_arcmin, |p, v| p.cfg.align.error_north_arcmin = v),
-    pr("align.error_up", 127, "arcmin", None, "Initial attitude error phi_U", |p| p.cfg.align.error_up_arcmin, |p, v| p.cfg.align.error_up_arcmin = v),
+    pr(
+        "align.error_east",
+        125,
+        "arcmin",
+        None,
+        "Initial attitude error phi_E",
+        |p| p.cfg.align.error_east_arcmin,
+        |p, v| p.cfg.align.error_east_arcmin = v,
+    ),
+    pr(
+        "align.error_north",
+        126,
+        "arcmin",
+        None,
+        "Initial attitude error phi_N",
+        |p| p.cfg.align.error_north_arcmin,
+        |p, v| p.cfg.align.error_north_arcmin = v,
+    ),
+    pr(
+        "align.error_up",
+        127,
+        "arcmin",
+        None,
+        "Initial attitude error phi_U",
+        |p| p.cfg.align.error_up_arcmin,
+        |p, v| p.cfg.align.error_up_arcmin = v,
+    ),
     // ---- parameters: damping ----
-    Var { name: "damping.enabled", vr: 128, ty: Type::Boolean, unit: None, min: None, max: None, description: "Horizontal velocity damping on/off", access: Access::Param { get: |p| b(p.cfg.damping.enabled), set: |p, v| p.cfg.damping.enabled = v != 0.0 } },
-    Var { name: "damping.ratio", vr: 129, ty: Type::Real, unit: None, min: Some(0.0), max: Some(5.0), description: "Damping ratio zeta", access: Access::Param { get: |p| p.cfg.damping.ratio, set: |p, v| p.cfg.damping.ratio = v } },
-    pr("damping.log_scale_factor", 130, "ppm", None, "Scale factor error of the internal velocity reference (log)", |p| p.cfg.damping.log.scale_factor_ppm, |p, v| p.cfg.damping.log.scale_factor_ppm = v),
-    pr("damping.log_bias_east", 131, "m/s", None, "Bias of the internal velocity reference, east", |p| p.cfg.damping.log.bias_east_mps, |p, v| p.cfg.damping.log.bias_east_mps = v),
-    pr("damping.log_bias_north", 132, "m/s", None, "Bias of the internal velocity reference, north", |p| p.cfg.damping.log.bias_north_mps, |p, v| p.cfg.damping.log.bias_north_mps = v),
-    pr("damping.log_noise", 133, "m/s", NONNEG, "White noise of the internal velocity reference, 1 sigma per tick", |p| p.cfg.damping.log.noise_mps, |p, v| p.cfg.damping.log.noise_mps = v),
-    pr("damping.height_noise", 134, "m", NONNEG, "Height reference noise, 1 sigma per tick", |p| p.cfg.damping.height_noise_m, |p, v| p.cfg.damping.height_noise_m = v),
-    pr("damping.vertical_time_constant", 135, "s", Some(1e-3), "Time constant of the vertical-channel loop", |p| p.cfg.damping.vertical_time_constant_s, |p, v| p.cfg.damping.vertical_time_constant_s = v),
+    Var {
+        name: "damping.enabled",
+        vr: 128,
+        ty: Type::Boolean,
+        unit: None,
+        min: None,
+        max: None,
+        description: "Horizontal velocity damping on/off",
+        access: Access::Param {
+            get: |p| b(p.cfg.damping.enabled),
+            set: |p, v| p.cfg.damping.enabled = v != 0.0,
+        },
+    },
+    Var {
+        name: "damping.ratio",
+        vr: 129,
+        ty: Type::Real,
+        unit: None,
+        min: Some(0.0),
+        max: Some(5.0),
+        description: "Damping ratio zeta",
+        access: Access::Param {
+            get: |p| p.cfg.damping.ratio,
+            set: |p, v| p.cfg.damping.ratio = v,
+        },
+    },
+    pr(
+        "damping.log_scale_factor",
+        130,
+        "ppm",
+        None,
+        "Scale factor error of the internal velocity reference (log)",
+        |p| p.cfg.damping.log.scale_factor_ppm,
+        |p, v| p.cfg.damping.log.scale_factor_ppm = v,
+    ),
+    pr(
+        "damping.log_bias_east",
+        131,
+        "m/s",
+        None,
+        "Bias of the internal velocity reference, east",
+        |p| p.cfg.damping.log.bias_east_mps,
+        |p, v| p.cfg.damping.log.bias_east_mps = v,
+    ),
+    pr(
+        "damping.log_bias_north",
+        132,
+        "m/s",
+        None,
+        "Bias of the internal velocity reference, north",
+        |p| p.cfg.damping.log.bias_north_mps,
+        |p, v| p.cfg.damping.log.bias_north_mps = v,
+    ),
+    pr(
+        "damping.log_noise",
+        133,
+        "m/s",
+        NONNEG,
+        "White noise of the internal velocity reference, 1 sigma per tick",
+        |p| p.cfg.damping.log.noise_mps,
+        |p, v| p.cfg.damping.log.noise_mps = v,
+    ),
+    pr(
+        "damping.height_noise",
+        134,
+        "m",
+        NONNEG,
+        "Height reference noise, 1 sigma per tick",
+        |p| p.cfg.damping.height_noise_m,
+        |p, v| p.cfg.damping.height_noise_m = v,
+    ),
+    pr(
+        "damping.vertical_time_constant",
+        135,
+        "s",
+        Some(1e-3),
+        "Time constant of the vertical-channel loop",
+        |p| p.cfg.damping.vertical_time_constant_s,
+        |p, v| p.cfg.damping.vertical_time_constant_s = v,
+    ),
     // ---- parameters: resets ----
-    Var { name: "reset.method", vr: 136, ty: Type::Enum(ENUM_RESET), unit: None, min: None, max: None, description: "Position reset method", access: Access::Param { get: |p| method_to(p.cfg.reset.method), set: |p, v| p.cfg.reset.method = method_from(v) } },
-    pr("reset.t1", 137, "h", NONNEG, "First scheduled fix (0 = none)", |p| p.reset_t1_h, |p, v| p.reset_t1_h = v),
-    pr("reset.t2", 138, "h", NONNEG, "Second scheduled fix (0 = none)", |p| p.reset_t2_h, |p, v| p.reset_t2_h = v),
-    pr("fix.noise", 139, "m", NONNEG, "Horizontal noise of the scheduled fixes, 1 sigma per axis", |p| p.cfg.reset.fix_noise_m, |p, v| p.cfg.reset.fix_noise_m = v),
-    Var { name: "seed", vr: 140, ty: Type::Integer, unit: None, min: Some(0.0), max: None, description: "Seed of every random stream", access: Access::Param { get: |p| p.cfg.seed as f64, set: |p, v| p.cfg.seed = v as u64 } },
+    Var {
+        name: "reset.method",
+        vr: 136,
+        ty: Type::Enum(ENUM_RESET),
+        unit: None,
+        min: None,
+        max: None,
+        description: "Position reset method",
+        access: Access::Param {
+            get: |p| method_to(p.cfg.reset.method),
+            set: |p, v| p.cfg.reset.method = method_from(v),
+        },
+    },
+    pr(
+        "reset.t1",
+        137,
+        "h",
+        NONNEG,
+        "First scheduled fix (0 = none)",
+        |p| p.reset_t1_h,
+        |p, v| p.reset_t1_h = v,
+    ),
+    pr(
+        "reset.t2",
+        138,
+        "h",
+        NONNEG,
+        "Second scheduled fix (0 = none)",
+        |p| p.reset_t2_h,
+        |p, v| p.reset_t2_h = v,
+    ),
+    pr(
+        "fix.noise",
+        139,
+        "m",
+        NONNEG,
+        "Horizontal noise of the scheduled fixes, 1 sigma per axis",
+        |p| p.cfg.reset.fix_noise_m,
+        |p, v| p.cfg.reset.fix_noise_m = v,
+    ),
+    Var {
+        name: "seed",
+        vr: 140,
+        ty: Type::Integer,
+        unit: None,
+        min: Some(0.0),
+        max: None,
+        description: "Seed of every random stream",
+        access: Access::Param {
+            get: |p| p.cfg.seed as f64,
+            set: |p, v| p.cfg.seed = v as u64,
+        },
+    },
     // ---- outputs: navigation solution ----
-    out("ins.latitude", 200, "deg", "INS latitude", |c| c.sim.nav().lat_rad / DEG),
-    out("ins.longitude", 201, "deg", "INS longitude in [-180, 180)", |c| c.sim.nav().lon_rad / DEG),
+    out("ins.latitude", 200, "deg", "INS latitude", |c| {
+        c.sim.nav().lat_rad / DEG
+    }),
+    out(
+        "ins.longitude",
+        201,
+        "deg",
+        "INS longitude in [-180, 180)",
+        |c| c.sim.nav().lon_rad / DEG,
+    ),
     out("ins.height", 202, "m", "INS height", |c| c.sim.nav().h_m),
-    out("ins.v_east", 203, "m/s", "INS velocity, east", |c| c.sim.nav().v_eb_n.x),
-    out("ins.v_north", 204, "m/s", "INS velocity, north", |c| c.sim.nav().v_eb_n.y),
-    out("ins.v_up", 205, "m/s", "INS velocity, up", |c| c.sim.nav().v_eb_n.z),
-    out("ins.roll", 206, "deg", "INS vehicle roll", |c| c.sim.nav().euler.roll_rad / DEG),
-    out("ins.pitch", 207, "deg", "INS vehicle pitch", |c| c.sim.nav().euler.pitch_rad / DEG),
-    out("ins.heading", 208, "deg", "INS vehicle heading in [0, 360)", |c| c.sim.nav().euler.heading_rad / DEG),
+    out("ins.v_east", 203, "m/s", "INS velocity, east", |c| {
+        c.sim.nav().v_eb_n.x
+    }),
+    out("ins.v_north", 204, "m/s", "INS velocity, north", |c| {
+        c.sim.nav().v_eb_n.y
+    }),
+    out("ins.v_up", 205, "m/s", "INS velocity, up", |c| {
+        c.sim.nav().v_eb_n.z
+    }),
+    out("ins.roll", 206, "deg", "INS vehicle roll", |c| {
+        c.sim.nav().euler.roll_rad / DEG
+    }),
+    out("ins.pitch", 207, "deg", "INS vehicle pitch", |c| {
+        c.sim.nav().euler.pitch_rad / DEG
+    }),
+    out(
+        "ins.heading",
+        208,
+        "deg",
+        "INS vehicle heading in [0, 360)",
+        |c| c.sim.nav().euler.heading_rad / DEG,
+    ),
     // ---- outputs: errors against the internal truth ----
-    out("error.north", 210, "m", "Position error north (INS - truth)", |c| c.sim.errors().north_m),
-    out("error.east", 211, "m", "Position error east (INS - truth)", |c| c.sim.errors().east_m),
-    out("error.radial", 212, "m", "Horizontal radial position error", |c| c.sim.errors().radial_m),
-    out("error.phi_east", 213, "arcmin", "Attitude error phi_E", |c| c.sim.errors().phi_n.x / ARCMIN),
-    out("error.phi_north", 214, "arcmin", "Attitude error phi_N", |c| c.sim.errors().phi_n.y / ARCMIN),
-    out("error.phi_up", 215, "arcmin", "Attitude error phi_U (> 0: INS heading too large)", |c| c.sim.errors().phi_n.z / ARCMIN),
-    out("error.psi_up", 216, "arcmin", "Psi-angle error psi_U = phi_U - delta-theta_U", |c| c.sim.errors().psi_n.z / ARCMIN),
-    out("error.heading", 217, "arcmin", "Vehicle heading error, INS - truth", |c| c.sim.errors().heading_rad / ARCMIN),
-    out("error.v_east", 218, "m/s", "Velocity error east (INS - truth)", |c| c.sim.errors().dv_n.x),
-    out("error.v_north", 219, "m/s", "Velocity error north (INS - truth)", |c| c.sim.errors().dv_n.y),
+    out(
+        "error.north",
+        210,
+        "m",
+        "Position error north (INS - truth)",
+        |c| c.sim.errors().north_m,
+    ),
+    out(
+        "error.east",
+        211,
+        "m",
+        "Position error east (INS - truth)",
+        |c| c.sim.errors().east_m,
+    ),
+    out(
+        "error.radial",
+        212,
+        "m",
+        "Horizontal radial position error",
+        |c| c.sim.errors().radial_m,
+    ),
+    out(
+        "error.phi_east",
+        213,
+        "arcmin",
+        "Attitude error phi_E",
+        |c| c.sim.errors().phi_n.x / ARCMIN,
+    ),
+    out(
+        "error.phi_north",
+        214,
+        "arcmin",
+        "Attitude error phi_N",
+        |c| c.sim.errors().phi_n.y / ARCMIN,
+    ),
+    out(
+        "error.phi_up",
+        215,
+        "arcmin",
+        "Attitude error phi_U (> 0: INS heading too large)",
+        |c| c.sim.errors().phi_n.z / ARCMIN,
+    ),
+    out(
+        "error.psi_up",
+        216,
+        "arcmin",
+        "Psi-angle error psi_U = phi_U - delta-theta_U",
+        |c| c.sim.errors().psi_n.z / ARCMIN,
+    ),
+    out(
+        "error.heading",
+        217,
+        "arcmin",
+        "Vehicle heading error, INS - truth",
+        |c| c.sim.errors().heading_rad / ARCMIN,
+    ),
+    out(
+        "error.v_east",
+        218,
+        "m/s",
+        "Velocity error east (INS - truth)",
+        |c| c.sim.errors().dv_n.x,
+    ),
+    out(
+        "error.v_north",
+        219,
+        "m/s",
+        "Velocity error north (INS - truth)",
+        |c| c.sim.errors().dv_n.y,
+    ),
     // ---- outputs: turntable, resets, tracking, IMU ----
-    out("turntable.inner", 220, "deg", "Inner (azimuth) gimbal angle, encoder reading", |c| c.sim.gimbals_measured().inner_rad / DEG),
-    out("turntable.outer", 221, "deg", "Outer (roll) gimbal angle, encoder reading", |c| c.sim.gimbals_measured().outer_rad / DEG),
-    Var { name: "turntable.position", vr: 222, ty: Type::Integer, unit: None, min: None, max: None, description: "Index of the current scheme position", access: Access::Output(|c| c.sim.gimbals_measured().position as f64) },
-    out("tpr.azimuth_estimate", 223, "arcmin", "TPR azimuth error estimate of the last reset pair (0 before the first)", |c| c.sim.reset_state().azimuth_estimate_rad.unwrap_or(0.0) / ARCMIN),
-    Var { name: "reset.count", vr: 224, ty: Type::Integer, unit: None, min: None, max: None, description: "Number of position resets applied", access: Access::Output(|c| c.sim.reset_state().count as f64) },
-    out("reset.last_time", 225, "s", "Time of the last reset (-1 before the first)", |c| c.sim.reset_state().last_reset_s.unwrap_or(-1.0)),
-    out("truth.tracking_error", 226, "m", "Distance of the internal truth from the truth inputs at the start of the last step", |c| c.tracking_error_m),
-    out("imu.gyro_x", 227, "deg/h", "Mean measured angular rate over the last step, sensor x", |c| c.sim.imu_means().0.x / DEG_PER_H),
-    out("imu.gyro_y", 228, "deg/h", "Mean measured angular rate over the last step, sensor y", |c| c.sim.imu_means().0.y / DEG_PER_H),
-    out("imu.gyro_z", 229, "deg/h", "Mean measured angular rate over the last step, sensor z", |c| c.sim.imu_means().0.z / DEG_PER_H),
-    out("imu.accel_x", 230, "m/s2", "Mean measured specific force over the last step, sensor x", |c| c.sim.imu_means().1.x),
-    out("imu.accel_y", 231, "m/s2", "Mean measured specific force over the last step, sensor y", |c| c.sim.imu_means().1.y),
-    out("imu.accel_z", 232, "m/s2", "Mean measured specific force over the last step, sensor z", |c| c.sim.imu_means().1.z),
+    out(
+        "turntable.inner",
+        220,
+        "deg",
+        "Inner (azimuth) gimbal angle, encoder reading",
+        |c| c.sim.gimbals_measured().inner_rad / DEG,
+    ),
+    out(
+        "turntable.outer",
+        221,
+        "deg",
+        "Outer (roll) gimbal angle, encoder reading",
+        |c| c.sim.gimbals_measured().outer_rad / DEG,
+    ),
+    Var {
+        name: "turntable.position",
+        vr: 222,
+        ty: Type::Integer,
+        unit: None,
+        min: None,
+        max: None,
+        description: "Index of the current scheme position",
+        access: Access::Output(|c| c.sim.gimbals_measured().position as f64),
+    },
+    out(
+        "tpr.azimuth_estimate",
+        223,
+        "arcmin",
+        "TPR azimuth error estimate of the last reset pair (0 before the first)",
+        |c| c.sim.reset_state().azimuth_estimate_rad.unwrap_or(0.0) / ARCMIN,
+    ),
+    Var {
+        name: "reset.count",
+        vr: 224,
+        ty: Type::Integer,
+        unit: None,
+        min: None,
+        max: None,
+        description: "Number of position resets applied",
+        access: Access::Output(|c| c.sim.reset_state().count as f64),
+    },
+    out(
+        "reset.last_time",
+        225,
+        "s",
+        "Time of the last reset (-1 before the first)",
+        |c| c.sim.reset_state().last_reset_s.unwrap_or(-1.0),
+    ),
+    out(
+        "truth.tracking_error",
+        226,
+        "m",
+        "Distance of the internal truth from the truth inputs at the start of the last step",
+        |c| c.tracking_error_m,
+    ),
+    out(
+        "imu.gyro_x",
+        227,
+        "deg/h",
+        "Mean measured angular rate over the last step, sensor x",
+        |c| c.sim.imu_means().0.x / DEG_PER_H,
+    ),
+    out(
+        "imu.gyro_y",
+        228,
+        "deg/h",
+        "Mean measured angular rate over the last step, sensor y",
+        |c| c.sim.imu_means().0.y / DEG_PER_H,
+    ),
+    out(
+        "imu.gyro_z",
+        229,
+        "deg/h",
+        "Mean measured angular rate over the last step, sensor z",
+        |c| c.sim.imu_means().0.z / DEG_PER_H,
+    ),
+    out(
+        "imu.accel_x",
+        230,
+        "m/s2",
+        "Mean measured specific force over the last step, sensor x",
+        |c| c.sim.imu_means().1.x,
+    ),
+    out(
+        "imu.accel_y",
+        231,
+        "m/s2",
+        "Mean measured specific force over the last step, sensor y",
+        |c| c.sim.imu_means().1.y,
+    ),
+    out(
+        "imu.accel_z",
+        232,
+        "m/s2",
+        "Mean measured specific force over the last step, sensor z",
+        |c| c.sim.imu_means().1.z,
+    ),
 ];
 
 /// Looks a variable up by value reference.
@@ -418,23 +1231,41 @@ pub fn by_name(name: &str) -> Option<&'static Var> {
 /// the message names the variable and the value.
 pub fn check_value(var: &Var, value: f64) -> Result<(), String> {
     if !value.is_finite() {
-        return Err(format!("{} (vr {}) must be finite but was {value}", var.name, var.vr));
+        return Err(format!(
+            "{} (vr {}) must be finite but was {value}",
+            var.name, var.vr
+        ));
     }
     if let Type::Enum(e) = var.ty {
         let t = &ENUMS[e];
         if !t.items.iter().any(|(_, v, _)| *v as f64 == value) {
-            let allowed: Vec<String> = t.items.iter().map(|(n, v, _)| format!("{v} ({n})")).collect();
-            return Err(format!("{} (vr {}) expected one of {} but was {value}", var.name, var.vr, allowed.join(", ")));
+            let allowed: Vec<String> = t
+                .items
+                .iter()
+                .map(|(n, v, _)| format!("{v} ({n})"))
+                .collect();
+            return Err(format!(
+                "{} (vr {}) expected one of {} but was {value}",
+                var.name,
+                var.vr,
+                allowed.join(", ")
+            ));
         }
     }
     if let Some(min) = var.min {
         if value < min {
-            return Err(format!("{} (vr {}) expected >= {min} but was {value}", var.name, var.vr));
+            return Err(format!(
+                "{} (vr {}) expected >= {min} but was {value}",
+                var.name, var.vr
+            ));
         }
     }
     if let Some(max) = var.max {
         if value > max {
-            return Err(format!("{} (vr {}) expected <= {max} but was {value}", var.name, var.vr));
+            return Err(format!(
+                "{} (vr {}) expected <= {max} but was {value}",
+                var.name, var.vr
+            ));
         }
     }
     Ok(())
@@ -459,7 +1290,11 @@ mod tests {
     fn every_unit_is_declared() {
         for v in VARS {
             if let Some(u) = v.unit {
-                assert!(UNITS.iter().any(|d| d.name == u), "{}: unit {u} not declared", v.name);
+                assert!(
+                    UNITS.iter().any(|d| d.name == u),
+                    "{}: unit {u} not declared",
+                    v.name
+                );
             }
         }
     }
@@ -467,7 +1302,10 @@ mod tests {
     #[test]
     fn exactly_nine_continuous_inputs() {
         // fmpy 0.3.32 allocates exactly 9 input derivatives.
-        let n = VARS.iter().filter(|v| v.variability() == "continuous" && v.causality() == Causality::Input).count();
+        let n = VARS
+            .iter()
+            .filter(|v| v.variability() == "continuous" && v.causality() == Causality::Input)
+            .count();
         assert_eq!(n, N_TRUTH);
     }
 

@@ -12,7 +12,10 @@ const GUID_PLACEHOLDER: &str = "@GUID@";
 
 /// Log categories: name, description. Index = bit in the enabled mask.
 pub static LOG_CATEGORIES: &[(&str, &str)] = &[
-    ("logStatusError", "Calls that return fmi2Error (always logged)"),
+    (
+        "logStatusError",
+        "Calls that return fmi2Error (always logged)",
+    ),
     ("logStatusWarning", "Calls that return fmi2Warning"),
     ("logEvents", "Position fixes, resets, initialization"),
     ("logCalls", "Every FMI call (verbose)"),
@@ -28,7 +31,10 @@ pub const DEFAULT_STOP_S: f64 = 3600.0;
 pub const DEFAULT_STEP_S: f64 = 1.0;
 
 fn esc(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
 }
 
 /// Shortest round-trip representation of an f64 (Rust's `{}` for f64 is
@@ -44,7 +50,11 @@ fn num(x: f64) -> String {
 
 /// The 1-based indices (position in ModelVariables) of the outputs.
 pub fn output_indices() -> Vec<usize> {
-    VARS.iter().enumerate().filter(|(_, v)| v.causality() == Causality::Output).map(|(i, _)| i + 1).collect()
+    VARS.iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality() == Causality::Output)
+        .map(|(i, _)| i + 1)
+        .collect()
 }
 
 fn model_description_with(guid: &str) -> String {
@@ -79,17 +89,34 @@ fn model_description_with(guid: &str) -> String {
             writeln!(w, "      <BaseUnit{attrs}/>").unwrap();
         }
         for (d, f) in u.display {
-            writeln!(w, r#"      <DisplayUnit name="{}" factor="{}"/>"#, esc(d), num(*f)).unwrap();
+            writeln!(
+                w,
+                r#"      <DisplayUnit name="{}" factor="{}"/>"#,
+                esc(d),
+                num(*f)
+            )
+            .unwrap();
         }
         writeln!(w, "    </Unit>").unwrap();
     }
     writeln!(w, "  </UnitDefinitions>").unwrap();
     writeln!(w, "  <TypeDefinitions>").unwrap();
     for t in ENUMS {
-        writeln!(w, r#"    <SimpleType name="{}" description="{}">"#, t.name, esc(t.description)).unwrap();
+        writeln!(
+            w,
+            r#"    <SimpleType name="{}" description="{}">"#,
+            t.name,
+            esc(t.description)
+        )
+        .unwrap();
         writeln!(w, "      <Enumeration>").unwrap();
         for (n, v, d) in t.items {
-            writeln!(w, r#"        <Item name="{n}" value="{v}" description="{}"/>"#, esc(d)).unwrap();
+            writeln!(
+                w,
+                r#"        <Item name="{n}" value="{v}" description="{}"/>"#,
+                esc(d)
+            )
+            .unwrap();
         }
         writeln!(w, "      </Enumeration>").unwrap();
         writeln!(w, "    </SimpleType>").unwrap();
@@ -116,7 +143,10 @@ fn model_description_with(guid: &str) -> String {
             Causality::Output => "output",
         };
         writeln!(w, "    <!-- index {} -->", i + 1).unwrap();
-        let initial = v.initial().map(|s| format!(r#" initial="{s}""#)).unwrap_or_default();
+        let initial = v
+            .initial()
+            .map(|s| format!(r#" initial="{s}""#))
+            .unwrap_or_default();
         writeln!(
             w,
             r#"    <ScalarVariable name="{}" valueReference="{}" description="{}" causality="{causality}" variability="{}"{initial}>"#,
@@ -134,10 +164,28 @@ fn model_description_with(guid: &str) -> String {
             write!(attrs, r#" unit="{}""#, esc(u)).unwrap();
         }
         if let Some(m) = v.min {
-            write!(attrs, r#" min="{}""#, if v.ty == Type::Real { num(m) } else { format!("{}", m as i64) }).unwrap();
+            write!(
+                attrs,
+                r#" min="{}""#,
+                if v.ty == Type::Real {
+                    num(m)
+                } else {
+                    format!("{}", m as i64)
+                }
+            )
+            .unwrap();
         }
         if let Some(m) = v.max {
-            write!(attrs, r#" max="{}""#, if v.ty == Type::Real { num(m) } else { format!("{}", m as i64) }).unwrap();
+            write!(
+                attrs,
+                r#" max="{}""#,
+                if v.ty == Type::Real {
+                    num(m)
+                } else {
+                    format!("{}", m as i64)
+                }
+            )
+            .unwrap();
         }
         if let Some(s) = v.start() {
             let s = match v.ty {
@@ -178,7 +226,9 @@ fn model_description_with(guid: &str) -> String {
 /// FNV-1a, 64 bit, from a given offset basis (stable across Rust versions,
 /// unlike `DefaultHasher`).
 fn fnv1a(bytes: &[u8], basis: u64) -> u64 {
-    bytes.iter().fold(basis, |h, b| (h ^ *b as u64).wrapping_mul(0x0000_0100_0000_01b3))
+    bytes.iter().fold(basis, |h, b| {
+        (h ^ *b as u64).wrapping_mul(0x0000_0100_0000_01b3)
+    })
 }
 
 /// The GUID: a 128-bit hash of the model description written with a placeholder.
@@ -208,14 +258,27 @@ pub fn model_description() -> String {
 pub fn documentation_html() -> String {
     let mut h = String::new();
     let w = &mut h;
-    writeln!(w, "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{MODEL_NAME}</title>").unwrap();
+    writeln!(
+        w,
+        "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{MODEL_NAME}</title>"
+    )
+    .unwrap();
     writeln!(w, "<style>body{{font-family:sans-serif}}td,th{{border:1px solid #ccc;padding:2px 6px}}table{{border-collapse:collapse}}</style></head><body>").unwrap();
     writeln!(w, "<h1>{MODEL_NAME}.fmu (FMI 2.0 Co-Simulation)</h1>").unwrap();
-    writeln!(w, "<p>GUID <code>{}</code>. Generated from the variable table of drins-fmu.</p>", guid()).unwrap();
+    writeln!(
+        w,
+        "<p>GUID <code>{}</code>. Generated from the variable table of drins-fmu.</p>",
+        guid()
+    )
+    .unwrap();
     writeln!(w, "{}", table_markup(true)).unwrap();
     writeln!(w, "<h2>Enumerations</h2><ul>").unwrap();
     for t in ENUMS {
-        let items: Vec<String> = t.items.iter().map(|(n, v, _)| format!("{n} = {v}")).collect();
+        let items: Vec<String> = t
+            .items
+            .iter()
+            .map(|(n, v, _)| format!("{n} = {v}"))
+            .collect();
         writeln!(w, "<li><b>{}</b>: {}</li>", t.name, items.join(", ")).unwrap();
     }
     writeln!(w, "</ul>\n<h2>Behaviour</h2><p>At fmi2DoStep(t, h) the FMU applies an external fix on a rising edge of fix.valid, sets the damping reference from ref.v_* while ref.valid, reports the distance between its internal truth and the truth inputs at t as truth.tracking_error, extrapolates the inputs to t + h (with the input derivatives of fmi2SetRealInputDerivatives when given, else position along the input velocity with velocity and attitude held) and runs every IMU tick up to t + h. No direct feedthrough.</p>").unwrap();
@@ -226,7 +289,18 @@ pub fn documentation_html() -> String {
 /// The variable table as an HTML table (`html`) or a Markdown table.
 pub fn table_markup(html: bool) -> String {
     let mut s = String::new();
-    let head = ["name", "vr", "type", "causality", "variability", "unit", "start", "min", "max", "description"];
+    let head = [
+        "name",
+        "vr",
+        "type",
+        "causality",
+        "variability",
+        "unit",
+        "start",
+        "min",
+        "max",
+        "description",
+    ];
     if html {
         s.push_str("<table><tr>");
         for c in head {
@@ -267,7 +341,12 @@ pub fn table_markup(html: bool) -> String {
             }
             s.push_str("</tr>\n");
         } else {
-            writeln!(s, "| {} |", cells.map(|c| c.replace('|', "\\|")).join(" | ")).unwrap();
+            writeln!(
+                s,
+                "| {} |",
+                cells.map(|c| c.replace('|', "\\|")).join(" | ")
+            )
+            .unwrap();
         }
     }
     if html {

@@ -18,7 +18,11 @@ fn committed_model_description_is_up_to_date() {
     }
     let on_disk = std::fs::read_to_string(&path).unwrap_or_default();
     if on_disk != generated {
-        let line = on_disk.lines().zip(generated.lines()).position(|(a, b)| a != b).map(|i| i + 1);
+        let line = on_disk
+            .lines()
+            .zip(generated.lines())
+            .position(|(a, b)| a != b)
+            .map(|i| i + 1);
         panic!(
             "{} is stale (first differing line {:?}); regenerate with UPDATE_MODEL_DESCRIPTION=1 cargo test -p drins-fmu --test model_description",
             path.display(),
@@ -39,13 +43,27 @@ fn guid_is_in_the_xml_and_depends_on_the_table() {
 fn model_structure_lists_every_output_once_in_order() {
     let xml = drins_fmu::xml::model_description();
     let outs = drins_fmu::xml::output_indices();
-    let n_out = drins_fmu::vars::VARS.iter().filter(|v| v.causality() == drins_fmu::vars::Causality::Output).count();
+    let n_out = drins_fmu::vars::VARS
+        .iter()
+        .filter(|v| v.causality() == drins_fmu::vars::Causality::Output)
+        .count();
     assert_eq!(outs.len(), n_out);
     assert!(outs.windows(2).all(|w| w[0] < w[1]));
     assert_eq!(xml.matches("<Unknown ").count(), 2 * n_out);
     // Element order required by the schema.
-    let order = ["<CoSimulation", "<UnitDefinitions", "<TypeDefinitions", "<LogCategories", "<DefaultExperiment", "<ModelVariables", "<ModelStructure"];
-    let pos: Vec<usize> = order.iter().map(|e| xml.find(e).unwrap_or_else(|| panic!("{e} missing"))).collect();
+    let order = [
+        "<CoSimulation",
+        "<UnitDefinitions",
+        "<TypeDefinitions",
+        "<LogCategories",
+        "<DefaultExperiment",
+        "<ModelVariables",
+        "<ModelStructure",
+    ];
+    let pos: Vec<usize> = order
+        .iter()
+        .map(|e| xml.find(e).unwrap_or_else(|| panic!("{e} missing")))
+        .collect();
     assert!(pos.windows(2).all(|w| w[0] < w[1]));
 }
 

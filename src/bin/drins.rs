@@ -23,7 +23,9 @@ fn usage() -> ExitCode {
 }
 
 fn flag(args: &[String], name: &str) -> Option<String> {
-    args.iter().position(|a| a == name).and_then(|i| args.get(i + 1).cloned())
+    args.iter()
+        .position(|a| a == name)
+        .and_then(|i| args.get(i + 1).cloned())
 }
 
 fn main() -> ExitCode {
@@ -32,7 +34,9 @@ fn main() -> ExitCode {
         Some("run") if args.len() >= 2 => cmd_run(&args[1], &args[2..]),
         Some("montecarlo") if args.len() >= 2 => cmd_montecarlo(&args[1], &args[2..]),
         Some("merge") if args.len() >= 2 => cmd_merge(&args[1..]),
-        Some("defaults") => toml::to_string(&Scenario::default()).map(|s| print!("{s}")).map_err(|e| e.to_string()),
+        Some("defaults") => toml::to_string(&Scenario::default())
+            .map(|s| print!("{s}"))
+            .map_err(|e| e.to_string()),
         _ => return usage(),
     };
     match result {
@@ -48,12 +52,19 @@ fn cmd_run(path: &str, rest: &[String]) -> Result<(), String> {
     let scenario = Scenario::from_path(path).map_err(|e| e.to_string())?;
     let out = flag(rest, "--out").unwrap_or_else(|| "results.csv".into());
     let quiet = rest.iter().any(|a| a == "--quiet");
-    let mut writer = csv::Writer::from_path(&out).map_err(|e| format!("cannot write {out}: {e}"))?;
+    let mut writer =
+        csv::Writer::from_path(&out).map_err(|e| format!("cannot write {out}: {e}"))?;
     let mut write_err: Option<String> = None;
-    let bar = if quiet { indicatif::ProgressBar::hidden() } else { indicatif::ProgressBar::new(1000) };
+    let bar = if quiet {
+        indicatif::ProgressBar::hidden()
+    } else {
+        indicatif::ProgressBar::new(1000)
+    };
     bar.set_style(
-        indicatif::ProgressStyle::with_template("{spinner} [{elapsed_precise}] {wide_bar} {percent}% simulated, eta {eta}")
-            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        indicatif::ProgressStyle::with_template(
+            "{spinner} [{elapsed_precise}] {wide_bar} {percent}% simulated, eta {eta}",
+        )
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
     );
     let mut last = 0u64;
     let (_sim, summary) = run(
@@ -79,30 +90,62 @@ fn cmd_run(path: &str, rest: &[String]) -> Result<(), String> {
     }
     println!("scenario              {path}");
     println!("results               {out}");
-    println!("simulated             {:.3} h ({} IMU ticks)", summary.duration_h, summary.ticks);
+    println!(
+        "simulated             {:.3} h ({} IMU ticks)",
+        summary.duration_h, summary.ticks
+    );
     println!("max radial error      {:.1} m", summary.max_radial_m);
     println!("final radial error    {:.1} m", summary.final_radial_m);
-    println!("max |phi_U|           {:.4} arcmin", summary.max_abs_phi_up_arcmin);
-    println!("final phi_U           {:.4} arcmin", summary.final_phi_up_arcmin);
-    println!("final heading error   {:.4} arcmin", summary.final_heading_error_arcmin);
-    println!("max level error       {:.4} arcmin", summary.max_abs_level_arcmin);
+    println!(
+        "max |phi_U|           {:.4} arcmin",
+        summary.max_abs_phi_up_arcmin
+    );
+    println!(
+        "final phi_U           {:.4} arcmin",
+        summary.final_phi_up_arcmin
+    );
+    println!(
+        "final heading error   {:.4} arcmin",
+        summary.final_heading_error_arcmin
+    );
+    println!(
+        "max level error       {:.4} arcmin",
+        summary.max_abs_level_arcmin
+    );
     println!("resets                {}", summary.resets);
     if let Some(est) = summary.tpr_azimuth_estimate_arcmin {
         println!("TPR azimuth estimate  {est:.4} arcmin");
     }
-    println!("max tracking error    {:.2e} m", summary.max_tracking_error_m);
+    println!(
+        "max tracking error    {:.2e} m",
+        summary.max_tracking_error_m
+    );
     Ok(())
 }
 
 fn cmd_montecarlo(path: &str, rest: &[String]) -> Result<(), String> {
     let scenario = Scenario::from_path(path).map_err(|e| e.to_string())?;
-    let runs: u64 = flag(rest, "--runs").ok_or("--runs N is required")?.parse().map_err(|e| format!("--runs: {e}"))?;
-    let base: u64 = flag(rest, "--seed-base").map(|s| s.parse().map_err(|e| format!("--seed-base: {e}"))).transpose()?.unwrap_or(1);
-    let threads: usize = flag(rest, "--threads").map(|s| s.parse().map_err(|e| format!("--threads: {e}"))).transpose()?.unwrap_or(0);
+    let runs: u64 = flag(rest, "--runs")
+        .ok_or("--runs N is required")?
+        .parse()
+        .map_err(|e| format!("--runs: {e}"))?;
+    let base: u64 = flag(rest, "--seed-base")
+        .map(|s| s.parse().map_err(|e| format!("--seed-base: {e}")))
+        .transpose()?
+        .unwrap_or(1);
+    let threads: usize = flag(rest, "--threads")
+        .map(|s| s.parse().map_err(|e| format!("--threads: {e}")))
+        .transpose()?
+        .unwrap_or(0);
     let (shard, shards) = match flag(rest, "--shard") {
         Some(s) => {
-            let (i, n) = s.split_once('/').ok_or_else(|| format!("--shard {s}: expected i/N"))?;
-            let (i, n): (u64, u64) = (i.parse().map_err(|e| format!("--shard: {e}"))?, n.parse().map_err(|e| format!("--shard: {e}"))?);
+            let (i, n) = s
+                .split_once('/')
+                .ok_or_else(|| format!("--shard {s}: expected i/N"))?;
+            let (i, n): (u64, u64) = (
+                i.parse().map_err(|e| format!("--shard: {e}"))?,
+                n.parse().map_err(|e| format!("--shard: {e}"))?,
+            );
             if n == 0 || i >= n {
                 return Err(format!("--shard {s}: need 0 <= i < N"));
             }
@@ -114,11 +157,20 @@ fn cmd_montecarlo(path: &str, rest: &[String]) -> Result<(), String> {
     let results = run_seeds(&seeds, threads, |seed| {
         let mut sc = scenario.clone();
         sc.sim.seed = seed;
-        run(&sc, |_| {}, |_| {}).map(|(_, s)| s).map_err(|e| e.to_string())
+        run(&sc, |_| {}, |_| {})
+            .map(|(_, s)| s)
+            .map_err(|e| e.to_string())
     });
     let out = flag(rest, "--out").unwrap_or_else(|| "montecarlo.csv".into());
     let mut w = csv::Writer::from_path(&out).map_err(|e| format!("cannot write {out}: {e}"))?;
-    w.write_record(["seed", "max_radial_m", "final_radial_m", "final_phi_up_arcmin", "tpr_azimuth_estimate_arcmin"]).map_err(|e| e.to_string())?;
+    w.write_record([
+        "seed",
+        "max_radial_m",
+        "final_radial_m",
+        "final_phi_up_arcmin",
+        "tpr_azimuth_estimate_arcmin",
+    ])
+    .map_err(|e| e.to_string())?;
     let mut radial = Vec::new();
     for (seed, r) in seeds.iter().zip(&results) {
         let s = r.as_ref().map_err(|e| format!("seed {seed}: {e}"))?;
@@ -128,22 +180,37 @@ fn cmd_montecarlo(path: &str, rest: &[String]) -> Result<(), String> {
             format!("{:.6}", s.max_radial_m),
             format!("{:.6}", s.final_radial_m),
             format!("{:.6}", s.final_phi_up_arcmin),
-            s.tpr_azimuth_estimate_arcmin.map(|x| format!("{x:.6}")).unwrap_or_default(),
+            s.tpr_azimuth_estimate_arcmin
+                .map(|x| format!("{x:.6}"))
+                .unwrap_or_default(),
         ])
         .map_err(|e| e.to_string())?;
     }
     w.flush().map_err(|e| e.to_string())?;
-    println!("runs {} (shard {shard}/{shards}), results in {out}", seeds.len());
+    println!(
+        "runs {} (shard {shard}/{shards}), results in {out}",
+        seeds.len()
+    );
     print_stats(&radial);
     Ok(())
 }
 
 /// The statistics line shared by `montecarlo` and `merge`.
 fn print_stats(radial: &[f64]) {
-    println!("max radial error: median {:.1} m, 90th percentile {:.1} m", quantile(radial, 0.5), quantile(radial, 0.9));
+    println!(
+        "max radial error: median {:.1} m, 90th percentile {:.1} m",
+        quantile(radial, 0.5),
+        quantile(radial, 0.9)
+    );
 }
 
-const MC_HEADER: [&str; 5] = ["seed", "max_radial_m", "final_radial_m", "final_phi_up_arcmin", "tpr_azimuth_estimate_arcmin"];
+const MC_HEADER: [&str; 5] = [
+    "seed",
+    "max_radial_m",
+    "final_radial_m",
+    "final_phi_up_arcmin",
+    "tpr_azimuth_estimate_arcmin",
+];
 
 /// Rows of several `drins montecarlo` CSVs, sorted by seed. The fields are
 /// kept as written (so a merge of shards is byte-identical to the unsharded
@@ -151,22 +218,35 @@ const MC_HEADER: [&str; 5] = ["seed", "max_radial_m", "final_radial_m", "final_p
 fn merge_rows(inputs: &[(String, String)]) -> Result<Vec<(u64, csv::StringRecord)>, String> {
     let mut rows: Vec<(u64, csv::StringRecord, String)> = Vec::new();
     for (name, text) in inputs {
-        let mut r = csv::ReaderBuilder::new().has_headers(true).from_reader(text.as_bytes());
+        let mut r = csv::ReaderBuilder::new()
+            .has_headers(true)
+            .from_reader(text.as_bytes());
         let header = r.headers().map_err(|e| format!("{name}: {e}"))?.clone();
         if header.iter().ne(MC_HEADER.iter().copied()) {
-            return Err(format!("{name}: header expected {} but was {}", MC_HEADER.join(","), header.iter().collect::<Vec<_>>().join(",")));
+            return Err(format!(
+                "{name}: header expected {} but was {}",
+                MC_HEADER.join(","),
+                header.iter().collect::<Vec<_>>().join(",")
+            ));
         }
         for (line, rec) in r.records().enumerate() {
             let rec = rec.map_err(|e| format!("{name}: {e}"))?;
-            let seed: u64 = rec[0].parse().map_err(|e| format!("{name}, row {}: seed {:?}: {e}", line + 1, &rec[0]))?;
-            rec[1].parse::<f64>().map_err(|e| format!("{name}, seed {seed}: max_radial_m {:?}: {e}", &rec[1]))?;
+            let seed: u64 = rec[0]
+                .parse()
+                .map_err(|e| format!("{name}, row {}: seed {:?}: {e}", line + 1, &rec[0]))?;
+            rec[1]
+                .parse::<f64>()
+                .map_err(|e| format!("{name}, seed {seed}: max_radial_m {:?}: {e}", &rec[1]))?;
             rows.push((seed, rec, name.clone()));
         }
     }
     rows.sort_by_key(|r| r.0);
     for w in rows.windows(2) {
         if w[0].0 == w[1].0 {
-            return Err(format!("seed {} occurs twice (in {} and {})", w[0].0, w[0].2, w[1].2));
+            return Err(format!(
+                "seed {} occurs twice (in {} and {})",
+                w[0].0, w[0].2, w[1].2
+            ));
         }
     }
     Ok(rows.into_iter().map(|(s, r, _)| (s, r)).collect())
@@ -192,7 +272,11 @@ fn cmd_merge(rest: &[String]) -> Result<(), String> {
     }
     let inputs = paths
         .iter()
-        .map(|p| std::fs::read_to_string(p).map(|t| (p.clone(), t)).map_err(|e| format!("cannot read {p}: {e}")))
+        .map(|p| {
+            std::fs::read_to_string(p)
+                .map(|t| (p.clone(), t))
+                .map_err(|e| format!("cannot read {p}: {e}"))
+        })
         .collect::<Result<Vec<_>, _>>()?;
     let rows = merge_rows(&inputs)?;
     let mut w = csv::Writer::from_path(&out).map_err(|e| format!("cannot write {out}: {e}"))?;
@@ -203,7 +287,11 @@ fn cmd_merge(rest: &[String]) -> Result<(), String> {
         w.write_record(rec).map_err(|e| e.to_string())?;
     }
     w.flush().map_err(|e| e.to_string())?;
-    println!("runs {} (merged from {} files), results in {out}", rows.len(), paths.len());
+    println!(
+        "runs {} (merged from {} files), results in {out}",
+        rows.len(),
+        paths.len()
+    );
     print_stats(&radial);
     Ok(())
 }
@@ -213,7 +301,10 @@ mod tests {
     use super::*;
 
     fn file(name: &str, rows: &[&str]) -> (String, String) {
-        (name.into(), format!("{}\n{}\n", MC_HEADER.join(","), rows.join("\n")))
+        (
+            name.into(),
+            format!("{}\n{}\n", MC_HEADER.join(","), rows.join("\n")),
+        )
     }
 
     #[test]
@@ -221,7 +312,10 @@ mod tests {
         let a = file("a.csv", &["1,10.0,1,0.1,", "4,40.0,4,0.4,0.5"]);
         let b = file("b.csv", &["2,20.0,2,0.2,", "3,30.0,3,0.3,0.25"]);
         let rows = merge_rows(&[a, b]).unwrap();
-        assert_eq!(rows.iter().map(|r| r.0).collect::<Vec<_>>(), vec![1, 2, 3, 4]);
+        assert_eq!(
+            rows.iter().map(|r| r.0).collect::<Vec<_>>(),
+            vec![1, 2, 3, 4]
+        );
         assert_eq!(&rows[2].1[4], "0.25");
         assert_eq!(&rows[0].1[4], "");
     }
@@ -231,7 +325,10 @@ mod tests {
         let a = file("a.csv", &["1,10.0,1,0.1,", "7,40.0,4,0.4,"]);
         let b = file("b.csv", &["7,20.0,2,0.2,"]);
         let e = merge_rows(&[a, b]).unwrap_err();
-        assert!(e.contains("seed 7") && e.contains("a.csv") && e.contains("b.csv"), "{e}");
+        assert!(
+            e.contains("seed 7") && e.contains("a.csv") && e.contains("b.csv"),
+            "{e}"
+        );
     }
 
     #[test]

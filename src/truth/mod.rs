@@ -42,7 +42,15 @@ pub struct TruthSample {
 impl TruthSample {
     /// A stationary sample at a position with a given attitude.
     pub fn stationary(t_s: f64, lat_rad: f64, lon_rad: f64, h_m: f64, euler: Euler) -> Self {
-        TruthSample { t_s, lat_rad, lon_rad, h_m, v_eb_n: [0.0; 3], euler, euler_rate_rad_s: Some([0.0; 3]) }
+        TruthSample {
+            t_s,
+            lat_rad,
+            lon_rad,
+            h_m,
+            v_eb_n: [0.0; 3],
+            euler,
+            euler_rate_rad_s: Some([0.0; 3]),
+        }
     }
 
     /// Checks every field; the error names the field and the value.
@@ -51,25 +59,37 @@ impl TruthSample {
         finite("truth.latitude", self.lat_rad)?;
         finite("truth.longitude", self.lon_rad)?;
         finite("truth.height", self.h_m)?;
-        for (name, v) in ["truth.v_east", "truth.v_north", "truth.v_up"].iter().zip(self.v_eb_n) {
+        for (name, v) in ["truth.v_east", "truth.v_north", "truth.v_up"]
+            .iter()
+            .zip(self.v_eb_n)
+        {
             finite(name, v)?;
         }
         finite("truth.roll", self.euler.roll_rad)?;
         finite("truth.pitch", self.euler.pitch_rad)?;
         finite("truth.heading", self.euler.heading_rad)?;
         if let Some(r) = self.euler_rate_rad_s {
-            for (name, v) in ["der(truth.roll)", "der(truth.pitch)", "der(truth.heading)"].iter().zip(r) {
+            for (name, v) in ["der(truth.roll)", "der(truth.pitch)", "der(truth.heading)"]
+                .iter()
+                .zip(r)
+            {
                 finite(name, v)?;
             }
         }
         check_latitude("truth.latitude", self.lat_rad)?;
         if self.h_m.abs() > 1.0e5 {
-            return Err(Error::input("truth.height", format!("{} m is outside [-100 km, 100 km]", self.h_m)));
+            return Err(Error::input(
+                "truth.height",
+                format!("{} m is outside [-100 km, 100 km]", self.h_m),
+            ));
         }
         if self.euler.pitch_rad.abs() >= 89.0 * crate::units::DEG {
             return Err(Error::input(
                 "truth.pitch",
-                format!("{} deg is outside (-89, 89) deg (Euler singularity)", self.euler.pitch_rad.to_degrees()),
+                format!(
+                    "{} deg is outside (-89, 89) deg (Euler singularity)",
+                    self.euler.pitch_rad.to_degrees()
+                ),
             ));
         }
         Ok(())
@@ -79,7 +99,10 @@ impl TruthSample {
 /// Latitude range check shared by truth samples and position fixes.
 pub fn check_latitude(field: &str, lat_rad: f64) -> Result<()> {
     if lat_rad.abs() > std::f64::consts::FRAC_PI_2 {
-        return Err(Error::input(field, format!("{} deg is outside [-90, 90] deg", lat_rad.to_degrees())));
+        return Err(Error::input(
+            field,
+            format!("{} deg is outside [-90, 90] deg", lat_rad.to_degrees()),
+        ));
     }
     if lat_rad.abs() > MAX_ABS_LAT_RAD {
         return Err(Error::input(
@@ -130,7 +153,9 @@ impl Hermite {
         let d = p1 - p0;
         let c2 = (3.0 * d - (2.0 * m0 + m1) * t) / (t * t);
         let c3 = (-2.0 * d + (m0 + m1) * t) / (t * t * t);
-        Hermite { c: [p0, m0, c2, c3] }
+        Hermite {
+            c: [p0, m0, c2, c3],
+        }
     }
     #[inline]
     fn value_slope(&self, tau_s: f64) -> (f64, f64) {
@@ -178,7 +203,10 @@ impl Segment {
         let t_span = target.t_s - t_start_s;
         if !(t_span > 0.0) {
             return Err(Error::Sequence {
-                reason: format!("truth sample at t = {} s is not after the internal time {} s", target.t_s, t_start_s),
+                reason: format!(
+                    "truth sample at t = {} s is not after the internal time {} s",
+                    target.t_s, t_start_s
+                ),
             });
         }
         let v0 = [state.v_eb_n.x, state.v_eb_n.y, state.v_eb_n.z];
@@ -186,7 +214,8 @@ impl Segment {
         let (dlat1, dlon1) = geodetic_rates(target.lat_rad, target.h_m, &target.v_eb_n);
         // Longitude continuous across ±180°.
         let lon1 = state.lon_rad + wrap_pi(target.lon_rad - state.lon_rad);
-        let heading1 = state.euler.heading_rad + wrap_pi(target.euler.heading_rad - state.euler.heading_rad);
+        let heading1 =
+            state.euler.heading_rad + wrap_pi(target.euler.heading_rad - state.euler.heading_rad);
         let ends = [
             (state.euler.roll_rad, target.euler.roll_rad),
             (state.euler.pitch_rad, target.euler.pitch_rad),
@@ -229,7 +258,15 @@ impl Segment {
         let (roll, droll) = self.roll.value_slope(tau);
         let (pitch, dpitch) = self.pitch.value_slope(tau);
         let (heading, dheading) = self.heading.value_slope(tau);
-        (v, Euler { roll_rad: roll, pitch_rad: pitch, heading_rad: heading }, [droll, dpitch, dheading])
+        (
+            v,
+            Euler {
+                roll_rad: roll,
+                pitch_rad: pitch,
+                heading_rad: heading,
+            },
+            [droll, dpitch, dheading],
+        )
     }
 }
 
@@ -264,18 +301,32 @@ mod tests {
 
     #[test]
     fn rejects_bad_samples() {
-        let e = Euler { roll_rad: 0.0, pitch_rad: 0.0, heading_rad: 0.0 };
+        let e = Euler {
+            roll_rad: 0.0,
+            pitch_rad: 0.0,
+            heading_rad: 0.0,
+        };
         let mut s = TruthSample::stationary(0.0, 0.5, 2.0, 0.0, e);
         assert!(s.validate().is_ok());
         s.lat_rad = 1.7;
         let msg = s.validate().unwrap_err().to_string();
-        assert!(msg.contains("truth.latitude") && msg.contains("97.4"), "{msg}");
+        assert!(
+            msg.contains("truth.latitude") && msg.contains("97.4"),
+            "{msg}"
+        );
         s.lat_rad = 0.5;
         s.v_eb_n[1] = f64::NAN;
         let msg = s.validate().unwrap_err().to_string();
-        assert!(msg.contains("truth.v_north") && msg.contains("NaN"), "{msg}");
+        assert!(
+            msg.contains("truth.v_north") && msg.contains("NaN"),
+            "{msg}"
+        );
         s.v_eb_n[1] = 0.0;
         s.h_m = f64::INFINITY;
-        assert!(s.validate().unwrap_err().to_string().contains("truth.height"));
+        assert!(s
+            .validate()
+            .unwrap_err()
+            .to_string()
+            .contains("truth.height"));
     }
 }

@@ -148,8 +148,16 @@ pub struct RouteConfig {
 /// A piece of the planar path (local east/north metres from the start).
 #[derive(Debug, Clone, Copy, Serialize, Deserialize)]
 enum Piece {
-    Line { p0: [f64; 2], dir: [f64; 2] },
-    Arc { center: [f64; 2], r_m: f64, theta0: f64, sign: f64 },
+    Line {
+        p0: [f64; 2],
+        dir: [f64; 2],
+    },
+    Arc {
+        center: [f64; 2],
+        r_m: f64,
+        theta0: f64,
+        sign: f64,
+    },
 }
 
 /// One drive between two stops, in time.
@@ -190,26 +198,37 @@ impl Route {
         pos(cfg.lateral_accel_mps2, "truth.lateral_accel_mps2")?;
         pos(cfg.grade_wavelength_m, "truth.grade_wavelength_m")?;
         if cfg.waypoints_deg.is_empty() {
-            return Err(Error::config("truth.waypoints_deg", "needs at least one waypoint"));
+            return Err(Error::config(
+                "truth.waypoints_deg",
+                "needs at least one waypoint",
+            ));
         }
         for sw in &cfg.swings {
             pos(sw.period_s, "truth.swings.period_s")?;
         }
         let lat0 = cfg.start_deg[0] * DEG;
         let lon0 = cfg.start_deg[1] * DEG;
-        super::check_latitude("truth.start_deg", lat0).map_err(|e| Error::config("truth.start_deg", e.to_string()))?;
+        super::check_latitude("truth.start_deg", lat0)
+            .map_err(|e| Error::config("truth.start_deg", e.to_string()))?;
         let (rm0, rn0) = radii(lat0.sin());
         let rn0_cos = rn0 * lat0.cos();
         let mut pts = vec![[0.0, 0.0]];
         for (i, w) in cfg.waypoints_deg.iter().enumerate() {
             super::check_latitude("truth.waypoints_deg", w[0] * DEG)
                 .map_err(|e| Error::config(format!("truth.waypoints_deg[{i}]"), e.to_string()))?;
-            pts.push([wrap_pi(w[1] * DEG - lon0) * rn0_cos, (w[0] * DEG - lat0) * rm0]);
+            pts.push([
+                wrap_pi(w[1] * DEG - lon0) * rn0_cos,
+                (w[0] * DEG - lat0) * rm0,
+            ]);
         }
         for i in 1..pts.len() {
-            let d = ((pts[i][0] - pts[i - 1][0]).powi(2) + (pts[i][1] - pts[i - 1][1]).powi(2)).sqrt();
+            let d =
+                ((pts[i][0] - pts[i - 1][0]).powi(2) + (pts[i][1] - pts[i - 1][1]).powi(2)).sqrt();
             if d < 1.0 {
-                return Err(Error::config(format!("truth.waypoints_deg[{}]", i - 1), "is less than 1 m from the previous point"));
+                return Err(Error::config(
+                    format!("truth.waypoints_deg[{}]", i - 1),
+                    "is less than 1 m from the previous point",
+                ));
             }
         }
         let r_nominal = cfg.cruise_speed_mps.powi(2) / cfg.lateral_accel_mps2;
@@ -243,7 +262,10 @@ impl Route {
         let mut stop_s = vec![0.0; n];
         for i in 0..n - 1 {
             let (d, l) = unit(pts[i], pts[i + 1]);
-            let start = [pts[i][0] + d[0] * corner_t[i], pts[i][1] + d[1] * corner_t[i]];
+            let start = [
+                pts[i][0] + d[0] * corner_t[i],
+                pts[i][1] + d[1] * corner_t[i],
+            ];
             let line_len = l - corner_t[i] - corner_t[i + 1];
             pieces.push((s, line_len, Piece::Line { p0: start, dir: d }));
             s += line_len;
@@ -256,7 +278,16 @@ impl Route {
                 let center = [tp[0] + normal[0] * r, tp[1] + normal[1] * r];
                 let theta0 = (tp[1] - center[1]).atan2(tp[0] - center[0]);
                 let len = r * corner_a[i + 1].abs();
-                pieces.push((s, len, Piece::Arc { center, r_m: r, theta0, sign }));
+                pieces.push((
+                    s,
+                    len,
+                    Piece::Arc {
+                        center,
+                        r_m: r,
+                        theta0,
+                        sign,
+                    },
+                ));
                 s += len;
             }
         }
@@ -265,10 +296,20 @@ impl Route {
         let mut halts: Vec<(f64, f64)> = Vec::new();
         for st in &cfg.stops {
             if st.waypoint >= cfg.waypoints_deg.len() {
-                return Err(Error::config("truth.stops.waypoint", format!("{} is not a waypoint index (< {})", st.waypoint, cfg.waypoints_deg.len())));
+                return Err(Error::config(
+                    "truth.stops.waypoint",
+                    format!(
+                        "{} is not a waypoint index (< {})",
+                        st.waypoint,
+                        cfg.waypoints_deg.len()
+                    ),
+                ));
             }
             if !(st.duration_s >= 0.0) {
-                return Err(Error::config("truth.stops.duration_s", format!("must be >= 0, got {}", st.duration_s)));
+                return Err(Error::config(
+                    "truth.stops.duration_s",
+                    format!("must be >= 0, got {}", st.duration_s),
+                ));
             }
             halts.push((stop_s[st.waypoint + 1], st.duration_s));
         }
@@ -286,7 +327,14 @@ impl Route {
                     ramp = v * PI / (2.0 * cfg.accel_mps2);
                 }
                 let cruise = (len - v * ramp) / v;
-                drives.push(Drive { t0_s: *t, s0_m: *s_prev, len_m: len, v_mps: v, ramp_s: ramp, cruise_s: cruise.max(0.0) });
+                drives.push(Drive {
+                    t0_s: *t,
+                    s0_m: *s_prev,
+                    len_m: len,
+                    v_mps: v,
+                    ramp_s: ramp,
+                    cruise_s: cruise.max(0.0),
+                });
                 *t += 2.0 * ramp + cruise.max(0.0);
             }
             *s_prev = s_to;
@@ -296,12 +344,24 @@ impl Route {
             t += dwell;
         }
         push_drive(total_len_m, &mut t, &mut s_prev);
-        Ok(Route { cfg: cfg.clone(), lat0, lon0, rm0, rn0_cos, pieces, drives, total_len_m })
+        Ok(Route {
+            cfg: cfg.clone(),
+            lat0,
+            lon0,
+            rm0,
+            rn0_cos,
+            pieces,
+            drives,
+            total_len_m,
+        })
     }
 
     /// Time at which the vehicle reaches the end of the route (s).
     pub fn duration_s(&self) -> f64 {
-        self.drives.last().map(|d| d.t0_s + 2.0 * d.ramp_s + d.cruise_s).unwrap_or(0.0)
+        self.drives
+            .last()
+            .map(|d| d.t0_s + 2.0 * d.ramp_s + d.cruise_s)
+            .unwrap_or(0.0)
     }
 
     /// Total path length (m).
@@ -327,7 +387,10 @@ impl Route {
             return if tau < d.ramp_s {
                 (d.s0_m + ramp_up(tau), speed_up(tau))
             } else if tau < d.ramp_s + d.cruise_s {
-                (d.s0_m + 0.5 * d.v_mps * d.ramp_s + d.v_mps * (tau - d.ramp_s), d.v_mps)
+                (
+                    d.s0_m + 0.5 * d.v_mps * d.ramp_s + d.v_mps * (tau - d.ramp_s),
+                    d.v_mps,
+                )
             } else {
                 let back = total - tau;
                 (d.s0_m + d.len_m - ramp_up(back), speed_up(back))
@@ -338,15 +401,27 @@ impl Route {
 
     /// Planar position, unit tangent and curvature (1/m, CCW positive) at `s`.
     fn path(&self, s_m: f64) -> ([f64; 2], [f64; 2], f64) {
-        let idx = self.pieces.partition_point(|p| p.0 <= s_m).saturating_sub(1);
+        let idx = self
+            .pieces
+            .partition_point(|p| p.0 <= s_m)
+            .saturating_sub(1);
         let (s0, len, piece) = self.pieces[idx];
         let u = (s_m - s0).clamp(0.0, len.max(0.0));
         match piece {
             Piece::Line { p0, dir } => ([p0[0] + dir[0] * u, p0[1] + dir[1] * u], dir, 0.0),
-            Piece::Arc { center, r_m, theta0, sign } => {
+            Piece::Arc {
+                center,
+                r_m,
+                theta0,
+                sign,
+            } => {
                 let th = theta0 + sign * u / r_m;
                 let (s, c) = th.sin_cos();
-                ([center[0] + r_m * c, center[1] + r_m * s], [-sign * s, sign * c], sign / r_m)
+                (
+                    [center[0] + r_m * c, center[1] + r_m * s],
+                    [-sign * s, sign * c],
+                    sign / r_m,
+                )
             }
         }
     }
@@ -367,7 +442,11 @@ impl Route {
     fn state(&self, t_s: f64) -> TruthSample {
         let (s, sdot) = self.along_track(t_s);
         let (p, tan, _kappa) = self.path(s);
-        let gate = if self.cfg.swings_scale_with_speed { sdot / self.cfg.cruise_speed_mps } else { 1.0 };
+        let gate = if self.cfg.swings_scale_with_speed {
+            sdot / self.cfg.cruise_speed_mps
+        } else {
+            1.0
+        };
         let (heave, dheave) = self.swing(SwingAxis::Heave, t_s);
         let k = 2.0 * PI / self.cfg.grade_wavelength_m;
         let grade_h = self.cfg.grade_amplitude_m * (k * s).sin();
@@ -438,38 +517,62 @@ struct CsvRow {
 
 impl CsvTable {
     pub fn from_reader<R: std::io::Read>(reader: R, source_name: &str) -> Result<Self> {
-        let mut rdr = csv::ReaderBuilder::new().trim(csv::Trim::All).comment(Some(b'#')).from_reader(reader);
+        let mut rdr = csv::ReaderBuilder::new()
+            .trim(csv::Trim::All)
+            .comment(Some(b'#'))
+            .from_reader(reader);
         let mut rows: Vec<TruthSample> = Vec::new();
         for (i, rec) in rdr.deserialize::<CsvRow>().enumerate() {
-            let r = rec.map_err(|e| Error::Parse { source_name: source_name.into(), reason: format!("row {}: {e}", i + 1) })?;
+            let r = rec.map_err(|e| Error::Parse {
+                source_name: source_name.into(),
+                reason: format!("row {}: {e}", i + 1),
+            })?;
             let s = TruthSample {
                 t_s: r.time_s,
                 lat_rad: r.latitude_deg * DEG,
                 lon_rad: r.longitude_deg * DEG,
                 h_m: r.height_m,
                 v_eb_n: [r.v_east_mps, r.v_north_mps, r.v_up_mps],
-                euler: Euler { roll_rad: r.roll_deg * DEG, pitch_rad: r.pitch_deg * DEG, heading_rad: r.heading_deg * DEG },
+                euler: Euler {
+                    roll_rad: r.roll_deg * DEG,
+                    pitch_rad: r.pitch_deg * DEG,
+                    heading_rad: r.heading_deg * DEG,
+                },
                 euler_rate_rad_s: None,
             };
-            s.validate().map_err(|e| Error::Parse { source_name: source_name.into(), reason: format!("row {}: {e}", i + 1) })?;
+            s.validate().map_err(|e| Error::Parse {
+                source_name: source_name.into(),
+                reason: format!("row {}: {e}", i + 1),
+            })?;
             if let Some(prev) = rows.last() {
                 if !(s.t_s > prev.t_s) {
                     return Err(Error::Parse {
                         source_name: source_name.into(),
-                        reason: format!("row {}: time_s = {} is not after {}", i + 1, s.t_s, prev.t_s),
+                        reason: format!(
+                            "row {}: time_s = {} is not after {}",
+                            i + 1,
+                            s.t_s,
+                            prev.t_s
+                        ),
                     });
                 }
             }
             rows.push(s);
         }
         if rows.len() < 2 {
-            return Err(Error::Parse { source_name: source_name.into(), reason: "needs at least two rows".into() });
+            return Err(Error::Parse {
+                source_name: source_name.into(),
+                reason: "needs at least two rows".into(),
+            });
         }
         Ok(CsvTable { rows })
     }
 
     pub fn from_path(path: &str) -> Result<Self> {
-        let f = std::fs::File::open(path).map_err(|e| Error::Parse { source_name: path.into(), reason: e.to_string() })?;
+        let f = std::fs::File::open(path).map_err(|e| Error::Parse {
+            source_name: path.into(),
+            reason: e.to_string(),
+        })?;
         Self::from_reader(f, path)
     }
 
@@ -517,15 +620,27 @@ pub enum TruthSource {
 impl TruthSource {
     pub fn new(cfg: &TruthSourceConfig) -> Result<Self> {
         Ok(match cfg {
-            TruthSourceConfig::Stationary { latitude_deg, longitude_deg, height_m, roll_deg, pitch_deg, heading_deg } => {
+            TruthSourceConfig::Stationary {
+                latitude_deg,
+                longitude_deg,
+                height_m,
+                roll_deg,
+                pitch_deg,
+                heading_deg,
+            } => {
                 let s = TruthSample::stationary(
                     0.0,
                     latitude_deg * DEG,
                     longitude_deg * DEG,
                     *height_m,
-                    Euler { roll_rad: roll_deg * DEG, pitch_rad: pitch_deg * DEG, heading_rad: heading_deg * DEG },
+                    Euler {
+                        roll_rad: roll_deg * DEG,
+                        pitch_rad: pitch_deg * DEG,
+                        heading_rad: heading_deg * DEG,
+                    },
                 );
-                s.validate().map_err(|e| Error::config("truth", e.to_string()))?;
+                s.validate()
+                    .map_err(|e| Error::config("truth", e.to_string()))?;
                 TruthSource::Stationary(s)
             }
             TruthSourceConfig::Csv { path } => TruthSource::Csv(CsvTable::from_path(path)?),
@@ -555,10 +670,18 @@ mod tests {
             accel_mps2: 1.0,
             lateral_accel_mps2: 2.0,
             initial_stop_s: 60.0,
-            stops: vec![Stop { waypoint: 0, duration_s: 120.0 }],
+            stops: vec![Stop {
+                waypoint: 0,
+                duration_s: 120.0,
+            }],
             grade_amplitude_m: 5.0,
             grade_wavelength_m: 3000.0,
-            swings: vec![Swing { axis: SwingAxis::Roll, amplitude: 1.0, period_s: 5.0, phase_deg: 0.0 }],
+            swings: vec![Swing {
+                axis: SwingAxis::Roll,
+                amplitude: 1.0,
+                period_s: 5.0,
+                phase_deg: 0.0,
+            }],
             swings_scale_with_speed: true,
         }
     }
@@ -578,8 +701,13 @@ mod tests {
             let (rm, rn) = radii(sl);
             let vn = (b.lat_rad - a.lat_rad) / 0.02 * (rm + c.h_m);
             let ve = (b.lon_rad - a.lon_rad) / 0.02 * (rn + c.h_m) * cl;
-            assert!((vn - c.v_eb_n[1]).abs() < 1e-3 && (ve - c.v_eb_n[0]).abs() < 1e-3, "t={t}");
-            let acc = ((b.v_eb_n[0] - a.v_eb_n[0]).powi(2) + (b.v_eb_n[1] - a.v_eb_n[1]).powi(2)).sqrt() / 0.02;
+            assert!(
+                (vn - c.v_eb_n[1]).abs() < 1e-3 && (ve - c.v_eb_n[0]).abs() < 1e-3,
+                "t={t}"
+            );
+            let acc = ((b.v_eb_n[0] - a.v_eb_n[0]).powi(2) + (b.v_eb_n[1] - a.v_eb_n[1]).powi(2))
+                .sqrt()
+                / 0.02;
             max_acc = max_acc.max(acc);
             t += 7.3;
         }
@@ -587,7 +715,10 @@ mod tests {
         assert!(max_acc < 2.3, "max acceleration {max_acc}");
         // Ends at the last waypoint, at rest.
         let end = r.sample(dur + 10.0);
-        assert!((end.lat_rad.to_degrees() - 30.05).abs() < 1e-6 && (end.lon_rad.to_degrees() - 114.02).abs() < 1e-6);
+        assert!(
+            (end.lat_rad.to_degrees() - 30.05).abs() < 1e-6
+                && (end.lon_rad.to_degrees() - 114.02).abs() < 1e-6
+        );
         assert!(end.v_eb_n.iter().all(|v| v.abs() < 1e-9));
     }
 
@@ -595,7 +726,9 @@ mod tests {
     fn csv_rejects_unsorted_time() {
         let csv = "time_s,latitude_deg,longitude_deg,height_m,v_east_mps,v_north_mps,v_up_mps,roll_deg,pitch_deg,heading_deg\n\
                    0,30,114,0,0,0,0,0,0,0\n0,30,114,0,0,0,0,0,0,0\n";
-        let e = CsvTable::from_reader(csv.as_bytes(), "t.csv").unwrap_err().to_string();
+        let e = CsvTable::from_reader(csv.as_bytes(), "t.csv")
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("row 2") && e.contains("time_s"), "{e}");
     }
 }

@@ -11,7 +11,17 @@ pub const WUHAN_LAT_DEG: f64 = 30.3947;
 pub const WUHAN_LON_DEG: f64 = 114.3494;
 
 pub fn wuhan_at_rest() -> TruthSample {
-    TruthSample::stationary(0.0, WUHAN_LAT_DEG * DEG, WUHAN_LON_DEG * DEG, 0.0, Euler { roll_rad: 0.0, pitch_rad: 0.0, heading_rad: 0.0 })
+    TruthSample::stationary(
+        0.0,
+        WUHAN_LAT_DEG * DEG,
+        WUHAN_LON_DEG * DEG,
+        0.0,
+        Euler {
+            roll_rad: 0.0,
+            pitch_rad: 0.0,
+            heading_rad: 0.0,
+        },
+    )
 }
 
 /// A stationary simulator at Wuhan with a locked turntable, no damping and no errors.
@@ -24,12 +34,21 @@ pub fn quiet_config(rate_hz: f64) -> SimConfig {
 }
 
 /// Runs a stationary simulator, calling `probe(sim)` every `every_s` seconds.
-pub fn run_stationary(cfg: &SimConfig, hours: f64, every_s: f64, mut probe: impl FnMut(&Simulator)) -> Simulator {
+pub fn run_stationary(
+    cfg: &SimConfig,
+    hours: f64,
+    every_s: f64,
+    mut probe: impl FnMut(&Simulator),
+) -> Simulator {
     let s0 = wuhan_at_rest();
     let mut sim = Simulator::new(cfg, &s0).unwrap();
     let n = (hours * HOUR_S / every_s).round() as u64;
     // One long segment: the truth is constant, so any sample spacing is exact.
-    sim.set_target(&TruthSample { t_s: hours * HOUR_S + 1.0, ..s0 }).unwrap();
+    sim.set_target(&TruthSample {
+        t_s: hours * HOUR_S + 1.0,
+        ..s0
+    })
+    .unwrap();
     probe(&sim);
     for i in 1..=n {
         sim.run_until(i as f64 * every_s).unwrap();
@@ -42,26 +61,62 @@ pub fn run_stationary(cfg: &SimConfig, hours: f64, every_s: f64, mut probe: impl
 pub fn moving_route() -> TruthSourceConfig {
     TruthSourceConfig::Route(RouteConfig {
         start_deg: [WUHAN_LAT_DEG, WUHAN_LON_DEG],
-        waypoints_deg: vec![[30.45, 114.3494], [30.45, 114.42], [30.50, 114.40], [30.52, 114.30], [30.40, 114.30]],
+        waypoints_deg: vec![
+            [30.45, 114.3494],
+            [30.45, 114.42],
+            [30.50, 114.40],
+            [30.52, 114.30],
+            [30.40, 114.30],
+        ],
         height_m: 30.0,
         cruise_speed_mps: 15.0,
         accel_mps2: 1.0,
         lateral_accel_mps2: 2.0,
         initial_stop_s: 300.0,
-        stops: vec![Stop { waypoint: 1, duration_s: 600.0 }, Stop { waypoint: 3, duration_s: 300.0 }],
+        stops: vec![
+            Stop {
+                waypoint: 1,
+                duration_s: 600.0,
+            },
+            Stop {
+                waypoint: 3,
+                duration_s: 300.0,
+            },
+        ],
         grade_amplitude_m: 5.0,
         grade_wavelength_m: 4000.0,
         swings: vec![
-            Swing { axis: SwingAxis::Roll, amplitude: 1.5, period_s: 4.0, phase_deg: 0.0 },
-            Swing { axis: SwingAxis::Pitch, amplitude: 0.8, period_s: 7.0, phase_deg: 30.0 },
-            Swing { axis: SwingAxis::Heave, amplitude: 0.05, period_s: 2.5, phase_deg: 0.0 },
+            Swing {
+                axis: SwingAxis::Roll,
+                amplitude: 1.5,
+                period_s: 4.0,
+                phase_deg: 0.0,
+            },
+            Swing {
+                axis: SwingAxis::Pitch,
+                amplitude: 0.8,
+                period_s: 7.0,
+                phase_deg: 30.0,
+            },
+            Swing {
+                axis: SwingAxis::Heave,
+                amplitude: 0.05,
+                period_s: 2.5,
+                phase_deg: 0.0,
+            },
         ],
         swings_scale_with_speed: true,
     })
 }
 
 /// Drives `sim` along `source` at a communication step, calling `probe` at each step.
-pub fn drive(sim: &mut Simulator, source: &TruthSource, hours: f64, comm_s: f64, mut probe: impl FnMut(&Simulator)) {
+pub fn drive(
+    sim: &mut Simulator,
+    source: &TruthSource,
+    hours: f64,
+    comm_s: f64,
+    mut probe: impl FnMut(&Simulator),
+) {
     let n = (hours * HOUR_S / comm_s).round() as u64;
     for i in 1..=n {
         sim.advance_to(&source.sample(i as f64 * comm_s)).unwrap();

@@ -11,11 +11,16 @@ use std::process::{Command, ExitCode};
 use std::time::Instant;
 
 fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("xtask lives in the workspace").to_path_buf()
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("xtask lives in the workspace")
+        .to_path_buf()
 }
 
 fn target_dir() -> PathBuf {
-    std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| root().join("target"))
+    std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root().join("target"))
 }
 
 fn fmu() -> Result<PathBuf, String> {
@@ -45,7 +50,8 @@ fn fmu() -> Result<PathBuf, String> {
     let so_used = if strip_ok { &stripped } else { &so };
     let so_bytes = std::fs::read(so_used).map_err(|e| format!("{}: {e}", so_used.display()))?;
     let md = drins_fmu::xml::model_description();
-    std::fs::write(root().join("modelDescription/modelDescription.xml"), &md).map_err(|e| e.to_string())?;
+    std::fs::write(root().join("modelDescription/modelDescription.xml"), &md)
+        .map_err(|e| e.to_string())?;
 
     let out_dir = target_dir().join("fmu");
     std::fs::create_dir_all(&out_dir).map_err(|e| e.to_string())?;
@@ -54,7 +60,8 @@ fn fmu() -> Result<PathBuf, String> {
     {
         let f = std::fs::File::create(&tmp).map_err(|e| e.to_string())?;
         let mut z = zip::ZipWriter::new(f);
-        let opts = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
+        let opts = zip::write::SimpleFileOptions::default()
+            .compression_method(zip::CompressionMethod::Deflated);
         let so_opts = opts.unix_permissions(0o755);
         let doc = drins_fmu::xml::documentation_html();
         let entries: [(&str, &[u8], _); 3] = [
@@ -70,7 +77,12 @@ fn fmu() -> Result<PathBuf, String> {
     }
     // Atomic replace: a concurrent reader never sees a half-written archive.
     std::fs::rename(&tmp, &out).map_err(|e| e.to_string())?;
-    eprintln!("wrote {} (GUID {}) in {:.1} s", out.display(), drins_fmu::xml::guid(), t0.elapsed().as_secs_f64());
+    eprintln!(
+        "wrote {} (GUID {}) in {:.1} s",
+        out.display(),
+        drins_fmu::xml::guid(),
+        t0.elapsed().as_secs_f64()
+    );
     Ok(out)
 }
 

@@ -6,7 +6,10 @@ use std::process::Command;
 
 /// Workspace root.
 pub fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..").canonicalize().expect("workspace root")
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .canonicalize()
+        .expect("workspace root")
 }
 
 /// Builds `target/fmu/DualAxisINS.fmu` with `cargo xtask fmu` (incremental)
@@ -15,7 +18,11 @@ pub fn packaged_fmu() -> PathBuf {
     let fmu = root().join("target/fmu/DualAxisINS.fmu");
     if std::env::var("DRINS_SKIP_XTASK").as_deref() != Ok("1") {
         let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-        let st = Command::new(cargo).current_dir(root()).args(["xtask", "fmu"]).status().expect("run cargo xtask fmu");
+        let st = Command::new(cargo)
+            .current_dir(root())
+            .args(["xtask", "fmu"])
+            .status()
+            .expect("run cargo xtask fmu");
         assert!(st.success(), "cargo xtask fmu failed");
     }
     assert!(fmu.exists(), "{} missing", fmu.display());

@@ -15,12 +15,27 @@ static BUILD: Mutex<()> = Mutex::new(());
 #[test]
 fn fmi_crate_loads_and_runs_the_packaged_fmu() {
     let _g = BUILD.lock().unwrap_or_else(|e| e.into_inner());
-    let import: Fmi2Import = fmi::import::from_path(packaged_fmu()).expect("import DualAxisINS.fmu");
+    let import: Fmi2Import =
+        fmi::import::from_path(packaged_fmu()).expect("import DualAxisINS.fmu");
     let md = import.model_description();
-    let vr = |n: &str| md.model_variable_by_name(n).unwrap_or_else(|_| panic!("{n}")).value_reference;
-    let (lat, radial, track, count, arw) = (vr("ins.latitude"), vr("error.radial"), vr("truth.tracking_error"), vr("reset.count"), vr("gyro.arw"));
-    let mut inst = import.instantiate_cs("rust", false, true).expect("instantiate");
-    inst.setup_experiment(None, 0.0, Some(100.0)).ok().expect("setup");
+    let vr = |n: &str| {
+        md.model_variable_by_name(n)
+            .unwrap_or_else(|_| panic!("{n}"))
+            .value_reference
+    };
+    let (lat, radial, track, count, arw) = (
+        vr("ins.latitude"),
+        vr("error.radial"),
+        vr("truth.tracking_error"),
+        vr("reset.count"),
+        vr("gyro.arw"),
+    );
+    let mut inst = import
+        .instantiate_cs("rust", false, true)
+        .expect("instantiate");
+    inst.setup_experiment(None, 0.0, Some(100.0))
+        .ok()
+        .expect("setup");
     inst.enter_initialization_mode().ok().expect("enter init");
     inst.set_real(&[arw], &[0.0]).ok().expect("set arw");
     inst.exit_initialization_mode().ok().expect("exit init");
@@ -30,7 +45,9 @@ fn fmi_crate_loads_and_runs_the_packaged_fmu() {
         t += 0.5;
     }
     let mut y = [0.0; 3];
-    inst.get_real(&[lat, radial, track], &mut y).ok().expect("get");
+    inst.get_real(&[lat, radial, track], &mut y)
+        .ok()
+        .expect("get");
     assert!((y[0] - 30.3947).abs() < 1e-3, "ins.latitude {}", y[0]);
     assert!(y[1] < 10.0 && y[2] < 1e-6, "{y:?}");
     let mut n = [7];
@@ -41,12 +58,16 @@ fn fmi_crate_loads_and_runs_the_packaged_fmu() {
     let bytes = inst.serialize_fmu_state(&st).expect("serialize");
     inst.do_step(t, 1.0, true).ok().expect("step");
     let mut a = [0.0; 3];
-    inst.get_real(&[lat, radial, track], &mut a).ok().expect("get");
+    inst.get_real(&[lat, radial, track], &mut a)
+        .ok()
+        .expect("get");
     let st2 = inst.deserialize_fmu_state(&bytes).expect("deserialize");
     inst.set_fmu_state(&st2).ok().expect("set state");
     inst.do_step(t, 1.0, true).ok().expect("step");
     let mut b = [0.0; 3];
-    inst.get_real(&[lat, radial, track], &mut b).ok().expect("get");
+    inst.get_real(&[lat, radial, track], &mut b)
+        .ok()
+        .expect("get");
     assert_eq!(a.map(f64::to_bits), b.map(f64::to_bits));
     // error paths come back as Err, the process stays alive
     assert!(inst.do_step(t, -1.0, true).is_err());
@@ -59,19 +80,56 @@ fn c_master_runs_a_few_steps() {
     let fmu = packaged_fmu();
     let work = std::env::temp_dir().join(format!("drins-c-master-{}", std::process::id()));
     std::fs::create_dir_all(&work).unwrap();
-    let st = Command::new("unzip").args(["-q", "-o"]).arg(&fmu).arg("-d").arg(&work).status().expect("unzip");
+    let st = Command::new("unzip")
+        .args(["-q", "-o"])
+        .arg(&fmu)
+        .arg("-d")
+        .arg(&work)
+        .status()
+        .expect("unzip");
     assert!(st.success());
     let exe = work.join("c_master");
     let src = root().join("tests/fmu/c_master.c");
-    let out = Command::new("gcc").args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-O1", "-D_GNU_SOURCE", "-o"]).arg(&exe).arg(&src).args(["-ldl", "-lm"]).output().expect("gcc");
-    assert!(out.status.success(), "gcc: {}", String::from_utf8_lossy(&out.stderr));
+    let out = Command::new("gcc")
+        .args([
+            "-std=c99",
+            "-Wall",
+            "-Wextra",
+            "-Werror",
+            "-O1",
+            "-D_GNU_SOURCE",
+            "-o",
+        ])
+        .arg(&exe)
+        .arg(&src)
+        .args(["-ldl", "-lm"])
+        .output()
+        .expect("gcc");
+    assert!(
+        out.status.success(),
+        "gcc: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let guid = drins_fmu_guid(&work.join("modelDescription.xml"));
     let uri = format!("file://{}/resources", work.display());
-    let out = Command::new(&exe).arg(work.join("binaries/linux64/DualAxisINS.so")).arg(&guid).arg(&uri).output().expect("run c_master");
+    let out = Command::new(&exe)
+        .arg(work.join("binaries/linux64/DualAxisINS.so"))
+        .arg(&guid)
+        .arg(&uri)
+        .output()
+        .expect("run c_master");
     let stdout = String::from_utf8_lossy(&out.stdout);
-    assert!(out.status.success(), "c_master exit {:?}\n{stdout}\n{}", out.status.code(), String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "c_master exit {:?}\n{stdout}\n{}",
+        out.status.code(),
+        String::from_utf8_lossy(&out.stderr)
+    );
     assert!(stdout.contains("c_master OK"), "{stdout}");
-    assert!(stdout.contains("fmi2Instantiate: GUID expected"), "{stdout}");
+    assert!(
+        stdout.contains("fmi2Instantiate: GUID expected"),
+        "{stdout}"
+    );
     std::fs::remove_dir_all(&work).ok();
 }
 
