@@ -66,8 +66,8 @@ pub fn sin_cos(a: f64) -> (f64, f64) {
     if !(a.abs() < 1.0e6) {
         return a.sin_cos();
     }
-    // SAFETY: |a·128| < 1.3e8 is finite and well inside the range of i64.
-    let k: i64 = unsafe { (a * ANCHOR_SCALE).to_int_unchecked() };
+    // |a·128| < 1.3e8: the saturating cast truncates exactly, as an unchecked one would.
+    let k = (a * ANCHOR_SCALE) as i64;
     let d = a - k as f64 * (1.0 / ANCHOR_SCALE);
     let (s0, c0) = ANCHORS.with(|m| {
         let cell = &m[(k as usize) & (MEMO_SIZE - 1)];

@@ -157,8 +157,8 @@ impl LatTerms {
         if !(lat_rad.abs() < 2.0) {
             return Self::exact(0, lat_rad);
         }
-        // SAFETY: |lat·2²²| < 8.4e6 is finite and well inside the range of i64.
-        let k: i64 = unsafe { (lat_rad * LAT_ANCHOR_SCALE).to_int_unchecked() };
+        // |lat·2²²| < 8.4e6: the saturating cast truncates exactly, as an unchecked one would.
+        let k = (lat_rad * LAT_ANCHOR_SCALE) as i64;
         let d = lat_rad - k as f64 * (1.0 / LAT_ANCHOR_SCALE);
         let a = LAT_ANCHORS.with(|m| {
             let cell = &m[(k as usize) & (LAT_MEMO - 1)];

@@ -30,6 +30,11 @@
 //! [`reset`] (conventional, TPR eqs 16–25); [`psi_model`] (eqs 1–3);
 //! [`sim::Simulator`] holds it all and is stepped one tick at a time.
 
+#![forbid(unsafe_code)]
+// `!(x > y)` is the project's NaN-rejecting comparison: it is true for NaN,
+// where `x <= y` would be false and let a NaN through a range check.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod attitude;
 pub mod config;
 pub mod earth;
@@ -37,6 +42,7 @@ pub mod error;
 pub mod errors;
 pub mod imu;
 pub mod mechanization;
+pub mod metrics;
 pub mod montecarlo;
 pub mod psi_model;
 pub mod reset;
