@@ -3,10 +3,11 @@
 //! §4.3 stationary TPR scenario at 20 Hz with fixes at 0.5 h and 1.5 h
 //! (Δ = 1 h, sin ΩΔ ≈ 0.26 ≥ 0.1).
 
+use drins::metrics::TprMetricsBuilder;
 use drins::montecarlo::{quantile, run_seeds, shard_seeds};
 use drins::reset::ResetMethod;
 use drins::runner::run;
-use drins::units::{ARCMIN, HOUR_S};
+use drins::units::ARCMIN;
 use drins::{Scenario, Simulator};
 
 const BASE_SEED: u64 = 11;
@@ -15,7 +16,7 @@ const COUNT: u64 = 6;
 fn scenario() -> Scenario {
     let mut s = Scenario::from_path(concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/examples/stationary_tpr/scenario.toml"
+        "/tests/fixtures/stationary_tpr_4_3.toml"
     ))
     .unwrap();
     s.run.duration_h = 2.0;
@@ -26,34 +27,19 @@ fn scenario() -> Scenario {
     s
 }
 
-/// Per-seed metrics: |φ_U| just after t₂, max radial after t₂, the TPR
-/// estimate, final φ_U (as bits, so the comparison is exact).
+/// Per-seed metrics of [`drins::metrics`]: |φ_U| just after t₂, max radial
+/// after t₂, the TPR estimate, final φ_U (as bits, so the comparison is exact).
 fn metrics(base: &Scenario, seed: u64) -> [u64; 4] {
     let mut s = base.clone();
     s.sim.seed = seed;
-    let t2 = s.sim.reset.fix_times_h[1] * HOUR_S;
-    let (mut after, mut max_r) = (None, 0.0f64);
-    let (sim, summary) = run(
-        &s,
-        |sim: &Simulator| {
-            let e = sim.errors();
-            if sim.time_s() >= t2 {
-                after.get_or_insert(e.phi_n.z.abs() / ARCMIN);
-                max_r = max_r.max(e.radial_m);
-            }
-        },
-        |_| {},
-    )
-    .unwrap();
-    assert_eq!(sim.reset_state().count, 2);
-    let est = sim
-        .reset_state()
-        .azimuth_estimate_rad
-        .expect("TPR estimate")
-        / ARCMIN;
+    let mut m = TprMetricsBuilder::for_fix_times(&s.sim.reset.fix_times_h, &[]).unwrap();
+    let (sim, summary) = run(&s, |sim: &Simulator| m.observe(sim), |_| {}).unwrap();
+    let m = m.finish(&sim);
+    assert_eq!(m.resets, 2);
+    let est = m.estimate_rad.expect("TPR estimate") / ARCMIN;
     [
-        after.unwrap().to_bits(),
-        max_r.to_bits(),
+        (m.phi_up_after_t2_rad.abs() / ARCMIN).to_bits(),
+        m.max_radial_to_end_m.to_bits(),
         est.to_bits(),
         summary.final_phi_up_arcmin.to_bits(),
     ]

@@ -1,15 +1,16 @@
 //! Position-fix resets on the §4.3 scenario (Figs 7–9): conventional vs TPR.
 
 mod common;
+use drins::metrics::{TprMetricsBuilder, PAPER_WINDOW_H};
 use drins::reset::ResetMethod;
 use drins::runner::run;
-use drins::units::{ARCMIN, HOUR_S};
+use drins::units::ARCMIN;
 use drins::{Scenario, Simulator};
 
 fn scenario(method: ResetMethod, noise: bool) -> Scenario {
     let mut s = Scenario::from_path(concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/examples/stationary_tpr/scenario.toml"
+        "/tests/fixtures/stationary_tpr_4_3.toml"
     ))
     .unwrap();
     s.sim.reset.method = method;
@@ -32,33 +33,18 @@ struct Outcome {
     resets: u32,
 }
 
+/// The figures of [`drins::metrics`] over the paper's 51-h window.
 fn outcome(s: &Scenario) -> Outcome {
-    let t2 = s.sim.reset.fix_times_h[1] * HOUR_S;
-    let (mut before, mut after, mut max_r) = (0.0, None, 0.0f64);
-    let (sim, _) = run(
-        s,
-        |sim: &Simulator| {
-            let t = sim.time_s();
-            let e = sim.errors();
-            if (t - (t2 - 60.0)).abs() < 1.0 {
-                before = e.phi_n.z;
-            }
-            if t >= t2 && after.is_none() {
-                after = Some(e.phi_n.z);
-            }
-            if t >= t2 && t <= t2 + 51.0 * HOUR_S {
-                max_r = max_r.max(e.radial_m);
-            }
-        },
-        |_| {},
-    )
-    .unwrap();
+    let mut m = TprMetricsBuilder::for_fix_times(&s.sim.reset.fix_times_h, &[PAPER_WINDOW_H])
+        .expect("two fixes");
+    let (sim, _) = run(s, |sim: &Simulator| m.observe(sim), |_| {}).unwrap();
+    let m = m.finish(&sim);
     Outcome {
-        phi_up_before_t2: before,
-        phi_up_after_t2: after.unwrap(),
-        max_radial_after_t2: max_r,
-        estimate: sim.reset_state().azimuth_estimate_rad,
-        resets: sim.reset_state().count,
+        phi_up_before_t2: m.phi_up_before_t2_rad,
+        phi_up_after_t2: m.phi_up_after_t2_rad,
+        max_radial_after_t2: m.max_radial_m[0],
+        estimate: m.estimate_rad,
+        resets: m.resets,
     }
 }
 
@@ -214,7 +200,59 @@ fn lag_aware_tpr_beats_plain_tpr_noise_free() {
     }
 }
 
+/// The residual azimuth spread just after t₂ over `seeds` (5 Hz, runs cut at
+/// t₂ + 6 min), and the σ_U the Kalman reset reports.
+fn residual_spreads(seeds: &[u64]) -> (f64, f64, f64) {
+    let base = |m: ResetMethod, seed: u64| {
+        let mut s = scenario(m, true);
+        s.sim.seed = seed;
+        s.sim.imu_rate_hz = 5.0;
+        s.run.duration_h = s.sim.reset.fix_times_h[1] + 0.1;
+        s
+    };
+    let residuals = |m: ResetMethod| -> Vec<f64> {
+        drins::montecarlo::run_seeds(seeds, 0, |seed| outcome(&base(m, seed)).phi_up_after_t2)
+    };
+    let sd = |r: &[f64]| {
+        let mean = r.iter().sum::<f64>() / r.len() as f64;
+        (r.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (r.len() - 1) as f64).sqrt()
+    };
+    let sigma = run(&base(ResetMethod::Kalman, 1), |_| {}, |_| {})
+        .unwrap()
+        .0
+        .reset_state()
+        .azimuth_sigma_rad
+        .expect("Kalman σ");
+    (
+        sd(&residuals(ResetMethod::Kalman)),
+        sd(&residuals(ResetMethod::Tpr)),
+        sigma,
+    )
+}
+
 #[test]
+fn kalman_reset_sigma_matches_a_short_monte_carlo() {
+    // 48 seeds: the sample standard deviation has a relative standard error of
+    // 1/√(2·47) = 10 %, so a 35 % band is 3.4 standard errors.
+    let seeds: Vec<u64> = (1..=48).collect();
+    let (kal, tpr, sigma) = residual_spreads(&seeds);
+    eprintln!(
+        "48 seeds: residual phi_U spread Kalman {:.4}', TPR {:.4}'; Kalman σ_U {:.4}'",
+        kal / ARCMIN,
+        tpr / ARCMIN,
+        sigma / ARCMIN
+    );
+    assert!(
+        (sigma - kal).abs() < 0.35 * kal,
+        "reported σ {sigma} vs Monte Carlo spread {kal}"
+    );
+    // The same seeds drive both methods, so the comparison is paired; the
+    // filter's residual is not markedly worse than TPR's.
+    assert!(kal < 1.1 * tpr, "Kalman residual spread {kal} vs TPR {tpr}");
+}
+
+#[test]
+#[ignore = "400 runs of 72 h at 5 Hz (minutes on 2 cores): cargo test --release -p drins --test tpr -- --ignored"]
 fn kalman_reset_with_gyro_noise_matches_its_covariance_and_is_not_worse_than_tpr() {
     // 200 seeds at 5 Hz (the campaign of examples/reset_comparison): at rest the ideal increments are exact at any rate
     // (the 10°/s flips are integrated exactly by the inverse strapdown) and the

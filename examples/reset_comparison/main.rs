@@ -22,6 +22,7 @@
 //! rows, and a markdown section; `results.md` next to this file collects the
 //! sections present in DIR. `plot.py` makes the figures.
 
+use drins::metrics::TprMetricsBuilder;
 use drins::montecarlo::{quantile, run_seeds};
 use drins::reset::ResetMethod;
 use drins::runner::run;
@@ -75,10 +76,10 @@ struct Metrics {
     estimate: f64,
     /// Kalman: reported 1σ azimuth after the reset at t₂ (arcmin), else NaN.
     sigma: f64,
-    /// Max radial error over (t₂, t₂ + W] for each window (m); the last entry
-    /// is (t₂, end of run].
+    /// Max radial error over t₂ ≤ t ≤ t₂ + W for each window (m); the last
+    /// entry is t ≥ t₂ (the rules of `drins::metrics`).
     max_radial: Vec<f64>,
-    /// RMS radial error over (t₂, end] (m).
+    /// RMS radial error over t ≥ t₂ (m).
     rms_radial: f64,
     resets: u32,
     /// (time_h, φ_U arcmin, radial m) at every output, if requested.
@@ -86,57 +87,34 @@ struct Metrics {
 }
 
 fn measure(s: &Scenario, keep_series: bool) -> Metrics {
-    let t2 = s.sim.reset.fix_times_h[1] * HOUR_S;
-    let end = s.run.duration_h * HOUR_S;
-    let mut wins: Vec<f64> = WINDOWS_H.iter().map(|w| t2 + w * HOUR_S).collect();
-    wins.push(end);
-    let mut m = Metrics {
-        phi_before: f64::NAN,
-        phi_after: f64::NAN,
-        estimate: f64::NAN,
-        sigma: f64::NAN,
-        max_radial: vec![0.0; wins.len()],
-        ..Default::default()
-    };
-    let (mut got_after, mut sum2, mut n2) = (false, 0.0, 0usize);
-    let (sim, summary) = run(
+    let mut acc = TprMetricsBuilder::for_fix_times(&s.sim.reset.fix_times_h, &WINDOWS_H)
+        .expect("the scenario needs two fixes");
+    let mut series = Vec::new();
+    let (sim, _) = run(
         s,
         |sim: &Simulator| {
-            let t = sim.time_s();
-            let e = sim.errors();
-            if t < t2 - 1e-6 {
-                m.phi_before = e.phi_n.z / ARCMIN;
-            } else if !got_after {
-                got_after = true;
-                m.phi_after = e.phi_n.z / ARCMIN;
-                m.sigma = sim
-                    .reset_state()
-                    .azimuth_sigma_rad
-                    .map_or(f64::NAN, |x| x / ARCMIN);
-            }
-            if t > t2 + 1e-6 {
-                for (k, w) in wins.iter().enumerate() {
-                    if t <= w + 1e-6 {
-                        m.max_radial[k] = m.max_radial[k].max(e.radial_m);
-                    }
-                }
-                sum2 += e.radial_m * e.radial_m;
-                n2 += 1;
-            }
+            acc.observe(sim);
             if keep_series {
-                m.series.push((t / HOUR_S, e.phi_n.z / ARCMIN, e.radial_m));
+                let e = sim.errors();
+                series.push((sim.time_s() / HOUR_S, e.phi_n.z / ARCMIN, e.radial_m));
             }
         },
         |_| {},
     )
     .unwrap_or_else(|e| panic!("run failed: {e}"));
-    m.rms_radial = (sum2 / n2.max(1) as f64).sqrt();
-    m.estimate = sim
-        .reset_state()
-        .azimuth_estimate_rad
-        .map_or(f64::NAN, |x| x / ARCMIN);
-    m.resets = summary.resets;
-    m
+    let m = acc.finish(&sim);
+    let mut max_radial = m.max_radial_m;
+    max_radial.push(m.max_radial_to_end_m);
+    Metrics {
+        phi_before: m.phi_up_before_t2_rad / ARCMIN,
+        phi_after: m.phi_up_after_t2_rad / ARCMIN,
+        estimate: m.estimate_rad.map_or(f64::NAN, |x| x / ARCMIN),
+        sigma: m.sigma_rad.map_or(f64::NAN, |x| x / ARCMIN),
+        max_radial,
+        rms_radial: m.rms_radial_m,
+        resets: m.resets,
+        series,
+    }
 }
 
 /// Runs every (method, seed) pair in parallel, results in (seed, method) order.

@@ -16,6 +16,7 @@
 //! seed), `rate_check.csv`, and `results.md` (median and P90 tables).
 //! Progress goes to stderr, the tables to stdout. `plot.py` makes the figures.
 
+use drins::metrics::TprMetricsBuilder;
 use drins::montecarlo::{quantile, run_seeds};
 use drins::reset::ResetMethod;
 use drins::runner::run;
@@ -83,38 +84,20 @@ fn noise_free(mut s: Scenario) -> Scenario {
 /// Runs `s`, computing the metrics; `series` (if given) receives a row
 /// every SERIES_EVERY_S.
 fn run_metrics(s: &Scenario, mut series: Option<&mut Vec<[f64; 7]>>) -> Result<Metrics, String> {
-    let t2 = s.sim.reset.fix_times_h[1] * HOUR_S;
     let dt_out = s.run.output_interval_s;
     let every = (SERIES_EVERY_S / dt_out).round().max(1.0) as u64;
-    let mut m = Metrics {
-        phi_up_after_t2: f64::NAN,
-        phi_up_before_t2: f64::NAN,
-        max_radial: [0.0; 3],
-        estimate: f64::NAN,
-    };
+    let mut acc = TprMetricsBuilder::for_fix_times(&s.sim.reset.fix_times_h, &WINDOWS_H)
+        .ok_or("the scenario needs two fixes")?;
     let mut k = 0u64;
     let (sim, _) = run(
         s,
         |sim: &Simulator| {
-            let t = sim.time_s();
-            let e = sim.errors();
-            if (t - (t2 - dt_out)).abs() < 0.5 * dt_out {
-                m.phi_up_before_t2 = e.phi_n.z / ARCMIN;
-            }
-            if t >= t2 - 1e-6 {
-                if m.phi_up_after_t2.is_nan() {
-                    m.phi_up_after_t2 = e.phi_n.z.abs() / ARCMIN;
-                }
-                for (w, r) in WINDOWS_H.iter().zip(m.max_radial.iter_mut()) {
-                    if t <= t2 + w * HOUR_S + 1e-6 {
-                        *r = r.max(e.radial_m);
-                    }
-                }
-            }
+            acc.observe(sim);
             if let Some(rows) = series.as_deref_mut() {
                 if k % every == 0 {
+                    let e = sim.errors();
                     rows.push([
-                        t / HOUR_S,
+                        sim.time_s() / HOUR_S,
                         e.phi_n.z / ARCMIN,
                         e.north_m,
                         e.east_m,
@@ -129,11 +112,13 @@ fn run_metrics(s: &Scenario, mut series: Option<&mut Vec<[f64; 7]>>) -> Result<M
         |_| {},
     )
     .map_err(|e| e.to_string())?;
-    m.estimate = sim
-        .reset_state()
-        .azimuth_estimate_rad
-        .map_or(f64::NAN, |x| x / ARCMIN);
-    Ok(m)
+    let m = acc.finish(&sim);
+    Ok(Metrics {
+        phi_up_after_t2: m.phi_up_after_t2_rad.abs() / ARCMIN,
+        phi_up_before_t2: m.phi_up_before_t2_rad / ARCMIN,
+        max_radial: [m.max_radial_m[0], m.max_radial_m[1], m.max_radial_m[2]],
+        estimate: m.estimate_rad.map_or(f64::NAN, |x| x / ARCMIN),
+    })
 }
 
 /// Runs conventional and TPR with the same seed, in two threads, and writes
