@@ -7,8 +7,20 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 bash scripts/setup.sh
+echo "[test] cargo fmt --all -- --check"
+cargo fmt --all -- --check
 echo "[test] building the FMU (cargo xtask fmu)"
 cargo xtask fmu
+# `cargo xtask fmu` rewrites the committed modelDescription.xml from the variable
+# table; a difference means the committed file is stale (the header and the FMU
+# README table are compared by their own tests).
+echo "[test] generated files are committed (git diff --exit-code)"
+git diff --exit-code --stat -- modelDescription/ || {
+  echo "[test] modelDescription/ differs from what the variable table generates: commit the regenerated file" >&2
+  exit 1
+}
+echo "[test] cargo clippy --workspace --all-targets -- -D warnings"
+cargo clippy --workspace --all-targets -- -D warnings
 echo "[test] cargo test --release --workspace"
 cargo test --release --workspace
 # One process per file: fmpy 0.3.32 keeps a process-wide logger trampoline, and a

@@ -27,7 +27,7 @@ use std::io::{Read, Write};
 use std::time::Instant;
 
 fn route() -> TruthSourceConfig {
-    let base = vec![
+    let base = [
         [30.45, 114.3494],
         [30.45, 114.42],
         [30.50, 114.40],

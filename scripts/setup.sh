@@ -41,6 +41,15 @@ apt_install() {
 apt_install libclang-dev valgrind g++ gcc make pkg-config zip unzip ca-certificates
 log "system packages ok"
 
+# --- Rust components: the style checks of test.sh --------------------------------------------
+for comp in rustfmt clippy; do
+  if ! cargo "${comp/rustfmt/fmt}" --version >/dev/null 2>&1; then
+    log "rustup component add $comp"
+    rustup component add "$comp" || { log "error: cargo ${comp/rustfmt/fmt} is missing and rustup could not add it"; exit 1; }
+  fi
+done
+log "rust components ok (rustfmt, clippy)"
+
 # --- Python interpreter ----------------------------------------------------------------------
 PYTHON="${PYTHON:-python3}"
 if ! command -v "$PYTHON" >/dev/null 2>&1; then

@@ -115,9 +115,11 @@ impl Default for SimConfig {
 impl SimConfig {
     /// An error-free IMU and encoders, everything else default.
     pub fn error_free() -> Self {
-        let mut c = SimConfig::default();
-        c.gyro = GyroConfig::error_free();
-        c.accel = AccelConfig::error_free();
+        let mut c = SimConfig {
+            gyro: GyroConfig::error_free(),
+            accel: AccelConfig::error_free(),
+            ..SimConfig::default()
+        };
         c.turntable.encoder_noise_arcsec = 0.0;
         c
     }

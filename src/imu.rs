@@ -374,8 +374,10 @@ mod tests {
 
     #[test]
     fn negative_sigma_is_rejected_by_name() {
-        let mut g = GyroConfig::default();
-        g.arw_deg_per_sqrt_h = -1.0;
+        let g = GyroConfig {
+            arw_deg_per_sqrt_h: -1.0,
+            ..GyroConfig::default()
+        };
         let e = ImuErrors::new(&g, &AccelConfig::default(), 0.005, 1)
             .unwrap_err()
             .to_string();

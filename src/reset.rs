@@ -10,10 +10,14 @@
 //!   with level errors damped (φ_E = φ_N = 0, eq 21) and gyro noise ignored
 //!   between the fixes (eq 15), eq (22) gives δL = ψ_x^{s'} and
 //!   φ_U = sec L · ψ_z^{s'}; eq (19)–(20) propagate ψ^{s'} from t₁ to t₂:
-//!     δL(t₂) = cos ΩΔ · δL(t₁) − sin ΩΔ · ψ_z^{s'}(t₁)
+//!
+//!   ```text
+//!   δL(t₂) = cos ΩΔ · δL(t₁) − sin ΩΔ · ψ_z^{s'}(t₁)
 //!   so ψ_z^{s'}(t₁) = (cos ΩΔ · δL(t₁) − δL(t₂)) / sin ΩΔ,
 //!      ψ_z^{s'}(t₂) = sin ΩΔ · δL(t₁) + cos ΩΔ · ψ_z^{s'}(t₁)      (eq 25),
 //!      φ̂_U(t₂) = sec L · ψ_z^{s'}(t₂)                              (eq 24).
+//!   ```
+//!
 //!   Signs (SYSTEM.md §1): δL = INS − fix; φ_U > 0 ⇔ INS heading too large.
 //!   The heading is corrected by Ĉ ← (I + [φ̂×]) Ĉ with φ̂ = [0, 0, φ̂_U]
 //!   (applied as the exact rotation q(φ̂) ⊗ q̂), then the position is reset.
@@ -97,7 +101,7 @@ impl ResetMethod {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ResetConfig {
-    /// `none` (default), `conventional` or `tpr`.
+    /// `none` (default), `conventional`, `tpr`, `tpr_lag`, `tpr_ls` or `kalman` ([`ResetMethod`]).
     #[serde(default)]
     pub method: ResetMethod,
     /// Times of scheduled fixes (h since the start). Empty = none.

@@ -284,8 +284,8 @@ impl Simulator {
         self.truth_att_state()
     }
 
-    /// One IMU tick: internal truth → gimbals → ideal IMU → sensor errors →
-    /// damping references → mechanization → scheduled fix.
+    /// One IMU tick: internal truth → gimbals → damping references (truth at
+    /// k−1) → ideal IMU → sensor errors → mechanization → scheduled fix.
     #[inline]
     fn step(&mut self) {
         let k = self.tick + 1;

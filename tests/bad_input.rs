@@ -44,8 +44,10 @@ fn latitude_out_of_range_is_rejected() {
 #[test]
 fn non_positive_imu_rate_is_rejected() {
     for rate in [0.0, -200.0, f64::NAN] {
-        let mut c = SimConfig::default();
-        c.imu_rate_hz = rate;
+        let c = SimConfig {
+            imu_rate_hz: rate,
+            ..SimConfig::default()
+        };
         let m = msg(Simulator::new(&c, &wuhan_at_rest()));
         assert!(m.contains("imu_rate_hz"), "{m}");
     }

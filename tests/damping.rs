@@ -25,8 +25,11 @@ struct Stats {
 }
 
 fn run(damping: bool) -> Stats {
-    let mut cfg = SimConfig::default(); // Table 1, dual_axis_16, seed 1
-    cfg.imu_rate_hz = 50.0; // root-PSD noise: statistics independent of the rate
+    // Table 1, dual_axis_16, seed 1; 50 Hz: root-PSD noise statistics are independent of the rate.
+    let mut cfg = SimConfig {
+        imu_rate_hz: 50.0,
+        ..SimConfig::default()
+    };
     cfg.damping.enabled = damping;
     for sf in [
         &mut cfg.gyro.scale_factor_sigma_ppm,

@@ -7,8 +7,10 @@ use drins::truth::source::TruthSource;
 use drins::{SimConfig, Simulator};
 
 fn noisy_config(seed: u64) -> SimConfig {
-    let mut c = SimConfig::default();
-    c.seed = seed;
+    let mut c = SimConfig {
+        seed,
+        ..SimConfig::default()
+    };
     c.gyro.gm_sigma_deg_per_h = 0.002; // exercise every random stream
     c.damping.log.noise_mps = 0.01;
     c.reset.method = drins::reset::ResetMethod::Tpr;

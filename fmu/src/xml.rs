@@ -234,19 +234,27 @@ fn fnv1a(bytes: &[u8], basis: u64) -> u64 {
 /// The GUID: a 128-bit hash of the model description written with a placeholder.
 pub fn guid() -> &'static str {
     static GUID: OnceLock<String> = OnceLock::new();
-    GUID.get_or_init(|| {
-        let body = model_description_with(GUID_PLACEHOLDER);
-        let a = fnv1a(body.as_bytes(), 0xcbf2_9ce4_8422_2325);
-        let b = fnv1a(body.as_bytes(), 0x6c62_272e_07bb_0142);
-        format!(
-            "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
-            a >> 32,
-            (a >> 16) & 0xffff,
-            a & 0xffff,
-            b >> 48,
-            b & 0xffff_ffff_ffff
-        )
-    })
+    GUID.get_or_init(|| guid_of(&model_description_with(GUID_PLACEHOLDER)))
+}
+
+/// The model description written with the GUID placeholder (what [`guid`] hashes).
+pub fn model_description_unhashed() -> String {
+    model_description_with(GUID_PLACEHOLDER)
+}
+
+/// The GUID of a model description body: two FNV-1a-64 hashes with different
+/// offset bases, printed as `{8-4-4-4-12}` hex digits.
+pub fn guid_of(body: &str) -> String {
+    let a = fnv1a(body.as_bytes(), 0xcbf2_9ce4_8422_2325);
+    let b = fnv1a(body.as_bytes(), 0x6c62_272e_07bb_0142);
+    format!(
+        "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
+        a >> 32,
+        (a >> 16) & 0xffff,
+        a & 0xffff,
+        b >> 48,
+        b & 0xffff_ffff_ffff
+    )
 }
 
 /// The complete modelDescription.xml.

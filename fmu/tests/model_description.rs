@@ -37,6 +37,24 @@ fn guid_is_in_the_xml_and_depends_on_the_table() {
     let guid = drins_fmu::xml::guid();
     assert!(xml.contains(&format!("guid=\"{guid}\"")));
     assert_eq!(guid.len(), 38);
+    // The GUID is the hash of the description itself (written with a
+    // placeholder), so any change of a row changes it: a renamed variable, a
+    // changed unit, range or start value.
+    let body = drins_fmu::xml::model_description_unhashed();
+    assert_eq!(drins_fmu::xml::guid_of(&body), guid);
+    let first = drins_fmu::vars::VARS[0].name;
+    for changed in [
+        body.replacen(
+            &format!("name=\"{first}\""),
+            &format!("name=\"{first}_\""),
+            1,
+        ),
+        body.replacen("unit=\"deg\"", "unit=\"rad\"", 1),
+        body.replacen("<ScalarVariable", "<ScalarVariable ", 1),
+    ] {
+        assert_ne!(changed, body, "the edit must change the description");
+        assert_ne!(drins_fmu::xml::guid_of(&changed), guid);
+    }
 }
 
 #[test]

@@ -34,40 +34,33 @@ fn fmi_crate_loads_and_runs_the_packaged_fmu() {
         .instantiate_cs("rust", false, true)
         .expect("instantiate");
     inst.setup_experiment(None, 0.0, Some(100.0))
-        .ok()
         .expect("setup");
-    inst.enter_initialization_mode().ok().expect("enter init");
-    inst.set_real(&[arw], &[0.0]).ok().expect("set arw");
-    inst.exit_initialization_mode().ok().expect("exit init");
+    inst.enter_initialization_mode().expect("enter init");
+    inst.set_real(&[arw], &[0.0]).expect("set arw");
+    inst.exit_initialization_mode().expect("exit init");
     let mut t = 0.0;
     for _ in 0..20 {
-        inst.do_step(t, 0.5, true).ok().expect("step");
+        inst.do_step(t, 0.5, true).expect("step");
         t += 0.5;
     }
     let mut y = [0.0; 3];
-    inst.get_real(&[lat, radial, track], &mut y)
-        .ok()
-        .expect("get");
+    inst.get_real(&[lat, radial, track], &mut y).expect("get");
     assert!((y[0] - 30.3947).abs() < 1e-3, "ins.latitude {}", y[0]);
     assert!(y[1] < 10.0 && y[2] < 1e-6, "{y:?}");
     let mut n = [7];
-    inst.get_integer(&[count], &mut n).ok().expect("get int");
+    inst.get_integer(&[count], &mut n).expect("get int");
     assert_eq!(n[0], 0);
     // state round trip through bytes
     let st = inst.get_fmu_state().expect("get state");
     let bytes = inst.serialize_fmu_state(&st).expect("serialize");
-    inst.do_step(t, 1.0, true).ok().expect("step");
+    inst.do_step(t, 1.0, true).expect("step");
     let mut a = [0.0; 3];
-    inst.get_real(&[lat, radial, track], &mut a)
-        .ok()
-        .expect("get");
+    inst.get_real(&[lat, radial, track], &mut a).expect("get");
     let st2 = inst.deserialize_fmu_state(&bytes).expect("deserialize");
     inst.set_fmu_state(&st2).ok().expect("set state");
-    inst.do_step(t, 1.0, true).ok().expect("step");
+    inst.do_step(t, 1.0, true).expect("step");
     let mut b = [0.0; 3];
-    inst.get_real(&[lat, radial, track], &mut b)
-        .ok()
-        .expect("get");
+    inst.get_real(&[lat, radial, track], &mut b).expect("get");
     assert_eq!(a.map(f64::to_bits), b.map(f64::to_bits));
     // error paths come back as Err, the process stays alive
     assert!(inst.do_step(t, -1.0, true).is_err());
