@@ -56,6 +56,19 @@ pub struct GyroConfig {
     /// Fixed bias per sensor axis added on top of the draw (deg/h).
     #[serde(default)]
     pub bias_deg_per_h: [f64; 3],
+    /// Fixed scale factor residual per sensor axis, the diagonal of S_g, added
+    /// on top of the draw (ppm). A calibrated unit's residuals go here.
+    #[serde(default)]
+    pub scale_factor_ppm: [f64; 3],
+    /// Fixed misalignment residuals β of eq (6), added on top of the draws
+    /// (arcsec). The s frame is defined by the gyro axes, so a gyro triad has
+    /// three angles, not six.
+    #[serde(default)]
+    pub misalignment_arcsec: GyroMisalignment,
+    /// Fixed g-dependent bias matrix K_g, rows = gyro axes x, y, z, columns =
+    /// specific force x, y, z, added on top of the draws (deg/h/g).
+    #[serde(default)]
+    pub g_sensitivity_deg_per_h_per_g: [[f64; 3]; 3],
     /// Gauss-Markov bias instability, 1σ (deg/h). Default 0 (off).
     #[serde(default)]
     pub gm_sigma_deg_per_h: f64,
@@ -83,12 +96,70 @@ pub struct AccelConfig {
     /// Fixed bias per sensor axis added on top of the draw (µg).
     #[serde(default)]
     pub bias_ug: [f64; 3],
+    /// Fixed scale factor residual per sensor axis, the diagonal of S_a, added
+    /// on top of the draw (ppm).
+    #[serde(default)]
+    pub scale_factor_ppm: [f64; 3],
+    /// Fixed misalignment residuals η of eq (7), added on top of the draws (arcsec).
+    #[serde(default)]
+    pub misalignment_arcsec: AccelMisalignment,
     /// Gauss-Markov bias instability, 1σ (µg). Default 0 (off).
     #[serde(default)]
     pub gm_sigma_ug: f64,
     /// Gauss-Markov correlation time (s). Default 3600.
     #[serde(default = "d_tau")]
     pub gm_tau_s: f64,
+}
+
+/// The three gyro misalignment angles of eq (6) (arcsec):
+/// N_g − I = [[0, 0, 0], [−β_yz, 0, 0], [−β_zy, −β_zx, 0]].
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GyroMisalignment {
+    #[serde(default)]
+    pub yz: f64,
+    #[serde(default)]
+    pub zy: f64,
+    #[serde(default)]
+    pub zx: f64,
+}
+
+/// The six accelerometer misalignment angles of eq (7) (arcsec):
+/// N_a − I = [[0, η_xz, −η_xy], [−η_yz, 0, −η_yx], [η_zy, −η_zx, 0]].
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AccelMisalignment {
+    #[serde(default)]
+    pub xz: f64,
+    #[serde(default)]
+    pub xy: f64,
+    #[serde(default)]
+    pub yz: f64,
+    #[serde(default)]
+    pub yx: f64,
+    #[serde(default)]
+    pub zy: f64,
+    #[serde(default)]
+    pub zx: f64,
+}
+
+impl GyroMisalignment {
+    fn values(&self) -> [(&'static str, f64); 3] {
+        [("yz", self.yz), ("zy", self.zy), ("zx", self.zx)]
+    }
+}
+
+impl AccelMisalignment {
+    fn values(&self) -> [(&'static str, f64); 6] {
+        [
+            ("xz", self.xz),
+            ("xy", self.xy),
+            ("yz", self.yz),
+            ("yx", self.yx),
+            ("zy", self.zy),
+            ("zx", self.zx),
+        ]
+    }
 }
 
 impl Default for GyroConfig {
@@ -112,6 +183,9 @@ impl GyroConfig {
             misalignment_sigma_arcsec: 0.0,
             g_sensitivity_sigma_deg_per_h_per_g: 0.0,
             bias_deg_per_h: [0.0; 3],
+            scale_factor_ppm: [0.0; 3],
+            misalignment_arcsec: GyroMisalignment::default(),
+            g_sensitivity_deg_per_h_per_g: [[0.0; 3]; 3],
             gm_sigma_deg_per_h: 0.0,
             gm_tau_s: 3600.0,
         }
@@ -126,6 +200,8 @@ impl AccelConfig {
             scale_factor_sigma_ppm: 0.0,
             misalignment_sigma_arcsec: 0.0,
             bias_ug: [0.0; 3],
+            scale_factor_ppm: [0.0; 3],
+            misalignment_arcsec: AccelMisalignment::default(),
             gm_sigma_ug: 0.0,
             gm_tau_s: 3600.0,
         }
@@ -185,6 +261,15 @@ pub struct ImuErrors {
     noise: Rng,
 }
 
+/// Largest accepted fixed scale factor residual (ppm): 10 %, far beyond any
+/// navigation-grade sensor, where the first-order model still holds.
+pub const MAX_SCALE_FACTOR_PPM: f64 = 1.0e5;
+/// Largest accepted fixed misalignment residual (arcsec, ≈ 5.6° = 0.1 rad):
+/// the small-angle form of eqs (6)–(7) holds to 0.5 %.
+pub const MAX_MISALIGNMENT_ARCSEC: f64 = 2.0e4;
+/// Largest accepted fixed g-dependent bias (deg/h/g).
+pub const MAX_G_SENSITIVITY_DEG_PER_H_PER_G: f64 = 1.0e3;
+
 fn check(field: &str, v: f64) -> Result<f64> {
     if v.is_finite() && v >= 0.0 {
         Ok(v)
@@ -236,18 +321,75 @@ impl ImuErrors {
             crate::error::finite(&format!("accel.bias_ug[{i}]"), *v)
                 .map_err(|e| Error::config("accel.bias_ug", e.to_string()))?;
         }
+        // Fixed residuals: finite and small, so that the small-angle and
+        // first-order forms of eqs (4)–(7) hold (1e5 ppm = 10 %, 2e4″ ≈ 5.6°).
+        let residual = |field: String, v: f64, limit: f64| -> Result<()> {
+            if v.is_finite() && v.abs() <= limit {
+                Ok(())
+            } else {
+                Err(Error::config(
+                    &field,
+                    format!("must be finite with |value| <= {limit}, got {v}"),
+                ))
+            }
+        };
+        for (i, v) in g.scale_factor_ppm.iter().enumerate() {
+            residual(
+                format!("gyro.scale_factor_ppm[{i}]"),
+                *v,
+                MAX_SCALE_FACTOR_PPM,
+            )?;
+        }
+        for (i, v) in a.scale_factor_ppm.iter().enumerate() {
+            residual(
+                format!("accel.scale_factor_ppm[{i}]"),
+                *v,
+                MAX_SCALE_FACTOR_PPM,
+            )?;
+        }
+        for (n, v) in g.misalignment_arcsec.values() {
+            residual(
+                format!("gyro.misalignment_arcsec.{n}"),
+                v,
+                MAX_MISALIGNMENT_ARCSEC,
+            )?;
+        }
+        for (n, v) in a.misalignment_arcsec.values() {
+            residual(
+                format!("accel.misalignment_arcsec.{n}"),
+                v,
+                MAX_MISALIGNMENT_ARCSEC,
+            )?;
+        }
+        for (i, row) in g.g_sensitivity_deg_per_h_per_g.iter().enumerate() {
+            for (j, v) in row.iter().enumerate() {
+                residual(
+                    format!("gyro.g_sensitivity_deg_per_h_per_g[{i}][{j}]"),
+                    *v,
+                    MAX_G_SENSITIVITY_DEG_PER_H_PER_G,
+                )?;
+            }
+        }
         let mut d = Rng::new(seed, Stream::Draws);
         let mut v3 = |s: f64| Vector3::new(d.normal() * s, d.normal() * s, d.normal() * s);
         let bias_g =
             v3(g.bias_sigma_deg_per_h * DEG_PER_H) + Vector3::from(g.bias_deg_per_h) * DEG_PER_H;
-        let sf_g = v3(g.scale_factor_sigma_ppm * PPM);
-        let beta = v3(g.misalignment_sigma_arcsec * ARCSEC); // β_yz, β_zy, β_zx
+        // The draws come first, in a fixed order, whatever the fixed values:
+        // a fixed residual never shifts a random draw.
+        let sf_g = v3(g.scale_factor_sigma_ppm * PPM) + Vector3::from(g.scale_factor_ppm) * PPM;
+        let gm = &g.misalignment_arcsec;
+        let beta = v3(g.misalignment_sigma_arcsec * ARCSEC) // β_yz, β_zy, β_zx
+            + Vector3::new(gm.yz, gm.zy, gm.zx) * ARCSEC;
         let bias_a = v3(a.bias_sigma_ug * UG) + Vector3::from(a.bias_ug) * UG;
-        let sf_a = v3(a.scale_factor_sigma_ppm * PPM);
-        let eta1 = v3(a.misalignment_sigma_arcsec * ARCSEC); // η_xz, η_xy, η_yz
-        let eta2 = v3(a.misalignment_sigma_arcsec * ARCSEC); // η_yx, η_zy, η_zx
+        let sf_a = v3(a.scale_factor_sigma_ppm * PPM) + Vector3::from(a.scale_factor_ppm) * PPM;
+        let am = &a.misalignment_arcsec;
+        let eta1 = v3(a.misalignment_sigma_arcsec * ARCSEC) // η_xz, η_xy, η_yz
+            + Vector3::new(am.xz, am.xy, am.yz) * ARCSEC;
+        let eta2 = v3(a.misalignment_sigma_arcsec * ARCSEC) // η_yx, η_zy, η_zx
+            + Vector3::new(am.yx, am.zy, am.zx) * ARCSEC;
         let ks = g.g_sensitivity_sigma_deg_per_h_per_g * DEG_PER_H_PER_G;
-        let k_g = Matrix3::from_fn(|_, _| d.normal() * ks);
+        let k_fixed = &g.g_sensitivity_deg_per_h_per_g;
+        let k_g = Matrix3::from_fn(|i, j| d.normal() * ks + k_fixed[i][j] * DEG_PER_H_PER_G);
         // eq (6): N_g − I = [[0,0,0],[−β_yz,0,0],[−β_zy,−β_zx,0]]
         let n_g = Matrix3::new(0.0, 0.0, 0.0, -beta.x, 0.0, 0.0, -beta.y, -beta.z, 0.0);
         // eq (7): N_a − I = [[0,η_xz,−η_xy],[−η_yz,0,−η_yx],[η_zy,−η_zx,0]]
