@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from the variable table in fmu/src/vars.rs by `cargo xtask fmu` (or UPDATE_MODEL_DESCRIPTION=1 cargo test -p drins-fmu). Do not edit. -->
-<fmiModelDescription fmiVersion="2.0" modelName="DualAxisINS" guid="{e78abcc7-8b4a-acff-b146-bc78b048c486}" description="Dual-axis rotational INS simulator (Zheng et al. 2015): turntable, IMU errors, damped strapdown, TPR resets" generationTool="drins-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="DualAxisINS" guid="{fd9c5643-6cf1-c6ed-a3a9-6f4511f5f202}" description="Dual-axis rotational INS simulator (Zheng et al. 2015): turntable, IMU errors, damped strapdown, TPR resets" generationTool="drins-fmu 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="DualAxisINS" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="deg">
@@ -225,248 +225,320 @@
       <Real unit="s" min="0.001" start="3600"/>
     </ScalarVariable>
     <!-- index 35 -->
+    <ScalarVariable name="gyro.scale_factor_x" valueReference="160" description="Fixed gyro scale factor residual added on top of the draw, sensor x (diagonal of S_g)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="ppm" min="-100000" max="100000" start="0"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="gyro.scale_factor_y" valueReference="161" description="Fixed gyro scale factor residual added on top of the draw, sensor y (diagonal of S_g)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="ppm" min="-100000" max="100000" start="0"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="gyro.scale_factor_z" valueReference="162" description="Fixed gyro scale factor residual added on top of the draw, sensor z (diagonal of S_g)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="ppm" min="-100000" max="100000" start="0"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="gyro.misalignment_yz" valueReference="163" description="Fixed gyro misalignment beta_yz of eq (6), added on top of the draw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="arcsec" min="-20000" max="20000" start="0"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="gyro.misalignment_zy" valueReference="164" description="Fixed gyro misalignment beta_zy of eq (6), added on top of the draw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="arcsec" min="-20000" max="20000" start="0"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="gyro.misalignment_zx" valueReference="165" description="Fixed gyro misalignment beta_zx of eq (6), added on top of the draw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="arcsec" min="-20000" max="20000" start="0"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="gyro.g_sensitivity_xx" valueReference="166" description="Fixed g-dependent gyro bias K_g, gyro x per g of specific force along x, added on top of the draw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="deg/h/g" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="gyro.g_sensitivity_xy" valueReference="167" description="Fixed g-dependent gyro bias K_g, gyro x per g of specific force along y, added on top of the draw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="deg/h/g" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="gyro.g_sensitivity_xz" valueReference="168" description="Fixed g-dependent gyro bias K_g, gyro x per g of specific force along z, added on top of the draw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="deg/h/g" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="gyro.g_sensitivity_yx" valueReference="169" description="Fixed g-dependent gyro bias K_g, gyro y per g of specific force along x, added on top of the draw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="deg/h/g" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="gyro.g_sensitivity_yy" valueReference="170" description="Fixed g-dependent gyro bias K_g, gyro y per g of specific force along y, added on top of the draw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="deg/h/g" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="gyro.g_sensitivity_yz" valueReference="171" description="Fixed g-dependent gyro bias K_g, gyro y per g of specific force along z, added on top of the draw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="deg/h/g" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="gyro.g_sensitivity_zx" valueReference="172" description="Fixed g-dependent gyro bias K_g, gyro z per g of specific force along x, added on top of the draw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="deg/h/g" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="gyro.g_sensitivity_zy" valueReference="173" description="Fixed g-dependent gyro bias K_g, gyro z per g of specific force along y, added on top of the draw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="deg/h/g" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="gyro.g_sensitivity_zz" valueReference="174" description="Fixed g-dependent gyro bias K_g, gyro z per g of specific force along z, added on top of the draw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="deg/h/g" min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="accel.scale_factor_x" valueReference="175" description="Fixed accelerometer scale factor residual added on top of the draw, sensor x (diagonal of S_a)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="ppm" min="-100000" max="100000" start="0"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="accel.scale_factor_y" valueReference="176" description="Fixed accelerometer scale factor residual added on top of the draw, sensor y (diagonal of S_a)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="ppm" min="-100000" max="100000" start="0"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="accel.scale_factor_z" valueReference="177" description="Fixed accelerometer scale factor residual added on top of the draw, sensor z (diagonal of S_a)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="ppm" min="-100000" max="100000" start="0"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="accel.misalignment_xz" valueReference="178" description="Fixed accelerometer misalignment eta_xz of eq (7), added on top of the draw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="arcsec" min="-20000" max="20000" start="0"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="accel.misalignment_xy" valueReference="179" description="Fixed accelerometer misalignment eta_xy of eq (7), added on top of the draw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="arcsec" min="-20000" max="20000" start="0"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="accel.misalignment_yz" valueReference="180" description="Fixed accelerometer misalignment eta_yz of eq (7), added on top of the draw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="arcsec" min="-20000" max="20000" start="0"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="accel.misalignment_yx" valueReference="181" description="Fixed accelerometer misalignment eta_yx of eq (7), added on top of the draw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="arcsec" min="-20000" max="20000" start="0"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="accel.misalignment_zy" valueReference="182" description="Fixed accelerometer misalignment eta_zy of eq (7), added on top of the draw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="arcsec" min="-20000" max="20000" start="0"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="accel.misalignment_zx" valueReference="183" description="Fixed accelerometer misalignment eta_zx of eq (7), added on top of the draw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="arcsec" min="-20000" max="20000" start="0"/>
+    </ScalarVariable>
+    <!-- index 59 -->
     <ScalarVariable name="imu.rate" valueReference="119" description="IMU output rate" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="1" start="200"/>
     </ScalarVariable>
-    <!-- index 36 -->
+    <!-- index 60 -->
     <ScalarVariable name="turntable.scheme" valueReference="120" description="Rotation scheme" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Scheme" start="2"/>
     </ScalarVariable>
-    <!-- index 37 -->
+    <!-- index 61 -->
     <ScalarVariable name="turntable.rate" valueReference="121" description="Gimbal rotation rate" causality="parameter" variability="fixed" initial="exact">
       <Real unit="deg/s" min="0.001" start="10"/>
     </ScalarVariable>
-    <!-- index 38 -->
+    <!-- index 62 -->
     <ScalarVariable name="turntable.accel" valueReference="122" description="Gimbal rotation acceleration" causality="parameter" variability="fixed" initial="exact">
       <Real unit="deg/s2" min="0.001" start="10"/>
     </ScalarVariable>
-    <!-- index 39 -->
+    <!-- index 63 -->
     <ScalarVariable name="turntable.dwell" valueReference="123" description="Dwell after each rotation" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="180"/>
     </ScalarVariable>
-    <!-- index 40 -->
+    <!-- index 64 -->
     <ScalarVariable name="turntable.encoder_noise" valueReference="124" description="Encoder angle noise, 1 sigma" causality="parameter" variability="fixed" initial="exact">
       <Real unit="arcsec" min="0" start="18"/>
     </ScalarVariable>
-    <!-- index 41 -->
+    <!-- index 65 -->
     <ScalarVariable name="align.error_east" valueReference="125" description="Initial attitude error phi_E" causality="parameter" variability="fixed" initial="exact">
       <Real unit="arcmin" start="0"/>
     </ScalarVariable>
-    <!-- index 42 -->
+    <!-- index 66 -->
     <ScalarVariable name="align.error_north" valueReference="126" description="Initial attitude error phi_N" causality="parameter" variability="fixed" initial="exact">
       <Real unit="arcmin" start="0"/>
     </ScalarVariable>
-    <!-- index 43 -->
+    <!-- index 67 -->
     <ScalarVariable name="align.error_up" valueReference="127" description="Initial attitude error phi_U" causality="parameter" variability="fixed" initial="exact">
       <Real unit="arcmin" start="0"/>
     </ScalarVariable>
-    <!-- index 44 -->
+    <!-- index 68 -->
     <ScalarVariable name="damping.enabled" valueReference="128" description="Horizontal velocity damping on/off" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- index 45 -->
+    <!-- index 69 -->
     <ScalarVariable name="damping.ratio" valueReference="129" description="Damping ratio zeta" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="5" start="0.707"/>
     </ScalarVariable>
-    <!-- index 46 -->
+    <!-- index 70 -->
     <ScalarVariable name="damping.log_scale_factor" valueReference="130" description="Scale factor error of the internal velocity reference (log)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="ppm" start="0"/>
     </ScalarVariable>
-    <!-- index 47 -->
+    <!-- index 71 -->
     <ScalarVariable name="damping.log_bias_east" valueReference="131" description="Bias of the internal velocity reference, east" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <!-- index 48 -->
+    <!-- index 72 -->
     <ScalarVariable name="damping.log_bias_north" valueReference="132" description="Bias of the internal velocity reference, north" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <!-- index 49 -->
+    <!-- index 73 -->
     <ScalarVariable name="damping.log_noise" valueReference="133" description="White noise of the internal velocity reference, 1 sigma per tick" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 50 -->
+    <!-- index 74 -->
     <ScalarVariable name="damping.height_noise" valueReference="134" description="Height reference noise, 1 sigma per tick" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 51 -->
+    <!-- index 75 -->
     <ScalarVariable name="damping.vertical_time_constant" valueReference="135" description="Time constant of the vertical-channel loop" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.001" start="100"/>
     </ScalarVariable>
-    <!-- index 52 -->
+    <!-- index 76 -->
     <ScalarVariable name="reset.method" valueReference="136" description="Position reset method" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="ResetMethod" start="0"/>
     </ScalarVariable>
-    <!-- index 53 -->
+    <!-- index 77 -->
     <ScalarVariable name="reset.t1" valueReference="137" description="First scheduled fix (0 = none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="h" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 54 -->
+    <!-- index 78 -->
     <ScalarVariable name="reset.t2" valueReference="138" description="Second scheduled fix (0 = none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="h" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 55 -->
+    <!-- index 79 -->
     <ScalarVariable name="fix.noise" valueReference="139" description="Horizontal noise of the scheduled fixes, 1 sigma per axis" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 56 -->
+    <!-- index 80 -->
     <ScalarVariable name="seed" valueReference="140" description="Seed of every random stream" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" start="1"/>
     </ScalarVariable>
-    <!-- index 57 -->
+    <!-- index 81 -->
     <ScalarVariable name="ins.latitude" valueReference="200" description="INS latitude" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- index 58 -->
+    <!-- index 82 -->
     <ScalarVariable name="ins.longitude" valueReference="201" description="INS longitude in [-180, 180)" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- index 59 -->
+    <!-- index 83 -->
     <ScalarVariable name="ins.height" valueReference="202" description="INS height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 60 -->
+    <!-- index 84 -->
     <ScalarVariable name="ins.v_east" valueReference="203" description="INS velocity, east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 61 -->
+    <!-- index 85 -->
     <ScalarVariable name="ins.v_north" valueReference="204" description="INS velocity, north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 62 -->
+    <!-- index 86 -->
     <ScalarVariable name="ins.v_up" valueReference="205" description="INS velocity, up" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 63 -->
+    <!-- index 87 -->
     <ScalarVariable name="ins.roll" valueReference="206" description="INS vehicle roll" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- index 64 -->
+    <!-- index 88 -->
     <ScalarVariable name="ins.pitch" valueReference="207" description="INS vehicle pitch" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- index 65 -->
+    <!-- index 89 -->
     <ScalarVariable name="ins.heading" valueReference="208" description="INS vehicle heading in [0, 360)" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- index 66 -->
+    <!-- index 90 -->
     <ScalarVariable name="error.north" valueReference="210" description="Position error north (INS - truth)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 67 -->
+    <!-- index 91 -->
     <ScalarVariable name="error.east" valueReference="211" description="Position error east (INS - truth)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 68 -->
+    <!-- index 92 -->
     <ScalarVariable name="error.radial" valueReference="212" description="Horizontal radial position error" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 69 -->
+    <!-- index 93 -->
     <ScalarVariable name="error.phi_east" valueReference="213" description="Attitude error phi_E" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 70 -->
+    <!-- index 94 -->
     <ScalarVariable name="error.phi_north" valueReference="214" description="Attitude error phi_N" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 71 -->
+    <!-- index 95 -->
     <ScalarVariable name="error.phi_up" valueReference="215" description="Attitude error phi_U (&gt; 0: INS heading too large)" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 72 -->
+    <!-- index 96 -->
     <ScalarVariable name="error.psi_up" valueReference="216" description="Psi-angle error psi_U = phi_U - delta-theta_U" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 73 -->
+    <!-- index 97 -->
     <ScalarVariable name="error.heading" valueReference="217" description="Vehicle heading error, INS - truth" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 74 -->
+    <!-- index 98 -->
     <ScalarVariable name="error.v_east" valueReference="218" description="Velocity error east (INS - truth)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 75 -->
+    <!-- index 99 -->
     <ScalarVariable name="error.v_north" valueReference="219" description="Velocity error north (INS - truth)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 76 -->
+    <!-- index 100 -->
     <ScalarVariable name="turntable.inner" valueReference="220" description="Inner (azimuth) gimbal angle, encoder reading" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- index 77 -->
+    <!-- index 101 -->
     <ScalarVariable name="turntable.outer" valueReference="221" description="Outer (roll) gimbal angle, encoder reading" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- index 78 -->
+    <!-- index 102 -->
     <ScalarVariable name="turntable.position" valueReference="222" description="Index of the current scheme position" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 79 -->
+    <!-- index 103 -->
     <ScalarVariable name="tpr.azimuth_estimate" valueReference="223" description="TPR azimuth error estimate of the last reset pair (0 before the first)" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 80 -->
+    <!-- index 104 -->
     <ScalarVariable name="reset.count" valueReference="224" description="Number of position resets applied" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 81 -->
+    <!-- index 105 -->
     <ScalarVariable name="reset.last_time" valueReference="225" description="Time of the last reset (-1 before the first)" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 82 -->
+    <!-- index 106 -->
     <ScalarVariable name="truth.tracking_error" valueReference="226" description="Distance of the internal truth from the truth inputs at the start of the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 83 -->
+    <!-- index 107 -->
     <ScalarVariable name="imu.gyro_x" valueReference="227" description="Mean measured angular rate over the last step, sensor x" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg/h"/>
     </ScalarVariable>
-    <!-- index 84 -->
+    <!-- index 108 -->
     <ScalarVariable name="imu.gyro_y" valueReference="228" description="Mean measured angular rate over the last step, sensor y" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg/h"/>
     </ScalarVariable>
-    <!-- index 85 -->
+    <!-- index 109 -->
     <ScalarVariable name="imu.gyro_z" valueReference="229" description="Mean measured angular rate over the last step, sensor z" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg/h"/>
     </ScalarVariable>
-    <!-- index 86 -->
+    <!-- index 110 -->
     <ScalarVariable name="imu.accel_x" valueReference="230" description="Mean measured specific force over the last step, sensor x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 87 -->
+    <!-- index 111 -->
     <ScalarVariable name="imu.accel_y" valueReference="231" description="Mean measured specific force over the last step, sensor y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 88 -->
+    <!-- index 112 -->
     <ScalarVariable name="imu.accel_z" valueReference="232" description="Mean measured specific force over the last step, sensor z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="57" dependencies=""/>
-      <Unknown index="58" dependencies=""/>
-      <Unknown index="59" dependencies=""/>
-      <Unknown index="60" dependencies=""/>
-      <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies=""/>
-      <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies=""/>
-      <Unknown index="65" dependencies=""/>
-      <Unknown index="66" dependencies=""/>
-      <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies=""/>
-      <Unknown index="69" dependencies=""/>
-      <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies=""/>
-      <Unknown index="73" dependencies=""/>
-      <Unknown index="74" dependencies=""/>
-      <Unknown index="75" dependencies=""/>
-      <Unknown index="76" dependencies=""/>
-      <Unknown index="77" dependencies=""/>
-      <Unknown index="78" dependencies=""/>
-      <Unknown index="79" dependencies=""/>
-      <Unknown index="80" dependencies=""/>
       <Unknown index="81" dependencies=""/>
       <Unknown index="82" dependencies=""/>
       <Unknown index="83" dependencies=""/>
@@ -475,32 +547,32 @@
       <Unknown index="86" dependencies=""/>
       <Unknown index="87" dependencies=""/>
       <Unknown index="88" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies=""/>
+      <Unknown index="92" dependencies=""/>
+      <Unknown index="93" dependencies=""/>
+      <Unknown index="94" dependencies=""/>
+      <Unknown index="95" dependencies=""/>
+      <Unknown index="96" dependencies=""/>
+      <Unknown index="97" dependencies=""/>
+      <Unknown index="98" dependencies=""/>
+      <Unknown index="99" dependencies=""/>
+      <Unknown index="100" dependencies=""/>
+      <Unknown index="101" dependencies=""/>
+      <Unknown index="102" dependencies=""/>
+      <Unknown index="103" dependencies=""/>
+      <Unknown index="104" dependencies=""/>
+      <Unknown index="105" dependencies=""/>
+      <Unknown index="106" dependencies=""/>
+      <Unknown index="107" dependencies=""/>
+      <Unknown index="108" dependencies=""/>
+      <Unknown index="109" dependencies=""/>
+      <Unknown index="110" dependencies=""/>
+      <Unknown index="111" dependencies=""/>
+      <Unknown index="112" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="57" dependencies=""/>
-      <Unknown index="58" dependencies=""/>
-      <Unknown index="59" dependencies=""/>
-      <Unknown index="60" dependencies=""/>
-      <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies=""/>
-      <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies=""/>
-      <Unknown index="65" dependencies=""/>
-      <Unknown index="66" dependencies=""/>
-      <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies=""/>
-      <Unknown index="69" dependencies=""/>
-      <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies=""/>
-      <Unknown index="73" dependencies=""/>
-      <Unknown index="74" dependencies=""/>
-      <Unknown index="75" dependencies=""/>
-      <Unknown index="76" dependencies=""/>
-      <Unknown index="77" dependencies=""/>
-      <Unknown index="78" dependencies=""/>
-      <Unknown index="79" dependencies=""/>
-      <Unknown index="80" dependencies=""/>
       <Unknown index="81" dependencies=""/>
       <Unknown index="82" dependencies=""/>
       <Unknown index="83" dependencies=""/>
@@ -509,6 +581,30 @@
       <Unknown index="86" dependencies=""/>
       <Unknown index="87" dependencies=""/>
       <Unknown index="88" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies=""/>
+      <Unknown index="92" dependencies=""/>
+      <Unknown index="93" dependencies=""/>
+      <Unknown index="94" dependencies=""/>
+      <Unknown index="95" dependencies=""/>
+      <Unknown index="96" dependencies=""/>
+      <Unknown index="97" dependencies=""/>
+      <Unknown index="98" dependencies=""/>
+      <Unknown index="99" dependencies=""/>
+      <Unknown index="100" dependencies=""/>
+      <Unknown index="101" dependencies=""/>
+      <Unknown index="102" dependencies=""/>
+      <Unknown index="103" dependencies=""/>
+      <Unknown index="104" dependencies=""/>
+      <Unknown index="105" dependencies=""/>
+      <Unknown index="106" dependencies=""/>
+      <Unknown index="107" dependencies=""/>
+      <Unknown index="108" dependencies=""/>
+      <Unknown index="109" dependencies=""/>
+      <Unknown index="110" dependencies=""/>
+      <Unknown index="111" dependencies=""/>
+      <Unknown index="112" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -279,3 +279,28 @@ fn version_is_the_crate_version() {
     assert_eq!(format!("{a}.{b}.{c}"), s);
     assert_eq!(s, env!("CARGO_PKG_VERSION"));
 }
+
+#[test]
+fn fixed_calibration_residuals_are_part_of_the_json_config() {
+    let ok = r#"{"sim": {"gyro": {"scale_factor_ppm": [1, 2, 3], "misalignment_arcsec": {"zx": 5},
+                 "g_sensitivity_deg_per_h_per_g": [[0, 0, 0.001], [0, 0, 0], [0, 0, 0]]},
+                 "accel": {"scale_factor_ppm": [4, 5, 6], "misalignment_arcsec": {"xy": 7, "yx": -7}}}}"#;
+    let (st, h) = new(Some(ok));
+    assert_eq!(st, DRINS_OK, "{}", msg(null()));
+    // SAFETY: a live handle from drins_sim_new.
+    assert_eq!(unsafe { drins_sim_free(h) }, DRINS_OK);
+    let (st, h) = new(Some(
+        r#"{"sim": {"gyro": {"scale_factor_ppm": [0, 0, 1e9]}}}"#,
+    ));
+    assert_eq!((st, h), (DRINS_INVALID_CONFIG, null_mut()));
+    let m = msg(null());
+    assert!(
+        m.contains("gyro.scale_factor_ppm[2]") && m.contains("1000000000"),
+        "{m}"
+    );
+    let (st, _) = new(Some(
+        r#"{"sim": {"accel": {"misalignment_arcsec": {"zz": 1}}}}"#,
+    ));
+    assert_eq!(st, DRINS_INVALID_CONFIG);
+    assert!(msg(null()).contains("zz"), "{}", msg(null()));
+}

@@ -527,6 +527,54 @@ mod tests {
     }
 
     #[test]
+    fn fixed_calibration_residual_reaches_the_core() {
+        // Error-free but a 100-ppm z gyro scale factor residual; the
+        // 16-position scheme's first step turns the inner gimbal by +180°,
+        // which leaves φ_U = −S_z·π (tests/calibration.rs has the closed form).
+        let mut i = Instance::new();
+        i.setup_experiment(0.0, None).unwrap();
+        i.enter_initialization_mode().unwrap();
+        for n in [
+            "gyro.bias_sigma",
+            "gyro.arw",
+            "gyro.scale_factor_sigma",
+            "gyro.misalignment_sigma",
+            "gyro.g_sensitivity_sigma",
+            "accel.bias_sigma",
+            "accel.vrw",
+            "accel.scale_factor_sigma",
+            "accel.misalignment_sigma",
+            "turntable.encoder_noise",
+        ] {
+            i.set(vr(n), "Real", 0.0).unwrap();
+        }
+        i.set(vr("damping.enabled"), "Boolean", 0.0).unwrap();
+        i.set(vr("gyro.scale_factor_z"), "Real", 100.0).unwrap();
+        let e = i.set(vr("gyro.misalignment_zx"), "Real", 3e4).unwrap_err();
+        assert!(
+            e.contains("gyro.misalignment_zx") && e.contains("30000"),
+            "{e}"
+        );
+        i.exit_initialization_mode().unwrap();
+        let mut t = 0.0;
+        let mut phi_up_after_first_flip = None;
+        while t < 400.0 {
+            i.do_step(t, 10.0).unwrap();
+            t += 10.0;
+            let inner = i.get(vr("turntable.inner"), "Real").unwrap();
+            if phi_up_after_first_flip.is_none() && (inner - 180.0).abs() < 1e-9 {
+                phi_up_after_first_flip = Some(i.get(vr("error.phi_up"), "Real").unwrap());
+            }
+        }
+        let got = phi_up_after_first_flip.expect("the first step turns the inner gimbal to 180°");
+        let want = -100e-6 * std::f64::consts::PI / drins::units::ARCMIN;
+        assert!(
+            (got - want).abs() < 0.01 * want.abs(),
+            "φ_U {got}′ vs {want}′"
+        );
+    }
+
+    #[test]
     fn state_bytes_round_trip_bit_identical() {
         let mut i = ready();
         i.do_step(0.0, 1.0).unwrap();

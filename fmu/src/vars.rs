@@ -11,6 +11,9 @@
 //! [`Params::default`] / [`Inputs::default`], so the XML cannot disagree with
 //! the binary's defaults.
 
+use drins::imu::{
+    MAX_G_SENSITIVITY_DEG_PER_H_PER_G, MAX_MISALIGNMENT_ARCSEC, MAX_SCALE_FACTOR_PPM,
+};
 use drins::reset::ResetMethod;
 use drins::turntable::Scheme;
 use drins::units::{ARCMIN, DEG, DEG_PER_H};
@@ -372,6 +375,26 @@ fn method_to(m: ResetMethod) -> f64 {
 const NONNEG: Option<f64> = Some(0.0);
 
 /// A Real fixed parameter.
+/// A fixed calibration residual: a Real parameter in [−limit, limit], the
+/// range the core accepts ([`drins::imu`]).
+macro_rules! residual {
+    ($name:literal, $vr:literal, $unit:literal, $limit:expr, $desc:literal, $($field:tt)+) => {
+        Var {
+            name: $name,
+            vr: $vr,
+            ty: Type::Real,
+            unit: Some($unit),
+            min: Some(-$limit),
+            max: Some($limit),
+            description: $desc,
+            access: Access::Param {
+                get: |p| p.cfg.$($field)+,
+                set: |p, v| p.cfg.$($field)+ = v,
+            },
+        }
+    };
+}
+
 const fn pr(
     name: &'static str,
     vr: u32,
@@ -789,6 +812,31 @@ pub static VARS: &[Var] = &[
         |p| p.cfg.accel.gm_tau_s,
         |p, v| p.cfg.accel.gm_tau_s = v,
     ),
+    // ---- parameters: fixed calibration residuals (added to the 1 sigma draws) ----
+    residual!("gyro.scale_factor_x", 160, "ppm", MAX_SCALE_FACTOR_PPM, "Fixed gyro scale factor residual added on top of the draw, sensor x (diagonal of S_g)", gyro.scale_factor_ppm[0]),
+    residual!("gyro.scale_factor_y", 161, "ppm", MAX_SCALE_FACTOR_PPM, "Fixed gyro scale factor residual added on top of the draw, sensor y (diagonal of S_g)", gyro.scale_factor_ppm[1]),
+    residual!("gyro.scale_factor_z", 162, "ppm", MAX_SCALE_FACTOR_PPM, "Fixed gyro scale factor residual added on top of the draw, sensor z (diagonal of S_g)", gyro.scale_factor_ppm[2]),
+    residual!("gyro.misalignment_yz", 163, "arcsec", MAX_MISALIGNMENT_ARCSEC, "Fixed gyro misalignment beta_yz of eq (6), added on top of the draw", gyro.misalignment_arcsec.yz),
+    residual!("gyro.misalignment_zy", 164, "arcsec", MAX_MISALIGNMENT_ARCSEC, "Fixed gyro misalignment beta_zy of eq (6), added on top of the draw", gyro.misalignment_arcsec.zy),
+    residual!("gyro.misalignment_zx", 165, "arcsec", MAX_MISALIGNMENT_ARCSEC, "Fixed gyro misalignment beta_zx of eq (6), added on top of the draw", gyro.misalignment_arcsec.zx),
+    residual!("gyro.g_sensitivity_xx", 166, "deg/h/g", MAX_G_SENSITIVITY_DEG_PER_H_PER_G, "Fixed g-dependent gyro bias K_g, gyro x per g of specific force along x, added on top of the draw", gyro.g_sensitivity_deg_per_h_per_g[0][0]),
+    residual!("gyro.g_sensitivity_xy", 167, "deg/h/g", MAX_G_SENSITIVITY_DEG_PER_H_PER_G, "Fixed g-dependent gyro bias K_g, gyro x per g of specific force along y, added on top of the draw", gyro.g_sensitivity_deg_per_h_per_g[0][1]),
+    residual!("gyro.g_sensitivity_xz", 168, "deg/h/g", MAX_G_SENSITIVITY_DEG_PER_H_PER_G, "Fixed g-dependent gyro bias K_g, gyro x per g of specific force along z, added on top of the draw", gyro.g_sensitivity_deg_per_h_per_g[0][2]),
+    residual!("gyro.g_sensitivity_yx", 169, "deg/h/g", MAX_G_SENSITIVITY_DEG_PER_H_PER_G, "Fixed g-dependent gyro bias K_g, gyro y per g of specific force along x, added on top of the draw", gyro.g_sensitivity_deg_per_h_per_g[1][0]),
+    residual!("gyro.g_sensitivity_yy", 170, "deg/h/g", MAX_G_SENSITIVITY_DEG_PER_H_PER_G, "Fixed g-dependent gyro bias K_g, gyro y per g of specific force along y, added on top of the draw", gyro.g_sensitivity_deg_per_h_per_g[1][1]),
+    residual!("gyro.g_sensitivity_yz", 171, "deg/h/g", MAX_G_SENSITIVITY_DEG_PER_H_PER_G, "Fixed g-dependent gyro bias K_g, gyro y per g of specific force along z, added on top of the draw", gyro.g_sensitivity_deg_per_h_per_g[1][2]),
+    residual!("gyro.g_sensitivity_zx", 172, "deg/h/g", MAX_G_SENSITIVITY_DEG_PER_H_PER_G, "Fixed g-dependent gyro bias K_g, gyro z per g of specific force along x, added on top of the draw", gyro.g_sensitivity_deg_per_h_per_g[2][0]),
+    residual!("gyro.g_sensitivity_zy", 173, "deg/h/g", MAX_G_SENSITIVITY_DEG_PER_H_PER_G, "Fixed g-dependent gyro bias K_g, gyro z per g of specific force along y, added on top of the draw", gyro.g_sensitivity_deg_per_h_per_g[2][1]),
+    residual!("gyro.g_sensitivity_zz", 174, "deg/h/g", MAX_G_SENSITIVITY_DEG_PER_H_PER_G, "Fixed g-dependent gyro bias K_g, gyro z per g of specific force along z, added on top of the draw", gyro.g_sensitivity_deg_per_h_per_g[2][2]),
+    residual!("accel.scale_factor_x", 175, "ppm", MAX_SCALE_FACTOR_PPM, "Fixed accelerometer scale factor residual added on top of the draw, sensor x (diagonal of S_a)", accel.scale_factor_ppm[0]),
+    residual!("accel.scale_factor_y", 176, "ppm", MAX_SCALE_FACTOR_PPM, "Fixed accelerometer scale factor residual added on top of the draw, sensor y (diagonal of S_a)", accel.scale_factor_ppm[1]),
+    residual!("accel.scale_factor_z", 177, "ppm", MAX_SCALE_FACTOR_PPM, "Fixed accelerometer scale factor residual added on top of the draw, sensor z (diagonal of S_a)", accel.scale_factor_ppm[2]),
+    residual!("accel.misalignment_xz", 178, "arcsec", MAX_MISALIGNMENT_ARCSEC, "Fixed accelerometer misalignment eta_xz of eq (7), added on top of the draw", accel.misalignment_arcsec.xz),
+    residual!("accel.misalignment_xy", 179, "arcsec", MAX_MISALIGNMENT_ARCSEC, "Fixed accelerometer misalignment eta_xy of eq (7), added on top of the draw", accel.misalignment_arcsec.xy),
+    residual!("accel.misalignment_yz", 180, "arcsec", MAX_MISALIGNMENT_ARCSEC, "Fixed accelerometer misalignment eta_yz of eq (7), added on top of the draw", accel.misalignment_arcsec.yz),
+    residual!("accel.misalignment_yx", 181, "arcsec", MAX_MISALIGNMENT_ARCSEC, "Fixed accelerometer misalignment eta_yx of eq (7), added on top of the draw", accel.misalignment_arcsec.yx),
+    residual!("accel.misalignment_zy", 182, "arcsec", MAX_MISALIGNMENT_ARCSEC, "Fixed accelerometer misalignment eta_zy of eq (7), added on top of the draw", accel.misalignment_arcsec.zy),
+    residual!("accel.misalignment_zx", 183, "arcsec", MAX_MISALIGNMENT_ARCSEC, "Fixed accelerometer misalignment eta_zx of eq (7), added on top of the draw", accel.misalignment_arcsec.zx),
     pr(
         "imu.rate",
         119,
