@@ -4,11 +4,16 @@
 //! One tick k−1 → k with gyro increment Δθ_k and velocity increment Δv_k in s
 //! (Savage 1998; Titterton & Weston ch. 11; PSINS `insupdate`):
 //!
-//! - Earth terms at the state of tick k−1: ω_ie^n, ω_en^n, ω_in^n, g^n.
+//! - Earth terms at the middle of the interval: ω_ie^n, ω_en^n, ω_in^n, g^n and
+//!   the velocity in the Coriolis term from L, h, v extrapolated to k−½ from
+//!   the states at k−1 and k−2 (x_{k−½} = 3/2·x_{k−1} − 1/2·x_{k−2}; at the first
+//!   tick and after a reset, the state at k−1). Evaluating them at k−1 instead
+//!   delays the Schuler feedback by Δt/2, which at 10 Hz changed a 24-h run by
+//!   0.1 % RMS against 200 Hz (tests/low_rate.rs).
 //! - Velocity: Δv_sf^s = Δv + ½ Δθ×Δv + (Δθ_{k−1}×Δv + Δv_{k−1}×Δθ)/12
 //!   (rotation + two-sample sculling); Δv_sf^n = (I − ½[ω_in^n×]Δt) C_s^n Δv_sf^s;
 //!   v_k = v + Δv_sf^n + (g^n − (2ω_ie^n + ω_en^n)×v + a_damp)Δt.
-//! - Position: trapezoidal in v, radii at k−1: L += v̄_N/(R_M+h)Δt,
+//! - Position: trapezoidal in v, radii at k−½: L += v̄_N/(R_M+h)Δt,
 //!   λ += v̄_E/((R_N+h)cos L)Δt, h += (v̄_U + ḣ_damp)Δt.
 //! - Attitude: φ = Δθ + Δθ_{k−1}×Δθ/12 (two-sample coning);
 //!   q_s^n(k) = q(−ω_in^n Δt) ⊗ q_s^n(k−1) ⊗ q(φ).
@@ -35,11 +40,23 @@ pub struct Kinematics {
     pub q_s_n: UnitQuaternion<f64>,
 }
 
-/// The previous tick's increments (for coning and sculling).
+/// The navigation state of the previous tick, from which the Earth terms are
+/// extrapolated to the middle of the next interval.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct EarthNode {
+    pub lat_rad: f64,
+    pub h_m: f64,
+    pub v_eb_n: Vector3<f64>,
+}
+
+/// The previous tick's increments (for coning and sculling) and state (for
+/// the mid-interval Earth terms; `None` at the start and after a reset).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Increments {
     pub dtheta_rad: Vector3<f64>,
     pub dv_mps: Vector3<f64>,
+    /// The state at the start of the previous interval (k−2 for tick k).
+    pub node: Option<EarthNode>,
 }
 
 /// Extra terms of the damping loops, evaluated at tick k−1.
@@ -120,11 +137,24 @@ fn solve_i_plus_skew(a: &Vector3<f64>, b: &Vector3<f64>) -> Vector3<f64> {
 /// Earth terms of one tick: ω_in^n and the non-specific-force acceleration
 /// g^n − (2ω_ie^n + ω_en^n) × v.
 #[inline(always)]
-fn tick_terms(k: &Kinematics) -> (EarthAt, Vector3<f64>, Vector3<f64>) {
-    let e = EarthAt::new(k.lat_rad, k.h_m, &k.v_eb_n);
+fn tick_terms(k: &Kinematics, prev: &mut Increments) -> (EarthAt, Vector3<f64>, Vector3<f64>) {
+    let (lat, h, v) = match prev.node {
+        Some(n) => (
+            1.5 * k.lat_rad - 0.5 * n.lat_rad,
+            1.5 * k.h_m - 0.5 * n.h_m,
+            1.5 * k.v_eb_n - 0.5 * n.v_eb_n,
+        ),
+        None => (k.lat_rad, k.h_m, k.v_eb_n),
+    };
+    prev.node = Some(EarthNode {
+        lat_rad: k.lat_rad,
+        h_m: k.h_m,
+        v_eb_n: k.v_eb_n,
+    });
+    let e = EarthAt::new(lat, h, &v);
     let w_in = e.omega_in_n();
     let w = 2.0 * e.omega_ie_n + e.omega_en_n;
-    let a = Vector3::new(0.0, 0.0, -e.g_mps2) - w.cross(&k.v_eb_n);
+    let a = Vector3::new(0.0, 0.0, -e.g_mps2) - w.cross(&v);
     (e, w_in, a)
 }
 
@@ -153,7 +183,7 @@ pub fn update(
     corr: &Corrections,
     dt_s: f64,
 ) {
-    let (e, w_in, a) = tick_terms(k);
+    let (e, w_in, a) = tick_terms(k, prev);
     let dv_sf_s = dv
         + 0.5 * dtheta.cross(dv)
         + (prev.dtheta_rad.cross(dv) + prev.dv_mps.cross(dtheta)) * TWELFTH;
@@ -179,7 +209,7 @@ pub fn invert(
     q_new: &UnitQuaternion<f64>,
     dt_s: f64,
 ) -> (Vector3<f64>, Vector3<f64>) {
-    let (e, w_in, a) = tick_terms(k);
+    let (e, w_in, a) = tick_terms(k, prev);
     // q(φ) = q_s^n(k−1)⁻¹ ⊗ q(ω_in Δt) ⊗ q_s^n(k)
     let q_phi = k.q_s_n.inverse() * quat_exp(&(w_in * dt_s)) * q_new;
     let phi = quat_log(&q_phi);

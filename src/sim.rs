@@ -17,7 +17,7 @@ use serde::{Deserialize, Serialize};
 
 /// Magic and version of the state bytes (`to_bytes`/`from_bytes`).
 const STATE_MAGIC: &[u8; 8] = b"DRINSST\0";
-const STATE_VERSION: u32 = 1;
+const STATE_VERSION: u32 = 2;
 
 /// Tolerance when mapping a communication time onto IMU ticks, as a fraction
 /// of a tick: a master that sums 0.1 s steps lands within ~1e-12 s of the tick
@@ -384,7 +384,7 @@ impl Simulator {
         // Scheduled fixes are validated at construction (times and Δ); the fix
         // itself is the internal truth plus finite noise, so this cannot fail.
         // A failure would be a bug; record it rather than panic.
-        if let Err(e) = self.reset.apply(&mut self.ins, &fix, t) {
+        if let Err(e) = self.apply_reset(&fix, t) {
             debug_assert!(false, "scheduled fix failed: {e}");
         }
     }
@@ -392,8 +392,15 @@ impl Simulator {
     /// Applies an external position fix at the current time.
     pub fn apply_fix(&mut self, lat_rad: f64, lon_rad: f64) -> Result<()> {
         let t = self.time_s();
-        self.reset
-            .apply(&mut self.ins, &Fix { lat_rad, lon_rad }, t)
+        self.apply_reset(&Fix { lat_rad, lon_rad }, t)
+    }
+
+    /// A reset moves the INS state: the mid-interval Earth terms restart from
+    /// the new state instead of extrapolating across the jump.
+    fn apply_reset(&mut self, fix: &Fix, t_s: f64) -> Result<()> {
+        let r = self.reset.apply(&mut self.ins, fix, t_s);
+        self.ins_prev.node = None;
+        r
     }
 
     /// Sets (Some) or clears (None) an external horizontal damping reference
