@@ -14,6 +14,8 @@ cargo test --release --workspace
 # One process per file: fmpy 0.3.32 keeps a process-wide logger trampoline, and a
 # file that instantiates FMUs with a Python logger followed by one that frees it
 # can crash the interpreter; separate processes keep the files independent.
+# ecospy's libecosc.so needs libtbb.so.12 from the `tbb` wheel in .venv/lib.
+export LD_LIBRARY_PATH="$PWD/.venv/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 status=0
 for f in tests/python/test_*.py; do
   echo "[test] pytest $f"

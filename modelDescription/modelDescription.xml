@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Generated from the variable table in fmu/src/vars.rs by `cargo xtask fmu` (or UPDATE_MODEL_DESCRIPTION=1 cargo test -p drins-fmu). Do not edit. -->
-<fmiModelDescription fmiVersion="2.0" modelName="DualAxisINS" guid="{e78abcc7-8b4a-acff-b146-bc78b048c486}" description="Dual-axis rotational INS simulator (Zheng et al. 2015): turntable, IMU errors, damped strapdown, TPR resets" generationTool="drins-fmu 0.1.0" variableNamingConvention="structured">
+<!-- Generated from the variable table in fmu/src/vars.rs by `cargo xtask fmu`. Do not edit. -->
+<fmiModelDescription fmiVersion="2.0" modelName="DualAxisINS" guid="{4d9e629e-02a9-5171-8078-d8304838b766}" description="Dual-axis rotational INS simulator (Zheng et al. 2015): turntable, IMU errors, damped strapdown, TPR resets" generationTool="drins-fmu 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="DualAxisINS" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="deg">
@@ -61,25 +61,6 @@
       <BaseUnit factor="0.000001"/>
     </Unit>
   </UnitDefinitions>
-  <TypeDefinitions>
-    <SimpleType name="Scheme" description="Turntable rotation scheme">
-      <Enumeration>
-        <Item name="none" value="0" description="Turntable locked: strapdown INS"/>
-        <Item name="single_axis_4" value="1" description="Azimuth +180, -180, -180, +180"/>
-        <Item name="dual_axis_16" value="2" description="Improved 16-position dual-axis scheme"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="ResetMethod" description="Position reset method">
-      <Enumeration>
-        <Item name="none" value="0" description="Fixes are ignored"/>
-        <Item name="conventional" value="1" description="Position := fix"/>
-        <Item name="tpr" value="2" description="Twice Position-fix Reset (paper section 4.2)"/>
-        <Item name="tpr_lag" value="3" description="TPR with the velocity-damping lag 2 zeta/omega_s"/>
-        <Item name="tpr_ls" value="4" description="TPR with latitude and longitude errors, least squares"/>
-        <Item name="kalman" value="5" description="Kalman-filter optimum reset (Bona and Smay 1966)"/>
-      </Enumeration>
-    </SimpleType>
-  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Calls that return fmi2Error (always logged)"/>
     <Category name="logStatusWarning" description="Calls that return fmi2Warning"/>
@@ -229,8 +210,8 @@
       <Real unit="Hz" min="1" start="200"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="turntable.scheme" valueReference="120" description="Rotation scheme" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="Scheme" start="2"/>
+    <ScalarVariable name="turntable.scheme" valueReference="120" description="Rotation scheme: none = 0, single_axis_4 = 1, dual_axis_16 = 2" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="2"/>
     </ScalarVariable>
     <!-- index 37 -->
     <ScalarVariable name="turntable.rate" valueReference="121" description="Gimbal rotation rate" causality="parameter" variability="fixed" initial="exact">
@@ -293,8 +274,8 @@
       <Real unit="s" min="0.001" start="100"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="reset.method" valueReference="136" description="Position reset method" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="ResetMethod" start="0"/>
+    <ScalarVariable name="reset.method" valueReference="136" description="Position reset method: none = 0, conventional = 1, tpr = 2, tpr_lag = 3, tpr_ls = 4, kalman = 5" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="5" start="0"/>
     </ScalarVariable>
     <!-- index 53 -->
     <ScalarVariable name="reset.t1" valueReference="137" description="First scheduled fix (0 = none)" causality="parameter" variability="fixed" initial="exact">

@@ -73,10 +73,29 @@ else
   log "pip install -r scripts/requirements.txt"
   "$VENV/bin/python" -m pip install -q --upgrade pip
   "$VENV/bin/python" -m pip install -q -r "$REQ"
-  "$VENV/bin/python" -c 'import fmpy, fmpy.validation, numpy, matplotlib, dask.distributed, pytest, tqdm'
+  "$VENV/bin/python" -c 'import fmpy, fmpy.validation, numpy, matplotlib, dask.distributed, pytest, tqdm, libcosimpy'
   "$VENV/bin/fmutool" -h >/dev/null
   echo "$WANT" > "$STAMP"
   log "python packages installed"
+fi
+
+# --- ecospy quirks ---------------------------------------------------------------------------
+# The wheel ships its ecos/proxyfmu executables without the exec bit, and libecosc.so needs
+# libtbb.so.12, which the `tbb` wheel puts in $VENV/lib (not on the loader's path): test.sh
+# exports LD_LIBRARY_PATH=$VENV/lib; tests/python/test_engines.py also preloads it.
+ECOS_BIN="$("$VENV/bin/python" - <<'PY' 2>/dev/null || true
+import importlib.util, pathlib
+spec = importlib.util.find_spec("ecospy")
+print(pathlib.Path(spec.origin).parent / "binaries" if spec else "")
+PY
+)"
+if [ -n "$ECOS_BIN" ] && [ -d "$ECOS_BIN" ]; then
+  for b in ecos proxyfmu; do [ -f "$ECOS_BIN/$b" ] && chmod +x "$ECOS_BIN/$b"; done
+  if LD_LIBRARY_PATH="$VENV/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" "$VENV/bin/python" -c 'import ecospy' >/dev/null 2>&1; then
+    log "ecospy ok (LD_LIBRARY_PATH=$VENV/lib)"
+  else
+    log "warning: ecospy does not load even with LD_LIBRARY_PATH=$VENV/lib"
+  fi
 fi
 
 log "done: activate with 'source $VENV/bin/activate'"

@@ -22,6 +22,10 @@ pub enum Stream {
     Encoder = 4,
     /// Damping reference (log) and height reference noise.
     Reference = 5,
+    /// Waypoints of the named routes ([`crate::truth::routes`]).
+    Route = 6,
+    /// GNSS-like fixes of the trajectory source (Trajectory.fmu).
+    Gnss = 7,
 }
 
 /// A seeded normal generator (xoshiro256++ with a ziggurat normal).

@@ -17,41 +17,7 @@ pub const TIME_TOL_S: f64 = 1e-6;
 const STATE_MAGIC: &[u8; 8] = b"DRINSFMU";
 const STATE_VERSION: u32 = 1;
 
-/// FMI 2.0 Co-Simulation states (one bit each, for the allowed-state masks).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-pub enum FmiState {
-    Instantiated = 1,
-    InitializationMode = 2,
-    StepComplete = 4,
-    StepFailed = 8,
-    Terminated = 16,
-    Error = 32,
-}
-
-pub mod mask {
-    use super::FmiState::*;
-    pub const INST: u32 = Instantiated as u32;
-    pub const INIT: u32 = InitializationMode as u32;
-    pub const STEP: u32 = StepComplete as u32;
-    pub const FAILED: u32 = StepFailed as u32;
-    pub const TERM: u32 = Terminated as u32;
-    pub const ERR: u32 = Error as u32;
-    pub const ANY: u32 = INST | INIT | STEP | FAILED | TERM | ERR;
-    pub const SETUP_EXPERIMENT: u32 = INST;
-    pub const ENTER_INIT: u32 = INST;
-    pub const EXIT_INIT: u32 = INIT;
-    pub const TERMINATE: u32 = STEP | FAILED;
-    pub const RESET: u32 = ANY;
-    pub const GET: u32 = INIT | STEP | FAILED | TERM | ERR;
-    pub const SET: u32 = INST | INIT | STEP;
-    pub const STATE: u32 = ANY;
-    pub const SET_INPUT_DER: u32 = INST | INIT | STEP;
-    pub const GET_OUTPUT_DER: u32 = STEP | FAILED | TERM | ERR;
-    pub const DIRECTIONAL: u32 = INIT | STEP | FAILED | TERM | ERR;
-    pub const DO_STEP: u32 = STEP;
-    pub const CANCEL_STEP: u32 = STEP;
-    pub const STATUS: u32 = STEP | FAILED | TERM;
-}
+pub use drins_fmi2_shell::{mask, FmiState};
 
 /// Everything that evolves; this is what an FMU state holds.
 #[derive(Debug, Clone, Serialize, Deserialize)]

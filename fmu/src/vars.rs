@@ -5,7 +5,11 @@
 //! The GUID is a hash of the generated XML, so a binary and a model
 //! description from different tables can never be paired.
 //!
-//! Values cross the table as `f64` (Integers, Enumerations and Booleans are
+//! Choice parameters (`turntable.scheme`, `reset.method`) are FMI `Integer`
+//! with min/max and their value list in the description (SYSTEM.md §3:
+//! libcosim and ecos drop Enumeration variables); [`CHOICES`] holds the lists.
+//!
+//! Values cross the table as `f64` (Integers and Booleans are
 //! exact in an f64); conversion to the FMI C types happens in [`crate::instance`].
 //! Start values of parameters and inputs are *read* through the getters from
 //! [`Params::default`] / [`Inputs::default`], so the XML cannot disagree with
@@ -23,8 +27,8 @@ pub enum Type {
     Real,
     Integer,
     Boolean,
-    /// An enumeration, by the index of its type in [`ENUMS`].
-    Enum(usize),
+    /// An Integer choice, by the index of its value list in [`CHOICES`].
+    Choice(usize),
 }
 
 impl Type {
@@ -32,7 +36,7 @@ impl Type {
     pub fn family(self) -> &'static str {
         match self {
             Type::Real => "Real",
-            Type::Integer | Type::Enum(_) => "Integer",
+            Type::Integer | Type::Choice(_) => "Integer",
             Type::Boolean => "Boolean",
         }
     }
@@ -115,17 +119,17 @@ impl Var {
     }
 }
 
-/// An enumeration type: name, description, items (name, value, description).
-pub struct EnumType {
+/// The value list of an Integer choice: name, description, items (name, value, description).
+pub struct ChoiceType {
     pub name: &'static str,
     pub description: &'static str,
     pub items: &'static [(&'static str, i32, &'static str)],
 }
 
-pub const ENUM_SCHEME: usize = 0;
-pub const ENUM_RESET: usize = 1;
-pub static ENUMS: &[EnumType] = &[
-    EnumType {
+pub const CHOICE_SCHEME: usize = 0;
+pub const CHOICE_RESET: usize = 1;
+pub static CHOICES: &[ChoiceType] = &[
+    ChoiceType {
         name: "Scheme",
         description: "Turntable rotation scheme",
         items: &[
@@ -134,7 +138,7 @@ pub static ENUMS: &[EnumType] = &[
             ("dual_axis_16", 2, "Improved 16-position dual-axis scheme"),
         ],
     },
-    EnumType {
+    ChoiceType {
         name: "ResetMethod",
         description: "Position reset method",
         items: &[
@@ -160,14 +164,7 @@ pub static ENUMS: &[EnumType] = &[
     },
 ];
 
-/// A unit: name, SI base-unit exponents (kg m s A K mol cd rad), factor,
-/// display units (name, factor: display = factor * value).
-pub struct Unit {
-    pub name: &'static str,
-    /// None: no BaseUnit (root-PSD units have non-integer exponents).
-    pub base: Option<([i32; 8], f64)>,
-    pub display: &'static [(&'static str, f64)],
-}
+pub use drins_fmi2_shell::xml::Unit;
 
 const fn exps(m: i32, s: i32, rad: i32) -> [i32; 8] {
     [0, m, s, 0, 0, 0, 0, rad]
@@ -346,9 +343,9 @@ fn b(x: bool) -> f64 {
     }
 }
 
-// Enumeration values are positions in the core's `ALL` lists (SYSTEM.md §3:
+// Choice values are positions in the core's `ALL` lists (SYSTEM.md §3:
 // none = 0, single_axis_4 = 1, dual_axis_16 = 2; none = 0, conventional = 1,
-// tpr = 2). Only values listed in [`ENUMS`] pass `check_value`, so methods the
+// tpr = 2). Only values listed in [`CHOICES`] pass `check_value`, so methods the
 // core adds later stay unreachable from the FMU until they get an item here.
 fn scheme_from(v: f64) -> Scheme {
     Scheme::ALL
@@ -802,10 +799,10 @@ pub static VARS: &[Var] = &[
     Var {
         name: "turntable.scheme",
         vr: 120,
-        ty: Type::Enum(ENUM_SCHEME),
+        ty: Type::Choice(CHOICE_SCHEME),
         unit: None,
-        min: None,
-        max: None,
+        min: Some(0.0),
+        max: Some(2.0),
         description: "Rotation scheme",
         access: Access::Param {
             get: |p| scheme_to(p.cfg.turntable.scheme),
@@ -961,10 +958,10 @@ pub static VARS: &[Var] = &[
     Var {
         name: "reset.method",
         vr: 136,
-        ty: Type::Enum(ENUM_RESET),
+        ty: Type::Choice(CHOICE_RESET),
         unit: None,
-        min: None,
-        max: None,
+        min: Some(0.0),
+        max: Some(5.0),
         description: "Position reset method",
         access: Access::Param {
             get: |p| method_to(p.cfg.reset.method),
@@ -1227,7 +1224,7 @@ pub fn by_name(name: &str) -> Option<&'static Var> {
     VARS.iter().find(|v| v.name == name)
 }
 
-/// Checks a value against the variable's type, enumeration items and min/max;
+/// Checks a value against the variable's type, choice items and min/max;
 /// the message names the variable and the value.
 pub fn check_value(var: &Var, value: f64) -> Result<(), String> {
     if !value.is_finite() {
@@ -1236,8 +1233,8 @@ pub fn check_value(var: &Var, value: f64) -> Result<(), String> {
             var.name, var.vr
         ));
     }
-    if let Type::Enum(e) = var.ty {
-        let t = &ENUMS[e];
+    if let Type::Choice(e) = var.ty {
+        let t = &CHOICES[e];
         if !t.items.iter().any(|(_, v, _)| *v as f64 == value) {
             let allowed: Vec<String> = t
                 .items
@@ -1318,7 +1315,7 @@ mod tests {
                 Type::Real => 0.25,
                 Type::Boolean => 1.0,
                 Type::Integer => 7.0,
-                Type::Enum(e) => ENUMS[e].items[1].1 as f64,
+                Type::Choice(e) => CHOICES[e].items[1].1 as f64,
             };
             match v.access {
                 Access::Param { get, set } => {
@@ -1355,12 +1352,18 @@ mod tests {
     }
 
     #[test]
-    fn enumeration_items_match_the_core_order() {
-        for (name, v, _) in ENUMS[ENUM_SCHEME].items {
+    fn choice_items_match_the_core_order_and_the_declared_range() {
+        for (name, v, _) in CHOICES[CHOICE_SCHEME].items {
             assert_eq!(Scheme::ALL[*v as usize].name(), *name);
         }
-        for (name, v, _) in ENUMS[ENUM_RESET].items {
+        for (name, v, _) in CHOICES[CHOICE_RESET].items {
             assert_eq!(ResetMethod::ALL[*v as usize].name(), *name);
+        }
+        for v in VARS {
+            if let Type::Choice(e) = v.ty {
+                let (lo, hi) = drins_fmi2_shell::xml::choice_range(CHOICES[e].items);
+                assert_eq!((v.min, v.max), (Some(lo), Some(hi)), "{}", v.name);
+            }
         }
     }
 

@@ -54,7 +54,6 @@ fn model_structure_lists_every_output_once_in_order() {
     let order = [
         "<CoSimulation",
         "<UnitDefinitions",
-        "<TypeDefinitions",
         "<LogCategories",
         "<DefaultExperiment",
         "<ModelVariables",
@@ -80,4 +79,32 @@ fn readme_variable_table_is_up_to_date() {
         return;
     }
     assert!(text[i..j] == table, "fmu/README.md variable table is stale; run UPDATE_MODEL_DESCRIPTION=1 cargo test -p drins-fmu --test model_description");
+}
+
+#[test]
+fn choices_are_integers_with_range_and_value_list() {
+    // libcosim and ecos drop Enumeration variables (SYSTEM.md §3).
+    let xml = drins_fmu::xml::model_description();
+    assert!(!xml.contains("<Enumeration") && !xml.contains("declaredType"));
+    for (name, range, item) in [
+        (
+            "turntable.scheme",
+            r#"<Integer min="0" max="2" start="2"/>"#,
+            "dual_axis_16 = 2",
+        ),
+        (
+            "reset.method",
+            r#"<Integer min="0" max="5" start="0"/>"#,
+            "tpr = 2",
+        ),
+    ] {
+        let at = xml
+            .find(&format!(r#"name="{name}""#))
+            .unwrap_or_else(|| panic!("{name}"));
+        let elem = &xml[at..at + xml[at..].find("</ScalarVariable>").unwrap()];
+        assert!(elem.contains(range), "{elem}");
+        assert!(elem.contains(item), "{elem}");
+    }
+    let doc = drins_fmu::xml::documentation_html();
+    assert!(doc.contains("<code>reset.method</code>") && doc.contains("= tpr"));
 }

@@ -13,6 +13,7 @@
 //! from it are exactly consistent with the strapdown equations. The distance
 //! between the internal truth and the inputs is reported as the tracking error.
 
+pub mod routes;
 pub mod source;
 
 use crate::attitude::{q_b_n_from_euler, wrap_pi, Euler};

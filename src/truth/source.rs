@@ -38,6 +38,30 @@ pub enum TruthSourceConfig {
     Csv { path: String },
     /// A generated route (land vehicle or ship).
     Route(RouteConfig),
+    /// The Wuhan–Kaifeng field-test route ([`super::routes::wuhan_kaifeng`]).
+    WuhanKaifeng {
+        #[serde(default = "default_wk_h")]
+        duration_h: f64,
+        #[serde(default = "default_seed")]
+        seed: u64,
+    },
+    /// The East China Sea ship ([`super::routes::ship`]).
+    Ship {
+        #[serde(default = "default_ship_h")]
+        duration_h: f64,
+        #[serde(default = "default_seed")]
+        seed: u64,
+    },
+}
+
+fn default_wk_h() -> f64 {
+    super::routes::WUHAN_KAIFENG_H
+}
+fn default_ship_h() -> f64 {
+    super::routes::SHIP_H
+}
+fn default_seed() -> u64 {
+    1
 }
 
 impl Default for TruthSourceConfig {
@@ -645,6 +669,12 @@ impl TruthSource {
             }
             TruthSourceConfig::Csv { path } => TruthSource::Csv(CsvTable::from_path(path)?),
             TruthSourceConfig::Route(r) => TruthSource::Route(Route::new(r)?),
+            TruthSourceConfig::WuhanKaifeng { duration_h, seed } => TruthSource::Route(Route::new(
+                &super::routes::wuhan_kaifeng(*duration_h, *seed)?,
+            )?),
+            TruthSourceConfig::Ship { duration_h, seed } => {
+                TruthSource::Route(Route::new(&super::routes::ship(*duration_h, *seed)?)?)
+            }
         })
     }
 

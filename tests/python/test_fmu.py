@@ -50,12 +50,21 @@ def forward_slopes(tab):
 
 # ------------------------------------------------------------------ gates 1 and 4
 
-def test_validate_fmu_reports_nothing(fmu_path):
-    assert validate_fmu(str(fmu_path)) == []
+TRAJ_FMU = ROOT / "target" / "fmu" / "Trajectory.fmu"
 
 
-def test_fmutool_check_is_compliant(fmu_path):
-    p = subprocess.run([str(ROOT / ".venv/bin/fmutool"), "-input", str(fmu_path), "-check"],
+@pytest.fixture(params=["DualAxisINS", "Trajectory"])
+def any_fmu(request, fmu_path):
+    """Both FMUs of the project (`cargo xtask fmu` builds them together)."""
+    return fmu_path if request.param == "DualAxisINS" else TRAJ_FMU
+
+
+def test_validate_fmu_reports_nothing(any_fmu):
+    assert validate_fmu(str(any_fmu)) == []
+
+
+def test_fmutool_check_is_compliant(any_fmu):
+    p = subprocess.run([str(ROOT / ".venv/bin/fmutool"), "-input", str(any_fmu), "-check"],
                        capture_output=True, text=True)
     assert p.returncode == 0, p.stdout + p.stderr
     assert "compliant with FMI-2.0" in p.stdout and "No semantic error" in p.stdout
@@ -369,3 +378,52 @@ def test_external_fix_rising_edge_counts_resets(fmu_path, fmu_log):
         assert s.f.getReal([s.vr["reset.last_time"]]) == [4.0]
     finally:
         s.close()
+
+
+# ------------------------------------------------------------------ Trajectory.fmu through FMU2Slave
+
+def test_trajectory_fmu_state_errors_and_fixes(fmu_path, fmu_log):
+    """Trajectory.fmu: choice as Integer, bad kind named, GNSS pulse, state round trip bit-identical."""
+    md = read_model_description(str(TRAJ_FMU))
+    assert md.coSimulation.modelIdentifier == "Trajectory"
+    v = {x.name: x for x in md.modelVariables}
+    assert v["trajectory.kind"].type == "Integer" and v["trajectory.kind"].max == "3"
+    assert not [x for x in md.modelVariables if x.type == "Enumeration"]
+    d = extract(str(TRAJ_FMU))
+    try:
+        s = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier="Trajectory", instanceName="traj")
+        fmu_log.clear()
+        s.instantiate(callbacks=fmu_log.register())
+        s.setupExperiment(startTime=0.0)
+        s.enterInitializationMode()
+        with pytest.raises(FMICallException):
+            s.setInteger([v["trajectory.kind"].valueReference], [7])
+        assert "trajectory.kind" in fmu_log.text() and "7" in fmu_log.text()
+        s.reset()
+        s.setupExperiment(startTime=0.0)
+        s.enterInitializationMode()
+        s.setInteger([v["trajectory.kind"].valueReference], [2])
+        s.setReal([v["trajectory.duration"].valueReference, v["gnss.t1"].valueReference], [1.0, 0.01])
+        s.exitInitializationMode()
+        out = [v[n].valueReference for n in ("truth.latitude", "truth.heading", "truth.v_north", "fix.latitude")]
+        valid = [v["fix.valid"].valueReference]
+        pulses = []
+        for k in range(40):
+            s.doStep(float(k), 1.0)
+            if s.getBoolean(valid)[0]:
+                pulses.append(k + 1)
+        assert pulses == [36]
+        st = s.getFMUstate()
+        blob = s.serializeFMUstate(st)
+        for k in range(40, 60):
+            s.doStep(float(k), 1.0)
+        a = s.getReal(out)
+        s.setFMUstate(s.deSerializeFMUstate(blob))
+        for k in range(40, 60):
+            s.doStep(float(k), 1.0)
+        assert s.getReal(out) == a
+        s.freeFMUstate(st)
+        s.terminate()
+        s.freeInstance()
+    finally:
+        shutil.rmtree(d, ignore_errors=True)

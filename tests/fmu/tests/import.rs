@@ -138,3 +138,45 @@ fn drins_fmu_guid(md: &std::path::Path) -> String {
     let i = s.find("guid=\"").unwrap() + 6;
     s[i..i + s[i..].find('"').unwrap()].to_string()
 }
+
+#[test]
+fn fmi_crate_loads_and_runs_the_packaged_trajectory_fmu() {
+    let _g = BUILD.lock().unwrap_or_else(|e| e.into_inner());
+    packaged_fmu(); // builds both archives
+    let path = root().join("target/fmu/Trajectory.fmu");
+    let import: Fmi2Import = fmi::import::from_path(&path).expect("import Trajectory.fmu");
+    let md = import.model_description();
+    let vr = |n: &str| {
+        md.model_variable_by_name(n)
+            .unwrap_or_else(|_| panic!("{n}"))
+            .value_reference
+    };
+    let (kind, dur, lat, vn) = (
+        vr("trajectory.kind"),
+        vr("trajectory.duration"),
+        vr("truth.latitude"),
+        vr("truth.v_north"),
+    );
+    let mut inst = import
+        .instantiate_cs("rust-traj", false, true)
+        .expect("instantiate");
+    inst.setup_experiment(None, 0.0, None).ok().expect("setup");
+    inst.enter_initialization_mode().ok().expect("enter init");
+    inst.set_integer(&[kind], &[1]).ok().expect("set kind");
+    inst.set_real(&[dur], &[2.0]).ok().expect("set duration");
+    inst.exit_initialization_mode().ok().expect("exit init");
+    let mut t = 0.0;
+    for _ in 0..3600 {
+        inst.do_step(t, 1.0, true).ok().expect("step");
+        t += 1.0;
+    }
+    let mut y = [0.0; 2];
+    inst.get_real(&[lat, vn], &mut y).ok().expect("get");
+    // One hour into the shortened route the vehicle is north of Wuhan.
+    assert!(y[0] > 30.3947 && y[0] < 30.6, "truth.latitude {}", y[0]);
+    // Bad choice value: an error, and the process stays alive.
+    inst.reset().ok().expect("reset");
+    inst.setup_experiment(None, 0.0, None).ok().expect("setup");
+    inst.enter_initialization_mode().ok().expect("enter init");
+    assert!(inst.set_integer(&[kind], &[9]).is_err());
+}

@@ -1,0 +1,154 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Generated from the variable table in trajectory-fmu/src/vars.rs by `cargo xtask fmu`. Do not edit. -->
+<fmiModelDescription fmiVersion="2.0" modelName="Trajectory" guid="{74a487c5-e3e0-f4f1-333c-f23d5c468ec6}" description="Vehicle truth for DualAxisINS: at rest, the Wuhan-Kaifeng field-test route, the ship, or a CSV file; GNSS-like fixes" generationTool="drins-trajectory-fmu 0.1.0" variableNamingConvention="structured">
+  <CoSimulation modelIdentifier="Trajectory" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="deg">
+      <BaseUnit rad="1" factor="1.7453292519943295e-2"/>
+      <DisplayUnit name="rad" factor="1.7453292519943295e-2"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="km" factor="0.001"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6"/>
+      <DisplayUnit name="kn" factor="1.9438444924406046"/>
+    </Unit>
+    <Unit name="h">
+      <BaseUnit s="1" factor="3600"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Calls that return fmi2Error (always logged)"/>
+    <Category name="logStatusWarning" description="Calls that return fmi2Warning"/>
+    <Category name="logEvents" description="Position fixes, resets, initialization"/>
+    <Category name="logCalls" description="Every FMI call (verbose)"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="3600" stepSize="1"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="truth.latitude" valueReference="0" description="True geodetic latitude" causality="output" variability="continuous" initial="calculated">
+      <Real unit="deg"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="truth.longitude" valueReference="1" description="True longitude" causality="output" variability="continuous" initial="calculated">
+      <Real unit="deg"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="truth.height" valueReference="2" description="True height above the WGS-84 ellipsoid" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="truth.v_east" valueReference="3" description="True ground velocity, east" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="truth.v_north" valueReference="4" description="True ground velocity, north" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="truth.v_up" valueReference="5" description="True ground velocity, up" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="truth.roll" valueReference="6" description="True roll (right side down positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="deg"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="truth.pitch" valueReference="7" description="True pitch (nose up positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="deg"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="truth.heading" valueReference="8" description="True heading clockwise from north, unwrapped (continuous across north)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="deg"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="fix.latitude" valueReference="10" description="GNSS-like fix, latitude (truth + gnss.noise; valid while fix.valid)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="deg"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="fix.longitude" valueReference="11" description="GNSS-like fix, longitude" causality="output" variability="continuous" initial="calculated">
+      <Real unit="deg"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="fix.valid" valueReference="12" description="true at the first communication point at or after gnss.t1 and gnss.t2 (one step long), else false" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="trajectory.kind" valueReference="100" description="Trajectory: stationary = 0, wuhan_kaifeng = 1, ship = 2, csv = 3" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="3" start="0"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="trajectory.file" valueReference="101" description="CSV truth file for trajectory.kind = 3 (columns time_s, latitude_deg, longitude_deg, height_m, v_east_mps, v_north_mps, v_up_mps, roll_deg, pitch_deg, heading_deg); a relative path is looked up in the resources directory, then the working directory" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="trajectory.seed" valueReference="102" description="Seed of the route's waypoints and of the GNSS fix noise" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" start="1"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="trajectory.duration" valueReference="103" description="Length of the named route (kinds 1, 2): a shorter Wuhan-Kaifeng run covers that fraction of the way; 0 = 133 h (land) or 72 h (ship)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="h" min="0" max="10000" start="0"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="stationary.latitude" valueReference="104" description="Latitude at rest (kind 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="deg" min="-89.5" max="89.5" start="30.3947"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="stationary.longitude" valueReference="105" description="Longitude at rest (kind 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="deg" min="-180" max="360" start="114.3494"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="stationary.height" valueReference="106" description="Height at rest (kind 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1000" max="20000" start="25"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="stationary.heading" valueReference="107" description="Heading at rest (kind 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="deg" min="-360" max="360" start="0"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="gnss.t1" valueReference="108" description="First GNSS fix (0 = none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="h" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="gnss.t2" valueReference="109" description="Second GNSS fix (0 = none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="h" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="gnss.noise" valueReference="110" description="GNSS fix noise, 1 sigma north and east" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="100000" start="3"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="1" dependencies=""/>
+      <Unknown index="2" dependencies=""/>
+      <Unknown index="3" dependencies=""/>
+      <Unknown index="4" dependencies=""/>
+      <Unknown index="5" dependencies=""/>
+      <Unknown index="6" dependencies=""/>
+      <Unknown index="7" dependencies=""/>
+      <Unknown index="8" dependencies=""/>
+      <Unknown index="9" dependencies=""/>
+      <Unknown index="10" dependencies=""/>
+      <Unknown index="11" dependencies=""/>
+      <Unknown index="12" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="1" dependencies=""/>
+      <Unknown index="2" dependencies=""/>
+      <Unknown index="3" dependencies=""/>
+      <Unknown index="4" dependencies=""/>
+      <Unknown index="5" dependencies=""/>
+      <Unknown index="6" dependencies=""/>
+      <Unknown index="7" dependencies=""/>
+      <Unknown index="8" dependencies=""/>
+      <Unknown index="9" dependencies=""/>
+      <Unknown index="10" dependencies=""/>
+      <Unknown index="11" dependencies=""/>
+      <Unknown index="12" dependencies=""/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

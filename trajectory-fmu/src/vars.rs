@@ -1,0 +1,501 @@
+//! THE variable table of Trajectory.fmu (same design as DualAxisINS's
+//! `fmu/src/vars.rs`): it drives get/set dispatch and generates
+//! `modelDescription.xml`, `documentation/index.html` and the GUID.
+//! Start values are read through the getters from [`Params::default`].
+
+use drins::units::DEG;
+use drins_fmi2_shell::xml::{self, BaseType, Choices, ModelInfo, Start, Unit, VarInfo};
+use serde::{Deserialize, Serialize};
+use std::sync::OnceLock;
+
+pub const MODEL_NAME: &str = "Trajectory";
+pub const MODEL_IDENTIFIER: &str = "Trajectory";
+
+/// `trajectory.kind` values.
+pub static KINDS: Choices = &[
+    (
+        "stationary",
+        0,
+        "At rest at stationary.latitude/longitude/height/heading",
+    ),
+    (
+        "wuhan_kaifeng",
+        1,
+        "The Wuhan-Kaifeng field-test route (drins::truth::routes::wuhan_kaifeng)",
+    ),
+    (
+        "ship",
+        2,
+        "The East China Sea ship (drins::truth::routes::ship)",
+    ),
+    (
+        "csv",
+        3,
+        "CSV file trajectory.file with the CLI's truth columns",
+    ),
+];
+pub const KIND_STATIONARY: i32 = 0;
+pub const KIND_WUHAN_KAIFENG: i32 = 1;
+pub const KIND_SHIP: i32 = 2;
+pub const KIND_CSV: i32 = 3;
+
+/// Parameters in FMU units.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Params {
+    pub kind: i32,
+    pub file: String,
+    pub seed: u64,
+    /// Route length (h); 0 = the route's own default (133 h land, 72 h ship).
+    pub duration_h: f64,
+    pub lat_deg: f64,
+    pub lon_deg: f64,
+    pub height_m: f64,
+    pub heading_deg: f64,
+    /// GNSS fix times (h); 0 = none.
+    pub gnss_t1_h: f64,
+    pub gnss_t2_h: f64,
+    pub gnss_noise_m: f64,
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        // At rest where DualAxisINS's truth inputs start by default (Wuhan).
+        Params {
+            kind: KIND_STATIONARY,
+            file: String::new(),
+            seed: 1,
+            duration_h: 0.0,
+            lat_deg: drins::truth::routes::WUHAN_DEG[0],
+            lon_deg: drins::truth::routes::WUHAN_DEG[1],
+            height_m: drins::truth::routes::WUHAN_KAIFENG_HEIGHT_M,
+            heading_deg: 0.0,
+            gnss_t1_h: 0.0,
+            gnss_t2_h: 0.0,
+            gnss_noise_m: 3.0,
+        }
+    }
+}
+
+/// Output values in FMU units.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct Outputs {
+    /// latitude, longitude [deg], height [m], v_east, v_north, v_up [m/s],
+    /// roll, pitch [deg], heading [deg, unwrapped: continuous across north].
+    pub truth: [f64; 9],
+    pub fix_lat_deg: f64,
+    pub fix_lon_deg: f64,
+    pub fix_valid: bool,
+}
+
+#[derive(Clone, Copy)]
+pub enum Access {
+    /// A fixed Real/Integer parameter.
+    Param {
+        get: fn(&Params) -> f64,
+        set: fn(&mut Params, f64),
+    },
+    /// A fixed String parameter.
+    Text {
+        get: fn(&Params) -> &str,
+        set: fn(&mut Params, &str),
+    },
+    Output(fn(&Outputs) -> f64),
+}
+
+#[derive(Clone, Copy)]
+pub struct Var {
+    pub name: &'static str,
+    pub vr: u32,
+    pub ty: BaseType,
+    pub unit: Option<&'static str>,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub description: &'static str,
+    pub choices: Option<Choices>,
+    pub access: Access,
+}
+
+pub static UNITS: &[Unit] = &[
+    Unit {
+        name: "deg",
+        base: Some(([0, 0, 0, 0, 0, 0, 0, 1], DEG)),
+        display: &[("rad", DEG)],
+    },
+    Unit {
+        name: "m",
+        base: Some(([0, 1, 0, 0, 0, 0, 0, 0], 1.0)),
+        display: &[("km", 1e-3)],
+    },
+    Unit {
+        name: "m/s",
+        base: Some(([0, 1, -1, 0, 0, 0, 0, 0], 1.0)),
+        display: &[("km/h", 3.6), ("kn", 3600.0 / 1852.0)],
+    },
+    Unit {
+        name: "h",
+        base: Some(([0, 0, 1, 0, 0, 0, 0, 0], 3600.0)),
+        display: &[],
+    },
+];
+
+const fn truth_out(
+    name: &'static str,
+    vr: u32,
+    unit: &'static str,
+    description: &'static str,
+    get: fn(&Outputs) -> f64,
+) -> Var {
+    Var {
+        name,
+        vr,
+        ty: BaseType::Real,
+        unit: Some(unit),
+        min: None,
+        max: None,
+        description,
+        choices: None,
+        access: Access::Output(get),
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+const fn real_param(
+    name: &'static str,
+    vr: u32,
+    unit: &'static str,
+    min: Option<f64>,
+    max: Option<f64>,
+    description: &'static str,
+    get: fn(&Params) -> f64,
+    set: fn(&mut Params, f64),
+) -> Var {
+    Var {
+        name,
+        vr,
+        ty: BaseType::Real,
+        unit: Some(unit),
+        min,
+        max,
+        description,
+        choices: None,
+        access: Access::Param { get, set },
+    }
+}
+
+/// The table. Order = order in ModelVariables. Output names equal
+/// DualAxisINS's input names, so a master connects them one to one.
+pub static VARS: &[Var] = &[
+    truth_out("truth.latitude", 0, "deg", "True geodetic latitude", |o| o.truth[0]),
+    truth_out("truth.longitude", 1, "deg", "True longitude", |o| o.truth[1]),
+    truth_out("truth.height", 2, "m", "True height above the WGS-84 ellipsoid", |o| o.truth[2]),
+    truth_out("truth.v_east", 3, "m/s", "True ground velocity, east", |o| o.truth[3]),
+    truth_out("truth.v_north", 4, "m/s", "True ground velocity, north", |o| o.truth[4]),
+    truth_out("truth.v_up", 5, "m/s", "True ground velocity, up", |o| o.truth[5]),
+    truth_out("truth.roll", 6, "deg", "True roll (right side down positive)", |o| o.truth[6]),
+    truth_out("truth.pitch", 7, "deg", "True pitch (nose up positive)", |o| o.truth[7]),
+    truth_out(
+        "truth.heading",
+        8,
+        "deg",
+        "True heading clockwise from north, unwrapped (continuous across north)",
+        |o| o.truth[8],
+    ),
+    truth_out(
+        "fix.latitude",
+        10,
+        "deg",
+        "GNSS-like fix, latitude (truth + gnss.noise; valid while fix.valid)",
+        |o| o.fix_lat_deg,
+    ),
+    truth_out("fix.longitude", 11, "deg", "GNSS-like fix, longitude", |o| o.fix_lon_deg),
+    Var {
+        name: "fix.valid",
+        vr: 12,
+        ty: BaseType::Boolean,
+        unit: None,
+        min: None,
+        max: None,
+        description: "true at the first communication point at or after gnss.t1 and gnss.t2 (one step long), else false",
+        choices: None,
+        access: Access::Output(|o| if o.fix_valid { 1.0 } else { 0.0 }),
+    },
+    Var {
+        name: "trajectory.kind",
+        vr: 100,
+        ty: BaseType::Integer,
+        unit: None,
+        min: Some(0.0),
+        max: Some(3.0),
+        description: "Trajectory",
+        choices: Some(KINDS),
+        access: Access::Param {
+            get: |p| p.kind as f64,
+            set: |p, v| p.kind = v as i32,
+        },
+    },
+    Var {
+        name: "trajectory.file",
+        vr: 101,
+        ty: BaseType::String,
+        unit: None,
+        min: None,
+        max: None,
+        description: "CSV truth file for trajectory.kind = 3 (columns time_s, latitude_deg, longitude_deg, height_m, v_east_mps, v_north_mps, v_up_mps, roll_deg, pitch_deg, heading_deg); a relative path is looked up in the resources directory, then the working directory",
+        choices: None,
+        access: Access::Text {
+            get: |p| &p.file,
+            set: |p, v| p.file = v.to_string(),
+        },
+    },
+    Var {
+        name: "trajectory.seed",
+        vr: 102,
+        ty: BaseType::Integer,
+        unit: None,
+        min: Some(0.0),
+        max: None,
+        description: "Seed of the route's waypoints and of the GNSS fix noise",
+        choices: None,
+        access: Access::Param {
+            get: |p| p.seed as f64,
+            set: |p, v| p.seed = v as u64,
+        },
+    },
+    real_param(
+        "trajectory.duration",
+        103,
+        "h",
+        Some(0.0),
+        Some(10000.0),
+        "Length of the named route (kinds 1, 2): a shorter Wuhan-Kaifeng run covers that fraction of the way; 0 = 133 h (land) or 72 h (ship)",
+        |p| p.duration_h,
+        |p, v| p.duration_h = v,
+    ),
+    real_param(
+        "stationary.latitude",
+        104,
+        "deg",
+        Some(-89.5),
+        Some(89.5),
+        "Latitude at rest (kind 0)",
+        |p| p.lat_deg,
+        |p, v| p.lat_deg = v,
+    ),
+    real_param(
+        "stationary.longitude",
+        105,
+        "deg",
+        Some(-180.0),
+        Some(360.0),
+        "Longitude at rest (kind 0)",
+        |p| p.lon_deg,
+        |p, v| p.lon_deg = v,
+    ),
+    real_param(
+        "stationary.height",
+        106,
+        "m",
+        Some(-1000.0),
+        Some(20000.0),
+        "Height at rest (kind 0)",
+        |p| p.height_m,
+        |p, v| p.height_m = v,
+    ),
+    real_param(
+        "stationary.heading",
+        107,
+        "deg",
+        Some(-360.0),
+        Some(360.0),
+        "Heading at rest (kind 0)",
+        |p| p.heading_deg,
+        |p, v| p.heading_deg = v,
+    ),
+    real_param(
+        "gnss.t1",
+        108,
+        "h",
+        Some(0.0),
+        None,
+        "First GNSS fix (0 = none)",
+        |p| p.gnss_t1_h,
+        |p, v| p.gnss_t1_h = v,
+    ),
+    real_param(
+        "gnss.t2",
+        109,
+        "h",
+        Some(0.0),
+        None,
+        "Second GNSS fix (0 = none)",
+        |p| p.gnss_t2_h,
+        |p, v| p.gnss_t2_h = v,
+    ),
+    real_param(
+        "gnss.noise",
+        110,
+        "m",
+        Some(0.0),
+        Some(1e5),
+        "GNSS fix noise, 1 sigma north and east",
+        |p| p.gnss_noise_m,
+        |p, v| p.gnss_noise_m = v,
+    ),
+];
+
+pub fn by_vr(vr: u32) -> Option<&'static Var> {
+    VARS.iter().find(|v| v.vr == vr)
+}
+
+pub fn by_name(name: &str) -> Option<&'static Var> {
+    VARS.iter().find(|v| v.name == name)
+}
+
+/// Checks a value against the variable's choices and min/max; the message
+/// names the variable and the value.
+pub fn check_value(var: &Var, value: f64) -> Result<(), String> {
+    if !value.is_finite() {
+        return Err(format!(
+            "{} (vr {}) must be finite but was {value}",
+            var.name, var.vr
+        ));
+    }
+    if let Some(items) = var.choices {
+        if !items.iter().any(|(_, v, _)| *v as f64 == value) {
+            return Err(format!(
+                "{} (vr {}) expected one of {} but was {value}",
+                var.name,
+                var.vr,
+                xml::choice_list(items)
+            ));
+        }
+    }
+    if let Some(min) = var.min {
+        if value < min {
+            return Err(format!(
+                "{} (vr {}) expected >= {min} but was {value}",
+                var.name, var.vr
+            ));
+        }
+    }
+    if let Some(max) = var.max {
+        if value > max {
+            return Err(format!(
+                "{} (vr {}) expected <= {max} but was {value}",
+                var.name, var.vr
+            ));
+        }
+    }
+    Ok(())
+}
+
+const BEHAVIOUR: &str = "<p>A thin shell over the drins core's truth generators (drins::truth::routes and drins::truth::source): no physics here. The outputs at a communication point t are the trajectory sampled at t (after fmi2ExitInitializationMode: at the start time; after fmi2DoStep(t, h): at t + h). truth.heading is unwrapped so that an interpolating master never sweeps through a 360 to 0 jump. fix.valid is true at the first communication point at or after each of gnss.t1 and gnss.t2 and false at the next one, so DualAxisINS (which takes an external fix on the rising edge of its fix.valid input) applies each fix once; fix.latitude/longitude are the truth at that point plus gnss.noise (1 sigma north and east, seeded by trajectory.seed). Connect truth.* and fix.* to DualAxisINS's inputs of the same names.</p>";
+
+/// The table as the shell's generators see it.
+pub fn info() -> &'static ModelInfo {
+    static INFO: OnceLock<ModelInfo> = OnceLock::new();
+    INFO.get_or_init(|| ModelInfo {
+        model_name: MODEL_NAME,
+        model_identifier: MODEL_IDENTIFIER,
+        description: "Vehicle truth for DualAxisINS: at rest, the Wuhan-Kaifeng field-test route, the ship, or a CSV file; GNSS-like fixes",
+        generation_tool: format!("drins-trajectory-fmu {}", env!("CARGO_PKG_VERSION")),
+        source: "trajectory-fmu/src/vars.rs",
+        can_interpolate_inputs: false,
+        units: UNITS,
+        log_categories: xml::LOG_CATEGORIES,
+        default_experiment: (0.0, 3600.0, 1.0),
+        vars: VARS
+            .iter()
+            .map(|v| {
+                let defaults = Params::default();
+                let (causality, variability, initial, start) = match v.access {
+                    Access::Param { get, .. } => (
+                        "parameter",
+                        "fixed",
+                        Some("exact"),
+                        Some(Start::Num(get(&defaults))),
+                    ),
+                    Access::Text { get, .. } => (
+                        "parameter",
+                        "fixed",
+                        Some("exact"),
+                        Some(Start::Text(get(&defaults).to_string())),
+                    ),
+                    Access::Output(_) => (
+                        "output",
+                        if v.ty == BaseType::Real {
+                            "continuous"
+                        } else {
+                            "discrete"
+                        },
+                        Some("calculated"),
+                        None,
+                    ),
+                };
+                VarInfo {
+                    name: v.name,
+                    vr: v.vr,
+                    ty: v.ty,
+                    causality,
+                    variability,
+                    initial,
+                    unit: v.unit,
+                    min: v.min,
+                    max: v.max,
+                    start,
+                    description: v.description,
+                    choices: v.choices,
+                }
+            })
+            .collect(),
+        behaviour_html: BEHAVIOUR,
+    })
+}
+
+/// The GUID: a hash of the generated model description.
+pub fn guid() -> &'static str {
+    static GUID: OnceLock<String> = OnceLock::new();
+    GUID.get_or_init(|| info().guid())
+}
+
+pub fn model_description() -> String {
+    info().model_description(guid())
+}
+
+pub fn documentation_html() -> String {
+    info().documentation_html(guid())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::collections::HashSet;
+
+    #[test]
+    fn names_and_vrs_are_unique_and_start_values_pass_their_checks() {
+        let mut names = HashSet::new();
+        let mut vrs = HashSet::new();
+        let p = Params::default();
+        for v in VARS {
+            assert!(names.insert(v.name), "duplicate name {}", v.name);
+            assert!(vrs.insert(v.vr), "duplicate vr {}", v.vr);
+            if let Access::Param { get, .. } = v.access {
+                check_value(v, get(&p)).unwrap_or_else(|e| panic!("{e}"));
+            }
+        }
+    }
+
+    #[test]
+    fn kind_range_is_the_choice_list_and_bad_values_are_named() {
+        let k = by_name("trajectory.kind").unwrap();
+        assert_eq!((k.min, k.max), {
+            let (a, b) = xml::choice_range(KINDS);
+            (Some(a), Some(b))
+        });
+        let e = check_value(k, 4.0).unwrap_err();
+        assert!(
+            e.contains("trajectory.kind") && e.contains('4') && e.contains("csv = 3"),
+            "{e}"
+        );
+    }
+}

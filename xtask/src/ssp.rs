@@ -1,0 +1,363 @@
+//! `cargo xtask ssp`: SSP 1.0 packages of the Trajectory → DualAxisINS system
+//! (`target/ssp/WuhanKaifeng.ssp`, `target/ssp/Ship.ssp`) and the same systems
+//! as OSP configurations (`target/ssp/<Name>/OspSystemStructure.xml`).
+//!
+//! Parameter values are `ssv:Real`/`ssv:Integer`/`ssv:Boolean` only (libcosim
+//! and ecos reject `ssv:Enumeration`). The INS truth start values are the
+//! trajectory's outputs at t = 0, computed here by the Trajectory model
+//! itself, so a master that initializes before connecting starts right.
+
+use drins_fmi2_shell::Model;
+use drins_trajectory_fmu::{vars as tv, Trajectory};
+use std::fmt::Write as _;
+
+/// A parameter value.
+#[derive(Clone, Copy, Debug)]
+pub enum Val {
+    Real(f64),
+    Int(i64),
+    Bool(bool),
+}
+
+/// One packaged system.
+pub struct System {
+    pub name: &'static str,
+    pub description: &'static str,
+    pub stop_s: f64,
+    pub step_s: f64,
+    pub traj: Vec<(&'static str, Val)>,
+    pub ins: Vec<(&'static str, Val)>,
+    /// Connected signals (same name on both sides): Real truth.*, and the fix signals where used.
+    pub real_links: Vec<&'static str>,
+    pub bool_links: Vec<&'static str>,
+}
+
+pub const TRUTH: [&str; 9] = [
+    "truth.latitude",
+    "truth.longitude",
+    "truth.height",
+    "truth.v_east",
+    "truth.v_north",
+    "truth.v_up",
+    "truth.roll",
+    "truth.pitch",
+    "truth.heading",
+];
+
+/// The name of every component's parameter set: ecos applies the sets of
+/// one name across components (`init(parameter_set = "initialValues")`).
+pub const PARAMETER_SET: &str = "initialValues";
+
+/// INS outputs declared as connectors so that SSP masters that record
+/// connectors (fmpy's `simulate_ssp`) report them.
+pub const OBSERVED: [(&str, &str); 6] = [
+    ("error.radial", "<ssc:Real/>"),
+    ("error.phi_up", "<ssc:Real/>"),
+    ("tpr.azimuth_estimate", "<ssc:Real/>"),
+    ("truth.tracking_error", "<ssc:Real/>"),
+    ("reset.count", "<ssc:Integer/>"),
+    ("ins.latitude", "<ssc:Real/>"),
+];
+
+/// Table 1 after calibration with the main job's rotation and damping (examples/fmu_driver.py CALIBRATED).
+fn main_job_sensors() -> Vec<(&'static str, Val)> {
+    vec![
+        ("gyro.scale_factor_sigma", Val::Real(0.0)),
+        ("gyro.misalignment_sigma", Val::Real(0.0)),
+        ("accel.scale_factor_sigma", Val::Real(0.0)),
+        ("accel.misalignment_sigma", Val::Real(0.0)),
+        ("turntable.scheme", Val::Int(2)),
+        ("damping.enabled", Val::Bool(true)),
+        ("damping.ratio", Val::Real(0.707)),
+        ("seed", Val::Int(1)),
+    ]
+}
+
+/// The trajectory's outputs at t = 0 for these parameters, from the Trajectory model.
+pub fn truth_at_start(traj: &[(&'static str, Val)]) -> Result<Vec<(&'static str, f64)>, String> {
+    let mut m = Trajectory::default();
+    m.setup_experiment(0.0, None)?;
+    m.enter_initialization_mode()?;
+    for (n, v) in traj {
+        let var = tv::by_name(n).ok_or_else(|| format!("Trajectory has no variable {n}"))?;
+        let (fam, x) = match v {
+            Val::Real(x) => ("Real", *x),
+            Val::Int(i) => ("Integer", *i as f64),
+            Val::Bool(b) => ("Boolean", if *b { 1.0 } else { 0.0 }),
+        };
+        m.set(var.vr, fam, x)?;
+    }
+    TRUTH
+        .iter()
+        .map(|n| Ok((*n, m.get(tv::by_name(n).expect("truth output").vr, "Real")?)))
+        .collect()
+}
+
+pub fn wuhan_kaifeng() -> System {
+    let mut ins = main_job_sensors();
+    ins.extend([
+        ("reset.method", Val::Int(2)),
+        ("reset.t1", Val::Real(72.0)),
+        ("reset.t2", Val::Real(76.0)),
+        ("fix.noise", Val::Real(3.0)),
+    ]);
+    System {
+        name: "WuhanKaifeng",
+        description: "Wuhan-Kaifeng field test (Zheng et al. 2015, section 5): Trajectory (route wuhan_kaifeng, 133 h) drives DualAxisINS; Table 1 sensors after calibration, 16-position rotation, damping 0.707, TPR with scheduled fixes at 72 h and 76 h",
+        stop_s: 133.0 * 3600.0,
+        step_s: 1.0,
+        traj: vec![
+            ("trajectory.kind", Val::Int(1)),
+            ("trajectory.duration", Val::Real(133.0)),
+            ("trajectory.seed", Val::Int(1)),
+        ],
+        ins,
+        real_links: TRUTH.to_vec(),
+        bool_links: vec![],
+    }
+}
+
+pub fn ship() -> System {
+    let mut ins = main_job_sensors();
+    ins.extend([
+        ("reset.method", Val::Int(2)),
+        ("reset.t1", Val::Real(0.0)),
+        ("reset.t2", Val::Real(0.0)),
+        // The ship's log: truth velocity x (1 + 0.5 %) + a current of (0.05, 0.03) m/s.
+        ("damping.log_scale_factor", Val::Real(5000.0)),
+        ("damping.log_bias_east", Val::Real(0.05)),
+        ("damping.log_bias_north", Val::Real(0.03)),
+    ]);
+    let mut real_links = TRUTH.to_vec();
+    real_links.extend(["fix.latitude", "fix.longitude"]);
+    System {
+        name: "Ship",
+        description: "Ship at sea for 72 h: Trajectory (route ship) drives DualAxisINS and gives it GNSS fixes at 36 h and 40 h (fix.* connected, 3 m noise); log-referenced damping (0.5 % scale, current 0.05/0.03 m/s), TPR",
+        stop_s: 72.0 * 3600.0,
+        step_s: 1.0,
+        traj: vec![
+            ("trajectory.kind", Val::Int(2)),
+            ("trajectory.duration", Val::Real(72.0)),
+            ("trajectory.seed", Val::Int(1)),
+            ("gnss.t1", Val::Real(36.0)),
+            ("gnss.t2", Val::Real(40.0)),
+            ("gnss.noise", Val::Real(3.0)),
+        ],
+        ins,
+        real_links,
+        bool_links: vec!["fix.valid"],
+    }
+}
+
+fn num(x: f64) -> String {
+    drins_fmi2_shell::xml::num(x)
+}
+
+fn ssv(v: &Val) -> String {
+    match v {
+        Val::Real(x) => format!(r#"<ssv:Real value="{}"/>"#, num(*x)),
+        Val::Int(i) => format!(r#"<ssv:Integer value="{i}"/>"#),
+        Val::Bool(b) => format!(r#"<ssv:Boolean value="{b}"/>"#),
+    }
+}
+
+fn ssc(v: &Val) -> &'static str {
+    match v {
+        Val::Real(_) => "<ssc:Real/>",
+        Val::Int(_) => "<ssc:Integer/>",
+        Val::Bool(_) => "<ssc:Boolean/>",
+    }
+}
+
+/// INS parameters plus the truth start values.
+pub fn ins_values(sys: &System) -> Result<Vec<(&'static str, Val)>, String> {
+    let mut v = sys.ins.clone();
+    for (n, x) in truth_at_start(&sys.traj)? {
+        v.push((n, Val::Real(x)));
+    }
+    Ok(v)
+}
+
+fn component(
+    w: &mut String,
+    name: &str,
+    source: &str,
+    outputs: &[(&str, &'static str)],
+    inputs: &[(&str, &'static str)],
+    params: &[(&'static str, Val)],
+) {
+    writeln!(
+        w,
+        r#"      <ssd:Component name="{name}" type="application/x-fmu-sharedlibrary" source="{source}">"#
+    )
+    .unwrap();
+    writeln!(w, "        <ssd:Connectors>").unwrap();
+    for (kind, list) in [("output", outputs), ("input", inputs)] {
+        for (n, t) in list {
+            writeln!(
+                w,
+                r#"          <ssd:Connector name="{n}" kind="{kind}">{t}</ssd:Connector>"#
+            )
+            .unwrap();
+        }
+    }
+    for (n, v) in params {
+        // Truth start values bind the INS inputs; everything else is a parameter.
+        let kind = if n.starts_with("truth.") {
+            "input"
+        } else {
+            "parameter"
+        };
+        if kind == "input" && inputs.iter().any(|(i, _)| i == n) {
+            continue;
+        }
+        writeln!(
+            w,
+            r#"          <ssd:Connector name="{n}" kind="{kind}">{}</ssd:Connector>"#,
+            ssc(v)
+        )
+        .unwrap();
+    }
+    writeln!(w, "        </ssd:Connectors>").unwrap();
+    writeln!(w, "        <ssd:ParameterBindings>").unwrap();
+    writeln!(w, "          <ssd:ParameterBinding>").unwrap();
+    writeln!(w, "            <ssd:ParameterValues>").unwrap();
+    writeln!(
+        w,
+        r#"              <ssv:ParameterSet version="1.0" name="{PARAMETER_SET}">"#
+    )
+    .unwrap();
+    writeln!(w, "                <ssv:Parameters>").unwrap();
+    for (n, v) in params {
+        writeln!(
+            w,
+            r#"                  <ssv:Parameter name="{n}">{}</ssv:Parameter>"#,
+            ssv(v)
+        )
+        .unwrap();
+    }
+    writeln!(w, "                </ssv:Parameters>").unwrap();
+    writeln!(w, "              </ssv:ParameterSet>").unwrap();
+    writeln!(w, "            </ssd:ParameterValues>").unwrap();
+    writeln!(w, "          </ssd:ParameterBinding>").unwrap();
+    writeln!(w, "        </ssd:ParameterBindings>").unwrap();
+    writeln!(w, "      </ssd:Component>").unwrap();
+}
+
+/// SystemStructure.ssd of a system whose FMUs sit in `resources/`.
+pub fn ssd(sys: &System) -> Result<String, String> {
+    let ins = ins_values(sys)?;
+    let links: Vec<(&str, &'static str)> = sys
+        .real_links
+        .iter()
+        .map(|n| (*n, "<ssc:Real/>"))
+        .chain(sys.bool_links.iter().map(|n| (*n, "<ssc:Boolean/>")))
+        .collect();
+    let mut w = String::new();
+    writeln!(w, r#"<?xml version="1.0" encoding="UTF-8"?>"#).unwrap();
+    writeln!(
+        w,
+        "<!-- Generated by `cargo xtask ssp` (xtask/src/ssp.rs). -->"
+    )
+    .unwrap();
+    writeln!(
+        w,
+        r#"<ssd:SystemStructureDescription xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="{}" generationTool="drins xtask">"#,
+        sys.name
+    )
+    .unwrap();
+    writeln!(
+        w,
+        r#"  <ssd:System name="{}" description="{}">"#,
+        sys.name, sys.description
+    )
+    .unwrap();
+    writeln!(w, "    <ssd:Elements>").unwrap();
+    component(
+        &mut w,
+        "trajectory",
+        "resources/Trajectory.fmu",
+        &links,
+        &[],
+        &sys.traj,
+    );
+    // The INS outputs a master should record, as (unconnected) output connectors.
+    component(
+        &mut w,
+        "ins",
+        "resources/DualAxisINS.fmu",
+        &OBSERVED,
+        &links,
+        &ins,
+    );
+    writeln!(w, "    </ssd:Elements>").unwrap();
+    writeln!(w, "    <ssd:Connections>").unwrap();
+    for (n, _) in &links {
+        writeln!(
+            w,
+            r#"      <ssd:Connection startElement="trajectory" startConnector="{n}" endElement="ins" endConnector="{n}"/>"#
+        )
+        .unwrap();
+    }
+    writeln!(w, "    </ssd:Connections>").unwrap();
+    writeln!(w, "  </ssd:System>").unwrap();
+    writeln!(
+        w,
+        r#"  <ssd:DefaultExperiment startTime="0" stopTime="{}"/>"#,
+        num(sys.stop_s)
+    )
+    .unwrap();
+    writeln!(w, "</ssd:SystemStructureDescription>").unwrap();
+    Ok(w)
+}
+
+/// OspSystemStructure.xml for libcosim, FMUs given relative to the file.
+pub fn osp(sys: &System, traj_src: &str, ins_src: &str) -> Result<String, String> {
+    let ins = ins_values(sys)?;
+    let mut w = String::new();
+    writeln!(w, r#"<?xml version="1.0" encoding="UTF-8"?>"#).unwrap();
+    writeln!(
+        w,
+        "<!-- Generated by `cargo xtask ssp` (xtask/src/ssp.rs). -->"
+    )
+    .unwrap();
+    writeln!(
+        w,
+        r#"<OspSystemStructure xmlns="http://opensimulationplatform.com/MSMI/OSPSystemStructure" version="0.1">"#
+    )
+    .unwrap();
+    writeln!(w, "  <StartTime>0.0</StartTime>").unwrap();
+    writeln!(w, "  <BaseStepSize>{}</BaseStepSize>", num(sys.step_s)).unwrap();
+    writeln!(w, "  <Algorithm>fixedStep</Algorithm>").unwrap();
+    writeln!(w, "  <Simulators>").unwrap();
+    for (name, src, params) in [("trajectory", traj_src, &sys.traj), ("ins", ins_src, &ins)] {
+        writeln!(w, r#"    <Simulator name="{name}" source="{src}">"#).unwrap();
+        writeln!(w, "      <InitialValues>").unwrap();
+        for (n, v) in params.iter() {
+            let val = match v {
+                Val::Real(x) => format!(r#"<Real value="{}"/>"#, num(*x)),
+                Val::Int(i) => format!(r#"<Integer value="{i}"/>"#),
+                Val::Bool(b) => format!(r#"<Boolean value="{b}"/>"#),
+            };
+            writeln!(
+                w,
+                r#"        <InitialValue variable="{n}">{val}</InitialValue>"#
+            )
+            .unwrap();
+        }
+        writeln!(w, "      </InitialValues>").unwrap();
+        writeln!(w, "    </Simulator>").unwrap();
+    }
+    writeln!(w, "  </Simulators>").unwrap();
+    writeln!(w, "  <Connections>").unwrap();
+    for n in sys.real_links.iter().chain(sys.bool_links.iter()) {
+        writeln!(
+            w,
+            r#"    <VariableConnection><Variable simulator="trajectory" name="{n}"/><Variable simulator="ins" name="{n}"/></VariableConnection>"#
+        )
+        .unwrap();
+    }
+    writeln!(w, "  </Connections>").unwrap();
+    writeln!(w, "</OspSystemStructure>").unwrap();
+    Ok(w)
+}
