@@ -459,3 +459,59 @@ def test_fmpy_simulate_ssp_matches_the_api_runs(ssp_path, start, fmpy_result):
     check_run("fmpy.ssp", r)
     for m in COMPARE:
         assert r[m] == fmpy_result[m], f"{m}: fmpy.ssp {r[m]!r} fmpy {fmpy_result[m]!r}"
+
+
+def test_libcosim_osp_config_matches_the_api_runs(ssp_path, start, fmpy_result):
+    """target/ssp/WuhanKaifeng/OspSystemStructure.xml (the same system for OSP users)."""
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimObserver import CosimObserver
+
+    osp_dir = ROOT / "target" / "ssp" / "WuhanKaifeng"
+    text = (osp_dir / "OspSystemStructure.xml").read_text()
+    assert '<InitialValue variable="reset.method"><Integer value="2"/>' in text
+    ex = CosimExecution.from_osp_config_file(osp_path=str(osp_dir))
+    idx = {i.name.decode(): i.index for i in ex.slave_infos()}
+    vr = {k: {v.name.decode(): v for v in ex.slave_variables(i)} for k, i in idx.items()}
+    for key, params in ssp_overrides(start).items():
+        for k, v in params.items():
+            assert ex.real_initial_value(idx[key], vr[key][k].reference, float(v)), k
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(obs)
+    assert ex.simulate_until(target_time=int(HOURS * 3600 * 1e9))
+    ins = idx["ins"]
+    r = {m: obs.last_real_values(ins, [vr["ins"][m].reference])[0]
+         for m in COMPARE + ["truth.tracking_error"]}
+    r["reset.count"] = obs.last_integer_values(ins, [vr["ins"]["reset.count"].reference])[0]
+    check_run("libcosim osp", r)
+    for m in COMPARE:
+        assert r[m] == fmpy_result[m], f"{m}: libcosim osp {r[m]!r} fmpy {fmpy_result[m]!r}"
+
+
+def test_ship_ssp_runs_with_external_gnss_fixes(ssp_dir, tmp_path_factory):
+    """Ship.ssp, shortened to 1 h in libcosim: the fixes come from Trajectory's fix.* outputs."""
+    import zipfile
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimObserver import CosimObserver
+
+    d = tmp_path_factory.mktemp("ship_ssp")
+    with zipfile.ZipFile(ROOT / "target" / "ssp" / "Ship.ssp") as z:
+        z.extractall(d)
+    ssd = (d / "SystemStructure.ssd").read_text()
+    assert 'endConnector="fix.valid"' in ssd and "ssv:Enumeration" not in ssd
+    ex = CosimExecution.from_ssp_file(ssp_path=str(d), step_size=int(STEP_S * 1e9))
+    idx = {i.name.decode(): i.index for i in ex.slave_infos()}
+    vr = {k: {v.name.decode(): v for v in ex.slave_variables(i)} for k, i in idx.items()}
+    over = {"trajectory": {"trajectory.duration": 1.0, "gnss.t1": 0.3, "gnss.t2": 0.75},
+            "ins": {"imu.rate": 50.0}}
+    for key, params in over.items():
+        for k, v in params.items():
+            assert ex.real_initial_value(idx[key], vr[key][k].reference, float(v)), k
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(obs)
+    assert ex.simulate_until(target_time=int(3600 * 1e9))
+    ins = idx["ins"]
+    count = obs.last_integer_values(ins, [vr["ins"]["reset.count"].reference])[0]
+    est, track = obs.last_real_values(ins, [vr["ins"][m].reference
+                                            for m in ("tpr.azimuth_estimate", "truth.tracking_error")])
+    assert count == 2 and est != 0.0, (count, est)
+    assert track < TRACKING_MAX_M, track
