@@ -34,6 +34,7 @@ sys.path.insert(0, str(HERE.parent))
 from fmu_driver import (CALIBRATED, METHODS, write_report, cosimulate, load_csv, default_fmu_path, format_timing, gps_fixes,  # noqa: E402
                         make_plots, markdown_table, summary)
 from models import Ship  # noqa: E402
+from models.trajectory_fmu import TrajectoryFMU  # noqa: E402
 
 LOG_SCALE = 0.005
 CURRENT = (0.05, 0.03)  # east, north m/s
@@ -64,6 +65,9 @@ def main(argv=None, callbacks=None):
     ap.add_argument("--step", type=float, default=1.0, help="communication step, s")
     ap.add_argument("--record-every", type=float, default=60.0, help="record interval, s")
     ap.add_argument("--fmu", type=Path, default=default_fmu_path())
+    ap.add_argument("--vehicle", choices=("trajectory-fmu", "python"), default="trajectory-fmu",
+                    help="trajectory-fmu: the project's one ship route (drins::truth::routes) through "
+                         "Trajectory.fmu (default); python: the numpy Ship example model")
     ap.add_argument("--no-progress", action="store_true")
     ap.add_argument("--replot", action="store_true",
                     help="no simulation: rebuild plots and summary from the CSVs in --out")
@@ -71,7 +75,11 @@ def main(argv=None, callbacks=None):
     hours = a.hours
     t1, t2 = fix_times(hours)
     t_end = hours * 3600.0
-    model = Ship(duration_h=hours, seed=a.model_seed)
+    if a.vehicle == "python":
+        model = Ship(duration_h=hours, seed=a.model_seed)
+    else:
+        model = TrajectoryFMU("ship", duration_h=hours, seed=a.model_seed,
+                              fmu_path=a.fmu.parent / "Trajectory.fmu", callbacks=callbacks)
     # fix times on the communication grid (the FMU takes the fix at the communication point)
     ft = [round(t * 3600.0 / a.step) * a.step for t in (t1, t2)]
     fixes = gps_fixes(model, ft, noise_m=FIX_NOISE_M, seed=a.seed)

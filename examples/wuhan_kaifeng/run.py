@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Wuhan -> Kaifeng field test (Zheng et al. 2015, §5, Figs 10-14) co-simulated with fmpy.
 
-A LandVehicle truth model (examples/models) drives two DualAxisINS.fmu instances in the same
-loop (one model evaluation shared): Table 1 sensors (the FMU defaults), 16-position dual-axis
+The project's Wuhan-Kaifeng route (drins::truth::routes::wuhan_kaifeng, sampled through
+Trajectory.fmu; --vehicle python uses the numpy LandVehicle example model instead) drives two
+DualAxisINS.fmu instances in the same loop (one model evaluation shared): Table 1 sensors (the FMU defaults), 16-position dual-axis
 rotation, velocity damping (zeta = 0.707, perfect-log internal reference), same seed; one resets
 with TPR, the other conventionally. Fixes at 72 h and 76 h of a 133-h run.
 
@@ -35,6 +36,7 @@ sys.path.insert(0, str(HERE.parent))
 from fmu_driver import (CALIBRATED, METHODS, write_report, cosimulate, load_csv, default_fmu_path, format_timing,  # noqa: E402
                         make_plots, markdown_table, summary)
 from models import LandVehicle  # noqa: E402
+from models.trajectory_fmu import TrajectoryFMU  # noqa: E402
 
 FULL_H = 133.0
 PAPER_T1, PAPER_T2 = 72.0, 76.0
@@ -67,6 +69,9 @@ def main(argv=None, callbacks=None):
     ap.add_argument("--record-every", type=float, default=60.0, help="record interval, s")
     ap.add_argument("--fmu", type=Path, default=default_fmu_path())
     ap.add_argument("--derivatives", choices=("secant", "exact", "none"), default="secant")
+    ap.add_argument("--vehicle", choices=("trajectory-fmu", "python"), default="trajectory-fmu",
+                    help="trajectory-fmu: the project's one Wuhan-Kaifeng route (drins::truth::routes) "
+                         "through Trajectory.fmu (default); python: the numpy LandVehicle example model")
     ap.add_argument("--no-progress", action="store_true")
     ap.add_argument("--replot", action="store_true",
                     help="no simulation: rebuild plots and summary from the CSVs in --out")
@@ -76,10 +81,16 @@ def main(argv=None, callbacks=None):
     t_end = hours * 3600.0
 
     t0 = time.perf_counter()
-    model = LandVehicle(duration_h=hours, seed=a.model_seed)
+    if a.vehicle == "python":
+        model = LandVehicle(duration_h=hours, seed=a.model_seed)
+    else:
+        if a.derivatives == "exact":
+            ap.error("--derivatives exact needs --vehicle python (Trajectory.fmu gives no derivatives)")
+        model = TrajectoryFMU("wuhan_kaifeng", duration_h=hours, seed=a.model_seed,
+                              fmu_path=a.fmu.parent / "Trajectory.fmu", callbacks=callbacks)
     t_model = time.perf_counter() - t0
-    print("Wuhan -> Kaifeng: %.4g h, fixes at %.4g h and %.4g h (Delta = %.3g h), seed %d, FMU %s"
-          % (hours, t1, t2, t2 - t1, a.seed, a.fmu))
+    print("Wuhan -> Kaifeng: %.4g h, fixes at %.4g h and %.4g h (Delta = %.3g h), seed %d, FMU %s, vehicle %s"
+          % (hours, t1, t2, t2 - t1, a.seed, a.fmu, a.vehicle))
     configs = {m: params(m, t1, t2, a.seed) for m in ("tpr", "conventional")}
     if a.replot:
         res = load_csv({m: a.out / ("%s_%s.csv" % (CSV, m)) for m in configs})
@@ -107,7 +118,7 @@ def main(argv=None, callbacks=None):
     pngs = make_plots(res, a.out, "wk", t1, t2, tail_from, "Wuhan-Kaifeng", start_label="Wuhan (start)")
     write_report(a.out, "Wuhan -> Kaifeng co-simulation summary",
                  "Run: %.4g h, fixes at %.4g h and %.4g h, scheduled fixes with 3 m noise, seed %d, "
-                 "communication step %g s, derivatives %s." % (hours, t1, t2, a.seed, a.step, a.derivatives),
+                 "communication step %g s, derivatives %s, vehicle %s." % (hours, t1, t2, a.seed, a.step, a.derivatives, a.vehicle),
                  table, res, hours, csvs, pngs, a.replot)
     return res, rows
 

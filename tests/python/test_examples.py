@@ -104,7 +104,7 @@ def test_wuhan_kaifeng_short_run_end_to_end(fmu_path, fmu_log, tmp_path):
 
 
 def test_land_vehicle_truth_fed_to_the_fmu_is_continuous_and_within_limits():
-    m = LandVehicle(duration_h=2.0, seed=1)  # the trajectory of the run above
+    m = LandVehicle(duration_h=2.0, seed=1)  # the numpy example model (run.py --vehicle python)
     t = np.arange(0.0, m.duration + 1e-9, 0.1)
     s = m.state(t)
     _check_continuity(s, t)
