@@ -515,3 +515,44 @@ def test_ship_ssp_runs_with_external_gnss_fixes(ssp_dir, tmp_path_factory):
                                             for m in ("tpr.azimuth_estimate", "truth.tracking_error")])
     assert count == 2 and est != 0.0, (count, est)
     assert track < TRACKING_MAX_M, track
+
+
+def test_main_job_and_the_ssp_package_agree_bit_for_bit(ssp_dir, fmu_log, tmp_path):
+    """The main job (examples/wuhan_kaifeng/run.py, shortened with --quick) and WuhanKaifeng.ssp in
+    libcosim, shortened the same way: same route definition, same seeds, same sensors, same fix
+    times. The engine sends no input derivatives, so the main job runs with --derivatives none;
+    then the TPR instance's outputs at the end are bit-identical."""
+    import importlib.util
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimObserver import CosimObserver
+
+    spec = importlib.util.spec_from_file_location("wk_run_e", ROOT / "examples" / "wuhan_kaifeng" / "run.py")
+    wk = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(wk)
+    res, _ = wk.main(["--quick", "--derivatives", "none", "--out", str(tmp_path), "--no-progress",
+                      "--record-every", "3600"], callbacks=fmu_log.register())
+    t1, t2 = wk.fix_times(2.0)
+    job = {m: res.runs["tpr"][m][-1] for m in COMPARE}
+    assert res.time[-1] == 7200.0 and res.runs["tpr"]["reset.count"][-1] == 2
+
+    ex = CosimExecution.from_ssp_file(ssp_path=str(ssp_dir), step_size=int(STEP_S * 1e9))
+    idx = {i.name.decode(): i.index for i in ex.slave_infos()}
+    vr = {k: {v.name.decode(): v for v in ex.slave_variables(i)} for k, i in idx.items()}
+    saved = dict(TRAJ_PARAMS)
+    try:
+        TRAJ_PARAMS["trajectory.duration"] = 2.0
+        s0 = start_values(ssp_dir / "resources" / "Trajectory.fmu")
+    finally:
+        TRAJ_PARAMS.clear()
+        TRAJ_PARAMS.update(saved)
+    over = {"trajectory": {"trajectory.duration": 2.0},
+            "ins": {"reset.t1": t1, "reset.t2": t2, **s0}}
+    for key, params in over.items():
+        for k, v in params.items():
+            assert ex.real_initial_value(idx[key], vr[key][k].reference, float(v)), k
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(obs)
+    assert ex.simulate_until(target_time=int(7200 * 1e9))
+    ssp = {m: obs.last_real_values(idx["ins"], [vr["ins"][m].reference])[0] for m in COMPARE}
+    for m in COMPARE:
+        assert ssp[m] == job[m], f"{m}: SSP {ssp[m]!r} main job {job[m]!r}"
