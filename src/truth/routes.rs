@@ -235,6 +235,25 @@ mod tests {
     }
 
     #[test]
+    fn scenario_files_name_the_routes() {
+        use super::super::source::{TruthSource, TruthSourceConfig};
+        let cfg: TruthSourceConfig =
+            toml::from_str("kind = \"wuhan_kaifeng\"\nduration_h = 2.0\nseed = 3").unwrap();
+        let src = TruthSource::new(&cfg).unwrap();
+        let direct = Route::new(&wuhan_kaifeng(2.0, 3).unwrap()).unwrap();
+        assert_eq!(src.sample(1800.0).lat_rad, direct.sample(1800.0).lat_rad);
+        let cfg: TruthSourceConfig = toml::from_str("kind = \"ship\"").unwrap();
+        assert!(matches!(
+            cfg,
+            TruthSourceConfig::Ship {
+                duration_h: SHIP_H,
+                seed: 1
+            }
+        ));
+        assert!(toml::from_str::<TruthSourceConfig>("kind = \"ship\"\nspeed = 3").is_err());
+    }
+
+    #[test]
     fn ship_is_under_way_for_the_whole_run_and_stays_at_sea() {
         let cfg = ship(SHIP_H, 1).unwrap();
         let r = Route::new(&cfg).unwrap();
