@@ -160,23 +160,23 @@ fn fmi_crate_loads_and_runs_the_packaged_trajectory_fmu() {
     let mut inst = import
         .instantiate_cs("rust-traj", false, true)
         .expect("instantiate");
-    inst.setup_experiment(None, 0.0, None).ok().expect("setup");
-    inst.enter_initialization_mode().ok().expect("enter init");
-    inst.set_integer(&[kind], &[1]).ok().expect("set kind");
-    inst.set_real(&[dur], &[2.0]).ok().expect("set duration");
-    inst.exit_initialization_mode().ok().expect("exit init");
+    inst.setup_experiment(None, 0.0, None).expect("setup");
+    inst.enter_initialization_mode().expect("enter init");
+    inst.set_integer(&[kind], &[1]).expect("set kind");
+    inst.set_real(&[dur], &[2.0]).expect("set duration");
+    inst.exit_initialization_mode().expect("exit init");
     let mut t = 0.0;
     for _ in 0..3600 {
-        inst.do_step(t, 1.0, true).ok().expect("step");
+        inst.do_step(t, 1.0, true).expect("step");
         t += 1.0;
     }
     let mut y = [0.0; 2];
-    inst.get_real(&[lat, vn], &mut y).ok().expect("get");
+    inst.get_real(&[lat, vn], &mut y).expect("get");
     // One hour into the shortened route the vehicle is north of Wuhan.
     assert!(y[0] > 30.3947 && y[0] < 30.6, "truth.latitude {}", y[0]);
     // Bad choice value: an error, and the process stays alive.
-    inst.reset().ok().expect("reset");
-    inst.setup_experiment(None, 0.0, None).ok().expect("setup");
-    inst.enter_initialization_mode().ok().expect("enter init");
+    inst.reset().expect("reset");
+    inst.setup_experiment(None, 0.0, None).expect("setup");
+    inst.enter_initialization_mode().expect("enter init");
     assert!(inst.set_integer(&[kind], &[9]).is_err());
 }
