@@ -28,10 +28,12 @@
 //! [`mechanization::invert`] (ideal IMU) → [`imu`] (eqs 4–7) →
 //! [`mechanization::update`] (+ damping in [`sim`]) → [`errors`];
 //! [`reset`] (conventional, TPR eqs 16–25); [`psi_model`] (eqs 1–3);
+//! [`covariance`] (mean and 1σ of every reset method, no Monte Carlo);
 //! [`sim::Simulator`] holds it all and is stepped one tick at a time.
 
 pub mod attitude;
 pub mod config;
+pub mod covariance;
 pub mod earth;
 pub mod error;
 pub mod errors;

@@ -12,7 +12,7 @@
 //! φ = ψ + δθ with δθ = [−δL, δλ cos L, δλ sin L] (eqs 8, 9).
 
 use crate::earth::EarthAt;
-use nalgebra::{SVector, Vector3};
+use nalgebra::{SMatrix, SVector, Vector3};
 
 type State = SVector<f64, 9>;
 
@@ -89,6 +89,29 @@ impl PsiModel {
         out.fixed_rows_mut::<3>(3).copy_from(&ddv);
         out.fixed_rows_mut::<3>(6).copy_from(&ddr);
         out
+    }
+
+    /// The system matrix F of eqs (1)–(3) with the damping terms, so that
+    /// ẋ = F x + [−C_s^n ε^s; C_s^n ∇^s; 0] for x = [ψ^n, δv^n, δr^n]; built
+    /// column by column from the same derivative as [`step`](Self::step).
+    pub fn system_matrix(gains: Gains, earth: EarthAt, f_n: Vector3<f64>) -> SMatrix<f64, 9, 9> {
+        let m = PsiModel {
+            x: State::zeros(),
+            gains,
+        };
+        let u = Inputs {
+            earth,
+            f_n,
+            eps_n: Vector3::zeros(),
+            nabla_n: Vector3::zeros(),
+        };
+        let mut f = SMatrix::<f64, 9, 9>::zeros();
+        for j in 0..9 {
+            let mut e = State::zeros();
+            e[j] = 1.0;
+            f.set_column(j, &m.deriv(&e, &u));
+        }
+        f
     }
 
     /// One RK4 step of length `dt_s` with inputs held over the step.

@@ -242,6 +242,63 @@ fn check_delta(delta_s: f64) -> Result<f64> {
     Ok(s)
 }
 
+/// Lag-aware least-squares estimate of φ_U at the last fix of a window
+/// (see the module docs). Unknowns u = (ψ_x^{s'}(t₁), ψ_z^{s'}(t₁)).
+/// `all`: the window's fixes, the first measured just after its reset;
+/// `anchor_dlat_before`: δL just before the first reset. Linear in the
+/// measured δL, δλ and `anchor_dlat_before` (the normal equations depend
+/// only on times and latitudes).
+pub fn window_estimate(
+    all: &[Meas],
+    anchor_dlat_before: f64,
+    lag_s: f64,
+    use_longitude: bool,
+) -> f64 {
+    let (t1, dlat1, dlon1, lat1) = all[0];
+    let tau = lag_s;
+    let tan1 = lat1.tan();
+    let (rm, rn) = crate::earth::radii(lat1.sin());
+    // Normal equations in metres: rows (a·u = b) with weights.
+    let mut ata = nalgebra::Matrix2::<f64>::zeros();
+    let mut atb = nalgebra::Vector2::<f64>::zeros();
+    // The lag also holds φ_N(t₁) = τψ̇_N = −τΩ sin L·ψ_x^{s'}(t₁⁻), with
+    // ψ_x(t₁⁻) ≈ δL just before the reset; then eq (16) at t₁⁺ gives
+    // ψ_y = tan L·ψ_z1 − δλ(t₁) + φ_N(t₁)/cos L.
+    let phi_n1 = -tau * OMEGA_IE_RAD_S * lat1.sin() * anchor_dlat_before;
+    let y_extra = phi_n1 / lat1.cos();
+    let mut row = |a: nalgebra::Vector2<f64>, b: f64, w: f64| {
+        ata += a * a.transpose() * (w * w);
+        atb += a * (b * w * w);
+    };
+    // Level at t₁: ψ_x(t₁⁺) = φ_E(t₁). With the lag, the damped loop holds
+    // φ_E = ψ_x(t) − ψ_x(t − τ) ≈ τψ̇_x = −τΩψ_z (eq 18) instead of the
+    // paper's 0 (eq 21); the reset does not change ψ_z^{s'} (δθ^{s'} has
+    // no z component), so the row is ψ_x1 + τΩψ_z1 = δL(t₁) (= 0).
+    row(nalgebra::Vector2::new(1.0, tau * OMEGA_IE_RAD_S), dlat1, rm);
+    for &(t, dlat, dlon, _) in &all[1..] {
+        let (s, c) = (OMEGA_IE_RAD_S * (t - t1 - tau)).sin_cos();
+        row(nalgebra::Vector2::new(c, -s), dlat, rm);
+        if use_longitude {
+            row(
+                nalgebra::Vector2::new(tan1 * s, tan1 * (c - 1.0)),
+                dlon - dlon1 + y_extra,
+                rn * lat1.cos(),
+            );
+        }
+    }
+    // The window is checked to have |sin ΩΔ| ≥ 0.1, so A is well conditioned.
+    let u = ata
+        .try_inverse()
+        .map(|m| m * atb)
+        .unwrap_or_else(nalgebra::Vector2::zeros);
+    let (tn, _, dlon_n, lat_n) = *all.last().unwrap();
+    let (s, c) = (OMEGA_IE_RAD_S * (tn - t1)).sin_cos();
+    let psi_zn = s * u.x + c * u.y;
+    let psi_y = tan1 * u.y - dlon1 + y_extra;
+    let (sl, cl) = lat_n.sin_cos();
+    sl * psi_y + cl * psi_zn + sl * dlon_n
+}
+
 /// A position fix (rad).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Fix {
@@ -280,14 +337,93 @@ pub struct ResetContext {
 }
 
 /// A fix measured but not yet used: (t, δL, δλ, L) with δ = INS − fix.
-type Meas = (f64, f64, f64, f64);
+pub type Meas = (f64, f64, f64, f64);
 
 /// Kalman filter state on ψ^{s'} (rad).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-struct Kalman {
-    t_s: f64,
-    x: Vector3<f64>,
-    p: Matrix3<f64>,
+pub(crate) struct Kalman {
+    pub(crate) t_s: f64,
+    pub(crate) x: Vector3<f64>,
+    pub(crate) p: Matrix3<f64>,
+}
+
+impl Kalman {
+    /// The filter at the start of a run: x = 0, P from the configured 1σ
+    /// (given in n; rotated into s' at the first fix).
+    pub(crate) fn new(cfg: &KalmanConfig) -> Self {
+        let az = cfg.initial_azimuth_sigma_arcmin * crate::units::ARCMIN;
+        let lv = cfg.initial_level_sigma_arcmin * crate::units::ARCMIN;
+        Kalman {
+            t_s: 0.0,
+            x: Vector3::zeros(),
+            p: Matrix3::from_diagonal(&Vector3::new(lv * lv, lv * lv, az * az)),
+        }
+    }
+
+    /// One fix: predict to the fix time, update with the measured (δL, δλ),
+    /// reset the filter's position and azimuth; returns the φ̂_U to apply.
+    /// `first`: the first fix of the run (the initial P is rotated into s').
+    /// For a given P the map (x, δL, δλ) → (x⁺, φ̂_U) is linear (the gain and
+    /// P⁺ do not depend on the measurement), which `covariance` relies on.
+    pub(crate) fn fix(&mut self, ctx: &ResetContext, first: bool, meas: Meas) -> f64 {
+        let k = self;
+        let (t, dlat, dlon, lat) = meas;
+        let c = c_n_s(lat);
+        if first {
+            // First use: the initial covariance was given in n.
+            k.p = c * k.p * c.transpose();
+        }
+        // Predict (eq 19–20): x ← T x, P ← T P Tᵀ + q Δt I.
+        let tm = t_matrix(t - k.t_s);
+        k.x = tm * k.x;
+        k.p = tm * k.p * tm.transpose()
+            + Matrix3::identity() * (ctx.gyro_psd_rad2_per_s * (t - k.t_s));
+        k.t_s = t;
+        // Measurement (eq 22 at t − τ): z = H T(−τ) x + v.
+        let (rm, rn) = crate::earth::radii(lat.sin());
+        let tan = lat.tan();
+        let h0 = nalgebra::Matrix2x3::new(1.0, 0.0, 0.0, 0.0, -1.0, tan);
+        let h = h0 * t_matrix(-ctx.lag_s);
+        let sig = ctx.fix_sigma_m;
+        let r = nalgebra::Matrix2::new(
+            (sig / rm).powi(2),
+            0.0,
+            0.0,
+            (sig / (rn * lat.cos())).powi(2),
+        );
+        let z = nalgebra::Vector2::new(dlat, dlon);
+        let s = h * k.p * h.transpose() + r;
+        let gain = k.p * h.transpose() * s.try_inverse().unwrap_or_else(nalgebra::Matrix2::zeros);
+        k.x += gain * (z - h * k.x);
+        let ikh = Matrix3::identity() - gain * h;
+        k.p = ikh * k.p * ikh.transpose() + gain * r * gain.transpose(); // Joseph form
+                                                                         // Reset the position: ψ⁺ = ψ⁻ + Δθ with Δθ^n = [−δL, δλ cos L, δλ sin L] removed.
+        let (sl, cl) = lat.sin_cos();
+        let dtheta_n = Vector3::new(-dlat, dlon * cl, dlon * sl);
+        k.x += c * dtheta_n;
+        // Now δθ ≈ 0, so φ ≈ ψ: correct the estimated azimuth.
+        let psi_n = c.transpose() * k.x;
+        let phi_u = psi_n.z;
+        k.x -= c * Vector3::new(0.0, 0.0, phi_u);
+        phi_u
+    }
+
+    /// 1σ of the azimuth error in n (rad).
+    pub(crate) fn azimuth_sigma_rad(&self, lat: f64) -> f64 {
+        let c = c_n_s(lat);
+        let p_n = c.transpose() * self.p * c;
+        p_n[(2, 2)].max(0.0).sqrt()
+    }
+}
+
+/// The paper's TPR estimate, eqs (22)–(25): φ̂_U(t₂) from δL(t₁) (just after
+/// the first reset), δL(t₂) (just before the second), Δ = t₂ − t₁ and the
+/// latitude. Linear in (δL(t₁), δL(t₂)).
+pub fn tpr_estimate(dlat1_rad: f64, dlat2_rad: f64, delta_s: f64, lat_rad: f64) -> f64 {
+    let (s, c) = (OMEGA_IE_RAD_S * delta_s).sin_cos();
+    let psi_z1 = (c * dlat1_rad - dlat2_rad) / s;
+    let psi_z2 = s * dlat1_rad + c * psi_z1;
+    psi_z2 / lat_rad.cos()
 }
 
 /// Reset logic state.
@@ -326,17 +462,9 @@ fn t_matrix(dt_s: f64) -> Matrix3<f64> {
 
 impl ResetState {
     pub fn new(cfg: &ResetConfig, ctx: ResetContext) -> Self {
-        let kalman = (cfg.method == ResetMethod::Kalman).then(|| {
-            let az = cfg.kalman.initial_azimuth_sigma_arcmin * crate::units::ARCMIN;
-            let lv = cfg.kalman.initial_level_sigma_arcmin * crate::units::ARCMIN;
-            // Initial covariance given in n; the filter state lives in s'
-            // (rotated at the first use by the latitude of the first fix).
-            Kalman {
-                t_s: 0.0,
-                x: Vector3::zeros(),
-                p: Matrix3::from_diagonal(&Vector3::new(lv * lv, lv * lv, az * az)),
-            }
-        });
+        // Initial covariance given in n; the filter state lives in s'
+        // (rotated at the first use by the latitude of the first fix).
+        let kalman = (cfg.method == ResetMethod::Kalman).then(|| Kalman::new(&cfg.kalman));
         let window = match cfg.method {
             ResetMethod::TprLs => cfg.ls_fixes,
             _ => 2,
@@ -408,7 +536,7 @@ impl ResetState {
             return Ok(None);
         }
         let t1 = self.open[0].0;
-        let s_delta = check_delta(meas.0 - t1)?;
+        check_delta(meas.0 - t1)?;
         if self.open.len() + 1 < self.window {
             // An intermediate fix of a `tpr_ls` window: measured, not applied.
             self.open.push(meas);
@@ -417,16 +545,17 @@ impl ResetState {
         let phi_u = match self.method {
             ResetMethod::Tpr => {
                 // Eqs (22)–(25), exactly as the paper.
-                let (_, dlat1, _, _) = self.open[0];
-                let c = (OMEGA_IE_RAD_S * (meas.0 - t1)).cos();
-                let psi_z1 = (c * dlat1 - meas.1) / s_delta;
-                let psi_z2 = s_delta * dlat1 + c * psi_z1;
-                psi_z2 / fix.lat_rad.cos()
+                tpr_estimate(self.open[0].1, meas.1, meas.0 - t1, fix.lat_rad)
             }
             _ => {
                 let mut all = self.open.clone();
                 all.push(meas);
-                self.window_estimate(&all, self.method == ResetMethod::TprLs)
+                window_estimate(
+                    &all,
+                    self.anchor_dlat_before,
+                    self.ctx.lag_s,
+                    self.method == ResetMethod::TprLs,
+                )
             }
         };
         self.open.clear();
@@ -435,102 +564,18 @@ impl ResetState {
         Ok(Some(phi_u))
     }
 
-    /// Lag-aware least-squares estimate of φ_U at the last fix of a window
-    /// (see the module docs). Unknowns u = (ψ_x^{s'}(t₁), ψ_z^{s'}(t₁)).
-    fn window_estimate(&self, all: &[Meas], use_longitude: bool) -> f64 {
-        let (t1, dlat1, dlon1, lat1) = all[0];
-        let tau = self.ctx.lag_s;
-        let tan1 = lat1.tan();
-        let (rm, rn) = crate::earth::radii(lat1.sin());
-        // Normal equations in metres: rows (a·u = b) with weights.
-        let mut ata = nalgebra::Matrix2::<f64>::zeros();
-        let mut atb = nalgebra::Vector2::<f64>::zeros();
-        // The lag also holds φ_N(t₁) = τψ̇_N = −τΩ sin L·ψ_x^{s'}(t₁⁻), with
-        // ψ_x(t₁⁻) ≈ δL just before the reset; then eq (16) at t₁⁺ gives
-        // ψ_y = tan L·ψ_z1 − δλ(t₁) + φ_N(t₁)/cos L.
-        let phi_n1 = -tau * OMEGA_IE_RAD_S * lat1.sin() * self.anchor_dlat_before;
-        let y_extra = phi_n1 / lat1.cos();
-        let mut row = |a: nalgebra::Vector2<f64>, b: f64, w: f64| {
-            ata += a * a.transpose() * (w * w);
-            atb += a * (b * w * w);
-        };
-        // Level at t₁: ψ_x(t₁⁺) = φ_E(t₁). With the lag, the damped loop holds
-        // φ_E = ψ_x(t) − ψ_x(t − τ) ≈ τψ̇_x = −τΩψ_z (eq 18) instead of the
-        // paper's 0 (eq 21); the reset does not change ψ_z^{s'} (δθ^{s'} has
-        // no z component), so the row is ψ_x1 + τΩψ_z1 = δL(t₁) (= 0).
-        row(nalgebra::Vector2::new(1.0, tau * OMEGA_IE_RAD_S), dlat1, rm);
-        for &(t, dlat, dlon, _) in &all[1..] {
-            let (s, c) = (OMEGA_IE_RAD_S * (t - t1 - tau)).sin_cos();
-            row(nalgebra::Vector2::new(c, -s), dlat, rm);
-            if use_longitude {
-                row(
-                    nalgebra::Vector2::new(tan1 * s, tan1 * (c - 1.0)),
-                    dlon - dlon1 + y_extra,
-                    rn * lat1.cos(),
-                );
-            }
-        }
-        // The window is checked to have |sin ΩΔ| ≥ 0.1, so A is well conditioned.
-        let u = ata
-            .try_inverse()
-            .map(|m| m * atb)
-            .unwrap_or_else(nalgebra::Vector2::zeros);
-        let (tn, _, dlon_n, lat_n) = *all.last().unwrap();
-        let (s, c) = (OMEGA_IE_RAD_S * (tn - t1)).sin_cos();
-        let psi_zn = s * u.x + c * u.y;
-        let psi_y = tan1 * u.y - dlon1 + y_extra;
-        let (sl, cl) = lat_n.sin_cos();
-        sl * psi_y + cl * psi_zn + sl * dlon_n
-    }
-
     /// One Kalman update and reset at a fix; returns the applied φ̂_U.
     fn kalman(&mut self, ins: &mut Kinematics, fix: &Fix, meas: Meas) -> f64 {
-        let (t, dlat, dlon, lat) = meas;
+        let first = self.count == 0;
         let k = self
             .kalman
             .as_mut()
             .expect("kalman state exists for the kalman method");
-        let c = c_n_s(lat);
-        if k.t_s == 0.0 && self.count == 0 {
-            // First use: the initial covariance was given in n.
-            k.p = c * k.p * c.transpose();
-        }
-        // Predict (eq 19–20): x ← T x, P ← T P Tᵀ + q Δt I.
-        let tm = t_matrix(t - k.t_s);
-        k.x = tm * k.x;
-        k.p = tm * k.p * tm.transpose()
-            + Matrix3::identity() * (self.ctx.gyro_psd_rad2_per_s * (t - k.t_s));
-        k.t_s = t;
-        // Measurement (eq 22 at t − τ): z = H T(−τ) x + v.
-        let (rm, rn) = crate::earth::radii(lat.sin());
-        let tan = lat.tan();
-        let h0 = nalgebra::Matrix2x3::new(1.0, 0.0, 0.0, 0.0, -1.0, tan);
-        let h = h0 * t_matrix(-self.ctx.lag_s);
-        let sig = self.ctx.fix_sigma_m;
-        let r = nalgebra::Matrix2::new(
-            (sig / rm).powi(2),
-            0.0,
-            0.0,
-            (sig / (rn * lat.cos())).powi(2),
-        );
-        let z = nalgebra::Vector2::new(dlat, dlon);
-        let s = h * k.p * h.transpose() + r;
-        let gain = k.p * h.transpose() * s.try_inverse().unwrap_or_else(nalgebra::Matrix2::zeros);
-        k.x += gain * (z - h * k.x);
-        let ikh = Matrix3::identity() - gain * h;
-        k.p = ikh * k.p * ikh.transpose() + gain * r * gain.transpose(); // Joseph form
-                                                                         // Reset the position: ψ⁺ = ψ⁻ + Δθ with Δθ^n = [−δL, δλ cos L, δλ sin L] removed.
-        let (sl, cl) = lat.sin_cos();
-        let dtheta_n = Vector3::new(-dlat, dlon * cl, dlon * sl);
-        k.x += c * dtheta_n;
-        // Now δθ ≈ 0, so φ ≈ ψ: correct the estimated azimuth.
-        let psi_n = c.transpose() * k.x;
-        let phi_u = psi_n.z;
-        k.x -= c * Vector3::new(0.0, 0.0, phi_u);
-        let p_n = c.transpose() * k.p * c;
-        self.azimuth_sigma_rad = Some(p_n[(2, 2)].max(0.0).sqrt());
+        let first = first && k.t_s == 0.0;
+        let phi_u = k.fix(&self.ctx, first, meas);
+        self.azimuth_sigma_rad = Some(k.azimuth_sigma_rad(meas.3));
         Self::correct_azimuth(ins, phi_u);
-        self.reset_position(ins, fix, t);
+        self.reset_position(ins, fix, meas.0);
         phi_u
     }
 

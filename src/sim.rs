@@ -38,13 +38,37 @@ pub struct NavSolution {
 
 /// Damping loop gains, fixed at construction.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-struct Damping {
-    enabled: bool,
+pub(crate) struct Damping {
+    pub(crate) enabled: bool,
     /// 2ζω_s (1/s).
-    k_h: f64,
+    pub(crate) k_h: f64,
     /// Vertical loop gains: ḣ −= k1 δh, v̇_U −= k2 δh.
-    k1: f64,
-    k2: f64,
+    pub(crate) k1: f64,
+    pub(crate) k2: f64,
+}
+
+/// The damping gains and the reset context of `cfg` for a run starting at
+/// latitude `lat_rad`, height `h_m` (shared with `covariance`).
+pub(crate) fn loops(cfg: &SimConfig, lat_rad: f64, h_m: f64) -> (Damping, ResetContext) {
+    let e = crate::earth::EarthAt::new(lat_rad, h_m, &Vector3::zeros());
+    let tau = cfg.damping.vertical_time_constant_s;
+    let damping = Damping {
+        enabled: cfg.damping.enabled,
+        k_h: 2.0 * cfg.damping.ratio * e.schuler_rad_s(),
+        k1: 2.0 / tau,
+        // 1/τ² plus the 2g/R of the free-air gradient the loop must overcome.
+        k2: 1.0 / (tau * tau) + 2.0 * e.g_mps2 / crate::earth::A_M,
+    };
+    let ctx = ResetContext {
+        lag_s: if cfg.damping.enabled && damping.k_h > 0.0 {
+            damping.k_h / (e.schuler_rad_s() * e.schuler_rad_s())
+        } else {
+            0.0
+        },
+        gyro_psd_rad2_per_s: (cfg.gyro.arw_deg_per_sqrt_h * crate::units::DEG_PER_SQRT_H).powi(2),
+        fix_sigma_m: cfg.reset.fix_noise_m,
+    };
+    (damping, ctx)
 }
 
 /// The whole simulated system.
@@ -112,15 +136,7 @@ impl Simulator {
         ) * ARCMIN;
         let mut ins = truth;
         ins.q_s_n = UnitQuaternion::from_scaled_axis(-phi0) * truth.q_s_n;
-        let e = crate::earth::EarthAt::new(initial.lat_rad, initial.h_m, &Vector3::zeros());
-        let tau = cfg.damping.vertical_time_constant_s;
-        let damping = Damping {
-            enabled: cfg.damping.enabled,
-            k_h: 2.0 * cfg.damping.ratio * e.schuler_rad_s(),
-            k1: 2.0 / tau,
-            // 1/τ² plus the 2g/R of the free-air gradient the loop must overcome.
-            k2: 1.0 / (tau * tau) + 2.0 * e.g_mps2 / crate::earth::A_M,
-        };
+        let (damping, reset_ctx) = loops(cfg, initial.lat_rad, initial.h_m);
         let fix_ticks = cfg
             .reset
             .fix_times_h
@@ -146,20 +162,7 @@ impl Simulator {
             damping,
             external_ref: None,
             ref_rng: Rng::new(cfg.seed, Stream::Reference),
-            reset: ResetState::new(
-                &cfg.reset,
-                ResetContext {
-                    lag_s: if cfg.damping.enabled && damping.k_h > 0.0 {
-                        damping.k_h / (e.schuler_rad_s() * e.schuler_rad_s())
-                    } else {
-                        0.0
-                    },
-                    gyro_psd_rad2_per_s: (cfg.gyro.arw_deg_per_sqrt_h
-                        * crate::units::DEG_PER_SQRT_H)
-                        .powi(2),
-                    fix_sigma_m: cfg.reset.fix_noise_m,
-                },
-            ),
+            reset: ResetState::new(&cfg.reset, reset_ctx),
             fix_rng: Rng::new(cfg.seed, Stream::Fix),
             fix_ticks,
             next_fix: 0,

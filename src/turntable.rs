@@ -367,6 +367,30 @@ impl Turntable {
         }
     }
 
+    /// When both gimbals stand still at `t_s` (a dwell), the time the dwell
+    /// ends (the start of the next step; +∞ for a locked table); `None` while
+    /// a gimbal turns.
+    pub fn dwell_until(&self, t_s: f64) -> Option<f64> {
+        if self.steps.is_empty() {
+            return Some(f64::INFINITY);
+        }
+        let cycles = (t_s / self.period_s).floor();
+        let tc = t_s - cycles * self.period_s;
+        let idx = self
+            .steps
+            .partition_point(|s| s.t_start_s <= tc)
+            .saturating_sub(1);
+        let s = &self.steps[idx];
+        if tc - s.t_start_s < s.move_s {
+            return None;
+        }
+        let next = self
+            .steps
+            .get(idx + 1)
+            .map_or(self.period_s, |n| n.t_start_s);
+        Some(cycles * self.period_s + next)
+    }
+
     /// Encoder readings at tick `tick`: true angles plus white encoder noise.
     /// The noise is a pure function of (seed, tick), so reading it never
     /// perturbs any other random stream.
@@ -529,6 +553,31 @@ mod tests {
                 prev = a;
             }
         }
+    }
+
+    #[test]
+    fn dwell_until_brackets_the_moves() {
+        let tt = table_16();
+        // Step 0 turns for 19 s, then dwells 180 s until step 1 starts at 199 s.
+        assert_eq!(tt.dwell_until(5.0), None);
+        assert_eq!(tt.dwell_until(20.0), Some(199.0));
+        assert_eq!(tt.dwell_until(198.9), Some(199.0));
+        assert_eq!(tt.dwell_until(199.5), None);
+        let p = tt.period_s();
+        assert_eq!(tt.dwell_until(p + 20.0), Some(p + 199.0));
+        // The last dwell of a cycle ends at the next cycle's start.
+        assert_eq!(tt.dwell_until(p - 1.0), Some(p));
+        let a = tt.angles(20.0);
+        assert_eq!(a, tt.angles(198.0));
+        let locked = Turntable::new(
+            &TurntableConfig {
+                scheme: Scheme::None,
+                ..Default::default()
+            },
+            1,
+        )
+        .unwrap();
+        assert_eq!(locked.dwell_until(7.0), Some(f64::INFINITY));
     }
 
     #[test]

@@ -4,10 +4,13 @@
 //! drins run <scenario.toml|json> [--out results.csv] [--quiet]
 //! drins montecarlo <scenario> --runs N [--seed-base S] [--threads T] [--shard i/N] [--out runs.csv]
 //! drins merge <a.csv> <b.csv> ... [--out all.csv]   # shard outputs -> one CSV sorted by seed
+//! drins covariance <scenario> --out cov.csv [--methods tpr,conventional,...]   # mean and 1σ, no Monte Carlo
 //! drins defaults            # print the default scenario as TOML
 //! ```
 
+use drins::covariance;
 use drins::montecarlo::{quantile, run_seeds, shard_seeds};
+use drins::reset::ResetMethod;
 use drins::runner::{run, Record};
 use drins::Scenario;
 use std::process::ExitCode;
@@ -17,6 +20,7 @@ fn usage() -> ExitCode {
         "usage:\n  drins run <scenario.toml|json> [--out results.csv] [--quiet]\n  \
          drins montecarlo <scenario> --runs N [--seed-base S] [--threads T] [--shard i/N] [--out runs.csv]\n  \
          drins merge <a.csv> <b.csv> ... [--out all.csv]\n  \
+         drins covariance <scenario> --out cov.csv [--methods tpr,conventional,...]\n  \
          drins defaults"
     );
     ExitCode::from(2)
@@ -34,6 +38,7 @@ fn main() -> ExitCode {
         Some("run") if args.len() >= 2 => cmd_run(&args[1], &args[2..]),
         Some("montecarlo") if args.len() >= 2 => cmd_montecarlo(&args[1], &args[2..]),
         Some("merge") if args.len() >= 2 => cmd_merge(&args[1..]),
+        Some("covariance") if args.len() >= 2 => cmd_covariance(&args[1], &args[2..]),
         Some("defaults") => toml::to_string(&Scenario::default())
             .map(|s| print!("{s}"))
             .map_err(|e| e.to_string()),
@@ -120,6 +125,42 @@ fn cmd_run(path: &str, rest: &[String]) -> Result<(), String> {
         "max tracking error    {:.2e} m",
         summary.max_tracking_error_m
     );
+    Ok(())
+}
+
+/// Covariance analysis (`drins::covariance`): one CSV with a `method` column.
+fn cmd_covariance(path: &str, rest: &[String]) -> Result<(), String> {
+    let scenario = Scenario::from_path(path).map_err(|e| e.to_string())?;
+    let out = flag(rest, "--out").ok_or("--out FILE.csv is required")?;
+    let methods = match flag(rest, "--methods") {
+        Some(list) => list
+            .split(',')
+            .map(|m| {
+                serde_json::from_value(serde_json::Value::String(m.trim().into())).map_err(|_| {
+                    let known: Vec<&str> = ResetMethod::ALL.iter().map(|m| m.name()).collect();
+                    format!(
+                        "--methods: unknown method {m:?} (known: {})",
+                        known.join(", ")
+                    )
+                })
+            })
+            .collect::<Result<Vec<ResetMethod>, String>>()?,
+        None => Vec::new(),
+    };
+    let t = std::time::Instant::now();
+    let results = covariance::analyse(&scenario, &methods).map_err(|e| e.to_string())?;
+    let file = std::fs::File::create(&out).map_err(|e| format!("cannot write {out}: {e}"))?;
+    covariance::write_csv(std::io::BufWriter::new(file), &results)
+        .map_err(|e| format!("writing {out}: {e}"))?;
+    for (m, rows) in &results {
+        let last = rows.last().map(|r| r.sigma_radial_m).unwrap_or(f64::NAN);
+        println!(
+            "{:<13} {} rows, final sigma_radial {last:.1} m",
+            m.name(),
+            rows.len()
+        );
+    }
+    println!("results in {out} ({:.3} s)", t.elapsed().as_secs_f64());
     Ok(())
 }
 

@@ -1,0 +1,347 @@
+//! Covariance analysis (`drins::covariance`): its mean against the psi model
+//! and the full mechanization in noise-free runs, its σ of random constants
+//! against its own mean of fixed ones, the rotation's averaging with a
+//! negative control, and its σ of the white-noise part against a short seeded
+//! Monte Carlo of the simulator. The full ≥ 200-seed comparison is
+//! `cargo run --release --example covariance_check` (examples/stationary_tpr/README.md).
+
+mod common;
+use common::*;
+use drins::covariance::{analyse, CovRow};
+use drins::earth::EarthAt;
+use drins::montecarlo::run_seeds;
+use drins::psi_model::{Gains, Inputs, PsiModel};
+use drins::reset::ResetMethod;
+use drins::runner::run;
+use drins::turntable::Scheme;
+use drins::units::*;
+use drins::{Scenario, Simulator};
+use nalgebra::Vector3;
+
+fn stationary_scenario() -> Scenario {
+    Scenario::from_path(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/stationary_tpr/scenario.toml"
+    ))
+    .unwrap()
+}
+
+/// The §4.3 scenario without any noise or random constant, with fixed biases.
+fn noise_free_biased() -> Scenario {
+    let mut s = stationary_scenario();
+    s.sim.gyro = drins::imu::GyroConfig::error_free();
+    s.sim.accel = drins::imu::AccelConfig::error_free();
+    s.sim.turntable.encoder_noise_arcsec = 0.0;
+    s.sim.gyro.bias_deg_per_h = [0.004, -0.003, 0.005];
+    s.sim.accel.bias_ug = [60.0, -80.0, 30.0];
+    s.sim.align.error_east_arcmin = 0.3;
+    s.sim.align.error_north_arcmin = -0.2;
+    s.sim.align.error_up_arcmin = 1.0;
+    s
+}
+
+fn one(s: &Scenario, m: ResetMethod) -> Vec<CovRow> {
+    analyse(s, &[m]).unwrap().remove(0).1
+}
+
+#[test]
+fn mean_matches_the_psi_model_with_a_locked_table() {
+    let mut s = noise_free_biased();
+    s.sim.turntable.scheme = Scheme::None;
+    s.sim.damping.enabled = false;
+    s.sim.reset.fix_times_h.clear();
+    s.run.duration_h = 24.0;
+    s.run.output_interval_s = 600.0;
+    let rows = one(&s, ResetMethod::None);
+    let lat = WUHAN_LAT_DEG * DEG;
+    let e = EarthAt::new(lat, 0.0, &Vector3::zeros());
+    let tau = s.sim.damping.vertical_time_constant_s;
+    let gains = Gains {
+        k_h: 0.0,
+        k1: 2.0 / tau,
+        k2: 1.0 / (tau * tau) + 2.0 * e.g_mps2 / drins::earth::A_M,
+    };
+    let phi0 = Vector3::new(0.3, -0.2, 1.0) * ARCMIN;
+    let mut model = PsiModel::new(phi0, gains);
+    // Heading 0, table locked: s = b = n, so C_s^n = I.
+    let u = Inputs {
+        earth: e,
+        f_n: Vector3::new(0.0, 0.0, e.g_mps2),
+        eps_n: Vector3::from(s.sim.gyro.bias_deg_per_h) * DEG_PER_H,
+        nabla_n: Vector3::from(s.sim.accel.bias_ug) * UG,
+    };
+    let dt = 10.0;
+    let mut worst = [0.0f64; 5];
+    let mut peak = [0.0f64; 5];
+    for (k, r) in rows.iter().enumerate() {
+        if k > 0 {
+            for _ in 0..60 {
+                model.step(&u, dt);
+            }
+        }
+        let phi = model.phi_n(&e) / ARCMIN;
+        let dr = model.dr_n();
+        let lin = [phi.x, phi.y, phi.z, dr.y, dr.x];
+        let cov = [
+            r.mean_phi_east_arcmin,
+            r.mean_phi_north_arcmin,
+            r.mean_phi_up_arcmin,
+            r.mean_north_m,
+            r.mean_east_m,
+        ];
+        for i in 0..5 {
+            worst[i] = worst[i].max((lin[i] - cov[i]).abs());
+            peak[i] = peak[i].max(lin[i].abs());
+        }
+        assert_eq!(r.sigma_radial_m, 0.0, "no random term, σ must be 0");
+    }
+    for i in 0..5 {
+        eprintln!(
+            "channel {i}: peak {:.4e}, worst diff {:.2e}",
+            peak[i], worst[i]
+        );
+        // Exact discretization vs RK4 at 10 s (and R_M vs R_M + h = same at h = 0).
+        assert!(
+            worst[i] < 1e-4 * peak[i],
+            "channel {i}: {} vs peak {}",
+            worst[i],
+            peak[i]
+        );
+    }
+}
+
+/// The mean of the analysis against the simulator itself, noise-free, with
+/// the table rotating, damping, fixed biases and each reset method.
+#[test]
+fn mean_matches_the_full_mechanization_for_every_reset_method() {
+    let mut s = noise_free_biased();
+    s.run.duration_h = 30.0;
+    s.run.comm_step_s = 600.0;
+    s.run.output_interval_s = 600.0;
+    s.sim.imu_rate_hz = 10.0;
+    s.sim.reset.fix_times_h = vec![17.0, 21.0];
+    let methods = [
+        ResetMethod::None,
+        ResetMethod::Conventional,
+        ResetMethod::Tpr,
+        ResetMethod::TprLag,
+        ResetMethod::TprLs,
+        ResetMethod::Kalman,
+    ];
+    let results = analyse(&s, &methods).unwrap();
+    let sims = run_seeds(&[0, 1, 2, 3, 4, 5], 0, |j| {
+        let mut sc = s.clone();
+        sc.sim.reset.method = methods[j as usize];
+        let mut rows = Vec::new();
+        run(
+            &sc,
+            |sim: &Simulator| {
+                let e = sim.errors();
+                rows.push([e.phi_n.z / ARCMIN, e.north_m, e.east_m]);
+            },
+            |_| {},
+        )
+        .unwrap();
+        rows
+    });
+    let mut failures = Vec::new();
+    for ((m, cov), sim) in results.iter().zip(&sims) {
+        assert_eq!(cov.len(), sim.len());
+        let mut peak = [0.0f64; 3];
+        let mut worst = [0.0f64; 3];
+        let mut after_t2 = 0.0f64;
+        for (c, r) in cov.iter().zip(sim) {
+            let lin = [c.mean_phi_up_arcmin, c.mean_north_m, c.mean_east_m];
+            for i in 0..3 {
+                peak[i] = peak[i].max(r[i].abs());
+                worst[i] = worst[i].max((lin[i] - r[i]).abs());
+            }
+            if (c.time_h - 21.0).abs() < 1e-9 {
+                after_t2 = (lin[0] - r[0]).abs();
+            }
+        }
+        eprintln!(
+            "{}: φ_U peak {:.4}′ worst {:.2e}′ (after t₂ {after_t2:.2e}′), north peak {:.1} m worst {:.3} m, east peak {:.1} m worst {:.3} m",
+            m.name(), peak[0], worst[0], peak[1], worst[1], peak[2], worst[2]
+        );
+        for i in 0..3 {
+            // The psi model drops nothing at rest; what is left is the
+            // linearization and the 10-Hz vs exact-integral discretization.
+            if worst[i] >= 0.02 * peak[i] {
+                failures.push(format!(
+                    "{}: channel {i}: {} vs peak {}",
+                    m.name(),
+                    worst[i],
+                    peak[i]
+                ));
+            }
+        }
+        if after_t2 >= 0.005 * peak[0] {
+            failures.push(format!(
+                "{}: φ_U just after t₂ off by {after_t2}′",
+                m.name()
+            ));
+        }
+    }
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+/// A random constant with 1σ = σ on each axis must have the variance of the
+/// sum of the squared means of a fixed bias σ on one axis at a time.
+#[test]
+fn random_constants_match_fixed_ones() {
+    let mut s = noise_free_biased();
+    s.sim.gyro.bias_deg_per_h = [0.0; 3];
+    s.sim.accel.bias_ug = [0.0; 3];
+    s.sim.align = Default::default();
+    s.run.duration_h = 30.0;
+    s.run.output_interval_s = 1800.0;
+    for m in [ResetMethod::Conventional, ResetMethod::Tpr] {
+        let mut r = s.clone();
+        r.sim.gyro.bias_sigma_deg_per_h = 0.005;
+        let random = one(&r, m);
+        let fixed: Vec<Vec<CovRow>> = (0..3)
+            .map(|i| {
+                let mut f = s.clone();
+                f.sim.gyro.bias_deg_per_h[i] = 0.005;
+                one(&f, m)
+            })
+            .collect();
+        for (k, row) in random.iter().enumerate() {
+            let var: f64 = fixed.iter().map(|f| f[k].mean_north_m.powi(2)).sum();
+            let var_u: f64 = fixed.iter().map(|f| f[k].mean_phi_up_arcmin.powi(2)).sum();
+            assert!((row.sigma_north_m - var.sqrt()).abs() <= 1e-9 * (1.0 + var.sqrt()));
+            assert!((row.sigma_phi_up_arcmin - var_u.sqrt()).abs() <= 1e-9 * (1.0 + var_u.sqrt()));
+            assert_eq!(row.mean_north_m, 0.0);
+        }
+        assert!(random.last().unwrap().sigma_north_m > 1.0);
+    }
+}
+
+/// The rotation's averaging is in the result: random gyro and accel biases
+/// give > 10× less azimuth and position σ with the 16-position scheme than
+/// with a locked table (the negative control).
+#[test]
+fn rotation_averages_random_biases() {
+    let mut s = stationary_scenario();
+    s.sim.gyro = drins::imu::GyroConfig::error_free();
+    s.sim.accel = drins::imu::AccelConfig::error_free();
+    s.sim.gyro.bias_sigma_deg_per_h = 0.005;
+    s.sim.accel.bias_sigma_ug = 100.0;
+    s.sim.align = Default::default();
+    s.sim.reset.fix_times_h.clear();
+    s.run.duration_h = 24.0;
+    s.run.output_interval_s = 3600.0;
+    let rotating = one(&s, ResetMethod::None);
+    s.sim.turntable.scheme = Scheme::None;
+    let locked = one(&s, ResetMethod::None);
+    let (r, l) = (rotating.last().unwrap(), locked.last().unwrap());
+    eprintln!(
+        "24 h: σ φ_U {:.4}′ rotating vs {:.4}′ locked; σ radial {:.1} m vs {:.1} m",
+        r.sigma_phi_up_arcmin, l.sigma_phi_up_arcmin, r.sigma_radial_m, l.sigma_radial_m
+    );
+    assert!(l.sigma_phi_up_arcmin > 10.0 * r.sigma_phi_up_arcmin);
+    let max_r = rotating
+        .iter()
+        .map(|x| x.sigma_radial_m)
+        .fold(0.0, f64::max);
+    let max_l = locked.iter().map(|x| x.sigma_radial_m).fold(0.0, f64::max);
+    assert!(max_l > 10.0 * max_r, "{max_l} vs {max_r}");
+}
+
+/// Standard error of a sample σ from the sample's own fourth moment.
+fn sigma_and_se(v: &[f64]) -> (f64, f64) {
+    let n = v.len() as f64;
+    let mean = v.iter().sum::<f64>() / n;
+    let m2 = v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n;
+    let m4 = v.iter().map(|x| (x - mean).powi(4)).sum::<f64>() / n;
+    let s = (m2 * n / (n - 1.0)).sqrt();
+    (s, s * ((m4 / (m2 * m2) - 1.0).max(0.0) / (4.0 * n)).sqrt())
+}
+
+/// Seeds per method of the short Monte Carlo: SE(σ)/σ ≈ 1/√(2·48) ≈ 10 %.
+const SHORT_MC_SEEDS: u64 = 48;
+
+/// The σ of the noise part against a short, seeded Monte Carlo of the
+/// simulator: the §4.3 scenario at 5 Hz with fixes at 1 h and 5 h, 11 h in
+/// all, 48 seeds per method. Tolerance: 3 standard errors of the Monte Carlo σ
+/// (from its own fourth moment) plus 3 % for the model.
+#[test]
+fn sigma_matches_a_short_seeded_monte_carlo() {
+    let mut s = stationary_scenario();
+    s.sim.imu_rate_hz = 5.0;
+    s.sim.reset.fix_times_h = vec![1.0, 5.0];
+    s.run.duration_h = 11.0;
+    s.run.output_interval_s = 900.0;
+    s.run.comm_step_s = 900.0;
+    let t2 = 5.0 * HOUR_S;
+    for m in [ResetMethod::Conventional, ResetMethod::Tpr] {
+        let mut sc = s.clone();
+        sc.sim.reset.method = m;
+        let cov = one(&sc, m);
+        let seeds: Vec<u64> = (1..=SHORT_MC_SEEDS).collect();
+        let runs = run_seeds(&seeds, 0, |seed| {
+            let mut x = sc.clone();
+            x.sim.seed = seed;
+            let mut at = [0.0; 3];
+            run(
+                &x,
+                |sim: &Simulator| {
+                    let t = sim.time_s();
+                    let e = sim.errors();
+                    if (t - t2).abs() < 1e-6 {
+                        at[0] = e.phi_n.z / ARCMIN;
+                    }
+                    if (t - t2 - 6.0 * HOUR_S).abs() < 1e-6 {
+                        at[1] = e.north_m;
+                        at[2] = e.east_m;
+                    }
+                },
+                |_| {},
+            )
+            .unwrap();
+            at
+        });
+        let c2 = cov.iter().find(|r| (r.time_h - 5.0).abs() < 1e-9).unwrap();
+        let c8 = cov.iter().find(|r| (r.time_h - 11.0).abs() < 1e-9).unwrap();
+        for (i, (name, c)) in [
+            ("σ φ_U at t₂ (′)", c2.sigma_phi_up_arcmin),
+            ("σ north at t₂ + 6 h (m)", c8.sigma_north_m),
+            ("σ east at t₂ + 6 h (m)", c8.sigma_east_m),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            let v: Vec<f64> = runs.iter().map(|r| r[i]).collect();
+            let (mc, se) = sigma_and_se(&v);
+            let tol = 3.0 * se / mc + 0.03;
+            eprintln!(
+                "{} {name}: covariance {c:.4}, Monte Carlo {mc:.4} ± {se:.4} ({} seeds), cov/MC − 1 = {:+.1} % (tolerance ±{:.1} %)",
+                m.name(),
+                seeds.len(),
+                100.0 * (c / mc - 1.0),
+                100.0 * tol
+            );
+            assert!(
+                (c / mc - 1.0).abs() < tol,
+                "{} {name}: {c} vs {mc} ± {se}",
+                m.name()
+            );
+        }
+    }
+}
+
+#[test]
+fn bad_scenario_is_named() {
+    let mut s = stationary_scenario();
+    s.sim.gyro.arw_deg_per_sqrt_h = -1.0;
+    let e = analyse(&s, &[ResetMethod::Tpr]).unwrap_err().to_string();
+    assert!(
+        e.contains("gyro.arw_deg_per_sqrt_h") && e.contains("-1"),
+        "{e}"
+    );
+    let mut s = stationary_scenario();
+    s.sim.reset.fix_times_h = vec![17.0, 17.1];
+    let e = analyse(&s, &[ResetMethod::Tpr]).unwrap_err().to_string();
+    assert!(e.contains("reset.fix_times_h"), "{e}");
+}
