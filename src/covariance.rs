@@ -84,8 +84,8 @@ pub const DWELL_STEP_S: f64 = 60.0;
 /// nav dynamics see them with a 1-s resolution (the Schuler loop is 84 min).
 pub const MOVE_STEP_S: f64 = 1.0;
 /// Quadrature spacing of the sensor-error inputs while a gimbal turns (s):
-/// 1° of table rotation at 10°/s; midpoint rule error ~ (ωδ)²/24 ≈ 1e-5.
-pub const MOVE_QUADRATURE_S: f64 = 0.1;
+/// 2.5° of table rotation at 10°/s; midpoint rule error ~ (ωδ)²/24 ≈ 8e-5.
+pub const MOVE_QUADRATURE_S: f64 = 0.25;
 /// Step and quadrature spacing for a moving vehicle (s).
 pub const MOVING_TRUTH_STEP_S: f64 = 1.0;
 /// Largest step of the Taylor series before doubling (s), and its order.
@@ -200,7 +200,8 @@ pub fn write_csv<W: std::io::Write>(
     w.flush()
 }
 
-/// How one random constant enters the sensor-frame increment errors.
+/// How one random constant enters the sensor-frame increment errors:
+/// ε^s dt gets b_g dt, S_g dθ, (N_g − I) dθ, K_g dv; ∇^s dt gets b_a dt, S_a dv, (N_a − I) dv.
 #[derive(Debug, Clone, Copy)]
 enum Const {
     GyroBias(usize),
@@ -212,30 +213,6 @@ enum Const {
     AccelScale(usize),
     /// Entry (row, col) of N_a − I, with its sign (eq 7).
     AccelMis(usize, usize, f64),
-}
-
-impl Const {
-    /// (gyro angle error, accel velocity error) over an interval of `dt_s`
-    /// with true increments `dtheta`, `dv`, per unit of the constant.
-    fn increments(
-        self,
-        dt_s: f64,
-        dtheta: &Vector3<f64>,
-        dv: &Vector3<f64>,
-    ) -> (Vector3<f64>, Vector3<f64>) {
-        let mut g = Vector3::zeros();
-        let mut a = Vector3::zeros();
-        match self {
-            Const::GyroBias(i) => g[i] = dt_s,
-            Const::GyroScale(i) => g[i] = dtheta[i],
-            Const::GyroMis(r, c, s) => g[r] = s * dtheta[c],
-            Const::GyroG(r, c) => g[r] = dv[c],
-            Const::AccelBias(i) => a[i] = dt_s,
-            Const::AccelScale(i) => a[i] = dv[i],
-            Const::AccelMis(r, c, s) => a[r] = s * dv[c],
-        }
-        (g, a)
-    }
 }
 
 /// The random constants of a configuration with their 1σ (SI), the zero ones left out.
@@ -388,6 +365,8 @@ struct Analysis {
     scenario: Scenario,
     source: TruthSource,
     stationary: bool,
+    /// The truth of a vehicle at rest: Earth terms, C_b^n, f^n.
+    at_rest: Option<(EarthAt, UnitQuaternion<f64>, Vector3<f64>)>,
     turntable: Turntable,
     gains: Gains,
     ctx: ResetContext,
@@ -528,10 +507,19 @@ impl Analysis {
                 p[(i0 + i, i0 + i)] = sigma * sigma;
             }
         }
+        let at_rest = stationary.then(|| {
+            let e = EarthAt::new(t0.lat_rad, t0.h_m, &Vector3::zeros());
+            (
+                e,
+                q_b_n_from_euler(&t0.euler),
+                Vector3::new(0.0, 0.0, e.g_mps2),
+            )
+        });
         Ok(Analysis {
             scenario: s.clone(),
             source,
             stationary,
+            at_rest,
             turntable,
             gains,
             ctx,
@@ -556,6 +544,15 @@ impl Analysis {
     }
 
     fn frame(&self, t_s: f64) -> Frame {
+        if let Some((earth, q_b_n, f_n)) = &self.at_rest {
+            let g = self.turntable.angles(t_s);
+            return Frame {
+                earth: *earth,
+                q_s_n: q_b_n * q_s_b_from_gimbals(g.inner_rad, g.outer_rad),
+                f_n: *f_n,
+                v_n: Vector3::zeros(),
+            };
+        }
         let smp = self.source.sample(t_s);
         let v_n = Vector3::from(smp.v_eb_n);
         let earth = EarthAt::new(smp.lat_rad, smp.h_m, &v_n);
@@ -709,6 +706,11 @@ impl Analysis {
                 1
             };
             let dt = h / n_sub as f64;
+            // Sums over the step of C dt, C·dθ_c and C·dv_c (c = sensor axis):
+            // every constant's input is a column of one of them.
+            let mut s0 = Matrix3::<f64>::zeros();
+            let mut s_th = [Matrix3::<f64>::zeros(); 3];
+            let mut s_v = [Matrix3::<f64>::zeros(); 3];
             let mut fa = if n_sub == 1 {
                 None
             } else {
@@ -717,47 +719,55 @@ impl Analysis {
             for j in 0..n_sub {
                 let a = t0 + j as f64 * dt;
                 let b = if j + 1 == n_sub { t1 } else { a + dt };
-                let fm = if n_sub == 1 {
-                    mid.q_s_n
-                } else {
-                    self.frame(0.5 * (a + b)).q_s_n
-                };
-                let c = fm.to_rotation_matrix().into_inner();
-                let (dtheta, dv) = if n_sub == 1 {
+                let (c, dtheta, dv) = if n_sub == 1 {
+                    let c = mid.q_s_n.to_rotation_matrix().into_inner();
                     let w = mid.earth.omega_in_n();
-                    (c.transpose() * w * dt, c.transpose() * mid.f_n * dt)
+                    (c, c.transpose() * w * dt, c.transpose() * mid.f_n * dt)
                 } else {
+                    let fm = self.frame(0.5 * (a + b));
+                    let c = fm.q_s_n.to_rotation_matrix().into_inner();
                     let fb = self.frame(b);
                     let fa_ = fa.take().expect("frame at the sub-interval start");
                     // Rotation of s relative to n over the sub-interval, plus n's own rate.
                     let rel = (fa_.q_s_n.inverse() * fb.q_s_n).scaled_axis();
-                    let w = fb.earth.omega_in_n();
-                    let r = (rel + c.transpose() * w * dt, c.transpose() * fb.f_n * dt);
+                    let w = fm.earth.omega_in_n();
+                    let r = (c, rel + c.transpose() * w * dt, c.transpose() * fm.f_n * dt);
                     fa = Some(fb);
                     r
                 };
-                let add = |u: &mut V9, g: &Vector3<f64>, acc: &Vector3<f64>, c: &Matrix3<f64>| {
-                    let gn = -(c * g);
-                    let an = c * acc;
-                    for i in 0..3 {
-                        u[PSI + i] += gn[i];
-                        u[DV + i] += an[i];
-                    }
+                s0 += c * dt;
+                for k in 0..3 {
+                    s_th[k] += c * dtheta[k];
+                    s_v[k] += c * dv[k];
+                }
+            }
+            for (k, (cst, _)) in self.consts.iter().enumerate() {
+                // (ψ rows = −column, δv rows = +column)
+                let (gyro, col) = match *cst {
+                    Const::GyroBias(i) => (true, s0.column(i).into_owned()),
+                    Const::GyroScale(i) => (true, s_th[i].column(i).into_owned()),
+                    Const::GyroMis(r, c, sg) => (true, s_th[c].column(r) * sg),
+                    Const::GyroG(r, c) => (true, s_v[c].column(r).into_owned()),
+                    Const::AccelBias(i) => (false, s0.column(i).into_owned()),
+                    Const::AccelScale(i) => (false, s_v[i].column(i).into_owned()),
+                    Const::AccelMis(r, c, sg) => (false, s_v[c].column(r) * sg),
                 };
-                for (k, (cst, _)) in self.consts.iter().enumerate() {
-                    let (g, acc) = cst.increments(dt, &dtheta, &dv);
-                    let mut col = V9::zeros();
-                    add(&mut col, &g, &acc, &c);
-                    for i in 0..6 {
-                        u_c[(i, k)] += col[i];
+                for i in 0..3 {
+                    if gyro {
+                        u_c[(PSI + i, k)] = -col[i];
+                    } else {
+                        u_c[(DV + i, k)] = col[i];
                     }
                 }
-                add(&mut u_fixed, &(self.fixed_g * dt), &(self.fixed_a * dt), &c);
-                for i in 0..3 {
-                    for r in 0..3 {
-                        u_gm_g[(PSI + r, i)] -= c[(r, i)] * dt;
-                        u_gm_a[(DV + r, i)] += c[(r, i)] * dt;
-                    }
+            }
+            let gn = -(s0 * self.fixed_g);
+            let an = s0 * self.fixed_a;
+            for i in 0..3 {
+                u_fixed[PSI + i] += gn[i];
+                u_fixed[DV + i] += an[i];
+                for r in 0..3 {
+                    u_gm_g[(PSI + r, i)] = -s0[(r, i)];
+                    u_gm_a[(DV + r, i)] = s0[(r, i)];
                 }
             }
         }
