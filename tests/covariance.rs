@@ -345,3 +345,55 @@ fn bad_scenario_is_named() {
     let e = analyse(&s, &[ResetMethod::Tpr]).unwrap_err().to_string();
     assert!(e.contains("reset.fix_times_h"), "{e}");
 }
+
+/// A moving vehicle (2-h land route: turns, accelerations, no swings),
+/// noise-free with fixed biases and φ₀: the mean against the simulator.
+#[test]
+fn mean_matches_the_full_mechanization_on_a_moving_vehicle() {
+    let text = r#"
+[run]
+duration_h = 2.0
+comm_step_s = 1.0
+output_interval_s = 600.0
+
+[truth]
+kind = "route"
+start_deg = [30.3947, 114.3494]
+waypoints_deg = [[30.45, 114.3494], [30.45, 114.42], [30.50, 114.40], [30.52, 114.30], [30.40, 114.30]]
+height_m = 30.0
+cruise_speed_mps = 15.0
+accel_mps2 = 1.0
+lateral_accel_mps2 = 2.0
+initial_stop_s = 300.0
+"#;
+    let mut s = Scenario::from_toml(text, "route").unwrap();
+    let b = noise_free_biased();
+    s.sim = b.sim.clone();
+    s.sim.imu_rate_hz = 50.0;
+    s.sim.reset.fix_times_h.clear();
+    let cov = one(&s, ResetMethod::None);
+    let mut sim = Vec::new();
+    run(
+        &s,
+        |x: &Simulator| {
+            let e = x.errors();
+            sim.push([e.phi_n.z / ARCMIN, e.north_m, e.east_m]);
+        },
+        |_| {},
+    )
+    .unwrap();
+    assert_eq!(cov.len(), sim.len());
+    for i in 0..3 {
+        let peak = sim.iter().map(|r| r[i].abs()).fold(0.0, f64::max);
+        let worst = cov
+            .iter()
+            .zip(&sim)
+            .map(|(c, r)| {
+                let lin = [c.mean_phi_up_arcmin, c.mean_north_m, c.mean_east_m][i];
+                (lin - r[i]).abs()
+            })
+            .fold(0.0, f64::max);
+        eprintln!("moving, channel {i}: peak {peak:.4}, worst {worst:.4}");
+        assert!(worst < 0.01 * peak, "channel {i}: {worst} vs peak {peak}");
+    }
+}
