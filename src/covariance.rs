@@ -43,8 +43,20 @@
 //! Q₂ = Q + ΦQΦᵀ; no subtraction, so the tiny PSDs next to g keep their
 //! relative accuracy). Inputs are averaged over the step (B = Ψ·Ū).
 //! Steps are ≤ [`DWELL_STEP_S`] while the table stands still and the truth is
-//! stationary, [`MOVE_STEP_S`] while a gimbal turns, [`MOVING_TRUTH_STEP_S`]
-//! for a moving vehicle, and land exactly on every output and fix time.
+//! stationary (or throughout, when no input depends on C_s^n: white noise
+//! only), [`MOVE_STEP_S`] while a gimbal turns, [`MOVING_TRUTH_STEP_S`] for a
+//! moving vehicle (F then changes every step, so a run costs seconds rather
+//! than the ~0.03 s CPU of the 72-h §4.3 case), and land exactly on every
+//! output and fix time.
+//!
+//! ## Checks (tests/covariance.rs)
+//!
+//! Mean vs [`psi_model`] (locked table, 1e-8 relative); mean vs the full
+//! mechanization, noise-free with rotation, damping, fixed biases and every
+//! reset method (< 2 % of the peaks, measured 0.3 %) and on a moving vehicle
+//! (< 1 %); σ of random constants vs the means of fixed ones (1e-9); rotation
+//! vs locked table (> 10× less σ); σ vs a seeded 48-seed Monte Carlo (3 SE).
+//! The 200-seed comparison: `cargo run --release --example covariance_check`.
 //!
 //! ## Resets as linear maps
 //!
