@@ -3,7 +3,7 @@
 //!
 //! ## Model
 //!
-//! The error state is the psi-angle model of eqs (1)–(3) (see [`psi_model`],
+//! The error state is the psi-angle model of eqs (1)–(3) (see [`crate::psi_model`],
 //! whose system matrix is used as it is), x = [ψ^n, δv^n, δr^n] with the
 //! damping terms −2ζω_s δv_h and the vertical loop, augmented with
 //!
@@ -51,7 +51,7 @@
 //!
 //! ## Checks (tests/covariance.rs)
 //!
-//! Mean vs [`psi_model`] (locked table, 1e-8 relative); mean vs the full
+//! Mean vs [`crate::psi_model`] (locked table, 1e-8 relative); mean vs the full
 //! mechanization, noise-free with rotation, damping, fixed biases and every
 //! reset method (< 2 % of the peaks, measured 0.3 %) and on a moving vehicle
 //! (< 1 %); σ of random constants vs the means of fixed ones (1e-9); rotation
@@ -76,7 +76,7 @@
 //!
 //! Encoder noise only enters the vehicle-attitude output, not φ or position,
 //! so it is not in the model. The (2δω_ie + δω_en) × v term of eq (2) is
-//! dropped as in [`psi_model`] (zero at rest, second order for slow vehicles).
+//! dropped as in [`crate::psi_model`] (zero at rest, second order for slow vehicles).
 
 use crate::attitude::{q_b_n_from_euler, q_s_b_from_gimbals};
 use crate::earth::EarthAt;
