@@ -7,8 +7,10 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 bash scripts/setup.sh
-echo "[test] building the FMU (cargo xtask fmu)"
+echo "[test] building the FMUs for linux64, win64, darwin64 and target/dist (cargo xtask fmu)"
 cargo xtask fmu
+# Built once above: the Rust import tests and the pytest fixtures use these archives as they are.
+export DRINS_SKIP_XTASK=1
 echo "[test] cargo test --release --workspace"
 cargo test --release --workspace
 # One process per file: fmpy 0.3.32 keeps a process-wide logger trampoline, and a

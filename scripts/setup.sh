@@ -38,8 +38,27 @@ apt_install() {
 # --- system packages -------------------------------------------------------------------------
 # libclang-dev: bindgen in the `fmi` crate (Rust FMU importer test); valgrind: memory checks of
 # the C master; g++/gcc: C/C++ masters; zip/unzip: inspecting FMU archives.
-apt_install libclang-dev valgrind g++ gcc make pkg-config zip unzip ca-certificates
+apt_install libclang-dev valgrind g++ gcc make pkg-config zip unzip ca-certificates binutils
 log "system packages ok"
+
+# --- cross toolchains for the win64 and darwin64 FMU binaries (docs/platforms.md) ------------
+# gcc-mingw-w64-x86-64: linker of x86_64-pc-windows-gnu; wine64: runs the win64 DLL in the tests;
+# llvm: llvm-nm / llvm-objdump inspect the PE and Mach-O binaries. zig and cargo-zigbuild (linux64
+# against glibc 2.17, darwin64 universal) come from PyPI into the venv below. A toolchain that
+# cannot be installed is not fatal here: `cargo xtask fmu` then skips that platform loudly.
+apt_install gcc-mingw-w64-x86-64 wine64 llvm \
+  || log "WARNING: cross toolchain packages not installed: win64 will be skipped by cargo xtask fmu"
+if command -v rustup >/dev/null 2>&1; then
+  for t in x86_64-pc-windows-gnu x86_64-apple-darwin aarch64-apple-darwin; do
+    if ! rustup target list --installed | grep -qx "$t"; then
+      log "rustup target add $t"
+      rustup target add "$t" >/dev/null \
+        || log "WARNING: rustup target add $t failed: cargo xtask fmu will skip that platform"
+    fi
+  done
+else
+  log "WARNING: no rustup: cannot add the Windows/macOS Rust targets (cargo xtask fmu skips them)"
+fi
 
 # --- Python interpreter ----------------------------------------------------------------------
 PYTHON="${PYTHON:-python3}"
@@ -75,6 +94,8 @@ else
   "$VENV/bin/python" -m pip install -q -r "$REQ"
   "$VENV/bin/python" -c 'import fmpy, fmpy.validation, numpy, matplotlib, dask.distributed, pytest, tqdm'
   "$VENV/bin/fmutool" -h >/dev/null
+  "$VENV/bin/python" -m ziglang version >/dev/null
+  "$VENV/bin/cargo-zigbuild" --version >/dev/null
   echo "$WANT" > "$STAMP"
   log "python packages installed"
 fi
