@@ -383,7 +383,7 @@ fn platforms_html(built: &[Built], skipped: &[(&str, String)]) -> String {
     }
     h.push_str("</ul>\n");
     if !skipped.is_empty() {
-        h.push_str("<p>Not included (toolchain missing when this archive was built):</p>\n<ul>\n");
+        h.push_str("<p>Not included when this archive was built:</p>\n<ul>\n");
         for (p, why) in skipped {
             writeln!(
                 h,
