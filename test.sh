@@ -9,7 +9,7 @@ cd "$(dirname "$0")"
 bash scripts/setup.sh
 echo "[test] cargo fmt --all -- --check"
 cargo fmt --all -- --check
-echo "[test] building the FMU (cargo xtask fmu)"
+echo "[test] building the FMUs for linux64, win64, darwin64 and target/dist (cargo xtask fmu)"
 cargo xtask fmu
 # `cargo xtask fmu` rewrites the committed modelDescription.xml from the variable
 # table; a difference means the committed file is stale (the header and the FMU
@@ -21,6 +21,8 @@ git diff --exit-code --stat -- modelDescription/ || {
 }
 echo "[test] cargo clippy --workspace --all-targets -- -D warnings"
 cargo clippy --workspace --all-targets -- -D warnings
+# Built once above: the Rust import tests and the pytest fixtures use these archives as they are.
+export DRINS_SKIP_XTASK=1
 echo "[test] cargo test --release --workspace"
 cargo test --release --workspace
 # One process per file: fmpy 0.3.32 keeps a process-wide logger trampoline, and a
