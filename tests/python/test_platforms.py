@@ -55,7 +55,8 @@ WINDOWS_SYSTEM_DLLS = {"kernel32.dll", "ntdll.dll", "advapi32.dll", "bcryptprimi
 
 #: Parameter overrides by name, applied to every FMU that has the variable: TPR with both fixes
 #: inside the hour (INS), a moving trajectory (a vehicle FMU with `trajectory.kind`).
-OVERRIDES = {"reset.method": 2, "reset.t1": 0.25, "reset.t2": 0.75, "trajectory.kind": 1}
+# trajectory.kind 2: the ship, under way from t = 0 (the land route starts with an alignment stop).
+OVERRIDES = {"reset.method": 2, "reset.t1": 0.25, "reset.t2": 0.75, "trajectory.kind": 2}
 
 #: Largest accepted relative difference, per Real output, between the win64 (Wine) and the linux64
 #: run: max_t |win - linux| / max_t |linux|. The two builds differ only in libm (MinGW-w64's vs
