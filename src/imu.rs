@@ -271,6 +271,23 @@ impl ImuErrors {
         })
     }
 
+    /// True if `fresh` (just built from the configuration) has the same
+    /// model as `self`: everything but the evolving noise generator and
+    /// Gauss-Markov states, which must be finite. Used to validate restored
+    /// state bytes.
+    pub fn same_model(&self, fresh: &ImuErrors) -> bool {
+        let mut f = fresh.clone();
+        f.noise = self.noise.clone();
+        for (mine, theirs) in [(&self.gm_g, &mut f.gm_g), (&self.gm_a, &mut f.gm_a)] {
+            match (mine, theirs) {
+                (Some(m), Some(t)) if m.state.iter().all(|x| x.is_finite()) => t.state = m.state,
+                (None, None) => {}
+                _ => return false,
+            }
+        }
+        f == *self
+    }
+
     /// Measured increments from ideal ones over one tick.
     #[inline]
     pub fn apply(

@@ -42,6 +42,13 @@ pub struct Increments {
     pub dv_mps: Vector3<f64>,
 }
 
+impl Increments {
+    /// The six numbers (for finiteness checks of restored state).
+    pub fn values(&self) -> impl Iterator<Item = &f64> {
+        self.dtheta_rad.iter().chain(self.dv_mps.iter())
+    }
+}
+
 /// Extra terms of the damping loops, evaluated at tick k−1.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct Corrections {

@@ -5,17 +5,22 @@
 use rayon::prelude::*;
 
 /// Runs `f(seed)` for `seeds` in parallel on `threads` threads (0 = all
-/// cores) and returns the results in seed order.
+/// cores, at most [`MAX_THREADS`](crate::limits::MAX_THREADS)) and returns
+/// the results in seed order. If the system cannot start the threads, the
+/// seeds run on the calling thread (same results: they do not depend on the
+/// number of threads).
 pub fn run_seeds<T: Send>(
     seeds: &[u64],
     threads: usize,
     f: impl Fn(u64) -> T + Sync + Send,
 ) -> Vec<T> {
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
+    match rayon::ThreadPoolBuilder::new()
+        .num_threads(threads.min(crate::limits::MAX_THREADS))
         .build()
-        .expect("thread pool");
-    pool.install(|| seeds.par_iter().map(|s| f(*s)).collect())
+    {
+        Ok(pool) => pool.install(|| seeds.par_iter().map(|s| f(*s)).collect()),
+        Err(_) => seeds.iter().map(|s| f(*s)).collect(),
+    }
 }
 
 /// Median and quantiles of a sample (linear interpolation between order statistics).

@@ -359,6 +359,51 @@ impl ResetState {
         }
     }
 
+    /// Checks decoded reset state: window and method agree, at most one
+    /// window of open fixes, every number finite.
+    pub fn check_state(&self, cfg: &ResetConfig) -> Result<()> {
+        let window = match cfg.method {
+            ResetMethod::TprLs => cfg.ls_fixes,
+            _ => 2,
+        };
+        let nums = [
+            self.anchor_dlat_before,
+            self.ctx.lag_s,
+            self.ctx.gyro_psd_rad2_per_s,
+            self.ctx.fix_sigma_m,
+        ];
+        let opt = [
+            self.last_reset_s,
+            self.azimuth_estimate_rad,
+            self.azimuth_sigma_rad,
+        ];
+        let ok = self.method == cfg.method
+            && self.window == window
+            && nums.iter().all(|x| x.is_finite())
+            && opt.iter().flatten().all(|x| x.is_finite())
+            && self.open.len() <= window
+            && self
+                .open
+                .iter()
+                .all(|m| [m.0, m.1, m.2, m.3].iter().all(|x| x.is_finite()))
+            && self.kalman.as_ref().is_none_or(|k| {
+                k.t_s.is_finite()
+                    && k.x.iter().all(|x| x.is_finite())
+                    && k.p.iter().all(|x| x.is_finite())
+            })
+            && self.kalman.is_some() == (self.method == ResetMethod::Kalman);
+        if ok {
+            Ok(())
+        } else {
+            Err(Error::State {
+                reason: format!(
+                    "reset state ({}) is not finite or inconsistent",
+                    self.method.name()
+                ),
+            })
+        }
+    }
+
     /// Applies a fix at time `t_s` to the INS state.
     pub fn apply(&mut self, ins: &mut Kinematics, fix: &Fix, t_s: f64) -> Result<()> {
         fix.validate()?;

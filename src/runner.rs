@@ -6,6 +6,7 @@ use crate::error::Result;
 use crate::errors::NavErrors;
 use crate::scenario::Scenario;
 use crate::sim::{NavSolution, Simulator};
+use crate::stepper::SourceStepper;
 use crate::truth::source::TruthSource;
 use crate::units::{ARCMIN, DEG, HOUR_S};
 use serde::Serialize;
@@ -91,6 +92,8 @@ pub struct Summary {
 }
 
 /// Runs `scenario`, calling `on_record` at every output interval (and at t = 0).
+/// The run covers exactly `run.duration_h`: the communication points are
+/// t_i = i·`comm_step_s`, the last one shortened to end on the duration.
 /// `on_progress(done_fraction)` is called once per communication step.
 pub fn run(
     scenario: &Scenario,
@@ -99,14 +102,27 @@ pub fn run(
 ) -> Result<(Simulator, Summary)> {
     scenario.validate()?;
     let source = TruthSource::new(&scenario.truth)?;
-    let mut sim = Simulator::new(&scenario.sim, &source.sample(0.0))?;
+    let end_s = scenario.run.duration_h * HOUR_S;
+    let (_, t_last) = source.span_s();
+    if end_s > t_last + 1e-9 {
+        return Err(crate::Error::config(
+            "run.duration_h",
+            format!(
+                "{} h runs past the end of the truth (the CSV ends at t = {t_last} s = {:.6} h)",
+                scenario.run.duration_h,
+                t_last / HOUR_S
+            ),
+        ));
+    }
+    let mut sim = Simulator::new(&scenario.sim, &source.try_sample(0.0)?)?;
     let comm = scenario.run.comm_step_s;
-    let steps = (scenario.run.duration_h * HOUR_S / comm).round() as u64;
+    let mut stepper = SourceStepper::new(comm, Some(end_s))?;
+    let steps = stepper.points().unwrap_or(1);
     let every = ((scenario.run.output_interval_s / comm).round() as u64).max(1);
     let mut s = Summary::default();
     on_record(&sim);
-    for i in 1..=steps {
-        sim.advance_to(&source.sample(i as f64 * comm))?;
+    while stepper.step_point(&mut sim, &source)? {
+        let i = stepper.reached().unwrap_or(steps);
         if i % every == 0 || i == steps {
             let e = sim.errors();
             s.max_radial_m = s.max_radial_m.max(e.radial_m);

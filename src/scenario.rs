@@ -20,6 +20,7 @@
 
 use crate::config::SimConfig;
 use crate::error::{Error, Result};
+use crate::limits;
 use crate::truth::source::TruthSourceConfig;
 use serde::{Deserialize, Serialize};
 
@@ -83,10 +84,27 @@ impl Scenario {
 
     /// Parses JSON.
     pub fn from_json(text: &str, source_name: &str) -> Result<Self> {
-        let s: Scenario = serde_json::from_str(text).map_err(|e| Error::Parse {
+        let parse = |reason: String| Error::Parse {
             source_name: source_name.into(),
-            reason: e.to_string(),
-        })?;
+            reason,
+        };
+        // A scenario is an object; serde would also take a JSON array as a
+        // struct by position (`[]` = all defaults), which is never meant.
+        let value: serde_json::Value =
+            serde_json::from_str(text).map_err(|e| parse(e.to_string()))?;
+        if !value.is_object() {
+            return Err(parse(format!(
+                "expected a JSON object {{\"run\": …, \"truth\": …, \"sim\": …}} but the document is {}",
+                match value {
+                    serde_json::Value::Array(_) => "an array",
+                    serde_json::Value::String(_) => "a string",
+                    serde_json::Value::Number(_) => "a number",
+                    serde_json::Value::Bool(_) => "a boolean",
+                    _ => "null",
+                }
+            )));
+        }
+        let s: Scenario = serde_json::from_value(value).map_err(|e| parse(e.to_string()))?;
         s.validate()?;
         Ok(s)
     }
@@ -115,7 +133,64 @@ impl Scenario {
                 return Err(Error::config(f, format!("must be positive, got {v}")));
             }
         }
-        self.sim.validate()
+        if r.duration_h > limits::MAX_DURATION_H {
+            return Err(Error::config(
+                "run.duration_h",
+                format!(
+                    "{} h is more than the limit of {} h",
+                    r.duration_h,
+                    limits::MAX_DURATION_H
+                ),
+            ));
+        }
+        if r.comm_step_s < limits::MIN_COMM_STEP_S {
+            return Err(Error::config(
+                "run.comm_step_s",
+                format!(
+                    "{} s is below the minimum of {} s",
+                    r.comm_step_s,
+                    limits::MIN_COMM_STEP_S
+                ),
+            ));
+        }
+        self.sim.validate()?;
+        let duration_s = r.duration_h * crate::units::HOUR_S;
+        let comm_ticks = r.comm_step_s.min(duration_s) * self.sim.imu_rate_hz;
+        if comm_ticks > limits::MAX_TICKS_PER_CALL as f64 {
+            return Err(Error::config(
+                "run.comm_step_s",
+                format!(
+                    "{} s is {comm_ticks:.3e} IMU ticks per step, more than the limit of {}",
+                    r.comm_step_s,
+                    limits::MAX_TICKS_PER_CALL
+                ),
+            ));
+        }
+        let steps = duration_s / r.comm_step_s;
+        if steps > limits::MAX_COMM_STEPS {
+            return Err(Error::config(
+                "run.comm_step_s",
+                format!(
+                    "{} s over {} h is {steps:.3e} communication steps, more than the limit of {:e}",
+                    r.comm_step_s,
+                    r.duration_h,
+                    limits::MAX_COMM_STEPS
+                ),
+            ));
+        }
+        let ticks = duration_s * self.sim.imu_rate_hz;
+        if ticks > limits::MAX_RUN_TICKS {
+            return Err(Error::config(
+                "run.duration_h",
+                format!(
+                    "{} h at {} Hz is {ticks:.3e} IMU ticks, more than the limit of {:e}",
+                    r.duration_h,
+                    self.sim.imu_rate_hz,
+                    limits::MAX_RUN_TICKS
+                ),
+            ));
+        }
+        Ok(())
     }
 }
 

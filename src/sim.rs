@@ -90,6 +90,16 @@ impl Simulator {
     pub fn new(cfg: &SimConfig, initial: &TruthSample) -> Result<Self> {
         cfg.validate()?;
         initial.validate()?;
+        if initial.t_s.abs() > crate::limits::MAX_ABS_TIME_S {
+            return Err(Error::input(
+                "truth.time",
+                format!(
+                    "start time {} s is beyond ±{:e} s",
+                    initial.t_s,
+                    crate::limits::MAX_ABS_TIME_S
+                ),
+            ));
+        }
         let dt_s = 1.0 / cfg.imu_rate_hz;
         let turntable = Turntable::new(&cfg.turntable, cfg.seed)?;
         let imu = ImuErrors::new(&cfg.gyro, &cfg.accel, dt_s, cfg.seed)?;
@@ -121,12 +131,7 @@ impl Simulator {
             // 1/τ² plus the 2g/R of the free-air gradient the loop must overcome.
             k2: 1.0 / (tau * tau) + 2.0 * e.g_mps2 / crate::earth::A_M,
         };
-        let fix_ticks = cfg
-            .reset
-            .fix_times_h
-            .iter()
-            .map(|t| (t * HOUR_S / dt_s).round() as u64)
-            .collect();
+        let fix_ticks = fix_ticks(cfg, dt_s);
         Ok(Simulator {
             cfg: cfg.clone(),
             dt_s,
@@ -235,12 +240,25 @@ impl Simulator {
     }
 
     /// Runs `n` IMU ticks toward the current target; it is an error to run
-    /// past the target's time (the truth there is unknown).
+    /// past the target's time (the truth there is unknown) or to ask for more
+    /// than [`MAX_TICKS_PER_CALL`](crate::limits::MAX_TICKS_PER_CALL) ticks.
+    /// A scheduled fix that the reset logic rejects (e.g. a TPR pair too close
+    /// in time) stops the run at its tick with the reset's error.
     pub fn run_ticks(&mut self, n: u64) -> Result<()> {
         if n == 0 {
             return Ok(());
         }
-        let end = self.tick + n;
+        if n > crate::limits::MAX_TICKS_PER_CALL {
+            return Err(Error::input(
+                "ticks",
+                format!(
+                    "{n} IMU ticks ({} s) in one call is more than the limit of {} ticks; split the step",
+                    n as f64 * self.dt_s,
+                    crate::limits::MAX_TICKS_PER_CALL
+                ),
+            ));
+        }
+        let end = self.tick + n; // no overflow: tick is bounded by the checks above and in new/from_bytes
         let t_end = self.t0_s + end as f64 * self.dt_s;
         match &self.segment {
             Some(seg) if t_end <= seg.t_end_s + TICK_SNAP * self.dt_s => {}
@@ -255,12 +273,49 @@ impl Simulator {
         self.sum_accel = Vector3::zeros();
         self.sum_count = 0;
         while self.tick < end {
-            self.step();
+            // Run in chunks up to the next scheduled fix, so the hot loop has
+            // no fix test and a fix's error can stop the run.
+            let stop = match self.fix_ticks.get(self.next_fix) {
+                Some(&f) if f > self.tick && f <= end => f,
+                _ => end,
+            };
+            while self.tick < stop {
+                self.step();
+            }
+            if self.fix_ticks.get(self.next_fix) == Some(&self.tick) {
+                self.next_fix += 1;
+                if let Err(e) = self.scheduled_fix() {
+                    self.update_means();
+                    return Err(e);
+                }
+            }
         }
-        let n = self.sum_count as f64 * self.dt_s;
-        self.mean_gyro = self.sum_gyro / n;
-        self.mean_accel = self.sum_accel / n;
+        self.update_means();
         self.check_finite()
+    }
+
+    fn update_means(&mut self) {
+        if self.sum_count > 0 {
+            let n = self.sum_count as f64 * self.dt_s;
+            self.mean_gyro = self.sum_gyro / n;
+            self.mean_accel = self.sum_accel / n;
+        }
+    }
+
+    /// Runs every tick up to the end of the current segment and updates the
+    /// tracking error against its target sample: the second half of
+    /// [`advance_to`](Self::advance_to), for a caller that stopped inside the
+    /// segment.
+    pub fn run_to_target(&mut self) -> Result<()> {
+        let Some(seg) = &self.segment else {
+            return Err(Error::Sequence {
+                reason: "no truth sample after the current time has been given".into(),
+            });
+        };
+        let target = seg.target;
+        self.run_until(target.t_s)?;
+        self.tracking_error_m = self.tracking_error_to(&target);
+        Ok(())
     }
 
     /// Distance (m) from the internal truth now to a truth sample, the sample
@@ -322,10 +377,6 @@ impl Simulator {
         self.truth_att.q_b_n = q_b_n;
         self.gimbals = g;
         self.tick = k;
-        if self.next_fix < self.fix_ticks.len() && self.fix_ticks[self.next_fix] == k {
-            self.next_fix += 1;
-            self.scheduled_fix();
-        }
     }
 
     #[inline]
@@ -371,7 +422,7 @@ impl Simulator {
         r
     }
 
-    fn scheduled_fix(&mut self) {
+    fn scheduled_fix(&mut self) -> Result<()> {
         let sigma = self.cfg.reset.fix_noise_m;
         let (n_m, e_m) = (sigma * self.fix_rng.normal(), sigma * self.fix_rng.normal());
         let (s, c) = self.truth.lat_rad.sin_cos();
@@ -381,12 +432,18 @@ impl Simulator {
             lon_rad: self.truth.lon_rad + e_m / ((rn + self.truth.h_m) * c),
         };
         let t = self.time_s();
-        // Scheduled fixes are validated at construction (times and Δ); the fix
-        // itself is the internal truth plus finite noise, so this cannot fail.
-        // A failure would be a bug; record it rather than panic.
-        if let Err(e) = self.reset.apply(&mut self.ins, &fix, t) {
-            debug_assert!(false, "scheduled fix failed: {e}");
-        }
+        // The scheduled times are validated at construction, but an external
+        // fix in between (apply_fix) can pair with a scheduled one into a TPR
+        // interval the reset rejects: that is the caller's error, reported.
+        self.reset
+            .apply(&mut self.ins, &fix, t)
+            .map_err(|e| match e {
+                Error::InvalidInput { reason, .. } => Error::input(
+                    "reset.fix_times_h",
+                    format!("scheduled fix at t = {t} s: {reason}"),
+                ),
+                e => e,
+            })
     }
 
     /// Applies an external position fix at the current time.
@@ -484,21 +541,213 @@ impl Simulator {
         out
     }
 
-    /// Restores a simulator from [`to_bytes`](Self::to_bytes) output.
+    /// Restores a simulator from [`to_bytes`](Self::to_bytes) output. The
+    /// bytes are validated like a new configuration: the header, no trailing
+    /// bytes, at most [`MAX_STATE_BYTES`](crate::limits::MAX_STATE_BYTES), and
+    /// then [`check_state`](Self::check_state).
     pub fn from_bytes(bytes: &[u8]) -> Result<Self> {
         if bytes.len() < 12 || &bytes[..8] != STATE_MAGIC {
             return Err(Error::State {
                 reason: "not drins state bytes (bad magic)".into(),
             });
         }
-        let v = u32::from_le_bytes(bytes[8..12].try_into().unwrap());
+        let v = u32::from_le_bytes([bytes[8], bytes[9], bytes[10], bytes[11]]);
         if v != STATE_VERSION {
             return Err(Error::State {
                 reason: format!("state version {v}, this build reads {STATE_VERSION}"),
             });
         }
-        bincode::deserialize(&bytes[12..]).map_err(|e| Error::State {
-            reason: e.to_string(),
-        })
+        let sim: Simulator = decode_state(&bytes[12..])?;
+        sim.check_state()?;
+        Ok(sim)
     }
+
+    /// Checks a simulator that did not come from [`new`](Self::new) (decoded
+    /// state bytes): the configuration validates, everything derived from it
+    /// (tick length, turntable schedule, sensor model, loop gains, fix ticks)
+    /// is what the configuration gives, and every evolving number is finite
+    /// and in range. A state that passes runs like a freshly built one: no
+    /// zero or denormal tick length, no tick count that overflows, no fix that
+    /// can never fire.
+    pub fn check_state(&self) -> Result<()> {
+        let bad = |reason: String| Err(Error::State { reason });
+        self.cfg.validate().map_err(|e| Error::State {
+            reason: format!("configuration: {e}"),
+        })?;
+        let dt = 1.0 / self.cfg.imu_rate_hz;
+        if self.dt_s.to_bits() != dt.to_bits() {
+            return bad(format!(
+                "IMU period dt_s = {:e} s does not match imu_rate_hz = {} Hz (expected {dt:e} s)",
+                self.dt_s, self.cfg.imu_rate_hz
+            ));
+        }
+        if !(self.t0_s.is_finite() && self.t0_s.abs() <= crate::limits::MAX_ABS_TIME_S) {
+            return bad(format!(
+                "start time t0_s = {} s is not finite or beyond ±{:e} s",
+                self.t0_s,
+                crate::limits::MAX_ABS_TIME_S
+            ));
+        }
+        let max_tick = (2.0 * crate::limits::MAX_ABS_TIME_S / self.dt_s) as u64;
+        if self.tick > max_tick || !self.time_s().is_finite() {
+            return bad(format!(
+                "tick count {} is beyond {max_tick} (time {} s)",
+                self.tick,
+                self.time_s()
+            ));
+        }
+        let same = |a: &dyn ErasedSer, b: &dyn ErasedSer| a.bytes() == b.bytes();
+        let tt = Turntable::new(&self.cfg.turntable, self.cfg.seed)?;
+        if !same(&tt, &self.turntable) {
+            return bad("turntable schedule does not match its configuration".into());
+        }
+        if !self.imu.same_model(&ImuErrors::new(
+            &self.cfg.gyro,
+            &self.cfg.accel,
+            dt,
+            self.cfg.seed,
+        )?) {
+            return bad("IMU error model does not match its configuration and seed".into());
+        }
+        let d = &self.damping;
+        let tau = self.cfg.damping.vertical_time_constant_s;
+        if d.enabled != self.cfg.damping.enabled
+            || d.k1.to_bits() != (2.0 / tau).to_bits()
+            || !(d.k2.is_finite() && d.k2 > 0.0 && d.k_h.is_finite() && d.k_h >= 0.0)
+        {
+            return bad(format!(
+                "damping gains {d:?} do not match the configuration"
+            ));
+        }
+        if self.fix_ticks != fix_ticks(&self.cfg, dt) || self.next_fix > self.fix_ticks.len() {
+            return bad(format!(
+                "scheduled fix ticks {:?} (next {}) do not match reset.fix_times_h",
+                self.fix_ticks, self.next_fix
+            ));
+        }
+        if self.next_fix > 0 && self.fix_ticks[self.next_fix - 1] > self.tick
+            || self.next_fix < self.fix_ticks.len() && self.fix_ticks[self.next_fix] <= self.tick
+        {
+            return bad(format!(
+                "next scheduled fix {} is inconsistent with tick {}",
+                self.next_fix, self.tick
+            ));
+        }
+        for (what, k) in [("internal truth", &self.truth), ("INS", &self.ins)] {
+            let ok = [k.lat_rad, k.lon_rad, k.h_m]
+                .iter()
+                .chain(k.v_eb_n.iter())
+                .chain(k.q_s_n.coords.iter())
+                .all(|x| x.is_finite())
+                && (k.q_s_n.coords.norm() - 1.0).abs() < 1e-6
+                && k.lat_rad.abs() < std::f64::consts::FRAC_PI_2;
+            if !ok {
+                return bad(format!("{what} state is not finite or not normalized"));
+            }
+        }
+        let ta = &self.truth_att;
+        if ![ta.euler.roll_rad, ta.euler.pitch_rad, ta.euler.heading_rad]
+            .iter()
+            .chain(ta.euler_rate_rad_s.iter())
+            .chain(ta.q_b_n.coords.iter())
+            .chain(self.truth_prev.values())
+            .chain(self.ins_prev.values())
+            .chain(self.q_s_b.coords.iter())
+            .chain(
+                [
+                    self.gimbals.inner_rad,
+                    self.gimbals.outer_rad,
+                    self.tracking_error_m,
+                ]
+                .iter(),
+            )
+            .chain(self.sum_gyro.iter().chain(self.sum_accel.iter()))
+            .chain(self.mean_gyro.iter().chain(self.mean_accel.iter()))
+            .all(|x| x.is_finite())
+        {
+            return bad("internal truth attitude, increments or means are not finite".into());
+        }
+        if let Some(r) = self.external_ref {
+            if !(r[0].is_finite() && r[1].is_finite()) {
+                return bad(format!("external reference velocity {r:?} is not finite"));
+            }
+        }
+        if let Some(seg) = &self.segment {
+            let now = self.time_s();
+            if !(seg.t_start_s.is_finite()
+                && seg.t_end_s.is_finite()
+                && seg.t_end_s > seg.t_start_s
+                && seg.t_start_s <= now + TICK_SNAP * self.dt_s
+                && seg.target.t_s == seg.t_end_s)
+            {
+                return bad(format!(
+                    "truth segment [{}, {}] s is inconsistent with the time {now} s",
+                    seg.t_start_s, seg.t_end_s
+                ));
+            }
+            seg.target.validate().map_err(|e| Error::State {
+                reason: format!("truth segment target: {e}"),
+            })?;
+            let (v, e, r) = seg.eval(seg.t_end_s);
+            if !(v.iter().chain(r.iter()).all(|x| x.is_finite())
+                && [e.roll_rad, e.pitch_rad, e.heading_rad]
+                    .iter()
+                    .all(|x| x.is_finite()))
+            {
+                return bad("truth segment coefficients are not finite".into());
+            }
+        }
+        self.reset.check_state(&self.cfg.reset)
+    }
+}
+
+/// The scheduled fix ticks of a configuration (each at least tick 1).
+fn fix_ticks(cfg: &SimConfig, dt_s: f64) -> Vec<u64> {
+    cfg.reset
+        .fix_times_h
+        .iter()
+        .map(|t| ((t * HOUR_S / dt_s).round() as u64).max(1))
+        .collect()
+}
+
+/// Serialized bytes of a value, for comparing derived parts of a state.
+trait ErasedSer {
+    fn bytes(&self) -> Vec<u8>;
+}
+impl<T: Serialize> ErasedSer for T {
+    fn bytes(&self) -> Vec<u8> {
+        bincode::serialize(self).unwrap_or_default()
+    }
+}
+
+/// Decodes bincode state with the encoding of [`bincode::serialize`]
+/// (fixed-width integers, little-endian), rejecting trailing bytes and sizes
+/// above [`MAX_STATE_BYTES`](crate::limits::MAX_STATE_BYTES).
+pub fn decode_state<T: serde::de::DeserializeOwned>(bytes: &[u8]) -> Result<T> {
+    use bincode::Options;
+    if bytes.len() as u64 > crate::limits::MAX_STATE_BYTES {
+        return Err(Error::State {
+            reason: format!(
+                "{} bytes is more than the {} a state can hold",
+                bytes.len(),
+                crate::limits::MAX_STATE_BYTES
+            ),
+        });
+    }
+    bincode::DefaultOptions::new()
+        .with_fixint_encoding()
+        .with_little_endian()
+        .with_limit(crate::limits::MAX_STATE_BYTES)
+        .reject_trailing_bytes()
+        .deserialize(bytes)
+        .map_err(|e| {
+            let m = e.to_string();
+            Error::State {
+                reason: if m.contains("bytes remaining") {
+                    "trailing bytes after the end of the state".into()
+                } else {
+                    m
+                },
+            }
+        })
 }

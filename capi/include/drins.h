@@ -406,10 +406,14 @@ enum drins_status drins_sim_step_ticks(struct drins_sim *sim, uint64_t ticks);
  * Advances `seconds` (>= 0) using the scenario's own truth source, sampled
  * at the scenario's communication points t_i = i · `run.comm_step_s` —
  * exactly what the native runner (`drins run`) does, so a C tool can run a
- * scenario with no truth of its own. A step that ends between two comm
- * points continues toward the next one on the following call.
+ * scenario with no truth of its own. Every tick t_k <= now + seconds runs;
+ * a step that ends between two comm points continues toward the next one
+ * on the following call, bit-identically to one longer call (also across
+ * `drins_sim_save_state` / `drins_sim_restore_state`).
  *
- * Errors: `DRINS_INVALID_ARGUMENT` (seconds), `DRINS_NON_FINITE`.
+ * Errors: `DRINS_INVALID_ARGUMENT` (seconds negative, non-finite or more
+ * than the per-call tick limit; a CSV truth source asked for a time outside
+ * its rows), `DRINS_NON_FINITE`.
  *
  * # Safety
  * `sim` is a live handle.
@@ -460,8 +464,9 @@ enum drins_status drins_sim_get_nav(struct drins_sim *sim, struct drins_nav *out
 enum drins_status drins_sim_get_errors(struct drins_sim *sim, struct drins_errors *out);
 
 /**
- * Serializes the whole simulator state (versioned bytes, see the core's
- * `Simulator::to_bytes`) into `buf`.
+ * Serializes the whole simulator state and the position of
+ * `drins_sim_step_source` among the communication points (versioned bytes,
+ * see the core's `stepper::save`) into `buf`.
  *
  * `*out_len` receives the size in bytes: on `DRINS_OK` the number written,
  * on `DRINS_BUFFER_TOO_SMALL` the size needed (and `buf` is untouched). Pass
@@ -480,10 +485,13 @@ enum drins_status drins_sim_save_state(struct drins_sim *sim,
 /**
  * Replaces the simulator state of `sim` with bytes from
  * `drins_sim_save_state`. The handle keeps its scenario (truth source and
- * comm step). On failure the handle is unchanged.
+ * comm step). On failure the handle is unchanged. The bytes are validated
+ * like a new configuration (finite, positive periods, consistent tick
+ * counts, nothing after the end), so a restored handle runs like a new one.
  *
  * Errors: `DRINS_NULL_POINTER` (buf with len > 0), `DRINS_STATE` (bad magic,
- * other version, truncated or corrupt bytes).
+ * other version, truncated, corrupt or inconsistent bytes, trailing bytes,
+ * a state saved with another `run.comm_step_s`).
  *
  * # Safety
  * `sim` is a live handle; `buf` is readable for `len` bytes.

@@ -26,6 +26,7 @@
 #![deny(unsafe_op_in_unsafe_fn)]
 
 use drins_core::attitude::Euler;
+use drins_core::stepper::{self, SourceStepper};
 use drins_core::truth::source::TruthSource;
 use drins_core::units::{ARCMIN, DEG};
 use drins_core::{Error, Scenario, Simulator, TruthSample};
@@ -70,11 +71,9 @@ pub struct drins_sim {
     scenario: Scenario,
     source: TruthSource,
     sim: Simulator,
-    /// Index i of the source comm point (t = i · comm_step_s) that the
-    /// simulator's current truth segment was set toward by
-    /// `drins_sim_step_source`, so that a step ending between comm points
-    /// continues the same segment (as the native runner would).
-    source_target: Option<u64>,
+    /// The scenario's communication points for `drins_sim_step_source`
+    /// (the core's stepper, shared with the native runner).
+    stepper: SourceStepper,
     poisoned: bool,
     last_error: RefCell<CString>,
 }
@@ -401,14 +400,21 @@ unsafe fn create(
         return Err(Fail::null("out"));
     }
     let source = TruthSource::new(&scenario.truth)?;
-    let initial = initial.unwrap_or_else(|| source.sample(0.0));
+    let from_source = initial.is_none();
+    let initial = match initial {
+        Some(s) => s,
+        None => source.try_sample(0.0)?,
+    };
     let sim = Simulator::new(&scenario.sim, &initial)?;
-    let source_target = None;
+    let mut stepper = SourceStepper::new(scenario.run.comm_step_s, None)?;
+    if !from_source {
+        stepper.detach();
+    }
     let h = Box::new(drins_sim {
         scenario,
         source,
         sim,
-        source_target,
+        stepper,
         poisoned: false,
         last_error: RefCell::new(CString::default()),
     });
@@ -566,7 +572,7 @@ pub unsafe extern "C" fn drins_sim_set_truth(
         with_sim(sim, |h| {
             let s = read_sample(sample, "sample")?;
             h.sim.set_target(&s)?;
-            h.source_target = None;
+            h.stepper.detach();
             Ok(())
         })
     }
@@ -586,7 +592,7 @@ pub unsafe extern "C" fn drins_sim_advance(
     unsafe {
         with_sim(sim, |h| {
             let s = read_sample(sample, "sample")?;
-            h.source_target = None;
+            h.stepper.detach();
             Ok(h.sim.advance_to(&s)?)
         })
     }
@@ -626,10 +632,14 @@ pub unsafe extern "C" fn drins_sim_step_ticks(sim: *mut drins_sim, ticks: u64) -
 /// Advances `seconds` (>= 0) using the scenario's own truth source, sampled
 /// at the scenario's communication points t_i = i · `run.comm_step_s` —
 /// exactly what the native runner (`drins run`) does, so a C tool can run a
-/// scenario with no truth of its own. A step that ends between two comm
-/// points continues toward the next one on the following call.
+/// scenario with no truth of its own. Every tick t_k <= now + seconds runs;
+/// a step that ends between two comm points continues toward the next one
+/// on the following call, bit-identically to one longer call (also across
+/// `drins_sim_save_state` / `drins_sim_restore_state`).
 ///
-/// Errors: `DRINS_INVALID_ARGUMENT` (seconds), `DRINS_NON_FINITE`.
+/// Errors: `DRINS_INVALID_ARGUMENT` (seconds negative, non-finite or more
+/// than the per-call tick limit; a CSV truth source asked for a time outside
+/// its rows), `DRINS_NON_FINITE`.
 ///
 /// # Safety
 /// `sim` is a live handle.
@@ -639,34 +649,8 @@ pub unsafe extern "C" fn drins_sim_step_source(sim: *mut drins_sim, seconds: f64
     unsafe {
         with_sim(sim, |h| {
             step_length(seconds)?;
-            let comm = h.scenario.run.comm_step_s;
-            // Half a tick: a comm point this close to the end belongs to this step.
-            let snap = 0.5 * h.sim.dt_s();
             let t_end = h.sim.time_s() + seconds;
-            loop {
-                let now = h.sim.time_s();
-                // The first comm point strictly after now.
-                let i = ((now + snap) / comm).floor() as u64 + 1;
-                let t_i = i as f64 * comm;
-                let continuing = h.source_target == Some(i) && h.sim.target_time_s() == Some(t_i);
-                if t_i <= t_end + snap {
-                    if continuing {
-                        h.sim.run_until(t_i)?;
-                    } else {
-                        h.sim.advance_to(&h.source.sample(t_i))?;
-                    }
-                    h.source_target = Some(i);
-                } else {
-                    if t_end > now + snap {
-                        if !continuing {
-                            h.sim.set_target(&h.source.sample(t_i))?;
-                            h.source_target = Some(i);
-                        }
-                        h.sim.run_until(t_end)?;
-                    }
-                    return Ok(());
-                }
-            }
+            Ok(h.stepper.advance_until(&mut h.sim, &h.source, t_end)?)
         })
     }
 }
@@ -804,8 +788,9 @@ pub unsafe extern "C" fn drins_sim_get_errors(
     }
 }
 
-/// Serializes the whole simulator state (versioned bytes, see the core's
-/// `Simulator::to_bytes`) into `buf`.
+/// Serializes the whole simulator state and the position of
+/// `drins_sim_step_source` among the communication points (versioned bytes,
+/// see the core's `stepper::save`) into `buf`.
 ///
 /// `*out_len` receives the size in bytes: on `DRINS_OK` the number written,
 /// on `DRINS_BUFFER_TOO_SMALL` the size needed (and `buf` is untouched). Pass
@@ -828,7 +813,7 @@ pub unsafe extern "C" fn drins_sim_save_state(
             if out_len.is_null() {
                 return Err(Fail::null("out_len"));
             }
-            let bytes = h.sim.to_bytes();
+            let bytes = stepper::save(&h.sim, &h.stepper);
             if buf.is_null() || len < bytes.len() {
                 *out_len = bytes.len();
                 return Err(Fail::new(
@@ -849,10 +834,13 @@ pub unsafe extern "C" fn drins_sim_save_state(
 
 /// Replaces the simulator state of `sim` with bytes from
 /// `drins_sim_save_state`. The handle keeps its scenario (truth source and
-/// comm step). On failure the handle is unchanged.
+/// comm step). On failure the handle is unchanged. The bytes are validated
+/// like a new configuration (finite, positive periods, consistent tick
+/// counts, nothing after the end), so a restored handle runs like a new one.
 ///
 /// Errors: `DRINS_NULL_POINTER` (buf with len > 0), `DRINS_STATE` (bad magic,
-/// other version, truncated or corrupt bytes).
+/// other version, truncated, corrupt or inconsistent bytes, trailing bytes,
+/// a state saved with another `run.comm_step_s`).
 ///
 /// # Safety
 /// `sim` is a live handle; `buf` is readable for `len` bytes.
@@ -872,8 +860,27 @@ pub unsafe extern "C" fn drins_sim_restore_state(
             } else {
                 std::slice::from_raw_parts(buf, len)
             };
-            h.sim = Simulator::from_bytes(bytes)?;
-            h.source_target = None;
+            let (sim, stepper) = stepper::restore(bytes)?;
+            let comm = h.scenario.run.comm_step_s;
+            let stepper = match stepper {
+                Some(st) if st.comm_step_s() != comm => {
+                    return Err(Fail::new(
+                        drins_status::DRINS_STATE,
+                        format!(
+                            "bad simulator state: saved with run.comm_step_s = {} s, this handle's scenario has {comm} s",
+                            st.comm_step_s()
+                        ),
+                    ))
+                }
+                Some(st) => st,
+                None => {
+                    let mut st = SourceStepper::new(comm, None)?;
+                    st.detach();
+                    st
+                }
+            };
+            h.sim = sim;
+            h.stepper = stepper;
             Ok(())
         })
     }

@@ -279,3 +279,195 @@ fn version_is_the_crate_version() {
     assert_eq!(format!("{a}.{b}.{c}"), s);
     assert_eq!(s, env!("CARGO_PKG_VERSION"));
 }
+
+// ---- issue 12 (boundary hardening) ----
+
+fn errors_bits(h: *mut drins_sim) -> (u64, Vec<u64>) {
+    let mut e = drins_errors::default();
+    let mut n = drins_nav::default();
+    // SAFETY: live handle, valid out pointers.
+    unsafe {
+        assert_eq!(drins_sim_get_errors(h, &mut e), DRINS_OK);
+        assert_eq!(drins_sim_get_nav(h, &mut n), DRINS_OK);
+    }
+    let v = [
+        e.radial_m,
+        e.phi_east_arcmin,
+        e.phi_up_arcmin,
+        e.v_north_mps,
+        n.latitude_deg,
+        n.longitude_deg,
+        n.heading_deg,
+        n.truth_tracking_error_m,
+    ];
+    (n.tick, v.iter().map(|x| x.to_bits()).collect())
+}
+
+fn save(h: *mut drins_sim) -> Vec<u8> {
+    let mut need = 0usize;
+    // SAFETY: live handle, valid pointers.
+    unsafe {
+        drins_sim_save_state(h, null_mut(), 0, &mut need);
+        let mut buf = vec![0u8; need];
+        assert_eq!(
+            drins_sim_save_state(h, buf.as_mut_ptr(), need, &mut need),
+            DRINS_OK
+        );
+        buf
+    }
+}
+
+/// Finding 1: a comm step that is not a whole number of IMU ticks used to
+/// spin forever in drins_sim_step_source.
+#[test]
+fn finding1_step_source_with_odd_comm_steps_returns() {
+    for comm in [0.0333, 0.0071, 0.001, 0.0049, 7.3] {
+        let (st, h) = new(Some(&format!(r#"{{"run": {{"comm_step_s": {comm}}}}}"#)));
+        assert_eq!(st, DRINS_OK);
+        unsafe {
+            assert_eq!(
+                drins_sim_step_source(h, 1.0),
+                DRINS_OK,
+                "{comm}: {}",
+                msg(h)
+            );
+            assert_eq!(
+                drins_sim_step_source(h, 0.5),
+                DRINS_OK,
+                "{comm}: {}",
+                msg(h)
+            );
+        }
+        assert_eq!(errors_bits(h).0, 300, "comm {comm}");
+        unsafe { drins_sim_free(h) };
+    }
+}
+
+/// Save/restore at and between communication points continues bit-identically
+/// to the uninterrupted run, on a moving vehicle with sensor noise and a comm
+/// step that is not a whole number of ticks.
+#[test]
+fn save_restore_between_comm_points_is_bit_identical() {
+    let json = r#"{"run": {"comm_step_s": 0.0333},
+                   "truth": {"kind": "route", "start_deg": [30.0, 114.0], "waypoints_deg": [[30.01, 114.0]]}}"#;
+    let (_, a) = new(Some(json));
+    unsafe { assert_eq!(drins_sim_step_source(a, 60.0), DRINS_OK) };
+    let reference = errors_bits(a);
+    for split in [37.01, 0.0333 * 300.0, 0.002, 59.999] {
+        let (_, b) = new(Some(json));
+        let (_, c) = new(Some(json));
+        unsafe {
+            assert_eq!(drins_sim_step_source(b, split), DRINS_OK);
+            let bytes = save(b);
+            assert_eq!(
+                drins_sim_restore_state(c, bytes.as_ptr(), bytes.len()),
+                DRINS_OK,
+                "{}",
+                msg(c)
+            );
+            let mut n = drins_nav::default();
+            drins_sim_get_nav(c, &mut n);
+            // Continue to the same end time as the reference (steps count
+            // from the simulator time, the last tick).
+            assert_eq!(
+                drins_sim_step_source(c, 60.0 - n.time_s),
+                DRINS_OK,
+                "{}",
+                msg(c)
+            );
+        }
+        assert_eq!(errors_bits(c), reference, "split at {split} s");
+        unsafe {
+            drins_sim_free(b);
+            drins_sim_free(c);
+        }
+    }
+    unsafe { drins_sim_free(a) };
+}
+
+/// Finding 9: UINT64_MAX-2 ticks used to wrap and return OK having done nothing.
+#[test]
+fn finding9_huge_tick_counts_are_rejected() {
+    let (_, h) = new(None);
+    unsafe {
+        assert_eq!(drins_sim_set_truth(h, &wuhan(10.0)), DRINS_OK);
+        assert_eq!(
+            drins_sim_step_ticks(h, u64::MAX - 2),
+            DRINS_INVALID_ARGUMENT
+        );
+        assert!(msg(h).contains("ticks"), "{}", msg(h));
+        assert_eq!(drins_sim_step(h, 1e300), DRINS_INVALID_ARGUMENT);
+        assert_eq!(drins_sim_step_source(h, 1e9), DRINS_INVALID_ARGUMENT);
+        assert!(msg(h).contains("seconds"), "{}", msg(h));
+        assert_eq!(errors_bits(h).0, 0);
+        drins_sim_free(h);
+    }
+}
+
+/// Finding 2: a decodable state with a zero IMU period used to hang the next
+/// step; trailing bytes were accepted.
+#[test]
+fn finding2_restored_state_is_validated() {
+    let (_, h) = new(Some(r#"{"run": {"comm_step_s": 0.5}}"#));
+    unsafe {
+        assert_eq!(drins_sim_step_source(h, 2.0), DRINS_OK);
+        let good = save(h);
+        let mut long = good.clone();
+        long.push(7);
+        assert_eq!(
+            drins_sim_restore_state(h, long.as_ptr(), long.len()),
+            DRINS_STATE
+        );
+        assert!(msg(h).contains("trailing"), "{}", msg(h));
+        // dt_s = 0.005 follows the configuration and precedes t0_s = 0.
+        let mut pat = 0.005f64.to_le_bytes().to_vec();
+        pat.extend_from_slice(&0.0f64.to_le_bytes());
+        let at = good.windows(16).position(|w| w == pat.as_slice()).unwrap();
+        for bad in [0.0, 1e-300] {
+            let mut b = good.clone();
+            b[at..at + 8].copy_from_slice(&f64::to_le_bytes(bad));
+            assert_eq!(drins_sim_restore_state(h, b.as_ptr(), b.len()), DRINS_STATE);
+            assert!(msg(h).contains("dt_s"), "{}", msg(h));
+        }
+        // A state saved with another comm step does not fit this handle.
+        let (_, other) = new(Some(r#"{"run": {"comm_step_s": 0.25}}"#));
+        assert_eq!(
+            drins_sim_restore_state(other, good.as_ptr(), good.len()),
+            DRINS_STATE
+        );
+        assert!(msg(other).contains("comm_step_s"), "{}", msg(other));
+        assert_eq!(drins_sim_step_source(h, 1.0), DRINS_OK, "handle unchanged");
+        drins_sim_free(other);
+        drins_sim_free(h);
+    }
+}
+
+/// Finding 6: a CSV truth source asked beyond its rows is an error.
+#[test]
+fn finding6_step_source_beyond_csv_is_an_error() {
+    let dir = std::env::temp_dir().join(format!("drins-capi-csv-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv = dir.join("t.csv");
+    std::fs::write(
+        &csv,
+        "time_s,latitude_deg,longitude_deg,height_m,v_east_mps,v_north_mps,v_up_mps,roll_deg,pitch_deg,heading_deg\n\
+         0,30,114,0,0,0,0,0,0,0\n10,30,114,0,0,0,0,0,0,0\n",
+    )
+    .unwrap();
+    let (st, h) = new(Some(&format!(
+        r#"{{"truth": {{"kind": "csv", "path": "{}"}}}}"#,
+        csv.display()
+    )));
+    assert_eq!(st, DRINS_OK, "{}", msg(null()));
+    unsafe {
+        assert_eq!(drins_sim_step_source(h, 10.0), DRINS_OK, "{}", msg(h));
+        assert_eq!(drins_sim_step_source(h, 1.0), DRINS_INVALID_ARGUMENT);
+        assert!(
+            msg(h).contains("truth.path") && msg(h).contains("[0, 10]"),
+            "{}",
+            msg(h)
+        );
+        drins_sim_free(h);
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

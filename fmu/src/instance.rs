@@ -87,6 +87,75 @@ impl Default for Core {
     }
 }
 
+impl Core {
+    /// Validates a decoded core like a new configuration: finite times in
+    /// order, parameters that build a simulator, inputs that pass the table's
+    /// checks, and a simulator (if any) that passes its own state check and
+    /// sits at the FMU time.
+    pub fn check(&self) -> R {
+        let t_ok = |t: f64| t.is_finite() && t.abs() <= drins::limits::MAX_ABS_TIME_S;
+        if !t_ok(self.start_time_s)
+            || !t_ok(self.time_s)
+            || self.time_s < self.start_time_s - TIME_TOL_S
+        {
+            return Err(format!(
+                "time {} s / start time {} s expected finite and in order",
+                self.time_s, self.start_time_s
+            ));
+        }
+        if let Some(stop) = self.stop_time_s {
+            if !(t_ok(stop) && stop >= self.start_time_s) {
+                return Err(format!(
+                    "stop time {stop} s expected finite and >= start time"
+                ));
+            }
+        }
+        self.params
+            .sim_config()
+            .validate()
+            .map_err(|e| e.to_string())?;
+        for v in vars::VARS {
+            let x = match v.access {
+                Access::Param { get, .. } => get(&self.params),
+                Access::Input { get, .. } => get(&self.inputs),
+                Access::Output(_) => continue,
+            };
+            vars::check_value(v, x)?;
+        }
+        if let Some(d) = self.input_der.iter().flatten().find(|d| !d.is_finite()) {
+            return Err(format!("input derivative {d} expected finite"));
+        }
+        if !self.tracking_error_m.is_finite() {
+            return Err(format!(
+                "tracking error {} expected finite",
+                self.tracking_error_m
+            ));
+        }
+        match (&self.sim, self.state) {
+            (None, FmiState::Instantiated | FmiState::InitializationMode) => Ok(()),
+            (None, s) => Err(format!(
+                "state {s:?} expected a simulator but there is none"
+            )),
+            (Some(sim), _) => {
+                sim.check_state().map_err(|e| e.to_string())?;
+                if sim.config() != &self.params.sim_config() {
+                    return Err("simulator configuration differs from the parameters".into());
+                }
+                // The simulator's last tick is within one tick before the FMU time.
+                let lag = self.time_s - sim.time_s();
+                if !(lag > -TIME_TOL_S && lag < sim.dt_s() + TIME_TOL_S) {
+                    return Err(format!(
+                        "simulator time {} s does not match the FMU time {} s",
+                        sim.time_s(),
+                        self.time_s
+                    ));
+                }
+                Ok(())
+            }
+        }
+    }
+}
+
 /// A message for the log: severity and category index.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Event {
@@ -212,7 +281,9 @@ impl Instance {
         let sim = self.build()?;
         self.core.sim = Some(sim);
         self.core.time_s = self.core.start_time_s;
-        self.core.fix_valid_prev = self.core.inputs.fix_valid;
+        // A fix.valid already true at initialization is a rising edge at the
+        // first communication point (taken by the first fmi2DoStep).
+        self.core.fix_valid_prev = false;
         self.core.tracking_error_m = 0.0;
         self.core.state = FmiState::StepComplete;
         self.event(
@@ -275,6 +346,27 @@ impl Instance {
 
     /// Writes one variable; the value is checked against the table first.
     pub fn set(&mut self, vr: u32, family: &str, value: f64) -> R {
+        self.set_many(family, &[(vr, value)])
+    }
+
+    /// Writes several variables (one fmi2Set* call): every value is checked
+    /// first and nothing is written unless all pass.
+    pub fn set_many(&mut self, family: &str, values: &[(u32, f64)]) -> R {
+        let checked = values
+            .iter()
+            .map(|(vr, x)| self.check_set(*vr, family, *x).map(|v| (v, *x)))
+            .collect::<R<Vec<_>>>()?;
+        for (v, x) in checked {
+            match v.access {
+                Access::Param { set, .. } => set(&mut self.core.params, x),
+                Access::Input { set, .. } => set(&mut self.core.inputs, x),
+                Access::Output(_) => unreachable!("rejected by check_set"),
+            }
+        }
+        Ok(())
+    }
+
+    fn check_set(&self, vr: u32, family: &str, value: f64) -> R<&'static vars::Var> {
         let v = self.var(vr, family)?;
         match v.access {
             Access::Output(_) => return Err(format!("{} (vr {vr}) is an output and cannot be set", v.name)),
@@ -284,15 +376,26 @@ impl Instance {
             _ => {}
         }
         vars::check_value(v, value)?;
-        match v.access {
-            Access::Param { set, .. } => set(&mut self.core.params, value),
-            Access::Input { set, .. } => set(&mut self.core.inputs, value),
-            Access::Output(_) => unreachable!("rejected above"),
+        Ok(v)
+    }
+
+    pub fn set_input_derivative(&mut self, vr: u32, order: i32, value: f64) -> R {
+        self.set_input_derivatives(&[(vr, order, value)])
+    }
+
+    /// fmi2SetRealInputDerivatives: all checked before any is stored.
+    pub fn set_input_derivatives(&mut self, values: &[(u32, i32, f64)]) -> R {
+        let idx = values
+            .iter()
+            .map(|(vr, o, x)| self.check_input_derivative(*vr, *o, *x).map(|i| (i, *x)))
+            .collect::<R<Vec<_>>>()?;
+        for (i, x) in idx {
+            self.core.input_der[i] = Some(x);
         }
         Ok(())
     }
 
-    pub fn set_input_derivative(&mut self, vr: u32, order: i32, value: f64) -> R {
+    fn check_input_derivative(&self, vr: u32, order: i32, value: f64) -> R<usize> {
         let v = self.var(vr, "Real")?;
         let idx = vars::VARS
             .iter()
@@ -313,8 +416,7 @@ impl Instance {
                 v.name
             ));
         }
-        self.core.input_der[idx] = Some(value);
-        Ok(())
+        Ok(idx)
     }
 
     /// fmi2DoStep(t, h): see the module docs of the crate and fmu/README.md.
@@ -344,6 +446,14 @@ impl Instance {
             .sim
             .as_mut()
             .ok_or_else(|| "no simulator (not initialized)".to_string())?;
+        let ticks = h_s / sim.dt_s();
+        if ticks > drins::limits::MAX_TICKS_PER_CALL as f64 {
+            return Err(format!(
+                "communicationStepSize expected <= {} s ({} IMU ticks per call) but was {h_s}; split the step",
+                drins::limits::MAX_TICKS_PER_CALL as f64 * sim.dt_s(),
+                drins::limits::MAX_TICKS_PER_CALL
+            ));
+        }
         let mut fix_event = None;
         if c.inputs.fix_valid && !c.fix_valid_prev {
             sim.apply_fix(c.inputs.fix_lat_deg * DEG, c.inputs.fix_lon_deg * DEG)
@@ -408,8 +518,11 @@ impl Instance {
         if &bytes[12..head] != g {
             return Err("FMU state was written by an FMU with a different GUID".into());
         }
-        bincode::deserialize(&bytes[head..])
-            .map_err(|e| format!("FMU state cannot be decoded: {e}"))
+        let core: Core = drins::sim::decode_state(&bytes[head..])
+            .map_err(|e| format!("FMU state cannot be decoded: {e}"))?;
+        core.check()
+            .map_err(|e| format!("FMU state is inconsistent: {e}"))?;
+        Ok(core)
     }
 
     /// Status queries: fmi2LastSuccessfulTime.
@@ -596,5 +709,105 @@ mod tests {
             .contains("order expected 1 but was 2"));
         i.do_step(0.0, 1.0).unwrap();
         assert!(i.core.input_der.iter().all(|d| d.is_none()));
+    }
+
+    // ---- issue 12 (boundary hardening) ----
+
+    /// Finding 5: an external fix followed by a scheduled one too soon for a
+    /// TPR pair used to return OK with the scheduled fix silently dropped.
+    #[test]
+    fn finding5_rejected_scheduled_fix_is_an_error() {
+        let mut i = Instance::new();
+        i.enter_initialization_mode().unwrap();
+        i.set(vr("reset.method"), "Integer", 2.0).unwrap();
+        i.set(vr("reset.t1"), "Real", 0.01).unwrap();
+        i.exit_initialization_mode().unwrap();
+        let lat = i.get(vr("truth.latitude"), "Real").unwrap();
+        let lon = i.get(vr("truth.longitude"), "Real").unwrap();
+        i.do_step(0.0, 10.0).unwrap();
+        i.set(vr("fix.latitude"), "Real", lat).unwrap();
+        i.set(vr("fix.longitude"), "Real", lon).unwrap();
+        i.set(vr("fix.valid"), "Boolean", 1.0).unwrap();
+        i.do_step(10.0, 10.0).unwrap();
+        assert_eq!(i.get(vr("reset.count"), "Integer").unwrap(), 1.0);
+        i.do_step(20.0, 10.0).unwrap();
+        let e = i.do_step(30.0, 10.0).unwrap_err();
+        assert!(
+            e.contains("scheduled fix at t = 36") && e.contains("sin ΩΔ"),
+            "{e}"
+        );
+    }
+
+    /// Finding 5: fix.valid true at initialization is a rising edge at the
+    /// first step (it used to be ignored).
+    #[test]
+    fn finding5_fix_valid_during_initialization_is_applied() {
+        let mut i = Instance::new();
+        i.enter_initialization_mode().unwrap();
+        i.set(vr("reset.method"), "Integer", 1.0).unwrap();
+        let lat = i.get(vr("truth.latitude"), "Real").unwrap();
+        i.set(vr("fix.latitude"), "Real", lat).unwrap();
+        i.set(vr("fix.longitude"), "Real", 114.3494).unwrap();
+        i.set(vr("fix.valid"), "Boolean", 1.0).unwrap();
+        i.exit_initialization_mode().unwrap();
+        i.do_step(0.0, 1.0).unwrap();
+        assert_eq!(i.get(vr("reset.count"), "Integer").unwrap(), 1.0);
+        i.do_step(1.0, 1.0).unwrap();
+        assert_eq!(i.get(vr("reset.count"), "Integer").unwrap(), 1.0);
+    }
+
+    /// Finding 11: a set-array with one bad element changes nothing.
+    #[test]
+    fn finding11_set_arrays_are_atomic() {
+        let mut i = ready();
+        let (h, lat) = (vr("truth.height"), vr("truth.latitude"));
+        let h0 = i.get(h, "Real").unwrap();
+        let e = i.set_many("Real", &[(h, 123.0), (lat, 95.0)]).unwrap_err();
+        assert!(e.contains("truth.latitude") && e.contains("95"), "{e}");
+        assert_eq!(i.get(h, "Real").unwrap(), h0, "first element not applied");
+        let d = vr("truth.heading");
+        let e = i
+            .set_input_derivatives(&[(d, 1, 0.5), (d, 2, 0.0)])
+            .unwrap_err();
+        assert!(e.contains("order"), "{e}");
+        assert!(i.core.input_der.iter().all(|x| x.is_none()));
+        i.set_many("Real", &[(h, 123.0), (lat, 31.0)]).unwrap();
+        assert_eq!(i.get(h, "Real").unwrap(), 123.0);
+    }
+
+    /// Finding 9: fmi2DoStep(0, 1e9) without a stop time used to run ~11 h.
+    #[test]
+    fn finding9_huge_step_is_rejected_before_running() {
+        let mut i = ready();
+        let e = i.do_step(0.0, 1e9).unwrap_err();
+        assert!(
+            e.contains("communicationStepSize expected <=") && e.contains("1000000000"),
+            "{e}"
+        );
+        assert_eq!(i.core.sim.as_ref().unwrap().tick(), 0);
+        i.do_step(0.0, 1.0).unwrap();
+    }
+
+    /// Finding 2: decodable FMU state bytes with a zero IMU period or trailing
+    /// bytes are rejected (they used to hang the next step / be accepted).
+    #[test]
+    fn finding2_fmu_state_bytes_are_validated() {
+        let mut i = ready();
+        i.do_step(0.0, 1.0).unwrap();
+        let good = i.state_bytes();
+        assert!(Instance::core_from_bytes(&good).is_ok());
+        let mut long = good.clone();
+        long.extend_from_slice(&[0, 0, 0]);
+        let e = Instance::core_from_bytes(&long).unwrap_err();
+        assert!(e.contains("trailing"), "{e}");
+        let mut pat = 0.005f64.to_le_bytes().to_vec();
+        pat.extend_from_slice(&0.0f64.to_le_bytes());
+        let at = good.windows(16).position(|w| w == pat.as_slice()).unwrap();
+        for bad in [0.0, 1e-300] {
+            let mut b = good.clone();
+            b[at..at + 8].copy_from_slice(&f64::to_le_bytes(bad));
+            let e = Instance::core_from_bytes(&b).unwrap_err();
+            assert!(e.contains("dt_s"), "{e}");
+        }
     }
 }

@@ -442,9 +442,9 @@ unsafe fn set_values<T: Copy>(
     call(c, fname, mask::SET, |comp| {
         let vrs = slice(vr, n, "vr")?;
         let vals = slice(vals, n, "value")?;
-        for (v, x) in vrs.iter().zip(vals) {
-            comp.inst.set(*v, family, conv(*x))?;
-        }
+        // All values are checked before any is applied.
+        let all: Vec<(u32, f64)> = vrs.iter().zip(vals).map(|(v, x)| (*v, conv(*x))).collect();
+        comp.inst.set_many(family, &all)?;
         Ok(Fmi2Status::Ok)
     })
 }
@@ -692,9 +692,13 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
             let vrs = slice(vr, n, "vr")?;
             let ord = slice(order, n, "order")?;
             let vals = slice(value, n, "value")?;
-            for ((v, o), x) in vrs.iter().zip(ord).zip(vals) {
-                comp.inst.set_input_derivative(*v, *o, *x)?;
-            }
+            let all: Vec<_> = vrs
+                .iter()
+                .zip(ord)
+                .zip(vals)
+                .map(|((v, o), x)| (*v, *o, *x))
+                .collect();
+            comp.inst.set_input_derivatives(&all)?;
             Ok(Fmi2Status::Ok)
         },
     )

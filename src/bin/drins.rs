@@ -6,38 +6,108 @@
 //! drins merge <a.csv> <b.csv> ... [--out all.csv]   # shard outputs -> one CSV sorted by seed
 //! drins defaults            # print the default scenario as TOML
 //! ```
+//!
+//! Arguments are parsed by clap: `--help` on every subcommand, unknown
+//! options and bad values exit 2 with a message. Results are written to a
+//! temporary file next to `--out` and renamed over it only when the command
+//! succeeds, so a failing run never truncates or half-writes earlier results.
 
+use clap::{Args, Parser, Subcommand};
+use drins::limits::{MAX_RUNS, MAX_THREADS};
 use drins::montecarlo::{quantile, run_seeds, shard_seeds};
 use drins::runner::{run, Record};
 use drins::Scenario;
+use std::io::Write;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-fn usage() -> ExitCode {
-    eprintln!(
-        "usage:\n  drins run <scenario.toml|json> [--out results.csv] [--quiet]\n  \
-         drins montecarlo <scenario> --runs N [--seed-base S] [--threads T] [--shard i/N] [--out runs.csv]\n  \
-         drins merge <a.csv> <b.csv> ... [--out all.csv]\n  \
-         drins defaults"
-    );
-    ExitCode::from(2)
+#[derive(Parser, Debug)]
+#[command(
+    name = "drins",
+    version,
+    about = "Dual-axis rotational INS simulator (Zheng et al. 2015): run scenarios, Monte Carlo campaigns"
+)]
+struct Cli {
+    #[command(subcommand)]
+    cmd: Cmd,
 }
 
-fn flag(args: &[String], name: &str) -> Option<String> {
-    args.iter()
-        .position(|a| a == name)
-        .and_then(|i| args.get(i + 1).cloned())
+#[derive(Subcommand, Debug)]
+enum Cmd {
+    /// Run one scenario: results CSV (one row per output interval) and a summary.
+    Run(RunArgs),
+    /// Run a scenario for many seeds in parallel: one summary row per seed.
+    Montecarlo(McArgs),
+    /// Merge `drins montecarlo` CSVs (e.g. shards) into one, sorted by seed.
+    Merge(MergeArgs),
+    /// Print every scenario field with its default, as TOML.
+    Defaults,
+}
+
+#[derive(Args, Debug)]
+struct RunArgs {
+    /// Scenario file (.toml, or .json).
+    scenario: String,
+    /// Results CSV (written to a temporary file, renamed on success).
+    #[arg(long, default_value = "results.csv")]
+    out: PathBuf,
+    /// No progress bar.
+    #[arg(long)]
+    quiet: bool,
+}
+
+#[derive(Args, Debug)]
+struct McArgs {
+    /// Scenario file (.toml, or .json).
+    scenario: String,
+    /// Number of runs (seeds seed-base .. seed-base + runs - 1).
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..=MAX_RUNS))]
+    runs: u64,
+    /// First seed.
+    #[arg(long, default_value_t = 1)]
+    seed_base: u64,
+    /// Worker threads (0 = all cores).
+    #[arg(long, default_value_t = 0, value_parser = clap::value_parser!(u64).range(0..=MAX_THREADS as u64))]
+    threads: u64,
+    /// Run only shard i of N (0-based): the seeds k with k mod N = i.
+    #[arg(long, value_parser = parse_shard)]
+    shard: Option<(u64, u64)>,
+    /// Summary CSV (written to a temporary file, renamed on success).
+    #[arg(long, default_value = "montecarlo.csv")]
+    out: PathBuf,
+}
+
+#[derive(Args, Debug)]
+struct MergeArgs {
+    /// `drins montecarlo` CSVs to merge.
+    #[arg(required = true)]
+    inputs: Vec<String>,
+    /// Merged CSV (written to a temporary file, renamed on success).
+    #[arg(long, default_value = "montecarlo.csv")]
+    out: PathBuf,
+}
+
+fn parse_shard(s: &str) -> Result<(u64, u64), String> {
+    let (i, n) = s
+        .split_once('/')
+        .ok_or_else(|| format!("expected i/N, got {s:?}"))?;
+    let i: u64 = i.parse().map_err(|e| format!("shard index {i:?}: {e}"))?;
+    let n: u64 = n.parse().map_err(|e| format!("shard count {n:?}: {e}"))?;
+    if n == 0 || i >= n {
+        return Err(format!("need 0 <= i < N, got {i}/{n}"));
+    }
+    Ok((i, n))
 }
 
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let result = match args.first().map(String::as_str) {
-        Some("run") if args.len() >= 2 => cmd_run(&args[1], &args[2..]),
-        Some("montecarlo") if args.len() >= 2 => cmd_montecarlo(&args[1], &args[2..]),
-        Some("merge") if args.len() >= 2 => cmd_merge(&args[1..]),
-        Some("defaults") => toml::to_string(&Scenario::default())
+    let cli = Cli::parse();
+    let result = match cli.cmd {
+        Cmd::Run(a) => cmd_run(&a),
+        Cmd::Montecarlo(a) => cmd_montecarlo(&a),
+        Cmd::Merge(a) => cmd_merge(&a),
+        Cmd::Defaults => toml::to_string(&Scenario::default())
             .map(|s| print!("{s}"))
             .map_err(|e| e.to_string()),
-        _ => return usage(),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -48,14 +118,82 @@ fn main() -> ExitCode {
     }
 }
 
-fn cmd_run(path: &str, rest: &[String]) -> Result<(), String> {
+/// An output file written under a temporary name in the same directory and
+/// renamed over the target by [`commit`](Self::commit); dropped uncommitted,
+/// the temporary file is removed and the target is untouched.
+struct AtomicOut {
+    target: PathBuf,
+    tmp: PathBuf,
+    committed: bool,
+}
+
+impl AtomicOut {
+    fn create(target: &Path) -> Result<(Self, std::fs::File), String> {
+        let name = target
+            .file_name()
+            .ok_or_else(|| format!("--out {}: not a file name", target.display()))?;
+        let mut tmp_name = std::ffi::OsString::from(".");
+        tmp_name.push(name);
+        tmp_name.push(format!(".tmp-{}", std::process::id()));
+        let tmp = target.with_file_name(tmp_name);
+        let f = std::fs::File::create(&tmp)
+            .map_err(|e| format!("cannot write {}: {e}", tmp.display()))?;
+        Ok((
+            AtomicOut {
+                target: target.to_path_buf(),
+                tmp,
+                committed: false,
+            },
+            f,
+        ))
+    }
+
+    fn commit(mut self, f: std::fs::File) -> Result<(), String> {
+        f.sync_all()
+            .map_err(|e| format!("writing {}: {e}", self.tmp.display()))?;
+        drop(f);
+        std::fs::rename(&self.tmp, &self.target).map_err(|e| {
+            format!(
+                "cannot rename {} to {}: {e}",
+                self.tmp.display(),
+                self.target.display()
+            )
+        })?;
+        self.committed = true;
+        Ok(())
+    }
+}
+
+impl Drop for AtomicOut {
+    fn drop(&mut self) {
+        if !self.committed {
+            let _ = std::fs::remove_file(&self.tmp);
+        }
+    }
+}
+
+/// A CSV writer on an [`AtomicOut`]; `finish` flushes and renames.
+fn csv_out(target: &Path) -> Result<(AtomicOut, csv::Writer<std::fs::File>), String> {
+    let (a, f) = AtomicOut::create(target)?;
+    Ok((a, csv::Writer::from_writer(f)))
+}
+
+fn finish(a: AtomicOut, w: csv::Writer<std::fs::File>) -> Result<(), String> {
+    let name = a.target.display().to_string();
+    let mut f = w
+        .into_inner()
+        .map_err(|e| format!("writing {name}: {}", e.error()))?;
+    f.flush().map_err(|e| format!("writing {name}: {e}"))?;
+    a.commit(f)
+}
+
+fn cmd_run(args: &RunArgs) -> Result<(), String> {
+    let path = &args.scenario;
     let scenario = Scenario::from_path(path).map_err(|e| e.to_string())?;
-    let out = flag(rest, "--out").unwrap_or_else(|| "results.csv".into());
-    let quiet = rest.iter().any(|a| a == "--quiet");
-    let mut writer =
-        csv::Writer::from_path(&out).map_err(|e| format!("cannot write {out}: {e}"))?;
+    let (atomic, mut writer) = csv_out(&args.out)?;
+    let out = args.out.display().to_string();
     let mut write_err: Option<String> = None;
-    let bar = if quiet {
+    let bar = if args.quiet {
         indicatif::ProgressBar::hidden()
     } else {
         indicatif::ProgressBar::new(1000)
@@ -84,10 +222,10 @@ fn cmd_run(path: &str, rest: &[String]) -> Result<(), String> {
     )
     .map_err(|e| e.to_string())?;
     bar.finish_and_clear();
-    writer.flush().map_err(|e| e.to_string())?;
     if let Some(e) = write_err {
         return Err(format!("writing {out}: {e}"));
     }
+    finish(atomic, writer)?;
     println!("scenario              {path}");
     println!("results               {out}");
     println!(
@@ -123,54 +261,27 @@ fn cmd_run(path: &str, rest: &[String]) -> Result<(), String> {
     Ok(())
 }
 
-fn cmd_montecarlo(path: &str, rest: &[String]) -> Result<(), String> {
-    let scenario = Scenario::from_path(path).map_err(|e| e.to_string())?;
-    let runs: u64 = flag(rest, "--runs")
-        .ok_or("--runs N is required")?
-        .parse()
-        .map_err(|e| format!("--runs: {e}"))?;
-    let base: u64 = flag(rest, "--seed-base")
-        .map(|s| s.parse().map_err(|e| format!("--seed-base: {e}")))
-        .transpose()?
-        .unwrap_or(1);
-    let threads: usize = flag(rest, "--threads")
-        .map(|s| s.parse().map_err(|e| format!("--threads: {e}")))
-        .transpose()?
-        .unwrap_or(0);
-    let (shard, shards) = match flag(rest, "--shard") {
-        Some(s) => {
-            let (i, n) = s
-                .split_once('/')
-                .ok_or_else(|| format!("--shard {s}: expected i/N"))?;
-            let (i, n): (u64, u64) = (
-                i.parse().map_err(|e| format!("--shard: {e}"))?,
-                n.parse().map_err(|e| format!("--shard: {e}"))?,
-            );
-            if n == 0 || i >= n {
-                return Err(format!("--shard {s}: need 0 <= i < N"));
-            }
-            (i, n)
-        }
-        None => (0, 1),
-    };
+fn cmd_montecarlo(args: &McArgs) -> Result<(), String> {
+    let scenario = Scenario::from_path(&args.scenario).map_err(|e| e.to_string())?;
+    let (runs, base) = (args.runs, args.seed_base);
+    if base.checked_add(runs - 1).is_none() {
+        return Err(format!(
+            "--seed-base {base} with --runs {runs}: the last seed would pass {} (2^64 - 1)",
+            u64::MAX
+        ));
+    }
+    let (shard, shards) = args.shard.unwrap_or((0, 1));
     let seeds = shard_seeds(base, runs, shard, shards);
-    let results = run_seeds(&seeds, threads, |seed| {
+    let results = run_seeds(&seeds, args.threads as usize, |seed| {
         let mut sc = scenario.clone();
         sc.sim.seed = seed;
         run(&sc, |_| {}, |_| {})
             .map(|(_, s)| s)
             .map_err(|e| e.to_string())
     });
-    let out = flag(rest, "--out").unwrap_or_else(|| "montecarlo.csv".into());
-    let mut w = csv::Writer::from_path(&out).map_err(|e| format!("cannot write {out}: {e}"))?;
-    w.write_record([
-        "seed",
-        "max_radial_m",
-        "final_radial_m",
-        "final_phi_up_arcmin",
-        "tpr_azimuth_estimate_arcmin",
-    ])
-    .map_err(|e| e.to_string())?;
+    let (atomic, mut w) = csv_out(&args.out)?;
+    let out = args.out.display().to_string();
+    w.write_record(MC_HEADER).map_err(|e| e.to_string())?;
     let mut radial = Vec::new();
     for (seed, r) in seeds.iter().zip(&results) {
         let s = r.as_ref().map_err(|e| format!("seed {seed}: {e}"))?;
@@ -186,7 +297,7 @@ fn cmd_montecarlo(path: &str, rest: &[String]) -> Result<(), String> {
         ])
         .map_err(|e| e.to_string())?;
     }
-    w.flush().map_err(|e| e.to_string())?;
+    finish(atomic, w)?;
     println!(
         "runs {} (shard {shard}/{shards}), results in {out}",
         seeds.len()
@@ -252,24 +363,8 @@ fn merge_rows(inputs: &[(String, String)]) -> Result<Vec<(u64, csv::StringRecord
     Ok(rows.into_iter().map(|(s, r, _)| (s, r)).collect())
 }
 
-fn cmd_merge(rest: &[String]) -> Result<(), String> {
-    let out = flag(rest, "--out").unwrap_or_else(|| "montecarlo.csv".into());
-    let mut paths = Vec::new();
-    let mut i = 0;
-    while i < rest.len() {
-        if rest[i] == "--out" {
-            i += 2;
-            continue;
-        }
-        if rest[i].starts_with("--") {
-            return Err(format!("merge: unknown option {}", rest[i]));
-        }
-        paths.push(rest[i].clone());
-        i += 1;
-    }
-    if paths.is_empty() {
-        return Err("merge: no input CSVs".into());
-    }
+fn cmd_merge(args: &MergeArgs) -> Result<(), String> {
+    let paths = &args.inputs;
     let inputs = paths
         .iter()
         .map(|p| {
@@ -279,14 +374,15 @@ fn cmd_merge(rest: &[String]) -> Result<(), String> {
         })
         .collect::<Result<Vec<_>, _>>()?;
     let rows = merge_rows(&inputs)?;
-    let mut w = csv::Writer::from_path(&out).map_err(|e| format!("cannot write {out}: {e}"))?;
+    let (atomic, mut w) = csv_out(&args.out)?;
+    let out = args.out.display().to_string();
     w.write_record(MC_HEADER).map_err(|e| e.to_string())?;
     let mut radial = Vec::new();
     for (_, rec) in &rows {
         radial.push(rec[1].parse::<f64>().map_err(|e| e.to_string())?);
         w.write_record(rec).map_err(|e| e.to_string())?;
     }
-    w.flush().map_err(|e| e.to_string())?;
+    finish(atomic, w)?;
     println!(
         "runs {} (merged from {} files), results in {out}",
         rows.len(),
@@ -299,6 +395,12 @@ fn cmd_merge(rest: &[String]) -> Result<(), String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn cli_definition_is_consistent() {
+        use clap::CommandFactory;
+        Cli::command().debug_assert();
+    }
 
     fn file(name: &str, rows: &[&str]) -> (String, String) {
         (

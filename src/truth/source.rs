@@ -580,8 +580,31 @@ impl CsvTable {
         self.rows.last().unwrap().t_s - self.rows[0].t_s
     }
 
+    /// Time span of the table: first and last row (s).
+    pub fn span_s(&self) -> (f64, f64) {
+        (self.rows[0].t_s, self.rows[self.rows.len() - 1].t_s)
+    }
+
     /// Linear interpolation; the attitude rates are the slopes of the row pair.
+    /// Outside the table's span the vehicle is held at rest at the nearest end
+    /// (position and attitude of that row, zero velocity and rates) — a
+    /// kinematically consistent hold; [`TruthSource::try_sample`] rejects
+    /// such times instead.
     pub fn sample(&self, t_s: f64) -> TruthSample {
+        let (t_first, t_last) = self.span_s();
+        if !(t_s >= t_first && t_s <= t_last) {
+            let end = if t_s > t_last {
+                self.rows[self.rows.len() - 1]
+            } else {
+                self.rows[0]
+            };
+            return TruthSample {
+                t_s,
+                v_eb_n: [0.0; 3],
+                euler_rate_rad_s: Some([0.0; 3]),
+                ..end
+            };
+        }
         let n = self.rows.len();
         let i = self.rows.partition_point(|r| r.t_s <= t_s).clamp(1, n - 1);
         let (a, b) = (&self.rows[i - 1], &self.rows[i]);
@@ -646,6 +669,32 @@ impl TruthSource {
             TruthSourceConfig::Csv { path } => TruthSource::Csv(CsvTable::from_path(path)?),
             TruthSourceConfig::Route(r) => TruthSource::Route(Route::new(r)?),
         })
+    }
+
+    /// The sample at `t_s`; for a CSV table, an error if `t_s` is outside
+    /// its span (the runner and the C API use this).
+    pub fn try_sample(&self, t_s: f64) -> Result<TruthSample> {
+        if let TruthSource::Csv(c) = self {
+            let (a, b) = c.span_s();
+            // A comm point within 1 ns of an end is on it.
+            if !(t_s >= a - 1e-9 && t_s <= b + 1e-9) {
+                return Err(Error::input(
+                    "truth.path",
+                    format!(
+                        "no truth at t = {t_s} s: the CSV covers [{a}, {b}] s (shorten run.duration_h or extend the file)"
+                    ),
+                ));
+            }
+        }
+        Ok(self.sample(t_s))
+    }
+
+    /// The time span with truth: the CSV's rows, unbounded otherwise (s).
+    pub fn span_s(&self) -> (f64, f64) {
+        match self {
+            TruthSource::Csv(c) => c.span_s(),
+            _ => (f64::NEG_INFINITY, f64::INFINITY),
+        }
     }
 
     pub fn sample(&self, t_s: f64) -> TruthSample {

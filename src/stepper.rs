@@ -1,0 +1,307 @@
+//! Truth orchestration: drives a [`Simulator`] from a [`TruthSource`] at the
+//! communication points t_i = i·Δt_comm (the last one clipped to the run's
+//! end), exactly as the native runner does. The runner and the C API's
+//! `drins_sim_step_source` both use it, so they cannot drift apart.
+//!
+//! The stepper counts communication points as integers (never derives them
+//! from the simulator time), so a communication step that is not a whole
+//! number of IMU ticks always makes progress, and a call may stop between
+//! two points and continue toward the same target later. It is serializable:
+//! saved with the simulator, a restore at or between communication points
+//! continues bit-identically.
+
+use crate::error::{Error, Result};
+use crate::limits;
+use crate::sim::Simulator;
+use crate::truth::source::TruthSource;
+use serde::{Deserialize, Serialize};
+
+/// Where a simulator stands relative to the communication points.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+struct Cursor {
+    /// Index of the last communication point whose ticks have all run.
+    reached: u64,
+    /// True if the simulator's segment targets point `reached + 1`.
+    targeting: bool,
+}
+
+/// The communication-point clock of a run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SourceStepper {
+    comm_step_s: f64,
+    /// End of the run (s): the last point is clipped to it. None: open-ended.
+    end_s: Option<f64>,
+    /// None until synchronized with a simulator (new handle, after external
+    /// truth was fed, after restoring plain simulator bytes).
+    cursor: Option<Cursor>,
+}
+
+impl SourceStepper {
+    /// A stepper for points every `comm_step_s` seconds, up to `end_s` if
+    /// given. The simulator it drives must start at t = 0.
+    pub fn new(comm_step_s: f64, end_s: Option<f64>) -> Result<Self> {
+        if !(comm_step_s.is_finite() && comm_step_s >= limits::MIN_COMM_STEP_S) {
+            return Err(Error::config(
+                "run.comm_step_s",
+                format!(
+                    "must be >= {} s, got {comm_step_s}",
+                    limits::MIN_COMM_STEP_S
+                ),
+            ));
+        }
+        if let Some(e) = end_s {
+            if !(e.is_finite() && e > 0.0) {
+                return Err(Error::config(
+                    "run.duration_h",
+                    format!("end time must be positive, got {e} s"),
+                ));
+            }
+        }
+        Ok(SourceStepper {
+            comm_step_s,
+            end_s,
+            cursor: Some(Cursor {
+                reached: 0,
+                targeting: false,
+            }),
+        })
+    }
+
+    pub fn comm_step_s(&self) -> f64 {
+        self.comm_step_s
+    }
+
+    /// Number of communication points of a bounded run: ⌈end/Δt⌉ (a last
+    /// partial step is kept, never dropped or stretched).
+    pub fn points(&self) -> Option<u64> {
+        self.end_s.map(|e| {
+            let n = e / self.comm_step_s;
+            // 1e-9 of a step absorbs the rounding of end/Δt for whole multiples.
+            ((n - 1e-9 * n.max(1.0)).ceil() as u64).max(1)
+        })
+    }
+
+    /// Time of communication point `i`.
+    pub fn point_time_s(&self, i: u64) -> f64 {
+        let t = i as f64 * self.comm_step_s;
+        match (self.end_s, self.points()) {
+            (Some(e), Some(n)) if i >= n => e,
+            _ => t,
+        }
+    }
+
+    /// Index of the last communication point fully reached, if synchronized.
+    pub fn reached(&self) -> Option<u64> {
+        self.cursor.map(|c| c.reached)
+    }
+
+    /// Forgets the position: the next call resynchronizes from the
+    /// simulator's time (after external truth was fed to the simulator).
+    pub fn detach(&mut self) {
+        self.cursor = None;
+    }
+
+    /// Synchronizes with a simulator driven by something else: the last point
+    /// at or before its time counts as reached.
+    fn sync(&mut self, sim: &Simulator) -> Result<Cursor> {
+        if let Some(c) = self.cursor {
+            return Ok(c);
+        }
+        let now = sim.time_s();
+        if now < 0.0 {
+            return Err(Error::Sequence {
+                reason: format!(
+                    "the simulator time {now} s is before the scenario's first communication point (0 s)"
+                ),
+            });
+        }
+        let mut i = (now / self.comm_step_s).floor() as u64;
+        while i > 0 && self.point_time_s(i) > now {
+            i -= 1;
+        }
+        while self.point_time_s(i + 1) <= now {
+            i += 1;
+        }
+        let c = Cursor {
+            reached: i,
+            targeting: false,
+        };
+        self.cursor = Some(c);
+        Ok(c)
+    }
+
+    /// Runs to the next communication point (all its ticks). Returns false,
+    /// doing nothing, at the end of a bounded run.
+    pub fn step_point(&mut self, sim: &mut Simulator, source: &TruthSource) -> Result<bool> {
+        let c = self.sync(sim)?;
+        let i = c.reached + 1;
+        if self.points().is_some_and(|n| i > n) {
+            return Ok(false);
+        }
+        self.reach(sim, source, c, i)?;
+        Ok(true)
+    }
+
+    fn reach(
+        &mut self,
+        sim: &mut Simulator,
+        source: &TruthSource,
+        c: Cursor,
+        i: u64,
+    ) -> Result<()> {
+        let t_i = self.point_time_s(i);
+        if c.targeting && sim.target_time_s() == Some(t_i) {
+            sim.run_to_target()?;
+        } else {
+            sim.advance_to(&source.try_sample(t_i)?)?;
+        }
+        self.cursor = Some(Cursor {
+            reached: i,
+            targeting: false,
+        });
+        Ok(())
+    }
+
+    /// Runs every tick with t_k <= `t_end_s`, crossing communication points
+    /// on the way; a call ending between two points leaves the simulator
+    /// heading for the next one, which the following call continues. The
+    /// whole call may run at most [`MAX_TICKS_PER_CALL`](limits::MAX_TICKS_PER_CALL) ticks.
+    pub fn advance_until(
+        &mut self,
+        sim: &mut Simulator,
+        source: &TruthSource,
+        t_end_s: f64,
+    ) -> Result<()> {
+        let now = sim.time_s();
+        let ticks = (t_end_s - now) / sim.dt_s();
+        if ticks.is_nan() || ticks > limits::MAX_TICKS_PER_CALL as f64 {
+            return Err(Error::input(
+                "seconds",
+                format!(
+                    "{} s is {ticks:.3e} IMU ticks, more than the {} one call may run; split the step",
+                    t_end_s - now,
+                    limits::MAX_TICKS_PER_CALL
+                ),
+            ));
+        }
+        // A point this close after t_end belongs to this call (masters summing
+        // steps land within ~1e-12 s of it); 1e-6 of a tick never skips a tick.
+        let snap = 1e-6 * sim.dt_s();
+        loop {
+            let c = self.sync(sim)?;
+            let i = c.reached.checked_add(1).ok_or_else(|| Error::State {
+                reason: "communication point counter overflow".into(),
+            })?;
+            if self.points().is_some_and(|n| i > n) {
+                return if t_end_s > self.end_s.unwrap_or(f64::INFINITY) + snap {
+                    Err(Error::Sequence {
+                        reason: format!(
+                            "t = {t_end_s} s is after the end of the run ({} s)",
+                            self.end_s.unwrap_or(f64::INFINITY)
+                        ),
+                    })
+                } else {
+                    Ok(())
+                };
+            }
+            let t_i = self.point_time_s(i);
+            if t_i <= t_end_s + snap {
+                self.reach(sim, source, c, i)?;
+                continue;
+            }
+            if t_end_s > sim.time_s() {
+                if !(c.targeting && sim.target_time_s() == Some(t_i)) {
+                    sim.set_target(&source.try_sample(t_i)?)?;
+                    self.cursor = Some(Cursor {
+                        reached: c.reached,
+                        targeting: true,
+                    });
+                }
+                sim.run_until(t_end_s)?;
+            }
+            return Ok(());
+        }
+    }
+
+    /// Checks a decoded stepper against the simulator it was saved with.
+    pub fn check_state(&self, sim: &Simulator) -> Result<()> {
+        let fresh = SourceStepper::new(self.comm_step_s, self.end_s).map_err(|e| Error::State {
+            reason: e.to_string(),
+        })?;
+        let Some(c) = self.cursor else {
+            return Ok(());
+        };
+        let now = sim.time_s();
+        let t_r = fresh.point_time_s(c.reached);
+        let t_next = fresh.point_time_s(c.reached.saturating_add(1));
+        // After reaching t_r the last tick is at most one tick before it; a
+        // partial step toward t_next stops at or before t_next.
+        let ok = t_r.is_finite()
+            && now > t_r - sim.dt_s() * (1.0 + 1e-6)
+            && now <= t_next + 1e-6 * sim.dt_s()
+            && (!c.targeting || sim.target_time_s() == Some(t_next));
+        if ok {
+            Ok(())
+        } else {
+            Err(Error::State {
+                reason: format!(
+                    "communication point {} (targeting {}) is inconsistent with the simulator time {now} s",
+                    c.reached, c.targeting
+                ),
+            })
+        }
+    }
+}
+
+/// Magic and version of [`save`] bytes (a simulator driven by a stepper).
+const DRIVEN_MAGIC: &[u8; 8] = b"DRINSDRV";
+const DRIVEN_VERSION: u32 = 1;
+
+/// Bytes of a simulator together with the stepper driving it: header, the
+/// simulator's own [`Simulator::to_bytes`], then the stepper.
+pub fn save(sim: &Simulator, stepper: &SourceStepper) -> Vec<u8> {
+    let sim_bytes = sim.to_bytes();
+    let mut out = Vec::with_capacity(sim_bytes.len() + 64);
+    out.extend_from_slice(DRIVEN_MAGIC);
+    out.extend_from_slice(&DRIVEN_VERSION.to_le_bytes());
+    out.extend_from_slice(&(sim_bytes.len() as u64).to_le_bytes());
+    out.extend_from_slice(&sim_bytes);
+    // Serializing plain data into a Vec cannot fail.
+    bincode::serialize_into(&mut out, stepper).expect("bincode into Vec");
+    out
+}
+
+/// Decodes [`save`] bytes, or plain [`Simulator::to_bytes`] (then the
+/// stepper is None: the caller resynchronizes one). Both parts are validated
+/// ([`Simulator::check_state`], [`SourceStepper::check_state`]); trailing
+/// bytes are an error.
+pub fn restore(bytes: &[u8]) -> Result<(Simulator, Option<SourceStepper>)> {
+    if bytes.len() < 8 || &bytes[..8] != DRIVEN_MAGIC {
+        return Ok((Simulator::from_bytes(bytes)?, None));
+    }
+    let bad = |reason: String| Error::State { reason };
+    if bytes.len() < 20 {
+        return Err(bad(format!("{} bytes: truncated header", bytes.len())));
+    }
+    let v = u32::from_le_bytes([bytes[8], bytes[9], bytes[10], bytes[11]]);
+    if v != DRIVEN_VERSION {
+        return Err(bad(format!(
+            "state version {v}, this build reads {DRIVEN_VERSION}"
+        )));
+    }
+    let mut n = [0u8; 8];
+    n.copy_from_slice(&bytes[12..20]);
+    let n = u64::from_le_bytes(n);
+    let rest = &bytes[20..];
+    if n > rest.len() as u64 {
+        return Err(bad(format!(
+            "simulator part of {n} bytes, only {} present",
+            rest.len()
+        )));
+    }
+    let (sim_bytes, stepper_bytes) = rest.split_at(n as usize);
+    let sim = Simulator::from_bytes(sim_bytes)?;
+    let stepper: SourceStepper = crate::sim::decode_state(stepper_bytes)?;
+    stepper.check_state(&sim)?;
+    Ok((sim, Some(stepper)))
+}

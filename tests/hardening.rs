@@ -1,0 +1,240 @@
+//! Boundary hardening of the core and the CLI (issue 12): each test names the
+//! finding it covers; every one of them failed (hung, wrapped, lost data or
+//! passed silently) before the fix.
+
+mod common;
+use common::*;
+use drins::runner::run;
+use drins::units::HOUR_S;
+use drins::{Scenario, SimConfig, Simulator, TruthSample};
+use std::process::Command;
+
+fn scenario(toml: &str) -> Scenario {
+    Scenario::from_toml(toml, "test.toml").unwrap()
+}
+
+fn err(r: drins::Result<impl std::fmt::Debug>) -> String {
+    r.unwrap_err().to_string()
+}
+
+/// The byte offset of `dt_s` in simulator state bytes: the simulator is built
+/// with a distinctive start time, and dt_s is followed by t0_s.
+fn dt_offset(bytes: &[u8], dt: f64, t0: f64) -> usize {
+    let mut pat = dt.to_le_bytes().to_vec();
+    pat.extend_from_slice(&t0.to_le_bytes());
+    bytes
+        .windows(16)
+        .position(|w| w == pat.as_slice())
+        .expect("dt_s, t0_s in the state bytes")
+}
+
+// ---- finding 2: restored states are validated like new configurations ----
+
+#[test]
+fn finding2_restored_zero_or_tiny_period_is_rejected() {
+    let t0 = 12_345.678;
+    let s0 = TruthSample {
+        t_s: t0,
+        ..wuhan_at_rest()
+    };
+    let mut sim = Simulator::new(&SimConfig::default(), &s0).unwrap();
+    sim.advance_to(&TruthSample {
+        t_s: t0 + 1.0,
+        ..s0
+    })
+    .unwrap();
+    let good = sim.to_bytes();
+    assert!(Simulator::from_bytes(&good).is_ok());
+    let at = dt_offset(&good, sim.dt_s(), t0);
+    for bad_dt in [0.0, 1e-300, -0.005, f64::NAN, 0.0050000001] {
+        let mut b = good.clone();
+        b[at..at + 8].copy_from_slice(&f64::to_le_bytes(bad_dt));
+        let m = err(Simulator::from_bytes(&b));
+        assert!(m.contains("dt_s"), "dt {bad_dt}: {m}");
+    }
+    for bad_t0 in [f64::NAN, 1e300, f64::INFINITY] {
+        let mut b = good.clone();
+        b[at + 8..at + 16].copy_from_slice(&f64::to_le_bytes(bad_t0));
+        let m = err(Simulator::from_bytes(&b));
+        assert!(m.contains("t0_s"), "t0 {bad_t0}: {m}");
+    }
+    // Trailing bytes after a complete state.
+    let mut b = good.clone();
+    b.push(0);
+    let m = err(Simulator::from_bytes(&b));
+    assert!(m.contains("trailing"), "{m}");
+}
+
+// ---- finding 4: the run length is exactly what was asked ----
+
+#[test]
+fn finding4_long_comm_steps_keep_the_duration() {
+    for comm in [7000.0, 1e9, 0.0333, 2400.0] {
+        let sc = scenario(&format!(
+            "[run]\nduration_h = 1.0\ncomm_step_s = {comm}\noutput_interval_s = 600.0\n\
+             [sim]\nimu_rate_hz = 20.0\n"
+        ));
+        let (sim, s) = run(&sc, |_| {}, |_| {}).unwrap();
+        assert_eq!(s.ticks, 72_000, "comm {comm}: {} ticks", s.ticks);
+        assert!(
+            (sim.time_s() - HOUR_S).abs() < 1e-6,
+            "comm {comm}: ended at {} s",
+            sim.time_s()
+        );
+    }
+}
+
+// ---- finding 6: CSV truth outside its span ----
+
+#[test]
+fn finding6_csv_truth_beyond_its_span_is_an_error() {
+    let dir = std::env::temp_dir().join(format!("drins-h6-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv = dir.join("t.csv");
+    std::fs::write(
+        &csv,
+        "time_s,latitude_deg,longitude_deg,height_m,v_east_mps,v_north_mps,v_up_mps,roll_deg,pitch_deg,heading_deg\n\
+         0,30,114,0,10,0,0,0,0,90\n60,30,114.00623,0,10,0,0,0,0,90\n",
+    )
+    .unwrap();
+    let sc = scenario(&format!(
+        "[run]\nduration_h = 0.1\n[truth]\nkind = \"csv\"\npath = \"{}\"\n",
+        csv.display()
+    ));
+    let m = err(run(&sc, |_| {}, |_| {}));
+    assert!(m.contains("run.duration_h") && m.contains("60"), "{m}");
+    // The hold beyond the span is at rest (kinematically consistent), not
+    // moving at the last row's velocity with the position frozen.
+    let src = drins::truth::source::TruthSource::new(&sc.truth).unwrap();
+    let held = src.sample(120.0);
+    assert_eq!(held.v_eb_n, [0.0; 3]);
+    let m = err(src.try_sample(120.0));
+    assert!(m.contains("truth.path") && m.contains("120"), "{m}");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+// ---- finding 9: bounded work ----
+
+#[test]
+fn finding9_absurd_sizes_are_rejected_by_name() {
+    let m = err(Scenario::from_toml("[run]\nduration_h = 1e12\n", "s"));
+    assert!(
+        m.contains("run.duration_h") && m.contains("1000000000000"),
+        "{m}"
+    );
+    let m = err(Scenario::from_toml("[run]\ncomm_step_s = 1e-300\n", "s"));
+    assert!(m.contains("run.comm_step_s"), "{m}");
+    let m = err(Scenario::from_toml(
+        "[run]\nduration_h = 50000.0\n[sim]\nimu_rate_hz = 1000.0\n",
+        "s",
+    ));
+    assert!(m.contains("run.duration_h") && m.contains("ticks"), "{m}");
+    let mut sim = Simulator::new(&SimConfig::default(), &wuhan_at_rest()).unwrap();
+    sim.set_target(&TruthSample {
+        t_s: 10.0,
+        ..wuhan_at_rest()
+    })
+    .unwrap();
+    let m = err(sim.run_ticks(u64::MAX - 2));
+    assert!(m.contains("ticks") && m.contains("limit"), "{m}");
+    let m = err(sim.run_until(1e300));
+    assert!(m.contains("ticks"), "{m}");
+    assert_eq!(sim.tick(), 0, "nothing ran");
+}
+
+// ---- finding 10: JSON scenarios are objects ----
+
+#[test]
+fn finding10_json_array_is_not_a_scenario() {
+    for text in ["[]", "[{}]", "3", "\"run\"", "null"] {
+        let m = err(Scenario::from_json(text, "s.json"));
+        assert!(m.contains("expected a JSON object"), "{text}: {m}");
+    }
+    assert!(Scenario::from_json("{}", "s.json").is_ok());
+}
+
+// ---- findings 3, 9, 10 through the CLI binary ----
+
+fn drins(args: &[&str], dir: &std::path::Path) -> (i32, String) {
+    let o = Command::new(env!("CARGO_BIN_EXE_drins"))
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .unwrap();
+    (
+        o.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&o.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn cli_failures_keep_previous_results_and_reject_bad_arguments() {
+    let dir = std::env::temp_dir().join(format!("drins-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let w = |name: &str, text: &str| std::fs::write(dir.join(name), text).unwrap();
+    w("results.csv", "previous results\n");
+    w(
+        "missing_csv.toml",
+        "[truth]\nkind = \"csv\"\npath = \"nope.csv\"\n",
+    );
+    w("rate0.toml", "[sim.turntable]\nrate_deg_per_s = 0.0\n");
+    w(
+        "ok.toml",
+        "[run]\nduration_h = 0.01\n[sim]\nimu_rate_hz = 10.0\n",
+    );
+    w("arr.json", "[]");
+    // Finding 3: a failing run leaves the previous file untouched, and no temporary file.
+    for sc in ["missing_csv.toml", "rate0.toml", "arr.json"] {
+        let (code, e) = drins(&["run", sc, "--out", "results.csv", "--quiet"], &dir);
+        assert_eq!(code, 1, "{sc}: {e}");
+        assert_eq!(
+            std::fs::read_to_string(dir.join("results.csv")).unwrap(),
+            "previous results\n",
+            "{sc}"
+        );
+    }
+    // Finding 10: unknown options and bad values exit 2 and write nothing.
+    let (code, e) = drins(&["run", "ok.toml", "--ouput", "x.csv"], &dir);
+    assert!(code == 2 && e.contains("--ouput"), "{code} {e}");
+    let (code, e) = drins(&["montecarlo", "ok.toml", "--runs", "0"], &dir);
+    assert!(code == 2 && e.contains("--runs"), "{code} {e}");
+    // Finding 9: absurd sizes are rejected, nothing wraps.
+    let (code, e) = drins(&["montecarlo", "ok.toml", "--runs", "1000000000000"], &dir);
+    assert!(code == 2 && e.contains("--runs"), "{code} {e}");
+    let (code, e) = drins(
+        &[
+            "montecarlo",
+            "ok.toml",
+            "--runs",
+            "2",
+            "--threads",
+            "100000",
+        ],
+        &dir,
+    );
+    assert!(code == 2 && e.contains("--threads"), "{code} {e}");
+    let max = u64::MAX.to_string();
+    let (code, e) = drins(
+        &["montecarlo", "ok.toml", "--runs", "2", "--seed-base", &max],
+        &dir,
+    );
+    assert!(code == 1 && e.contains("--seed-base"), "{code} {e}");
+    for sub in ["run", "montecarlo", "merge", "defaults"] {
+        let (code, _) = drins(&[sub, "--help"], &dir);
+        assert_eq!(code, 0, "{sub} --help");
+    }
+    // A good run replaces the file whole.
+    let (code, e) = drins(&["run", "ok.toml", "--out", "results.csv", "--quiet"], &dir);
+    assert_eq!(code, 0, "{e}");
+    let text = std::fs::read_to_string(dir.join("results.csv")).unwrap();
+    assert!(text.starts_with("time_h,"), "{text}");
+    let left: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .filter(|n| n.contains(".tmp-"))
+        .collect();
+    assert!(left.is_empty(), "temporary files left: {left:?}");
+    assert!(!dir.join("x.csv").exists());
+    std::fs::remove_dir_all(&dir).ok();
+}
