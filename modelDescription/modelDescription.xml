@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from the variable table in fmu/src/vars.rs by `cargo xtask fmu` (or UPDATE_MODEL_DESCRIPTION=1 cargo test -p drins-fmu). Do not edit. -->
-<fmiModelDescription fmiVersion="2.0" modelName="DualAxisINS" guid="{e78abcc7-8b4a-acff-b146-bc78b048c486}" description="Dual-axis rotational INS simulator (Zheng et al. 2015): turntable, IMU errors, damped strapdown, TPR resets" generationTool="drins-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="DualAxisINS" guid="{df9950d4-38d8-9e99-75bb-c41d6ec14d84}" description="Dual-axis rotational INS simulator (Zheng et al. 2015): turntable, IMU errors, damped strapdown, TPR resets" generationTool="drins-fmu 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="DualAxisINS" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="deg">
@@ -90,15 +90,15 @@
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="truth.latitude" valueReference="0" description="True geodetic latitude" causality="input" variability="continuous">
-      <Real unit="deg" min="-90" max="90" start="30.3947"/>
+      <Real unit="deg" min="-89.5" max="89.5" start="30.3947"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="truth.longitude" valueReference="1" description="True longitude" causality="input" variability="continuous">
-      <Real unit="deg" start="114.3494"/>
+      <Real unit="deg" min="-3600" max="3600" start="114.3494"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="truth.height" valueReference="2" description="True height above the WGS-84 ellipsoid" causality="input" variability="continuous">
-      <Real unit="m" start="25"/>
+      <Real unit="m" min="-100000" max="100000" start="25"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="truth.v_east" valueReference="3" description="True ground velocity, east" causality="input" variability="continuous">
@@ -114,7 +114,7 @@
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="truth.roll" valueReference="6" description="True roll (right side down positive)" causality="input" variability="continuous">
-      <Real unit="deg" start="0"/>
+      <Real unit="deg" min="-180" max="180" start="0"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable name="truth.pitch" valueReference="7" description="True pitch (nose up positive)" causality="input" variability="continuous">
@@ -122,11 +122,11 @@
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="truth.heading" valueReference="8" description="True heading, clockwise from north; may be unwrapped (taken modulo 360)" causality="input" variability="continuous">
-      <Real unit="deg" start="0"/>
+      <Real unit="deg" min="-3600000" max="3600000" start="0"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="fix.latitude" valueReference="10" description="External position fix, latitude (taken on the rising edge of fix.valid)" causality="input" variability="discrete">
-      <Real unit="deg" min="-90" max="90" start="0"/>
+      <Real unit="deg" min="-89.5" max="89.5" start="0"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="fix.longitude" valueReference="11" description="External position fix, longitude" causality="input" variability="discrete">
@@ -226,7 +226,7 @@
     </ScalarVariable>
     <!-- index 35 -->
     <ScalarVariable name="imu.rate" valueReference="119" description="IMU output rate" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" min="1" start="200"/>
+      <Real unit="Hz" min="1" max="100000" start="200"/>
     </ScalarVariable>
     <!-- index 36 -->
     <ScalarVariable name="turntable.scheme" valueReference="120" description="Rotation scheme" causality="parameter" variability="fixed" initial="exact">
@@ -290,7 +290,7 @@
     </ScalarVariable>
     <!-- index 51 -->
     <ScalarVariable name="damping.vertical_time_constant" valueReference="135" description="Time constant of the vertical-channel loop" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.001" start="100"/>
+      <Real unit="s" min="10" start="100"/>
     </ScalarVariable>
     <!-- index 52 -->
     <ScalarVariable name="reset.method" valueReference="136" description="Position reset method" causality="parameter" variability="fixed" initial="exact">
@@ -313,142 +313,160 @@
       <Integer min="0" start="1"/>
     </ScalarVariable>
     <!-- index 57 -->
+    <ScalarVariable name="plausibility.speed_warn" valueReference="141" description="Ground speed of the truth inputs above which fmi2Warning is returned (once per episode)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.001" start="100"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="plausibility.speed_max" valueReference="142" description="Ground speed of the truth inputs above which fmi2DoStep fails" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.001" start="400"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="plausibility.accel_warn" valueReference="143" description="Acceleration implied by the velocity inputs over a step, warning bound" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.001" start="20"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="plausibility.accel_max" valueReference="144" description="Acceleration implied by the velocity inputs over a step, error bound" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.001" start="100"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="plausibility.jump_warn" valueReference="145" description="Distance of the truth inputs from the internal truth, warning bound" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" start="100"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="plausibility.jump_max" valueReference="146" description="Distance of the truth inputs from the internal truth, error bound (inputs not connected at initialization?)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" start="10000"/>
+    </ScalarVariable>
+    <!-- index 63 -->
     <ScalarVariable name="ins.latitude" valueReference="200" description="INS latitude" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- index 58 -->
+    <!-- index 64 -->
     <ScalarVariable name="ins.longitude" valueReference="201" description="INS longitude in [-180, 180)" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- index 59 -->
+    <!-- index 65 -->
     <ScalarVariable name="ins.height" valueReference="202" description="INS height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 60 -->
+    <!-- index 66 -->
     <ScalarVariable name="ins.v_east" valueReference="203" description="INS velocity, east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 61 -->
+    <!-- index 67 -->
     <ScalarVariable name="ins.v_north" valueReference="204" description="INS velocity, north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 62 -->
+    <!-- index 68 -->
     <ScalarVariable name="ins.v_up" valueReference="205" description="INS velocity, up" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 63 -->
+    <!-- index 69 -->
     <ScalarVariable name="ins.roll" valueReference="206" description="INS vehicle roll" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- index 64 -->
+    <!-- index 70 -->
     <ScalarVariable name="ins.pitch" valueReference="207" description="INS vehicle pitch" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- index 65 -->
+    <!-- index 71 -->
     <ScalarVariable name="ins.heading" valueReference="208" description="INS vehicle heading in [0, 360)" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- index 66 -->
+    <!-- index 72 -->
     <ScalarVariable name="error.north" valueReference="210" description="Position error north (INS - truth)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 67 -->
+    <!-- index 73 -->
     <ScalarVariable name="error.east" valueReference="211" description="Position error east (INS - truth)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 68 -->
+    <!-- index 74 -->
     <ScalarVariable name="error.radial" valueReference="212" description="Horizontal radial position error" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 69 -->
+    <!-- index 75 -->
     <ScalarVariable name="error.phi_east" valueReference="213" description="Attitude error phi_E" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 70 -->
+    <!-- index 76 -->
     <ScalarVariable name="error.phi_north" valueReference="214" description="Attitude error phi_N" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 71 -->
+    <!-- index 77 -->
     <ScalarVariable name="error.phi_up" valueReference="215" description="Attitude error phi_U (&gt; 0: INS heading too large)" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 72 -->
+    <!-- index 78 -->
     <ScalarVariable name="error.psi_up" valueReference="216" description="Psi-angle error psi_U = phi_U - delta-theta_U" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 73 -->
+    <!-- index 79 -->
     <ScalarVariable name="error.heading" valueReference="217" description="Vehicle heading error, INS - truth" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 74 -->
+    <!-- index 80 -->
     <ScalarVariable name="error.v_east" valueReference="218" description="Velocity error east (INS - truth)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 75 -->
+    <!-- index 81 -->
     <ScalarVariable name="error.v_north" valueReference="219" description="Velocity error north (INS - truth)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 76 -->
+    <!-- index 82 -->
     <ScalarVariable name="turntable.inner" valueReference="220" description="Inner (azimuth) gimbal angle, encoder reading" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- index 77 -->
+    <!-- index 83 -->
     <ScalarVariable name="turntable.outer" valueReference="221" description="Outer (roll) gimbal angle, encoder reading" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- index 78 -->
+    <!-- index 84 -->
     <ScalarVariable name="turntable.position" valueReference="222" description="Index of the current scheme position" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 79 -->
+    <!-- index 85 -->
     <ScalarVariable name="tpr.azimuth_estimate" valueReference="223" description="TPR azimuth error estimate of the last reset pair (0 before the first)" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 80 -->
+    <!-- index 86 -->
     <ScalarVariable name="reset.count" valueReference="224" description="Number of position resets applied" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 81 -->
+    <!-- index 87 -->
     <ScalarVariable name="reset.last_time" valueReference="225" description="Time of the last reset (-1 before the first)" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 82 -->
+    <!-- index 88 -->
     <ScalarVariable name="truth.tracking_error" valueReference="226" description="Distance of the internal truth from the truth inputs at the start of the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 83 -->
+    <!-- index 89 -->
     <ScalarVariable name="imu.gyro_x" valueReference="227" description="Mean measured angular rate over the last step, sensor x" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg/h"/>
     </ScalarVariable>
-    <!-- index 84 -->
+    <!-- index 90 -->
     <ScalarVariable name="imu.gyro_y" valueReference="228" description="Mean measured angular rate over the last step, sensor y" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg/h"/>
     </ScalarVariable>
-    <!-- index 85 -->
+    <!-- index 91 -->
     <ScalarVariable name="imu.gyro_z" valueReference="229" description="Mean measured angular rate over the last step, sensor z" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg/h"/>
     </ScalarVariable>
-    <!-- index 86 -->
+    <!-- index 92 -->
     <ScalarVariable name="imu.accel_x" valueReference="230" description="Mean measured specific force over the last step, sensor x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 87 -->
+    <!-- index 93 -->
     <ScalarVariable name="imu.accel_y" valueReference="231" description="Mean measured specific force over the last step, sensor y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 88 -->
+    <!-- index 94 -->
     <ScalarVariable name="imu.accel_z" valueReference="232" description="Mean measured specific force over the last step, sensor z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="57" dependencies=""/>
-      <Unknown index="58" dependencies=""/>
-      <Unknown index="59" dependencies=""/>
-      <Unknown index="60" dependencies=""/>
-      <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies=""/>
       <Unknown index="63" dependencies=""/>
       <Unknown index="64" dependencies=""/>
       <Unknown index="65" dependencies=""/>
@@ -475,14 +493,14 @@
       <Unknown index="86" dependencies=""/>
       <Unknown index="87" dependencies=""/>
       <Unknown index="88" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies=""/>
+      <Unknown index="92" dependencies=""/>
+      <Unknown index="93" dependencies=""/>
+      <Unknown index="94" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="57" dependencies=""/>
-      <Unknown index="58" dependencies=""/>
-      <Unknown index="59" dependencies=""/>
-      <Unknown index="60" dependencies=""/>
-      <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies=""/>
       <Unknown index="63" dependencies=""/>
       <Unknown index="64" dependencies=""/>
       <Unknown index="65" dependencies=""/>
@@ -509,6 +527,12 @@
       <Unknown index="86" dependencies=""/>
       <Unknown index="87" dependencies=""/>
       <Unknown index="88" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies=""/>
+      <Unknown index="92" dependencies=""/>
+      <Unknown index="93" dependencies=""/>
+      <Unknown index="94" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -17,6 +17,17 @@ fn d_ratio() -> f64 {
 fn d_true() -> bool {
     true
 }
+/// Slowest IMU rate (Hz): below 1 Hz the two-sample coning and sculling
+/// corrections and the damping loops no longer hold.
+pub const MIN_IMU_RATE_HZ: f64 = 1.0;
+/// Fastest IMU rate (Hz).
+pub const MAX_IMU_RATE_HZ: f64 = 100_000.0;
+/// Shortest vertical-channel time constant (s): with the slowest IMU rate
+/// (1 Hz) the explicit loop gains stay k1·Δt ≤ 0.2, k2·Δt² ≤ 0.01 (stable).
+pub const MIN_VERTICAL_TIME_CONSTANT_S: f64 = 10.0;
+/// Largest damping ratio ζ.
+pub const MAX_DAMPING_RATIO: f64 = 5.0;
+
 fn d_vtau() -> f64 {
     100.0
 }
@@ -100,6 +111,9 @@ pub struct SimConfig {
     pub damping: DampingConfig,
     #[serde(default)]
     pub reset: ResetConfig,
+    /// Limits on the truth inputs (FMU and C API).
+    #[serde(default)]
+    pub plausibility: crate::truth::plausibility::PlausibilityConfig,
 }
 
 fn d_seed() -> u64 {
@@ -130,23 +144,34 @@ impl SimConfig {
                 format!("must be positive, got {}", self.imu_rate_hz),
             ));
         }
-        if self.imu_rate_hz > 100_000.0 {
+        if self.imu_rate_hz < MIN_IMU_RATE_HZ {
+            return Err(Error::config(
+                "imu_rate_hz",
+                format!("{} Hz is below {MIN_IMU_RATE_HZ} Hz", self.imu_rate_hz),
+            ));
+        }
+        if self.imu_rate_hz > MAX_IMU_RATE_HZ {
             return Err(Error::config(
                 "imu_rate_hz",
                 format!("{} Hz is above 100 kHz", self.imu_rate_hz),
             ));
         }
         let d = &self.damping;
-        if !(d.ratio.is_finite() && d.ratio >= 0.0 && d.ratio <= 5.0) {
+        if !(d.ratio.is_finite() && d.ratio >= 0.0 && d.ratio <= MAX_DAMPING_RATIO) {
             return Err(Error::config(
                 "damping.ratio",
-                format!("must be in [0, 5], got {}", d.ratio),
+                format!("must be in [0, {MAX_DAMPING_RATIO}], got {}", d.ratio),
             ));
         }
-        if !(d.vertical_time_constant_s.is_finite() && d.vertical_time_constant_s > 0.0) {
+        if !(d.vertical_time_constant_s.is_finite()
+            && d.vertical_time_constant_s >= MIN_VERTICAL_TIME_CONSTANT_S)
+        {
             return Err(Error::config(
                 "damping.vertical_time_constant_s",
-                format!("must be positive, got {}", d.vertical_time_constant_s),
+                format!(
+                    "must be >= {MIN_VERTICAL_TIME_CONSTANT_S} s (the explicit vertical loop needs tau >> one IMU tick), got {}",
+                    d.vertical_time_constant_s
+                ),
             ));
         }
         for (f, v) in [
@@ -169,6 +194,7 @@ impl SimConfig {
                 return Err(Error::config(f, format!("must be finite, got {v}")));
             }
         }
+        self.plausibility.validate()?;
         self.reset.validate()
     }
 

@@ -17,7 +17,7 @@ use serde::{Deserialize, Serialize};
 
 /// Magic and version of the state bytes (`to_bytes`/`from_bytes`).
 const STATE_MAGIC: &[u8; 8] = b"DRINSST\0";
-const STATE_VERSION: u32 = 1;
+const STATE_VERSION: u32 = 2;
 
 /// Tolerance when mapping a communication time onto IMU ticks, as a fraction
 /// of a tick: a master that sums 0.1 s steps lands within ~1e-12 s of the tick
@@ -83,6 +83,8 @@ pub struct Simulator {
     sum_count: u64,
     mean_gyro: Vector3<f64>,
     mean_accel: Vector3<f64>,
+    /// Soft-bound plausibility episodes in progress.
+    episodes: crate::truth::plausibility::Episodes,
 }
 
 impl Simulator {
@@ -173,6 +175,7 @@ impl Simulator {
             sum_count: 0,
             mean_gyro: Vector3::zeros(),
             mean_accel: Vector3::zeros(),
+            episodes: Default::default(),
         })
     }
 
@@ -204,6 +207,44 @@ impl Simulator {
         self.run_until(target.t_s)?;
         self.tracking_error_m = self.tracking_error_to(target);
         Ok(())
+    }
+
+    /// Checks truth inputs before they are used ([`crate::truth::plausibility`]):
+    /// the speed of `target` (and of `at_start`, the inputs at the start of
+    /// the step, if the caller has them), the acceleration the target implies
+    /// relative to the internal truth, and the distance from the internal
+    /// truth to `at_start` (or to `target` moved back along its velocity).
+    /// Above a hard bound: an error, nothing changed. Otherwise the warnings
+    /// of soft-bound episodes that start with this call (one each).
+    pub fn check_inputs(
+        &mut self,
+        at_start: Option<&TruthSample>,
+        target: &TruthSample,
+    ) -> Result<Vec<String>> {
+        use crate::truth::plausibility::{check, Measured};
+        // The target is validated after the plausibility check: an absurd
+        // velocity extrapolates to an absurd position, and the velocity is
+        // the cause to report.
+        if let Some(s) = at_start {
+            s.validate()?;
+        }
+        for v in target.v_eb_n {
+            crate::error::finite("truth.velocity", v)?;
+        }
+        crate::error::finite("truth.time", target.t_s)?;
+        let speed = |s: &TruthSample| Vector3::from(s.v_eb_n).norm();
+        let h = target.t_s - self.time_s();
+        let m = Measured {
+            speed_mps: at_start.map_or(0.0, speed).max(speed(target)),
+            accel_mps2: (h >= self.dt_s)
+                .then(|| (Vector3::from(target.v_eb_n) - self.truth.v_eb_n).norm() / h),
+            jump_m: self.tracking_error_to(at_start.unwrap_or(target)),
+        };
+        let mut ep = self.episodes;
+        let warnings = check(&self.cfg.plausibility, &m, &mut ep)?;
+        target.validate()?;
+        self.episodes = ep;
+        Ok(warnings)
     }
 
     /// Sets the next truth sample: the internal truth will run from its

@@ -343,6 +343,20 @@ enum drins_status drins_sim_free(struct drins_sim *sim);
 const char *drins_sim_last_error(const struct drins_sim *sim);
 
 /**
+ * The truth plausibility warnings of the latest successful
+ * `drins_sim_set_truth` / `drins_sim_advance` on `sim` ("" if it raised
+ * none). A warning is raised once when an input first exceeds a soft bound
+ * (`sim.plausibility.*_warn`: speed, implied acceleration, distance from the
+ * internal truth); above the hard bounds (`*_max`) the call fails with
+ * `DRINS_INVALID_ARGUMENT` instead. Never NULL; valid until the next call on
+ * `sim`; do not free.
+ *
+ * # Safety
+ * `sim` is NULL or a live handle.
+ */
+const char *drins_sim_last_warning(const struct drins_sim *sim);
+
+/**
  * The library version as three numbers (semver).
  *
  * # Safety

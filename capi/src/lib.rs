@@ -76,6 +76,9 @@ pub struct drins_sim {
     stepper: SourceStepper,
     poisoned: bool,
     last_error: RefCell<CString>,
+    /// Plausibility warnings of the latest `drins_sim_set_truth` /
+    /// `drins_sim_advance` ("" if it raised none).
+    last_warning: CString,
 }
 
 /// One trajectory truth sample handed in by the caller (datasheet units).
@@ -417,6 +420,7 @@ unsafe fn create(
         stepper,
         poisoned: false,
         last_error: RefCell::new(CString::default()),
+        last_warning: CString::default(),
     });
     // SAFETY: checked non-NULL above; the caller guarantees it is writable.
     unsafe { *out = Box::into_raw(h) };
@@ -509,6 +513,29 @@ pub unsafe extern "C" fn drins_sim_last_error(sim: *const drins_sim) -> *const c
     .unwrap_or(FALLBACK.as_ptr())
 }
 
+/// The truth plausibility warnings of the latest successful
+/// `drins_sim_set_truth` / `drins_sim_advance` on `sim` ("" if it raised
+/// none). A warning is raised once when an input first exceeds a soft bound
+/// (`sim.plausibility.*_warn`: speed, implied acceleration, distance from the
+/// internal truth); above the hard bounds (`*_max`) the call fails with
+/// `DRINS_INVALID_ARGUMENT` instead. Never NULL; valid until the next call on
+/// `sim`; do not free.
+///
+/// # Safety
+/// `sim` is NULL or a live handle.
+#[no_mangle]
+pub unsafe extern "C" fn drins_sim_last_warning(sim: *const drins_sim) -> *const c_char {
+    static EMPTY: &CStr = c"";
+    catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: the caller guarantees `sim` is NULL or a live handle.
+        match unsafe { sim.as_ref() } {
+            Some(h) => h.last_warning.as_ptr(),
+            None => EMPTY.as_ptr(),
+        }
+    }))
+    .unwrap_or(EMPTY.as_ptr())
+}
+
 /// The library version as three numbers (semver).
 ///
 /// # Safety
@@ -571,8 +598,10 @@ pub unsafe extern "C" fn drins_sim_set_truth(
     unsafe {
         with_sim(sim, |h| {
             let s = read_sample(sample, "sample")?;
+            let w = h.sim.check_inputs(None, &s)?;
             h.sim.set_target(&s)?;
             h.stepper.detach();
+            h.last_warning = to_cstring(&w.join("; "));
             Ok(())
         })
     }
@@ -592,7 +621,9 @@ pub unsafe extern "C" fn drins_sim_advance(
     unsafe {
         with_sim(sim, |h| {
             let s = read_sample(sample, "sample")?;
+            let w = h.sim.check_inputs(None, &s)?;
             h.stepper.detach();
+            h.last_warning = to_cstring(&w.join("; "));
             Ok(h.sim.advance_to(&s)?)
         })
     }

@@ -471,3 +471,40 @@ fn finding6_step_source_beyond_csv_is_an_error() {
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// Finding 7 through the C API: hard bounds fail naming the cause, soft
+/// bounds leave a warning the caller can read.
+#[test]
+fn finding7_plausibility_through_the_c_api() {
+    let (_, h) = new(None);
+    unsafe {
+        let mut s = wuhan(1.0);
+        s.v_east_mps = 1e10;
+        assert_eq!(drins_sim_advance(h, &s), DRINS_INVALID_ARGUMENT);
+        assert!(msg(h).contains("plausibility.speed_max"), "{}", msg(h));
+        let mut s = wuhan(1.0);
+        s.latitude_deg += 0.9;
+        assert_eq!(drins_sim_advance(h, &s), DRINS_INVALID_ARGUMENT);
+        assert!(msg(h).contains("not connected"), "{}", msg(h));
+        let warning = |h| {
+            CStr::from_ptr(drins_sim_last_warning(h))
+                .to_string_lossy()
+                .into_owned()
+        };
+        let mut s = wuhan(10.0);
+        s.latitude_deg += 500.0 / 111_000.0;
+        assert_eq!(drins_sim_advance(h, &s), DRINS_OK, "{}", msg(h));
+        assert!(
+            warning(h).contains("plausibility.jump_warn"),
+            "{}",
+            warning(h)
+        );
+        assert_eq!(drins_sim_advance(h, &wuhan(20.0)), DRINS_OK, "{}", msg(h));
+        assert_eq!(warning(h), "");
+        assert_eq!(
+            CStr::from_ptr(drins_sim_last_warning(null())).to_bytes(),
+            b""
+        );
+        drins_sim_free(h);
+    }
+}

@@ -420,7 +420,9 @@ impl Instance {
     }
 
     /// fmi2DoStep(t, h): see the module docs of the crate and fmu/README.md.
-    pub fn do_step(&mut self, t_s: f64, h_s: f64) -> R {
+    /// Ok(true): the step ran but a truth plausibility warning was raised
+    /// (fmi2Warning; the warning is in the events).
+    pub fn do_step(&mut self, t_s: f64, h_s: f64) -> R<bool> {
         let c = &mut self.core;
         if !(h_s.is_finite() && h_s > 0.0) {
             return Err(format!("communicationStepSize expected > 0 but was {h_s}"));
@@ -439,9 +441,6 @@ impl Instance {
         let sample = sample_at(&c.inputs, t_s, None);
         sample.validate().map_err(|e| e.to_string())?;
         let target = extrapolate(&c.inputs, &c.input_der, t_s, h_s);
-        target
-            .validate()
-            .map_err(|e| format!("inputs extrapolated to t + h = {} s: {e}", t_s + h_s))?;
         let sim = c
             .sim
             .as_mut()
@@ -454,6 +453,12 @@ impl Instance {
                 drins::limits::MAX_TICKS_PER_CALL
             ));
         }
+        let warnings = sim.check_inputs(Some(&sample), &target).map_err(|e| {
+            format!(
+                "{e} (inputs at t = {t_s} s extrapolated to t + h = {} s)",
+                t_s + h_s
+            )
+        })?;
         let mut fix_event = None;
         if c.inputs.fix_valid && !c.fix_valid_prev {
             sim.apply_fix(c.inputs.fix_lat_deg * DEG, c.inputs.fix_lon_deg * DEG)
@@ -480,7 +485,14 @@ impl Instance {
         if let Some(m) = fix_event {
             self.event(crate::xml::LOG_EVENTS, m);
         }
-        Ok(())
+        let warned = !warnings.is_empty();
+        for w in warnings {
+            self.event(
+                crate::xml::LOG_WARNING,
+                format!("fmi2DoStep: at t = {t_s} s: {w}"),
+            );
+        }
+        Ok(warned)
     }
 
     /// Versioned bytes of the whole instance state.
@@ -808,6 +820,97 @@ mod tests {
             b[at..at + 8].copy_from_slice(&f64::to_le_bytes(bad));
             let e = Instance::core_from_bytes(&b).unwrap_err();
             assert!(e.contains("dt_s"), "{e}");
+        }
+    }
+
+    /// Finding 7: impossible truth inputs used to pass with fmi2OK.
+    #[test]
+    fn finding7_implausible_truth_is_refused_with_its_cause() {
+        let mut i = ready();
+        i.set(vr("truth.v_east"), "Real", 1e10).unwrap();
+        let e = i.do_step(0.0, 1.0).unwrap_err();
+        assert!(
+            e.contains("speed") && e.contains("plausibility.speed_max"),
+            "{e}"
+        );
+        // A 100-km jump in 1 s.
+        let mut i = ready();
+        i.do_step(0.0, 1.0).unwrap();
+        let lat = i.get(vr("truth.latitude"), "Real").unwrap();
+        i.set(vr("truth.latitude"), "Real", lat + 0.9).unwrap();
+        let e = i.do_step(1.0, 1.0).unwrap_err();
+        assert!(
+            e.contains("from the internal truth") && e.contains("not connected"),
+            "{e}"
+        );
+        // Inputs connected only after initialization (an ~11 000 km jump).
+        let mut i = ready();
+        i.set_many(
+            "Real",
+            &[(vr("truth.latitude"), 52.0), (vr("truth.longitude"), 4.0)],
+        )
+        .unwrap();
+        let e = i.do_step(0.0, 1.0).unwrap_err();
+        assert!(e.contains("not connected at initialization"), "{e}");
+    }
+
+    /// Soft bound: one warning per episode.
+    #[test]
+    fn soft_bound_warns_once_per_episode() {
+        let mut i = ready();
+        let warnings = |i: &Instance| {
+            i.events
+                .iter()
+                .filter(|e| e.category == crate::xml::LOG_WARNING)
+                .count()
+        };
+        let (ve, lon) = (vr("truth.v_east"), vr("truth.longitude"));
+        let lat = i.get(vr("truth.latitude"), "Real").unwrap();
+        let m_per_deg = drins::earth::radii((lat * DEG).sin()).1 * (lat * DEG).cos() * DEG;
+        let mut lon_deg = i.get(lon, "Real").unwrap();
+        let mut t = 0.0;
+        let mut step = |i: &mut Instance, v: f64| {
+            i.set_many("Real", &[(ve, v), (lon, lon_deg)]).unwrap();
+            let w = i.do_step(t, 10.0).unwrap();
+            lon_deg += v * 10.0 / m_per_deg;
+            t += 10.0;
+            w
+        };
+        assert!(step(&mut i, 150.0), "speed above 100 m/s warns");
+        assert!(!step(&mut i, 150.0), "same episode: no second warning");
+        assert!(!step(&mut i, 50.0));
+        assert!(step(&mut i, 150.0), "a new episode warns again");
+        assert_eq!(warnings(&i), 2);
+    }
+
+    /// Finding 8: every value inside a declared range works, at the bounds.
+    #[test]
+    fn finding8_every_declared_bound_initializes_and_steps() {
+        for v in vars::VARS.iter().filter(|v| v.ty == Type::Real) {
+            if matches!(v.access, Access::Output(_)) {
+                continue;
+            }
+            for bound in [v.min, v.max].into_iter().flatten() {
+                let mut i = Instance::new();
+                i.setup_experiment(0.0, None).unwrap();
+                i.enter_initialization_mode().unwrap();
+                i.set(v.vr, "Real", bound)
+                    .unwrap_or_else(|e| panic!("{} = {bound}: {e}", v.name));
+                i.exit_initialization_mode()
+                    .unwrap_or_else(|e| panic!("{} = {bound}: {e}", v.name));
+                for k in 0..3 {
+                    i.do_step(k as f64 * 2.0, 2.0)
+                        .unwrap_or_else(|e| panic!("{} = {bound}: {e}", v.name));
+                }
+                for o in vars::VARS.iter().filter(|o| o.ty == Type::Real) {
+                    let x = i.get(o.vr, "Real").unwrap();
+                    assert!(x.is_finite(), "{} = {bound}: {} = {x}", v.name, o.name);
+                }
+                // The declared minimum of the vertical loop keeps it stable.
+                let dh = i.get(vr("ins.height"), "Real").unwrap()
+                    - i.get(vr("truth.height"), "Real").unwrap();
+                assert!(dh.abs() < 1.0, "{} = {bound}: height error {dh} m", v.name);
+            }
         }
     }
 }

@@ -74,7 +74,10 @@ fn mask_names(m: u32) -> String {
 
 impl Component {
     fn log(&self, status: Fmi2Status, category: usize, msg: &str) {
-        let enabled = category == xml::LOG_ERROR || (self.logging_on && self.categories[category]);
+        // Errors and warnings are always logged; other categories on request.
+        let enabled = category == xml::LOG_ERROR
+            || category == xml::LOG_WARNING
+            || (self.logging_on && self.categories[category]);
         if !enabled {
             return;
         }
@@ -98,7 +101,12 @@ impl Component {
 
     fn flush_events(&mut self) {
         for e in std::mem::take(&mut self.inst.events) {
-            self.log(Fmi2Status::Ok, e.category, &e.message);
+            let status = if e.category == xml::LOG_WARNING {
+                Fmi2Status::Warning
+            } else {
+                Fmi2Status::Ok
+            };
+            self.log(status, e.category, &e.message);
         }
     }
 }
@@ -734,8 +742,11 @@ pub unsafe extern "C" fn fmi2DoStep(
     _no_set_prior: Fmi2Boolean,
 ) -> Fmi2Status {
     call(c, "fmi2DoStep", mask::DO_STEP, |comp| {
-        comp.inst.do_step(t, h)?;
-        Ok(Fmi2Status::Ok)
+        Ok(if comp.inst.do_step(t, h)? {
+            Fmi2Status::Warning
+        } else {
+            Fmi2Status::Ok
+        })
     })
 }
 

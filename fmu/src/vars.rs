@@ -11,7 +11,14 @@
 //! [`Params::default`] / [`Inputs::default`], so the XML cannot disagree with
 //! the binary's defaults.
 
+use drins::config::{
+    MAX_DAMPING_RATIO, MAX_IMU_RATE_HZ, MIN_IMU_RATE_HZ, MIN_VERTICAL_TIME_CONSTANT_S,
+};
 use drins::reset::ResetMethod;
+use drins::truth::{
+    MAX_ABS_HEADING_DEG, MAX_ABS_HEIGHT_M, MAX_ABS_LAT_DEG, MAX_ABS_LON_DEG, MAX_ABS_PITCH_DEG,
+    MAX_ABS_ROLL_DEG,
+};
 use drins::turntable::Scheme;
 use drins::units::{ARCMIN, DEG, DEG_PER_H};
 use drins::{SimConfig, Simulator};
@@ -371,6 +378,14 @@ fn method_to(m: ResetMethod) -> f64 {
 
 const NONNEG: Option<f64> = Some(0.0);
 
+/// The same variable with a declared maximum.
+const fn with_max(v: Var, max: f64) -> Var {
+    Var {
+        max: Some(max),
+        ..v
+    }
+}
+
 /// A Real fixed parameter.
 const fn pr(
     name: &'static str,
@@ -454,8 +469,8 @@ pub static VARS: &[Var] = &[
         "truth.latitude",
         0,
         "deg",
-        Some(-90.0),
-        Some(90.0),
+        Some(-MAX_ABS_LAT_DEG),
+        Some(MAX_ABS_LAT_DEG),
         LAT,
         "True geodetic latitude",
     ),
@@ -463,8 +478,8 @@ pub static VARS: &[Var] = &[
         "truth.longitude",
         1,
         "deg",
-        None,
-        None,
+        Some(-MAX_ABS_LON_DEG),
+        Some(MAX_ABS_LON_DEG),
         LON,
         "True longitude",
     ),
@@ -472,8 +487,8 @@ pub static VARS: &[Var] = &[
         "truth.height",
         2,
         "m",
-        None,
-        None,
+        Some(-MAX_ABS_HEIGHT_M),
+        Some(MAX_ABS_HEIGHT_M),
         HGT,
         "True height above the WGS-84 ellipsoid",
     ),
@@ -508,8 +523,8 @@ pub static VARS: &[Var] = &[
         "truth.roll",
         6,
         "deg",
-        None,
-        None,
+        Some(-MAX_ABS_ROLL_DEG),
+        Some(MAX_ABS_ROLL_DEG),
         ROLL,
         "True roll (right side down positive)",
     ),
@@ -517,8 +532,8 @@ pub static VARS: &[Var] = &[
         "truth.pitch",
         7,
         "deg",
-        Some(-89.0),
-        Some(89.0),
+        Some(-MAX_ABS_PITCH_DEG),
+        Some(MAX_ABS_PITCH_DEG),
         PITCH,
         "True pitch (nose up positive)",
     ),
@@ -526,8 +541,8 @@ pub static VARS: &[Var] = &[
         "truth.heading",
         8,
         "deg",
-        None,
-        None,
+        Some(-MAX_ABS_HEADING_DEG),
+        Some(MAX_ABS_HEADING_DEG),
         HEADING,
         "True heading, clockwise from north; may be unwrapped (taken modulo 360)",
     ),
@@ -537,8 +552,8 @@ pub static VARS: &[Var] = &[
         vr: 10,
         ty: Type::Real,
         unit: Some("deg"),
-        min: Some(-90.0),
-        max: Some(90.0),
+        min: Some(-MAX_ABS_LAT_DEG),
+        max: Some(MAX_ABS_LAT_DEG),
         description: "External position fix, latitude (taken on the rising edge of fix.valid)",
         access: Access::Input {
             get: |x| x.fix_lat_deg,
@@ -789,14 +804,17 @@ pub static VARS: &[Var] = &[
         |p| p.cfg.accel.gm_tau_s,
         |p, v| p.cfg.accel.gm_tau_s = v,
     ),
-    pr(
-        "imu.rate",
-        119,
-        "Hz",
-        Some(1.0),
-        "IMU output rate",
-        |p| p.cfg.imu_rate_hz,
-        |p, v| p.cfg.imu_rate_hz = v,
+    with_max(
+        pr(
+            "imu.rate",
+            119,
+            "Hz",
+            Some(MIN_IMU_RATE_HZ),
+            "IMU output rate",
+            |p| p.cfg.imu_rate_hz,
+            |p, v| p.cfg.imu_rate_hz = v,
+        ),
+        MAX_IMU_RATE_HZ,
     ),
     // ---- parameters: turntable ----
     Var {
@@ -896,7 +914,7 @@ pub static VARS: &[Var] = &[
         ty: Type::Real,
         unit: None,
         min: Some(0.0),
-        max: Some(5.0),
+        max: Some(MAX_DAMPING_RATIO),
         description: "Damping ratio zeta",
         access: Access::Param {
             get: |p| p.cfg.damping.ratio,
@@ -952,7 +970,7 @@ pub static VARS: &[Var] = &[
         "damping.vertical_time_constant",
         135,
         "s",
-        Some(1e-3),
+        Some(MIN_VERTICAL_TIME_CONSTANT_S),
         "Time constant of the vertical-channel loop",
         |p| p.cfg.damping.vertical_time_constant_s,
         |p, v| p.cfg.damping.vertical_time_constant_s = v,
@@ -1011,6 +1029,61 @@ pub static VARS: &[Var] = &[
             set: |p, v| p.cfg.seed = v as u64,
         },
     },
+    // ---- parameters: plausibility of the truth inputs (drins::truth::plausibility) ----
+    pr(
+        "plausibility.speed_warn",
+        141,
+        "m/s",
+        Some(1e-3),
+        "Ground speed of the truth inputs above which fmi2Warning is returned (once per episode)",
+        |p| p.cfg.plausibility.speed_warn_mps,
+        |p, v| p.cfg.plausibility.speed_warn_mps = v,
+    ),
+    pr(
+        "plausibility.speed_max",
+        142,
+        "m/s",
+        Some(1e-3),
+        "Ground speed of the truth inputs above which fmi2DoStep fails",
+        |p| p.cfg.plausibility.speed_max_mps,
+        |p, v| p.cfg.plausibility.speed_max_mps = v,
+    ),
+    pr(
+        "plausibility.accel_warn",
+        143,
+        "m/s2",
+        Some(1e-3),
+        "Acceleration implied by the velocity inputs over a step, warning bound",
+        |p| p.cfg.plausibility.accel_warn_mps2,
+        |p, v| p.cfg.plausibility.accel_warn_mps2 = v,
+    ),
+    pr(
+        "plausibility.accel_max",
+        144,
+        "m/s2",
+        Some(1e-3),
+        "Acceleration implied by the velocity inputs over a step, error bound",
+        |p| p.cfg.plausibility.accel_max_mps2,
+        |p, v| p.cfg.plausibility.accel_max_mps2 = v,
+    ),
+    pr(
+        "plausibility.jump_warn",
+        145,
+        "m",
+        Some(1e-3),
+        "Distance of the truth inputs from the internal truth, warning bound",
+        |p| p.cfg.plausibility.jump_warn_m,
+        |p, v| p.cfg.plausibility.jump_warn_m = v,
+    ),
+    pr(
+        "plausibility.jump_max",
+        146,
+        "m",
+        Some(1e-3),
+        "Distance of the truth inputs from the internal truth, error bound (inputs not connected at initialization?)",
+        |p| p.cfg.plausibility.jump_max_m,
+        |p, v| p.cfg.plausibility.jump_max_m = v,
+    ),
     // ---- outputs: navigation solution ----
     out("ins.latitude", 200, "deg", "INS latitude", |c| {
         c.sim.nav().lat_rad / DEG

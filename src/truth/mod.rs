@@ -13,6 +13,7 @@
 //! from it are exactly consistent with the strapdown equations. The distance
 //! between the internal truth and the inputs is reported as the tracking error.
 
+pub mod plausibility;
 pub mod source;
 
 use crate::attitude::{q_b_n_from_euler, wrap_pi, Euler};
@@ -23,7 +24,21 @@ use serde::{Deserialize, Serialize};
 
 /// Largest |latitude| the local-level (ENU) mechanization accepts (rad):
 /// the transport rate has a tan L term, and above 89.5° it is ill-conditioned.
-pub const MAX_ABS_LAT_RAD: f64 = 89.5 * crate::units::DEG;
+pub const MAX_ABS_LAT_RAD: f64 = MAX_ABS_LAT_DEG * crate::units::DEG;
+/// [`MAX_ABS_LAT_RAD`] in degrees (the FMU declares it as min/max).
+pub const MAX_ABS_LAT_DEG: f64 = 89.5;
+/// Largest |height| of a truth sample (m).
+pub const MAX_ABS_HEIGHT_M: f64 = 1.0e5;
+/// Largest |pitch| (deg): the Euler angles are singular at 90°.
+pub const MAX_ABS_PITCH_DEG: f64 = 89.0;
+/// Largest |roll| (deg).
+pub const MAX_ABS_ROLL_DEG: f64 = 180.0;
+/// Largest |longitude| (deg): inputs may be unwrapped a few turns; beyond
+/// that the value is not a longitude.
+pub const MAX_ABS_LON_DEG: f64 = 3600.0;
+/// Largest |heading| (deg): unwrapped headings of a vessel circling for days
+/// stay far below this; 1e300 does not.
+pub const MAX_ABS_HEADING_DEG: f64 = 3.6e6;
 
 /// One truth sample handed in at a communication point (SI units, radians).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -77,20 +92,35 @@ impl TruthSample {
             }
         }
         check_latitude("truth.latitude", self.lat_rad)?;
-        if self.h_m.abs() > 1.0e5 {
+        if self.h_m.abs() > MAX_ABS_HEIGHT_M {
             return Err(Error::input(
                 "truth.height",
-                format!("{} m is outside [-100 km, 100 km]", self.h_m),
+                format!(
+                    "{} m is outside [-{MAX_ABS_HEIGHT_M}, {MAX_ABS_HEIGHT_M}] m",
+                    self.h_m
+                ),
             ));
         }
-        if self.euler.pitch_rad.abs() >= 89.0 * crate::units::DEG {
+        if self.euler.pitch_rad.abs() > MAX_ABS_PITCH_DEG * crate::units::DEG {
             return Err(Error::input(
                 "truth.pitch",
                 format!(
-                    "{} deg is outside (-89, 89) deg (Euler singularity)",
+                    "{} deg is outside [-{MAX_ABS_PITCH_DEG}, {MAX_ABS_PITCH_DEG}] deg (Euler singularity at 90)",
                     self.euler.pitch_rad.to_degrees()
                 ),
             ));
+        }
+        for (field, v, max) in [
+            ("truth.longitude", self.lon_rad, MAX_ABS_LON_DEG),
+            ("truth.roll", self.euler.roll_rad, MAX_ABS_ROLL_DEG),
+            ("truth.heading", self.euler.heading_rad, MAX_ABS_HEADING_DEG),
+        ] {
+            if v.abs() > max * crate::units::DEG {
+                return Err(Error::input(
+                    field,
+                    format!("{} deg is outside [-{max}, {max}] deg", v.to_degrees()),
+                ));
+            }
         }
         Ok(())
     }
