@@ -238,3 +238,146 @@ fn cli_failures_keep_previous_results_and_reject_bad_arguments() {
     assert!(!dir.join("x.csv").exists());
     std::fs::remove_dir_all(&dir).ok();
 }
+
+// ---- randomized, seeded, time-bounded ----
+
+struct SplitMix(u64);
+impl SplitMix {
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    fn below(&mut self, n: u64) -> u64 {
+        self.next() % n
+    }
+}
+
+/// Random overwrites, bit flips, truncations and extensions of simulator
+/// state bytes: each is rejected, or decodes to a state that steps 200
+/// ticks (no hang). 3000 trials, seed 12.
+#[test]
+fn random_corrupted_state_bytes_never_hang() {
+    let mut r = SplitMix(12);
+    let mut sim = Simulator::new(&SimConfig::default(), &wuhan_at_rest()).unwrap();
+    sim.advance_to(&TruthSample {
+        t_s: 2.0,
+        ..wuhan_at_rest()
+    })
+    .unwrap();
+    let good = sim.to_bytes();
+    let (mut rejected, mut accepted) = (0, 0);
+    let start = std::time::Instant::now();
+    for _ in 0..3000 {
+        let mut b = good.clone();
+        match r.below(4) {
+            0 => {
+                let i = r.below(b.len() as u64) as usize;
+                b[i] ^= 1 << r.below(8);
+            }
+            1 => {
+                for _ in 0..1 + r.below(8) {
+                    let i = r.below(b.len() as u64) as usize;
+                    b[i] = r.next() as u8;
+                }
+            }
+            2 => b.truncate(r.below(b.len() as u64) as usize),
+            _ => b.extend((0..1 + r.below(16)).map(|_| r.next() as u8)),
+        }
+        match Simulator::from_bytes(&b) {
+            Err(_) => rejected += 1,
+            Ok(mut s) => {
+                accepted += 1;
+                let t = s.time_s();
+                let target = TruthSample {
+                    t_s: t + 1.0,
+                    ..wuhan_at_rest()
+                };
+                let _ = s.set_target(&target).and_then(|_| s.run_ticks(200));
+            }
+        }
+    }
+    println!(
+        "corrupted states: {rejected} rejected, {accepted} accepted and stepped, {:.2} s",
+        start.elapsed().as_secs_f64()
+    );
+    assert!(rejected > 0);
+}
+
+/// Mutated scenario text through the TOML and JSON parsers: every mutation
+/// is parsed or rejected with an error, never a panic; an accepted scenario
+/// passes the bounded-work limits. 4000 mutations, seed 5.
+#[test]
+fn random_mutated_scenarios_parse_or_fail_cleanly() {
+    let toml_base = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/stationary_tpr/scenario.toml"
+    ))
+    .unwrap();
+    let json_base = serde_json::to_string(&Scenario::from_toml(&toml_base, "s").unwrap()).unwrap();
+    let tokens = [
+        "1e300",
+        "-1",
+        "0",
+        "nan",
+        "inf",
+        "1e-300",
+        "\"x\"",
+        "[]",
+        "{}",
+        "true",
+        "18446744073709551615",
+        "-0.0",
+    ];
+    let mut r = SplitMix(5);
+    let (mut ok, mut bad) = (0, 0);
+    for k in 0..4000 {
+        let (base, json) = if k % 2 == 0 {
+            (&toml_base, false)
+        } else {
+            (&json_base, true)
+        };
+        let mut text: Vec<char> = base.chars().collect();
+        for _ in 0..1 + r.below(3) {
+            let i = r.below(text.len() as u64) as usize;
+            match r.below(3) {
+                0 => {
+                    let tok = tokens[r.below(tokens.len() as u64) as usize];
+                    let end = (i + 1 + r.below(6) as usize).min(text.len());
+                    text.splice(i..end, tok.chars());
+                }
+                1 => {
+                    text.remove(i);
+                }
+                _ => text.insert(
+                    i,
+                    ['[', ']', '{', '"', '=', ',', ':', '9'][r.below(8) as usize],
+                ),
+            }
+        }
+        let text: String = text.into_iter().collect();
+        let res = std::panic::catch_unwind(|| {
+            if json {
+                Scenario::from_json(&text, "m.json")
+            } else {
+                Scenario::from_toml(&text, "m.toml")
+            }
+        })
+        .expect("the parser must not panic");
+        match res {
+            Ok(s) => {
+                ok += 1;
+                assert!(s.run.duration_h <= drins::limits::MAX_DURATION_H);
+                assert!(s.run.comm_step_s >= drins::limits::MIN_COMM_STEP_S);
+            }
+            Err(e) => {
+                bad += 1;
+                assert!(!e.to_string().is_empty());
+            }
+        }
+    }
+    println!("mutated scenarios: {ok} accepted, {bad} rejected");
+    assert!(bad > 0 && ok > 0);
+}
