@@ -508,3 +508,57 @@ fn finding7_plausibility_through_the_c_api() {
         drins_sim_free(h);
     }
 }
+
+/// Mutated scenario JSON through drins_sim_new (seeded, 1500 mutations):
+/// OK with a handle, or a documented status with a message; never a panic.
+#[test]
+fn random_mutated_json_through_drins_sim_new() {
+    let base = r#"{"run": {"duration_h": 1.0, "comm_step_s": 0.5}, "truth": {"kind": "stationary", "latitude_deg": 30.0, "longitude_deg": 114.0}, "sim": {"seed": 3, "imu_rate_hz": 50.0, "reset": {"method": "tpr", "fix_times_h": [1.0, 5.0]}}}"#;
+    let tokens = [
+        "1e300",
+        "-1",
+        "0",
+        "null",
+        "[]",
+        "{}",
+        "\"\\u0000\"",
+        "1e-300",
+        "18446744073709551616",
+    ];
+    let mut x: u64 = 77;
+    let mut next = move || {
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        x
+    };
+    let (mut ok, mut bad) = (0, 0);
+    for _ in 0..1500 {
+        let mut t: Vec<char> = base.chars().collect();
+        let i = (next() % t.len() as u64) as usize;
+        let end = (i + 1 + (next() % 5) as usize).min(t.len());
+        let tok = tokens[(next() % tokens.len() as u64) as usize];
+        t.splice(i..end, tok.chars());
+        let text: String = t.into_iter().collect();
+        let (st, h) = new(Some(&text));
+        match st {
+            DRINS_OK => {
+                ok += 1;
+                // SAFETY: live handle.
+                unsafe {
+                    let s = drins_sim_step_source(h, 1.0);
+                    assert_ne!(s, DRINS_PANIC, "{text}");
+                    drins_sim_free(h);
+                }
+            }
+            DRINS_INVALID_CONFIG | DRINS_INVALID_ARGUMENT => {
+                bad += 1;
+                assert!(h.is_null());
+                assert!(!msg(null()).is_empty());
+            }
+            other => panic!("{other:?} for {text}: {}", msg(null())),
+        }
+    }
+    println!("mutated JSON: {ok} accepted, {bad} rejected");
+    assert!(ok > 0 && bad > 0);
+}
