@@ -5,8 +5,9 @@
 //! forbids returns fmi2Error and leaves the state, a failing allowed call
 //! moves to Error, and the FMU's state equals the state machine's.
 //!
-//! Budget: `RANDOM_CALLS_BUDGET_S` seconds (default 8) or 20 000 calls per
-//! seed; seeds 1..=4 (`RANDOM_CALLS_SEEDS` to change).
+//! Budget: `RANDOM_CALLS_BUDGET_S` seconds in total (default 8) or
+//! `RANDOM_CALLS_PER_SEED` calls per seed (default 20 000); seeds 1..=4
+//! (`RANDOM_CALLS_SEEDS`).
 
 use drins_fmu::instance::{mask, FmiState};
 use drins_fmu::types::*;
@@ -50,7 +51,7 @@ fn state_of(c: Fmi2Component) -> FmiState {
     unsafe { (*(c as *mut Component)).inst.state() }
 }
 
-fn run_seed(seed: u64, budget: Duration) -> (u64, [u64; 6]) {
+fn run_seed(seed: u64, budget: Duration, max_calls: u64) -> (u64, [u64; 6]) {
     let mut r = SplitMix(seed);
     let cb = Fmi2CallbackFunctions {
         logger: None,
@@ -80,7 +81,7 @@ fn run_seed(seed: u64, budget: Duration) -> (u64, [u64; 6]) {
     let mut counts = [0u64; 6];
     let start = Instant::now();
     let mut calls = 0u64;
-    while calls < 20_000 && start.elapsed() < budget {
+    while calls < max_calls && start.elapsed() < budget {
         calls += 1;
         let before = state_of(c);
         let allowed = |m: u32| before as u32 & m != 0;
@@ -258,9 +259,13 @@ fn random_fmi_call_sequences_follow_the_state_machine() {
         .and_then(|s| s.parse().ok())
         .unwrap_or(4);
     let per_seed = Duration::from_secs_f64(budget_s / seeds as f64);
+    let max_calls: u64 = std::env::var("RANDOM_CALLS_PER_SEED")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(20_000);
     let mut total = 0;
     for seed in 1..=seeds {
-        let (calls, counts) = run_seed(seed, per_seed);
+        let (calls, counts) = run_seed(seed, per_seed, max_calls);
         println!("seed {seed}: {calls} calls, status counts [ok, warning, discard, error, fatal, pending] = {counts:?}");
         assert!(counts[0] > 0 && counts[3] > 0, "both paths exercised");
         total += calls;
