@@ -204,12 +204,12 @@ pub fn extrapolate(
     let x = &inputs.truth;
     let mut y = *x;
     // Position along the velocity where no derivative is given.
-    let (rm, rn) = drins::earth::radii((x[vars::LAT] * DEG).sin());
-    let vel_rate = [
-        x[vars::VN] / (rm + x[vars::HGT]) / DEG,
-        x[vars::VE] / ((rn + x[vars::HGT]) * (x[vars::LAT] * DEG).cos()) / DEG,
-        x[vars::VU],
-    ];
+    let (dlat, dlon) = drins::truth::geodetic_rates(
+        x[vars::LAT] * DEG,
+        x[vars::HGT],
+        &[x[vars::VE], x[vars::VN], x[vars::VU]],
+    );
+    let vel_rate = [dlat / DEG, dlon / DEG, x[vars::VU]];
     for i in 0..N_TRUTH {
         y[i] = match (der[i], i) {
             (Some(d), _) => x[i] + h_s * d,

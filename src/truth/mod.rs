@@ -219,9 +219,10 @@ pub struct Segment {
     lat0: [f64; 5],
 }
 
-/// d(lat)/dt, d(lon)/dt (rad/s) of a ground velocity at a point.
+/// d(lat)/dt, d(lon)/dt (rad/s) of a ground velocity at a point (also the
+/// FMU's input extrapolation uses it).
 #[inline]
-fn geodetic_rates(lat_rad: f64, h_m: f64, v: &[f64; 3]) -> (f64, f64) {
+pub fn geodetic_rates(lat_rad: f64, h_m: f64, v: &[f64; 3]) -> (f64, f64) {
     let (s, c) = lat_rad.sin_cos();
     let (rm, rn) = radii(s);
     (v[1] / (rm + h_m), v[0] / ((rn + h_m) * c))
