@@ -343,6 +343,20 @@ enum drins_status drins_sim_free(struct drins_sim *sim);
 const char *drins_sim_last_error(const struct drins_sim *sim);
 
 /**
+ * The truth plausibility warnings of the latest successful
+ * `drins_sim_set_truth` / `drins_sim_advance` on `sim` ("" if it raised
+ * none). A warning is raised once when an input first exceeds a soft bound
+ * (`sim.plausibility.*_warn`: speed, implied acceleration, distance from the
+ * internal truth); above the hard bounds (`*_max`) the call fails with
+ * `DRINS_INVALID_ARGUMENT` instead. Never NULL; valid until the next call on
+ * `sim`; do not free.
+ *
+ * # Safety
+ * `sim` is NULL or a live handle.
+ */
+const char *drins_sim_last_warning(const struct drins_sim *sim);
+
+/**
  * The library version as three numbers (semver).
  *
  * # Safety
@@ -406,10 +420,14 @@ enum drins_status drins_sim_step_ticks(struct drins_sim *sim, uint64_t ticks);
  * Advances `seconds` (>= 0) using the scenario's own truth source, sampled
  * at the scenario's communication points t_i = i · `run.comm_step_s` —
  * exactly what the native runner (`drins run`) does, so a C tool can run a
- * scenario with no truth of its own. A step that ends between two comm
- * points continues toward the next one on the following call.
+ * scenario with no truth of its own. Every tick t_k <= now + seconds runs;
+ * a step that ends between two comm points continues toward the next one
+ * on the following call, bit-identically to one longer call (also across
+ * `drins_sim_save_state` / `drins_sim_restore_state`).
  *
- * Errors: `DRINS_INVALID_ARGUMENT` (seconds), `DRINS_NON_FINITE`.
+ * Errors: `DRINS_INVALID_ARGUMENT` (seconds negative, non-finite or more
+ * than the per-call tick limit; a CSV truth source asked for a time outside
+ * its rows), `DRINS_NON_FINITE`.
  *
  * # Safety
  * `sim` is a live handle.
@@ -460,8 +478,9 @@ enum drins_status drins_sim_get_nav(struct drins_sim *sim, struct drins_nav *out
 enum drins_status drins_sim_get_errors(struct drins_sim *sim, struct drins_errors *out);
 
 /**
- * Serializes the whole simulator state (versioned bytes, see the core's
- * `Simulator::to_bytes`) into `buf`.
+ * Serializes the whole simulator state and the position of
+ * `drins_sim_step_source` among the communication points (versioned bytes,
+ * see the core's `stepper::save`) into `buf`.
  *
  * `*out_len` receives the size in bytes: on `DRINS_OK` the number written,
  * on `DRINS_BUFFER_TOO_SMALL` the size needed (and `buf` is untouched). Pass
@@ -480,10 +499,13 @@ enum drins_status drins_sim_save_state(struct drins_sim *sim,
 /**
  * Replaces the simulator state of `sim` with bytes from
  * `drins_sim_save_state`. The handle keeps its scenario (truth source and
- * comm step). On failure the handle is unchanged.
+ * comm step). On failure the handle is unchanged. The bytes are validated
+ * like a new configuration (finite, positive periods, consistent tick
+ * counts, nothing after the end), so a restored handle runs like a new one.
  *
  * Errors: `DRINS_NULL_POINTER` (buf with len > 0), `DRINS_STATE` (bad magic,
- * other version, truncated or corrupt bytes).
+ * other version, truncated, corrupt or inconsistent bytes, trailing bytes,
+ * a state saved with another `run.comm_step_s`).
  *
  * # Safety
  * `sim` is a live handle; `buf` is readable for `len` bytes.

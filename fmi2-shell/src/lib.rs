@@ -112,6 +112,23 @@ pub trait Model: Default + 'static {
             "value reference {vr} expected a continuous Real input but this model has none"
         ))
     }
+    /// fmi2Set* with several values: all are checked before any is applied.
+    /// The default applies them one by one (override it for atomicity).
+    fn set_many(&mut self, family: &'static str, values: &[(u32, f64)]) -> R {
+        for (vr, x) in values {
+            self.set(*vr, family, *x)?;
+        }
+        Ok(())
+    }
+    /// fmi2SetRealInputDerivatives with several values (see [`Model::set_many`]).
+    fn set_input_derivatives(&mut self, values: &[(u32, i32, f64)]) -> R {
+        for (vr, order, x) in values {
+            self.set_input_derivative(*vr, *order, *x)?;
+        }
+        Ok(())
+    }
+    /// One communication step; an event of category [`LOG_WARNING`] makes
+    /// the call return fmi2Warning.
     fn do_step(&mut self, t_s: f64, h_s: f64) -> R;
     /// Events to log (category index, message), drained after each successful call.
     fn take_events(&mut self) -> Vec<(usize, String)>;
@@ -176,7 +193,9 @@ fn mask_names(m: u32) -> String {
 
 impl<M: Model> Component<M> {
     fn log(&self, status: Fmi2Status, category: usize, msg: &str) {
+        // Errors and warnings are always logged; other categories on request.
         let enabled = category == LOG_ERROR
+            || category == LOG_WARNING
             || (self.logging_on && self.categories.get(category).copied().unwrap_or(false));
         if !enabled {
             return;
@@ -199,10 +218,19 @@ impl<M: Model> Component<M> {
         }
     }
 
-    fn flush_events(&mut self) {
+    /// Logs the model's events; true if one of them was a warning.
+    fn flush_events(&mut self) -> bool {
+        let mut warned = false;
         for (cat, msg) in self.model.take_events() {
-            self.log(Fmi2Status::Ok, cat, &msg);
+            let status = if cat == LOG_WARNING {
+                warned = true;
+                Fmi2Status::Warning
+            } else {
+                Fmi2Status::Ok
+            };
+            self.log(status, cat, &msg);
         }
+        warned
     }
 }
 
@@ -232,9 +260,14 @@ fn call<M: Model>(
         }
         comp.log(Fmi2Status::Ok, LOG_CALLS, fname);
         match f(comp) {
+            // A call that logged a warning event (e.g. implausible truth
+            // inputs below the hard bound) returns fmi2Warning.
             Ok(s) => {
-                comp.flush_events();
-                s
+                if comp.flush_events() && s == Fmi2Status::Ok {
+                    Fmi2Status::Warning
+                } else {
+                    s
+                }
             }
             Err(msg) => {
                 let _ = comp.model.take_events();
@@ -538,9 +571,8 @@ pub mod fns {
         call::<M>(c, fname, mask::SET, |comp| {
             let vrs = slice(vr, n, "vr")?;
             let vals = slice(vals, n, "value")?;
-            for (v, x) in vrs.iter().zip(vals) {
-                comp.model.set(*v, family, conv(*x))?;
-            }
+            let all: Vec<(u32, f64)> = vrs.iter().zip(vals).map(|(v, x)| (*v, conv(*x))).collect();
+            comp.model.set_many(family, &all)?;
             Ok(Fmi2Status::Ok)
         })
     }
@@ -751,9 +783,13 @@ pub mod fns {
                 let vrs = slice(vr, n, "vr")?;
                 let ord = slice(order, n, "order")?;
                 let vals = slice(value, n, "value")?;
-                for ((v, o), x) in vrs.iter().zip(ord).zip(vals) {
-                    comp.model.set_input_derivative(*v, *o, *x)?;
-                }
+                let all: Vec<_> = vrs
+                    .iter()
+                    .zip(ord)
+                    .zip(vals)
+                    .map(|((v, o), x)| (*v, *o, *x))
+                    .collect();
+                comp.model.set_input_derivatives(&all)?;
                 Ok(Fmi2Status::Ok)
             },
         )
@@ -849,7 +885,7 @@ pub mod fns {
 #[macro_export]
 macro_rules! export_fmi2 {
     ($model:ty, $categories:expr) => {
-        mod fmi2_exports {
+        pub mod fmi2_exports {
             use super::*;
             use std::ffi::{c_char, c_int};
             use $crate::fns;

@@ -55,8 +55,16 @@ impl Model for Instance {
     fn set_input_derivative(&mut self, vr: u32, order: i32, value: f64) -> R {
         Instance::set_input_derivative(self, vr, order, value)
     }
+    fn set_many(&mut self, family: &'static str, values: &[(u32, f64)]) -> R {
+        Instance::set_many(self, family, values)
+    }
+    fn set_input_derivatives(&mut self, values: &[(u32, i32, f64)]) -> R {
+        Instance::set_input_derivatives(self, values)
+    }
+    /// A plausibility warning is logged as a LOG_WARNING event, which makes
+    /// the shell return fmi2Warning.
     fn do_step(&mut self, t_s: f64, h_s: f64) -> R {
-        Instance::do_step(self, t_s, h_s)
+        Instance::do_step(self, t_s, h_s).map(|_warned| ())
     }
     fn take_events(&mut self) -> Vec<(usize, String)> {
         std::mem::take(&mut self.events)
