@@ -9,7 +9,6 @@
 //! `RANDOM_CALLS_PER_SEED` calls per seed (default 20 000); seeds 1..=4
 //! (`RANDOM_CALLS_SEEDS`).
 
-use drins_fmu::fmi2_exports::*;
 use drins_fmu::instance::Instance;
 use drins_fmu::instance::{mask, FmiState};
 use drins_fmu::types::*;
@@ -17,6 +16,11 @@ use drins_fmu::{vars, xml};
 
 /// The component behind an fmi2Component handle.
 type Component = drins_fmi2_shell::Component<Instance>;
+
+// The 34 entry points exactly as the packaged FMU exports them (the library
+// is linked without its `fmi-exports` feature, so there is one copy).
+drins_fmi2_shell::export_fmi2!(Instance, drins_fmu::xml::LOG_CATEGORIES);
+use fmi2_exports::*;
 use std::ffi::CString;
 use std::ptr::{null, null_mut};
 use std::time::{Duration, Instant};
