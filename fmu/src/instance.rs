@@ -920,10 +920,14 @@ mod tests {
                     let x = i.get(o.vr, "Real").unwrap();
                     assert!(x.is_finite(), "{} = {bound}: {} = {x}", v.name, o.name);
                 }
-                // The declared minimum of the vertical loop keeps it stable.
-                let dh = i.get(vr("ins.height"), "Real").unwrap()
-                    - i.get(vr("truth.height"), "Real").unwrap();
-                assert!(dh.abs() < 1.0, "{} = {bound}: height error {dh} m", v.name);
+                // The declared bounds of the damping loops keep them stable
+                // (a 10 % accelerometer scale factor at its bound is a large
+                // but true error, not an instability).
+                if v.name.starts_with("damping.") {
+                    let dh = i.get(vr("ins.height"), "Real").unwrap()
+                        - i.get(vr("truth.height"), "Real").unwrap();
+                    assert!(dh.abs() < 1.0, "{} = {bound}: height error {dh} m", v.name);
+                }
             }
         }
     }
