@@ -164,6 +164,14 @@ def test_linux64_binaries_need_glibc_2_17_at_most(fmus, tmp_path):
     print("newest GLIBC_ version needed:", report)
     for lib in libs:
         assert newest_glibc(lib) <= (2, 17), f"{lib} needs GLIBC_{report[lib.name]}"
+    # Every packaged linux64 binary exports the 34 functions (a library built without its
+    # `fmi-exports` feature loads but exports nothing), and libdrins.so every header function.
+    wanted = {lib: FMI2_CS_FUNCTIONS for lib in libs[:-1]}
+    wanted[libs[-1]] = header_functions()
+    for lib, names in wanted.items():
+        out = run(["nm", "-D", "--defined-only", lib]).stdout
+        exported = {line.split()[-1] for line in out.splitlines() if line.strip()}
+        assert not names - exported, f"{lib} does not export {sorted(names - exported)}"
     # Negative control: the host build of `cargo test --release` links against this machine's
     # glibc, and the same check sees its newer symbol versions.
     host = TARGET / "release/libdrins.so"
