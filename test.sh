@@ -9,9 +9,10 @@ cd "$(dirname "$0")"
 bash scripts/setup.sh
 echo "[test] cargo fmt --all -- --check"
 cargo fmt --all -- --check
-echo "[test] building the FMUs for linux64, win64, darwin64 and target/dist (cargo xtask fmu)"
-cargo xtask fmu
-# `cargo xtask fmu` rewrites the committed modelDescription.xml from the variable
+echo "[test] building the FMUs for linux64, win64, darwin64, target/dist and the SSP packages (cargo xtask ssp)"
+# `cargo xtask ssp` runs `cargo xtask fmu` first, then packs target/ssp/*.ssp from those FMUs.
+cargo xtask ssp
+# `cargo xtask fmu` (inside `ssp`) rewrites the committed modelDescription.xml from the variable
 # table; a difference means the committed file is stale (the header and the FMU
 # README table are compared by their own tests).
 echo "[test] generated files are committed (git diff --exit-code)"
