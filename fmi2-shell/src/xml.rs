@@ -95,6 +95,41 @@ pub fn choice_list(items: Choices) -> String {
         .join(", ")
 }
 
+/// The value check of one table row: finite, one of `choices` if it has
+/// them, inside the declared [`min`, `max`]; the error names the variable,
+/// its value reference and the value.
+pub fn check_value(
+    name: &str,
+    vr: u32,
+    choices: Option<Choices>,
+    min: Option<f64>,
+    max: Option<f64>,
+    value: f64,
+) -> Result<(), String> {
+    if !value.is_finite() {
+        return Err(format!("{name} (vr {vr}) must be finite but was {value}"));
+    }
+    if let Some(items) = choices {
+        if !items.iter().any(|(_, v, _)| *v as f64 == value) {
+            return Err(format!(
+                "{name} (vr {vr}) expected one of {} but was {value}",
+                choice_list(items)
+            ));
+        }
+    }
+    if let Some(min) = min.filter(|m| value < *m) {
+        return Err(format!(
+            "{name} (vr {vr}) expected >= {min} but was {value}"
+        ));
+    }
+    if let Some(max) = max.filter(|m| value > *m) {
+        return Err(format!(
+            "{name} (vr {vr}) expected <= {max} but was {value}"
+        ));
+    }
+    Ok(())
+}
+
 /// Everything the generators need to know about one model.
 pub struct ModelInfo {
     pub model_name: &'static str,

@@ -1348,45 +1348,11 @@ pub fn by_name(name: &str) -> Option<&'static Var> {
 /// Checks a value against the variable's type, choice items and min/max;
 /// the message names the variable and the value.
 pub fn check_value(var: &Var, value: f64) -> Result<(), String> {
-    if !value.is_finite() {
-        return Err(format!(
-            "{} (vr {}) must be finite but was {value}",
-            var.name, var.vr
-        ));
-    }
-    if let Type::Choice(e) = var.ty {
-        let t = &CHOICES[e];
-        if !t.items.iter().any(|(_, v, _)| *v as f64 == value) {
-            let allowed: Vec<String> = t
-                .items
-                .iter()
-                .map(|(n, v, _)| format!("{v} ({n})"))
-                .collect();
-            return Err(format!(
-                "{} (vr {}) expected one of {} but was {value}",
-                var.name,
-                var.vr,
-                allowed.join(", ")
-            ));
-        }
-    }
-    if let Some(min) = var.min {
-        if value < min {
-            return Err(format!(
-                "{} (vr {}) expected >= {min} but was {value}",
-                var.name, var.vr
-            ));
-        }
-    }
-    if let Some(max) = var.max {
-        if value > max {
-            return Err(format!(
-                "{} (vr {}) expected <= {max} but was {value}",
-                var.name, var.vr
-            ));
-        }
-    }
-    Ok(())
+    let choices = match var.ty {
+        Type::Choice(e) => Some(CHOICES[e].items),
+        _ => None,
+    };
+    drins_fmi2_shell::xml::check_value(var.name, var.vr, choices, var.min, var.max, value)
 }
 
 #[cfg(test)]

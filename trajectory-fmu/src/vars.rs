@@ -354,39 +354,8 @@ pub fn by_name(name: &str) -> Option<&'static Var> {
 /// Checks a value against the variable's choices and min/max; the message
 /// names the variable and the value.
 pub fn check_value(var: &Var, value: f64) -> Result<(), String> {
-    if !value.is_finite() {
-        return Err(format!(
-            "{} (vr {}) must be finite but was {value}",
-            var.name, var.vr
-        ));
-    }
-    if let Some(items) = var.choices {
-        if !items.iter().any(|(_, v, _)| *v as f64 == value) {
-            return Err(format!(
-                "{} (vr {}) expected one of {} but was {value}",
-                var.name,
-                var.vr,
-                xml::choice_list(items)
-            ));
-        }
-    }
-    if let Some(min) = var.min {
-        if value < min {
-            return Err(format!(
-                "{} (vr {}) expected >= {min} but was {value}",
-                var.name, var.vr
-            ));
-        }
-    }
-    if let Some(max) = var.max {
-        if value > max {
-            return Err(format!(
-                "{} (vr {}) expected <= {max} but was {value}",
-                var.name, var.vr
-            ));
-        }
-    }
-    Ok(())
+    let choices = var.choices;
+    drins_fmi2_shell::xml::check_value(var.name, var.vr, choices, var.min, var.max, value)
 }
 
 const BEHAVIOUR: &str = "<p>A thin shell over the drins core's truth generators (drins::truth::routes and drins::truth::source): no physics here. The outputs at a communication point t are the trajectory sampled at t (after fmi2ExitInitializationMode: at the start time; after fmi2DoStep(t, h): at t + h). truth.heading is unwrapped so that an interpolating master never sweeps through a 360 to 0 jump. fix.valid is true at the first communication point at or after each of gnss.t1 and gnss.t2 and false at the next one, so DualAxisINS (which takes an external fix on the rising edge of its fix.valid input) applies each fix once; fix.latitude/longitude are the truth at that point plus gnss.noise (1 sigma north and east, seeded by trajectory.seed). Connect truth.* and fix.* to DualAxisINS's inputs of the same names.</p>";
