@@ -917,7 +917,12 @@ impl Analysis {
                                 let all: Vec<Meas> = times
                                     .iter()
                                     .enumerate()
-                                    .map(|(i, (t, l))| (*t, x[2 * i], x[2 * i + 1], *l))
+                                    .map(|(i, (t, l))| Meas {
+                                        t_s: *t,
+                                        dlat_rad: x[2 * i],
+                                        dlon_rad: x[2 * i + 1],
+                                        lat_rad: *l,
+                                    })
                                     .collect();
                                 window_estimate(
                                     &all,
@@ -974,7 +979,16 @@ impl Analysis {
                         3 => dl = 1.0,
                         _ => dn = 1.0,
                     }
-                    let phi = k.fix(&ctx, first, (t_s, dl, dn, lat));
+                    let phi = k.fix(
+                        &ctx,
+                        first,
+                        Meas {
+                            t_s,
+                            dlat_rad: dl,
+                            dlon_rad: dn,
+                            lat_rad: lat,
+                        },
+                    );
                     g += row * phi;
                     for (i, xr) in x_rows.iter_mut().enumerate() {
                         *xr += row * k.x[i];
@@ -982,7 +996,16 @@ impl Analysis {
                 }
                 // Advance the filter's own P and time (x stays in the slots).
                 filter.x = Vector3::zeros();
-                filter.fix(&ctx, first, (t_s, 0.0, 0.0, lat));
+                filter.fix(
+                    &ctx,
+                    first,
+                    Meas {
+                        t_s,
+                        dlat_rad: 0.0,
+                        dlon_rad: 0.0,
+                        lat_rad: lat,
+                    },
+                );
                 let mut op = DMatrix::<f64>::identity(me, me);
                 let r = op.row(PSI + 2) - g.transpose();
                 op.set_row(PSI + 2, &r);

@@ -183,14 +183,35 @@ impl LatTerms {
     }
 }
 
-/// Meridian and prime-vertical radii of curvature (R_M, R_N) in metres.
+/// The radii of curvature of the WGS-84 ellipsoid at one latitude (m).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Radii {
+    /// Meridian radius R_M (north-south curvature).
+    pub r_m: f64,
+    /// Prime-vertical radius R_N (east-west curvature).
+    pub r_n: f64,
+}
+
+impl Radii {
+    /// From sin L, for code that has it already (the same numbers as
+    /// [`radii`]).
+    #[inline]
+    pub fn from_sin_lat(sin_lat: f64) -> Self {
+        let w2 = 1.0 - E2 * sin_lat * sin_lat;
+        let w = w2.sqrt();
+        let r_n = A_M / w;
+        Radii {
+            r_m: r_n * (1.0 - E2) / w2,
+            r_n,
+        }
+    }
+}
+
+/// Meridian and prime-vertical radii of curvature at geodetic latitude
+/// `lat_rad`.
 #[inline]
-pub fn radii(sin_lat: f64) -> (f64, f64) {
-    let w2 = 1.0 - E2 * sin_lat * sin_lat;
-    let w = w2.sqrt();
-    let r_n = A_M / w;
-    let r_m = r_n * (1.0 - E2) / w2;
-    (r_m, r_n)
+pub fn radii(lat_rad: f64) -> Radii {
+    Radii::from_sin_lat(lat_rad.sin())
 }
 
 /// WGS-84 normal gravity (Somigliana) with the second-order height correction
@@ -209,10 +230,10 @@ mod tests {
 
     #[test]
     fn radii_at_equator_and_pole() {
-        let (rm, rn) = radii(0.0);
+        let Radii { r_m: rm, r_n: rn } = radii(0.0);
         assert!((rn - A_M).abs() < 1e-6);
         assert!((rm - A_M * (1.0 - E2)).abs() < 1e-6);
-        let (rm, rn) = radii(1.0);
+        let Radii { r_m: rm, r_n: rn } = radii(std::f64::consts::FRAC_PI_2);
         assert!((rm - rn).abs() < 1e-6, "at the pole R_M = R_N");
     }
 
@@ -242,7 +263,7 @@ mod tests {
             for h in [-50.0, 0.0, 30.0, 8000.0] {
                 let e = EarthAt::new(lat, h, &v);
                 let (s, c) = lat.sin_cos();
-                let (rm, rn) = radii(s);
+                let Radii { r_m: rm, r_n: rn } = radii(lat);
                 let errs = [
                     rel(e.r_m_m, rm).max(rel(e.r_n_m, rn)),
                     rel(e.g_mps2, gravity(s, h)),

@@ -7,7 +7,7 @@
 //! - Position errors in metres: north = δL (R_M + h), east = δλ (R_N + h) cos L.
 
 use crate::attitude::{euler_from_q_b_n, wrap_pi, Euler};
-use crate::earth::radii;
+use crate::earth::{radii, Radii};
 use crate::mechanization::Kinematics;
 use nalgebra::{UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
@@ -36,10 +36,31 @@ pub struct NavErrors {
     pub heading_rad: f64,
 }
 
+/// The attitude-error convention, stated once: Ĉ_s^n = exp(−[φ×]) C_s^n.
+/// [`phi_between`] measures φ, [`with_attitude_error`] imposes it (initial
+/// alignment error) and [`without_attitude_error`] removes an estimate of it
+/// (the azimuth correction of a reset); no other code applies the sign.
+///
 /// φ between a computed and a true C_s^n.
 #[inline]
 pub fn phi_between(q_hat_s_n: &UnitQuaternion<f64>, q_s_n: &UnitQuaternion<f64>) -> Vector3<f64> {
     -(q_hat_s_n * q_s_n.inverse()).scaled_axis()
+}
+
+/// The computed attitude with error φ: Ĉ = exp(−[φ×]) C.
+#[inline]
+pub fn with_attitude_error(q_s_n: &UnitQuaternion<f64>, phi: &Vector3<f64>) -> UnitQuaternion<f64> {
+    UnitQuaternion::from_scaled_axis(-phi) * q_s_n
+}
+
+/// The computed attitude corrected by an estimate φ̂ of its error:
+/// Ĉ ← exp([φ̂×]) Ĉ, the inverse of [`with_attitude_error`].
+#[inline]
+pub fn without_attitude_error(
+    q_hat_s_n: &UnitQuaternion<f64>,
+    phi_hat: &Vector3<f64>,
+) -> UnitQuaternion<f64> {
+    UnitQuaternion::from_scaled_axis(*phi_hat) * q_hat_s_n
 }
 
 /// Computes every error output.
@@ -53,7 +74,7 @@ pub fn nav_errors(
     let dlat_rad = ins.lat_rad - truth.lat_rad;
     let dlon_rad = wrap_pi(ins.lon_rad - truth.lon_rad);
     let (s, c) = truth.lat_rad.sin_cos();
-    let (rm, rn) = radii(s);
+    let Radii { r_m: rm, r_n: rn } = radii(truth.lat_rad);
     let dtheta_n = Vector3::new(-dlat_rad, dlon_rad * c, dlon_rad * s);
     let north_m = dlat_rad * (rm + truth.h_m);
     let east_m = dlon_rad * (rn + truth.h_m) * c;
@@ -85,6 +106,15 @@ pub fn vehicle_euler(q_s_n: &UnitQuaternion<f64>, inner_rad: f64, outer_rad: f64
 mod tests {
     use super::*;
     use crate::attitude::rot_z;
+
+    #[test]
+    fn imposing_measuring_and_removing_an_attitude_error_agree() {
+        let q = UnitQuaternion::from_euler_angles(0.1, -0.2, 2.0);
+        let phi = Vector3::new(3e-4, -2e-4, 5e-4);
+        let q_hat = with_attitude_error(&q, &phi);
+        assert!((phi_between(&q_hat, &q) - phi).norm() < 1e-15);
+        assert!(without_attitude_error(&q_hat, &phi).angle_to(&q) < 1e-15);
+    }
 
     #[test]
     fn positive_phi_up_means_heading_too_large() {

@@ -208,34 +208,59 @@ impl AccelConfig {
     }
 }
 
-/// One first-order Gauss-Markov process per axis.
+/// One first-order Gauss-Markov process per axis, with its own random stream
+/// (initial state and driving noise).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 struct GaussMarkov {
     state: Vector3<f64>,
     phi: f64,
     q: f64,
+    rng: Rng,
 }
 
 impl GaussMarkov {
-    fn new(sigma: f64, tau_s: f64, dt_s: f64, draws: &mut Rng) -> Option<Self> {
+    fn new(sigma: f64, tau_s: f64, dt_s: f64, seed: u64, stream: Stream) -> Option<Self> {
         if sigma == 0.0 {
             return None;
         }
+        let mut rng = Rng::new(seed, stream);
         let phi = (-dt_s / tau_s).exp();
-        let state = Vector3::new(draws.normal(), draws.normal(), draws.normal()) * sigma;
+        let state = rng.normal3() * sigma;
         Some(GaussMarkov {
             state,
             phi,
             q: sigma * (1.0 - phi * phi).sqrt(),
+            rng,
         })
     }
     #[inline]
-    fn step(&mut self, rng: &mut Rng) -> Vector3<f64> {
+    fn step(&mut self) -> Vector3<f64> {
         let b = self.state;
-        self.state =
-            self.state * self.phi + Vector3::new(rng.normal(), rng.normal(), rng.normal()) * self.q;
+        self.state = self.state * self.phi + self.rng.normal3() * self.q;
         b
     }
+}
+
+/// One tick's realization of each noise effect (SI units), as
+/// [`ImuErrors::apply`] adds it; zero for an effect that is off.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NoiseSample {
+    /// Gyro white noise of the angle increment (rad).
+    pub arw_rad: Vector3<f64>,
+    /// Accelerometer white noise of the velocity increment (m/s).
+    pub vrw_mps: Vector3<f64>,
+    /// Gyro Gauss-Markov bias over the tick (rad/s).
+    pub gm_gyro_radps: Vector3<f64>,
+    /// Accelerometer Gauss-Markov bias over the tick (m/s²).
+    pub gm_accel_mps2: Vector3<f64>,
+}
+
+#[cfg(test)]
+pub(crate) struct NoiseStreams {
+    pub arw: Rng,
+    pub vrw: Rng,
+    pub gm_gyro: Option<(Vector3<f64>, Rng)>,
+    pub gm_accel: Option<(Vector3<f64>, Rng)>,
 }
 
 /// The errors of one IMU for one run (SI units), drawn from the config.
@@ -258,7 +283,8 @@ pub struct ImuErrors {
     gm_g: Option<GaussMarkov>,
     gm_a: Option<GaussMarkov>,
     dt_s: f64,
-    noise: Rng,
+    arw: Rng,
+    vrw: Rng,
 }
 
 /// Largest accepted fixed scale factor residual (ppm): 10 %, far beyond any
@@ -282,8 +308,8 @@ fn check(field: &str, v: f64) -> Result<f64> {
 }
 
 impl ImuErrors {
-    /// Draws the run's errors. Draws come from the `Draws` stream, noise from
-    /// the `SensorNoise` stream of `seed`.
+    /// Draws the run's errors. Constant errors come from the `Draws` stream of
+    /// `seed`, each noise effect from its own stream ([`Stream`]).
     pub fn new(g: &GyroConfig, a: &AccelConfig, dt_s: f64, seed: u64) -> Result<Self> {
         check("gyro.bias_sigma_deg_per_h", g.bias_sigma_deg_per_h)?;
         check("gyro.arw_deg_per_sqrt_h", g.arw_deg_per_sqrt_h)?;
@@ -396,8 +422,14 @@ impl ImuErrors {
         let n_a = Matrix3::new(
             0.0, eta1.x, -eta1.y, -eta1.z, 0.0, -eta2.x, eta2.y, -eta2.z, 0.0,
         );
-        let gm_g = GaussMarkov::new(g.gm_sigma_deg_per_h * DEG_PER_H, g.gm_tau_s, dt_s, &mut d);
-        let gm_a = GaussMarkov::new(a.gm_sigma_ug * UG, a.gm_tau_s, dt_s, &mut d);
+        let gm_g = GaussMarkov::new(
+            g.gm_sigma_deg_per_h * DEG_PER_H,
+            g.gm_tau_s,
+            dt_s,
+            seed,
+            Stream::GyroGm,
+        );
+        let gm_a = GaussMarkov::new(a.gm_sigma_ug * UG, a.gm_tau_s, dt_s, seed, Stream::AccelGm);
         Ok(ImuErrors {
             bias_g,
             m_g: Matrix3::from_diagonal(&sf_g) + n_g,
@@ -409,25 +441,64 @@ impl ImuErrors {
             gm_g,
             gm_a,
             dt_s,
-            noise: Rng::new(seed, Stream::SensorNoise),
+            arw: Rng::new(seed, Stream::GyroArw),
+            vrw: Rng::new(seed, Stream::AccelVrw),
         })
     }
 
     /// True if `fresh` (just built from the configuration) has the same
-    /// model as `self`: everything but the evolving noise generator and
+    /// model as `self`: everything but the evolving noise generators and
     /// Gauss-Markov states, which must be finite. Used to validate restored
     /// state bytes.
     pub fn same_model(&self, fresh: &ImuErrors) -> bool {
         let mut f = fresh.clone();
-        f.noise = self.noise.clone();
+        f.arw = self.arw.clone();
+        f.vrw = self.vrw.clone();
         for (mine, theirs) in [(&self.gm_g, &mut f.gm_g), (&self.gm_a, &mut f.gm_a)] {
             match (mine, theirs) {
-                (Some(m), Some(t)) if m.state.iter().all(|x| x.is_finite()) => t.state = m.state,
+                (Some(m), Some(t)) if m.state.iter().all(|x| x.is_finite()) => {
+                    t.state = m.state;
+                    t.rng = m.rng.clone();
+                }
                 (None, None) => {}
                 _ => return false,
             }
         }
         f == *self
+    }
+
+    /// The noise generators and Gauss-Markov states (for the tests of stream
+    /// independence).
+    #[cfg(test)]
+    pub(crate) fn noise_streams(&self) -> NoiseStreams {
+        let gm = |p: &Option<GaussMarkov>| p.as_ref().map(|p| (p.state, p.rng.clone()));
+        NoiseStreams {
+            arw: self.arw.clone(),
+            vrw: self.vrw.clone(),
+            gm_gyro: gm(&self.gm_g),
+            gm_accel: gm(&self.gm_a),
+        }
+    }
+
+    /// This tick's realization of every noise effect (advances each effect's
+    /// own stream; an effect that is off draws nothing and gives zero).
+    #[inline]
+    pub fn noise_sample(&mut self) -> NoiseSample {
+        let z = Vector3::zeros();
+        NoiseSample {
+            arw_rad: if self.dtheta_noise_rad != 0.0 {
+                self.arw.normal3() * self.dtheta_noise_rad
+            } else {
+                z
+            },
+            vrw_mps: if self.dv_noise_mps != 0.0 {
+                self.vrw.normal3() * self.dv_noise_mps
+            } else {
+                z
+            },
+            gm_gyro_radps: self.gm_g.as_mut().map_or(z, GaussMarkov::step),
+            gm_accel_mps2: self.gm_a.as_mut().map_or(z, GaussMarkov::step),
+        }
     }
 
     /// Measured increments from ideal ones over one tick.
@@ -438,23 +509,13 @@ impl ImuErrors {
         dv: &Vector3<f64>,
     ) -> (Vector3<f64>, Vector3<f64>) {
         let dt = self.dt_s;
-        let mut g = dtheta + self.bias_g * dt + self.m_g * dtheta + self.k_g * dv;
-        let mut a = dv + self.bias_a * dt + self.m_a * dv;
-        if self.dtheta_noise_rad != 0.0 {
-            let n = &mut self.noise;
-            g += Vector3::new(n.normal(), n.normal(), n.normal()) * self.dtheta_noise_rad;
-        }
-        if self.dv_noise_mps != 0.0 {
-            let n = &mut self.noise;
-            a += Vector3::new(n.normal(), n.normal(), n.normal()) * self.dv_noise_mps;
-        }
-        if let Some(gm) = &mut self.gm_g {
-            g += gm.step(&mut self.noise) * dt;
-        }
-        if let Some(gm) = &mut self.gm_a {
-            a += gm.step(&mut self.noise) * dt;
-        }
-        (g, a)
+        let n = self.noise_sample();
+        let g = dtheta + self.bias_g * dt + self.m_g * dtheta + self.k_g * dv;
+        let a = dv + self.bias_a * dt + self.m_a * dv;
+        (
+            g + n.arw_rad + n.gm_gyro_radps * dt,
+            a + n.vrw_mps + n.gm_accel_mps2 * dt,
+        )
     }
 }
 

@@ -50,7 +50,7 @@ use crate::earth::OMEGA_IE_RAD_S;
 use crate::error::{finite, Error, Result};
 use crate::mechanization::Kinematics;
 use crate::units::HOUR_S;
-use nalgebra::{Matrix3, UnitQuaternion, Vector3};
+use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
 
 /// |sin ΩΔ| below which a TPR pair is rejected: the estimate divides by it,
@@ -258,10 +258,15 @@ pub fn window_estimate(
     lag_s: f64,
     use_longitude: bool,
 ) -> f64 {
-    let (t1, dlat1, dlon1, lat1) = all[0];
+    let Meas {
+        t_s: t1,
+        dlat_rad: dlat1,
+        dlon_rad: dlon1,
+        lat_rad: lat1,
+    } = all[0];
     let tau = lag_s;
     let tan1 = lat1.tan();
-    let (rm, rn) = crate::earth::radii(lat1.sin());
+    let crate::earth::Radii { r_m: rm, r_n: rn } = crate::earth::radii(lat1);
     // Normal equations in metres: rows (a·u = b) with weights.
     let mut ata = nalgebra::Matrix2::<f64>::zeros();
     let mut atb = nalgebra::Vector2::<f64>::zeros();
@@ -279,7 +284,8 @@ pub fn window_estimate(
     // paper's 0 (eq 21); the reset does not change ψ_z^{s'} (δθ^{s'} has
     // no z component), so the row is ψ_x1 + τΩψ_z1 = δL(t₁) (= 0).
     row(nalgebra::Vector2::new(1.0, tau * OMEGA_IE_RAD_S), dlat1, rm);
-    for &(t, dlat, dlon, _) in &all[1..] {
+    for m in &all[1..] {
+        let (t, dlat, dlon) = (m.t_s, m.dlat_rad, m.dlon_rad);
         let (s, c) = (OMEGA_IE_RAD_S * (t - t1 - tau)).sin_cos();
         row(nalgebra::Vector2::new(c, -s), dlat, rm);
         if use_longitude {
@@ -295,7 +301,8 @@ pub fn window_estimate(
         .try_inverse()
         .map(|m| m * atb)
         .unwrap_or_else(nalgebra::Vector2::zeros);
-    let (tn, _, dlon_n, lat_n) = *all.last().unwrap();
+    let last = all.last().expect("a window has at least two fixes");
+    let (tn, dlon_n, lat_n) = (last.t_s, last.dlon_rad, last.lat_rad);
     let (s, c) = (OMEGA_IE_RAD_S * (tn - t1)).sin_cos();
     let psi_zn = s * u.x + c * u.y;
     let psi_y = tan1 * u.y - dlon1 + y_extra;
@@ -340,8 +347,25 @@ pub struct ResetContext {
     pub fix_sigma_m: f64,
 }
 
-/// A fix measured but not yet used: (t, δL, δλ, L) with δ = INS − fix.
-pub type Meas = (f64, f64, f64, f64);
+/// One position-fix measurement: δ = INS − fix at time `t_s`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Meas {
+    pub t_s: f64,
+    /// δL (rad).
+    pub dlat_rad: f64,
+    /// δλ (rad), wrapped to (−π, π].
+    pub dlon_rad: f64,
+    /// Latitude of the fix L (rad).
+    pub lat_rad: f64,
+}
+
+impl Meas {
+    fn is_finite(&self) -> bool {
+        [self.t_s, self.dlat_rad, self.dlon_rad, self.lat_rad]
+            .iter()
+            .all(|x| x.is_finite())
+    }
+}
 
 /// Kalman filter state on ψ^{s'} (rad).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -371,7 +395,12 @@ impl Kalman {
     /// P⁺ do not depend on the measurement), which `covariance` relies on.
     pub(crate) fn fix(&mut self, ctx: &ResetContext, first: bool, meas: Meas) -> f64 {
         let k = self;
-        let (t, dlat, dlon, lat) = meas;
+        let Meas {
+            t_s: t,
+            dlat_rad: dlat,
+            dlon_rad: dlon,
+            lat_rad: lat,
+        } = meas;
         let c = c_n_s(lat);
         if first {
             // First use: the initial covariance was given in n.
@@ -384,7 +413,7 @@ impl Kalman {
             + Matrix3::identity() * (ctx.gyro_psd_rad2_per_s * (t - k.t_s));
         k.t_s = t;
         // Measurement (eq 22 at t − τ): z = H T(−τ) x + v.
-        let (rm, rn) = crate::earth::radii(lat.sin());
+        let crate::earth::Radii { r_m: rm, r_n: rn } = crate::earth::radii(lat);
         let tan = lat.tan();
         let h0 = nalgebra::Matrix2x3::new(1.0, 0.0, 0.0, 0.0, -1.0, tan);
         let h = h0 * t_matrix(-ctx.lag_s);
@@ -514,10 +543,7 @@ impl ResetState {
             && nums.iter().all(|x| x.is_finite())
             && opt.iter().flatten().all(|x| x.is_finite())
             && self.open.len() <= window
-            && self
-                .open
-                .iter()
-                .all(|m| [m.0, m.1, m.2, m.3].iter().all(|x| x.is_finite()))
+            && self.open.iter().all(Meas::is_finite)
             && self.kalman.as_ref().is_none_or(|k| {
                 k.t_s.is_finite()
                     && k.x.iter().all(|x| x.is_finite())
@@ -541,7 +567,12 @@ impl ResetState {
         fix.validate()?;
         let dlat = ins.lat_rad - fix.lat_rad;
         let dlon = crate::attitude::wrap_pi(ins.lon_rad - fix.lon_rad);
-        let meas: Meas = (t_s, dlat, dlon, fix.lat_rad);
+        let meas = Meas {
+            t_s,
+            dlat_rad: dlat,
+            dlon_rad: dlon,
+            lat_rad: fix.lat_rad,
+        };
         let estimate = match self.method {
             ResetMethod::None => None,
             ResetMethod::Conventional => {
@@ -567,25 +598,25 @@ impl ResetState {
 
     /// Heading correction Ĉ ← q(φ̂) Ĉ with φ̂ = [0, 0, φ̂_U].
     fn correct_azimuth(ins: &mut Kinematics, phi_u: f64) {
-        ins.q_s_n = UnitQuaternion::from_scaled_axis(Vector3::new(0.0, 0.0, phi_u)) * ins.q_s_n;
+        ins.q_s_n =
+            crate::errors::without_attitude_error(&ins.q_s_n, &Vector3::new(0.0, 0.0, phi_u));
     }
 
     fn tpr(&mut self, ins: &mut Kinematics, fix: &Fix, meas: Meas) -> Result<Option<f64>> {
         if self.open.is_empty() {
             // First fix of a window (t₁): conventional reset; δL(t₁), δλ(t₁)
             // are measured just after it against the fix (= 0).
-            self.reset_position(ins, fix, meas.0);
-            self.open.push((
-                meas.0,
-                ins.lat_rad - fix.lat_rad,
-                crate::attitude::wrap_pi(ins.lon_rad - fix.lon_rad),
-                meas.3,
-            ));
-            self.anchor_dlat_before = meas.1;
+            self.reset_position(ins, fix, meas.t_s);
+            self.open.push(Meas {
+                dlat_rad: ins.lat_rad - fix.lat_rad,
+                dlon_rad: crate::attitude::wrap_pi(ins.lon_rad - fix.lon_rad),
+                ..meas
+            });
+            self.anchor_dlat_before = meas.dlat_rad;
             return Ok(None);
         }
-        let t1 = self.open[0].0;
-        check_delta(meas.0 - t1)?;
+        let t1 = self.open[0].t_s;
+        check_delta(meas.t_s - t1)?;
         if self.open.len() + 1 < self.window {
             // An intermediate fix of a `tpr_ls` window: measured, not applied.
             self.open.push(meas);
@@ -594,7 +625,12 @@ impl ResetState {
         let phi_u = match self.method {
             ResetMethod::Tpr => {
                 // Eqs (22)–(25), exactly as the paper.
-                tpr_estimate(self.open[0].1, meas.1, meas.0 - t1, fix.lat_rad)
+                tpr_estimate(
+                    self.open[0].dlat_rad,
+                    meas.dlat_rad,
+                    meas.t_s - t1,
+                    fix.lat_rad,
+                )
             }
             _ => {
                 let mut all = self.open.clone();
@@ -609,7 +645,7 @@ impl ResetState {
         };
         self.open.clear();
         Self::correct_azimuth(ins, phi_u);
-        self.reset_position(ins, fix, meas.0);
+        self.reset_position(ins, fix, meas.t_s);
         Ok(Some(phi_u))
     }
 
@@ -622,9 +658,9 @@ impl ResetState {
             .expect("kalman state exists for the kalman method");
         let first = first && k.t_s == 0.0;
         let phi_u = k.fix(&self.ctx, first, meas);
-        self.azimuth_sigma_rad = Some(k.azimuth_sigma_rad(meas.3));
+        self.azimuth_sigma_rad = Some(k.azimuth_sigma_rad(meas.lat_rad));
         Self::correct_azimuth(ins, phi_u);
-        self.reset_position(ins, fix, meas.0);
+        self.reset_position(ins, fix, meas.t_s);
         phi_u
     }
 

@@ -1,7 +1,8 @@
-//! Randomness: one seeded, serializable generator per independent stream, so
-//! that a run replays bit for bit and switching one effect on (fix noise, say)
-//! never shifts the sensor noise of another (TPR and conventional runs with
-//! one seed see the very same gyro noise).
+//! Randomness: one seeded, serializable generator per noise effect, so that a
+//! run replays bit for bit and switching one effect on or off (gyro
+//! Gauss-Markov noise, say, or fix noise) never shifts the realization of any
+//! other (TPR and conventional runs with one seed see the very same gyro
+//! noise). `tests` in src/sim.rs check this by toggling each effect.
 
 use rand_core::{RngCore, SeedableRng};
 use rand_distr::{Distribution, StandardNormal};
@@ -12,20 +13,29 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Copy)]
 #[repr(u64)]
 pub enum Stream {
-    /// Constant error draws (biases, scale factors, misalignments).
+    /// Constant error draws (biases, scale factors, misalignments,
+    /// g-sensitivity), drawn in a fixed order whatever the σ values.
     Draws = 1,
-    /// Per-tick sensor white noise and Gauss-Markov driving noise.
-    SensorNoise = 2,
+    /// Gyro angle random walk (per-tick white noise of the increments).
+    GyroArw = 2,
     /// Position-fix noise.
     Fix = 3,
     /// Turntable encoder noise (counter based, see [`counter_normal`]).
     Encoder = 4,
-    /// Damping reference (log) and height reference noise.
-    Reference = 5,
+    /// Damping velocity reference (log) noise.
+    LogNoise = 5,
     /// Waypoints of the named routes ([`crate::truth::routes`]).
     Route = 6,
     /// GNSS-like fixes of the trajectory source (Trajectory.fmu).
     Gnss = 7,
+    /// Accelerometer velocity random walk.
+    AccelVrw = 8,
+    /// Gyro Gauss-Markov bias: initial state and driving noise.
+    GyroGm = 9,
+    /// Accelerometer Gauss-Markov bias: initial state and driving noise.
+    AccelGm = 10,
+    /// Height reference noise of the vertical damping loop.
+    HeightNoise = 11,
 }
 
 /// A seeded normal generator (xoshiro256++ with a ziggurat normal).
@@ -44,6 +54,13 @@ impl Rng {
     #[inline]
     pub fn normal(&mut self) -> f64 {
         StandardNormal.sample(&mut self.inner)
+    }
+    /// Three standard normal draws, x then y then z.
+    #[inline]
+    pub fn normal3(&mut self) -> nalgebra::Vector3<f64> {
+        let x = self.normal();
+        let y = self.normal();
+        nalgebra::Vector3::new(x, y, self.normal())
     }
     #[inline]
     pub fn next_u64(&mut self) -> u64 {
@@ -76,8 +93,8 @@ mod tests {
 
     #[test]
     fn streams_are_reproducible_and_distinct() {
-        let mut a = Rng::new(7, Stream::SensorNoise);
-        let mut b = Rng::new(7, Stream::SensorNoise);
+        let mut a = Rng::new(7, Stream::GyroArw);
+        let mut b = Rng::new(7, Stream::GyroArw);
         let mut c = Rng::new(7, Stream::Fix);
         let xa: Vec<f64> = (0..5).map(|_| a.normal()).collect();
         let xb: Vec<f64> = (0..5).map(|_| b.normal()).collect();

@@ -17,7 +17,7 @@ use serde::{Deserialize, Serialize};
 
 /// Magic and version of the state bytes (`to_bytes`/`from_bytes`).
 const STATE_MAGIC: &[u8; 8] = b"DRINSST\0";
-const STATE_VERSION: u32 = 2;
+const STATE_VERSION: u32 = 3;
 
 /// Tolerance when mapping a communication time onto IMU ticks, as a fraction
 /// of a tick: a master that sums 0.1 s steps lands within ~1e-12 s of the tick
@@ -95,7 +95,9 @@ pub struct Simulator {
     ins_prev: Increments,
     damping: Damping,
     external_ref: Option<[f64; 2]>,
-    ref_rng: Rng,
+    /// Noise of the height and the velocity (log) references: one stream each.
+    height_rng: Rng,
+    log_rng: Rng,
     // Resets.
     reset: ResetState,
     fix_rng: Rng,
@@ -147,7 +149,7 @@ impl Simulator {
             cfg.align.error_up_arcmin,
         ) * ARCMIN;
         let mut ins = truth;
-        ins.q_s_n = UnitQuaternion::from_scaled_axis(-phi0) * truth.q_s_n;
+        ins.q_s_n = crate::errors::with_attitude_error(&truth.q_s_n, &phi0);
         let (damping, reset_ctx) = loops(cfg, initial.lat_rad, initial.h_m);
         let fix_ticks = fix_ticks(cfg, dt_s);
         Ok(Simulator {
@@ -168,7 +170,8 @@ impl Simulator {
             ins_prev: Increments::default(),
             damping,
             external_ref: None,
-            ref_rng: Rng::new(cfg.seed, Stream::Reference),
+            height_rng: Rng::new(cfg.seed, Stream::HeightNoise),
+            log_rng: Rng::new(cfg.seed, Stream::LogNoise),
             reset: ResetState::new(&cfg.reset, reset_ctx),
             fix_rng: Rng::new(cfg.seed, Stream::Fix),
             fix_ticks,
@@ -442,7 +445,7 @@ impl Simulator {
     fn height_reference(&mut self) -> f64 {
         let sigma = self.cfg.damping.height_noise_m;
         if sigma > 0.0 {
-            self.truth.h_m + sigma * self.ref_rng.normal()
+            self.truth.h_m + sigma * self.height_rng.normal()
         } else {
             self.truth.h_m
         }
@@ -460,17 +463,21 @@ impl Simulator {
             self.truth.v_eb_n.y * s + log.bias_north_mps,
         ];
         if log.noise_mps > 0.0 {
-            r[0] += log.noise_mps * self.ref_rng.normal();
-            r[1] += log.noise_mps * self.ref_rng.normal();
+            r[0] += log.noise_mps * self.log_rng.normal();
+            r[1] += log.noise_mps * self.log_rng.normal();
         }
         r
     }
 
     fn scheduled_fix(&mut self) -> Result<()> {
         let sigma = self.cfg.reset.fix_noise_m;
-        let (n_m, e_m) = (sigma * self.fix_rng.normal(), sigma * self.fix_rng.normal());
-        let (s, c) = self.truth.lat_rad.sin_cos();
-        let (rm, rn) = crate::earth::radii(s);
+        let (n_m, e_m) = if sigma > 0.0 {
+            (sigma * self.fix_rng.normal(), sigma * self.fix_rng.normal())
+        } else {
+            (0.0, 0.0)
+        };
+        let c = self.truth.lat_rad.cos();
+        let crate::earth::Radii { r_m: rm, r_n: rn } = crate::earth::radii(self.truth.lat_rad);
         let fix = Fix {
             lat_rad: self.truth.lat_rad + n_m / (rm + self.truth.h_m),
             lon_rad: self.truth.lon_rad + e_m / ((rn + self.truth.h_m) * c),
@@ -800,3 +807,6 @@ pub fn decode_state<T: serde::de::DeserializeOwned>(bytes: &[u8]) -> Result<T> {
             }
         })
 }
+
+#[cfg(test)]
+mod noise_tests;

@@ -3,12 +3,14 @@
 //! and TPR, at gyro ARW 3e-3 deg/√h (§4.3) and 7e-4 deg/√h (Table 1).
 //!
 //! ```text
-//! cargo run --release --example covariance_check -- [--runs N] [--rate HZ] [--threads T] [--out DIR] [--mc-csv FILE]
+//! cargo run --release --example covariance_check -- [--runs N] [--seed-base S] [--rate HZ] [--threads T] [--out DIR] [--mc-csv FILE]
 //! ```
 //!
-//! The Monte Carlo runs seeds 1..=N (default 200) of each method and ARW at
+//! The Monte Carlo runs N seeds (default 200) of each method and ARW at
 //! `--rate` Hz (default 5; the statistics do not depend on the IMU rate at rest,
-//! see examples/stationary_tpr/README.md) and records φ and the north/east
+//! see examples/stationary_tpr/README.md): seeds S..S+N−1 (default S = 1) at
+//! the first ARW and S+N..S+2N−1 at the second, so that the two campaigns are
+//! independent samples; both methods see the same seeds. It records φ and the north/east
 //! error every 15 min. Per time it writes the sample mean and standard
 //! deviation with the standard error of that σ, estimated from the sample's
 //! own fourth moment: SE(s)/s = √((m₄/s⁴ − 1)/(4N)) (≈ 1/√(2N) when Gaussian).
@@ -107,10 +109,16 @@ fn stat(v: &[f64]) -> Stat {
 /// Monte Carlo statistics: (arw, method, time_h, n, stats per channel).
 type McRow = (f64, String, f64, usize, [Stat; 5]);
 
-fn monte_carlo(base: &Scenario, runs: u64, threads: usize) -> Result<Vec<McRow>, String> {
-    let seeds: Vec<u64> = (1..=runs).collect();
+fn monte_carlo(
+    base: &Scenario,
+    runs: u64,
+    seed_base: u64,
+    threads: usize,
+) -> Result<Vec<McRow>, String> {
     let mut out = Vec::new();
-    for arw in ARWS {
+    for (i, arw) in ARWS.into_iter().enumerate() {
+        let first = seed_base + i as u64 * runs;
+        let seeds: Vec<u64> = (first..first + runs).collect();
         for method in METHODS {
             let t = Instant::now();
             let done = AtomicUsize::new(0);
@@ -231,6 +239,10 @@ fn real_main() -> Result<(), String> {
         .map(|s| s.parse().map_err(|e| format!("--runs: {e}")))
         .transpose()?
         .unwrap_or(200);
+    let seed_base: u64 = flag(&args, "--seed-base")
+        .map(|s| s.parse().map_err(|e| format!("--seed-base: {e}")))
+        .transpose()?
+        .unwrap_or(1);
     let rate: f64 = flag(&args, "--rate")
         .map(|s| s.parse().map_err(|e| format!("--rate: {e}")))
         .transpose()?
@@ -247,7 +259,7 @@ fn real_main() -> Result<(), String> {
         Some(p) => read_mc(&p)?,
         None => {
             let t = Instant::now();
-            let mc = monte_carlo(&base, runs, threads)?;
+            let mc = monte_carlo(&base, runs, seed_base, threads)?;
             eprintln!("Monte Carlo: {:.1} s", t.elapsed().as_secs_f64());
             write_mc(&format!("{out}/covariance_mc.csv"), &mc)?;
             mc

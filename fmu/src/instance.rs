@@ -880,7 +880,7 @@ mod tests {
         };
         let (ve, lon) = (vr("truth.v_east"), vr("truth.longitude"));
         let lat = i.get(vr("truth.latitude"), "Real").unwrap();
-        let m_per_deg = drins::earth::radii((lat * DEG).sin()).1 * (lat * DEG).cos() * DEG;
+        let m_per_deg = drins::earth::radii(lat * DEG).r_n * (lat * DEG).cos() * DEG;
         let mut lon_deg = i.get(lon, "Real").unwrap();
         let mut t = 0.0;
         let mut step = |i: &mut Instance, v: f64| {

@@ -18,7 +18,7 @@ pub mod routes;
 pub mod source;
 
 use crate::attitude::{q_b_n_from_euler, wrap_pi, Euler};
-use crate::earth::radii;
+use crate::earth::{radii, Radii};
 use crate::error::{finite, Error, Result};
 use nalgebra::{UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
@@ -224,9 +224,8 @@ pub struct Segment {
 /// FMU's input extrapolation uses it).
 #[inline]
 pub fn geodetic_rates(lat_rad: f64, h_m: f64, v: &[f64; 3]) -> (f64, f64) {
-    let (s, c) = lat_rad.sin_cos();
-    let (rm, rn) = radii(s);
-    (v[1] / (rm + h_m), v[0] / ((rn + h_m) * c))
+    let Radii { r_m: rm, r_n: rn } = radii(lat_rad);
+    (v[1] / (rm + h_m), v[0] / ((rn + h_m) * lat_rad.cos()))
 }
 
 impl Segment {
@@ -270,7 +269,7 @@ impl Segment {
             target: *target,
             lat0: {
                 let (s, c) = state.lat_rad.sin_cos();
-                let (rm, rn) = radii(s);
+                let Radii { r_m: rm, r_n: rn } = radii(state.lat_rad);
                 [state.lat_rad, s, c, rm, rn]
             },
         })
@@ -310,8 +309,8 @@ pub fn tracking_error_m(state: &TruthState, state_t_s: f64, target: &TruthSample
     let lat_in = target.lat_rad + dlat * dt;
     let lon_in = target.lon_rad + dlon * dt;
     let h_in = target.h_m + target.v_eb_n[2] * dt;
-    let (s, c) = state.lat_rad.sin_cos();
-    let (rm, rn) = radii(s);
+    let c = state.lat_rad.cos();
+    let Radii { r_m: rm, r_n: rn } = radii(state.lat_rad);
     let d_n = (state.lat_rad - lat_in) * (rm + state.h_m);
     let d_e = wrap_pi(state.lon_rad - lon_in) * (rn + state.h_m) * c;
     let d_u = state.h_m - h_in;

@@ -4,7 +4,7 @@
 
 use super::TruthSample;
 use crate::attitude::{wrap_pi, Euler};
-use crate::earth::radii;
+use crate::earth::{radii, Radii};
 use crate::error::{Error, Result};
 use crate::units::DEG;
 use serde::{Deserialize, Serialize};
@@ -234,7 +234,7 @@ impl Route {
         let lon0 = cfg.start_deg[1] * DEG;
         super::check_latitude("truth.start_deg", lat0)
             .map_err(|e| Error::config("truth.start_deg", e.to_string()))?;
-        let (rm0, rn0) = radii(lat0.sin());
+        let Radii { r_m: rm0, r_n: rn0 } = radii(lat0);
         let rn0_cos = rn0 * lat0.cos();
         let mut pts = vec![[0.0, 0.0]];
         for (i, w) in cfg.waypoints_deg.iter().enumerate() {
@@ -480,7 +480,7 @@ impl Route {
         let lat = self.lat0 + p[1] / self.rm0;
         let lon = self.lon0 + p[0] / self.rn0_cos;
         let (sl, cl) = lat.sin_cos();
-        let (rm, rn) = radii(sl);
+        let Radii { r_m: rm, r_n: rn } = Radii::from_sin_lat(sl);
         let f_e = (rn + h) * cl / self.rn0_cos;
         let f_n = (rm + h) / self.rm0;
         let v_e = sdot * tan[0] * f_e;
@@ -776,8 +776,8 @@ mod tests {
             let a = r.sample(t - 0.01);
             let b = r.sample(t + 0.01);
             let c = r.sample(t);
-            let (sl, cl) = c.lat_rad.sin_cos();
-            let (rm, rn) = radii(sl);
+            let cl = c.lat_rad.cos();
+            let Radii { r_m: rm, r_n: rn } = radii(c.lat_rad);
             let vn = (b.lat_rad - a.lat_rad) / 0.02 * (rm + c.h_m);
             let ve = (b.lon_rad - a.lon_rad) / 0.02 * (rn + c.h_m) * cl;
             assert!(

@@ -322,7 +322,7 @@ impl Model for Trajectory {
         let mut event = None;
         if fix_due {
             let lat = truth[0] * DEG;
-            let (rm, rn) = drins::earth::radii(lat.sin());
+            let drins::earth::Radii { r_m: rm, r_n: rn } = drins::earth::radii(lat);
             let dn = c.params.gnss_noise_m * c.gnss_rng.normal();
             let de = c.params.gnss_noise_m * c.gnss_rng.normal();
             c.out.fix_lat_deg = truth[0] + dn / (rm + truth[2]) / DEG;
