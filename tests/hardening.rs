@@ -241,26 +241,14 @@ fn cli_failures_keep_previous_results_and_reject_bad_arguments() {
 
 // ---- randomized, seeded, time-bounded ----
 
-struct SplitMix(u64);
-impl SplitMix {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn below(&mut self, n: u64) -> u64 {
-        self.next() % n
-    }
-}
+use drins::rng::SplitMix64;
 
 /// Random overwrites, bit flips, truncations and extensions of simulator
 /// state bytes: each is rejected, or decodes to a state that steps 200
 /// ticks (no hang). 3000 trials, seed 12.
 #[test]
 fn random_corrupted_state_bytes_never_hang() {
-    let mut r = SplitMix(12);
+    let mut r = SplitMix64(12);
     let mut sim = Simulator::new(&SimConfig::default(), &wuhan_at_rest()).unwrap();
     sim.advance_to(&TruthSample {
         t_s: 2.0,
@@ -280,11 +268,11 @@ fn random_corrupted_state_bytes_never_hang() {
             1 => {
                 for _ in 0..1 + r.below(8) {
                     let i = r.below(b.len() as u64) as usize;
-                    b[i] = r.next() as u8;
+                    b[i] = r.next_u64() as u8;
                 }
             }
             2 => b.truncate(r.below(b.len() as u64) as usize),
-            _ => b.extend((0..1 + r.below(16)).map(|_| r.next() as u8)),
+            _ => b.extend((0..1 + r.below(16)).map(|_| r.next_u64() as u8)),
         }
         match Simulator::from_bytes(&b) {
             Err(_) => rejected += 1,
@@ -331,7 +319,7 @@ fn random_mutated_scenarios_parse_or_fail_cleanly() {
         "18446744073709551615",
         "-0.0",
     ];
-    let mut r = SplitMix(5);
+    let mut r = SplitMix64(5);
     let (mut ok, mut bad) = (0, 0);
     for k in 0..4000 {
         let (base, json) = if k % 2 == 0 {

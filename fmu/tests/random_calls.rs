@@ -25,33 +25,20 @@ use std::ffi::CString;
 use std::ptr::{null, null_mut};
 use std::time::{Duration, Instant};
 
-struct SplitMix(u64);
-impl SplitMix {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn below(&mut self, n: u64) -> u64 {
-        self.next() % n
-    }
-    fn unit(&mut self) -> f64 {
-        (self.next() >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn value(&mut self, typical: f64) -> f64 {
-        match self.below(12) {
-            0 => f64::NAN,
-            1 => f64::INFINITY,
-            2 => f64::NEG_INFINITY,
-            3 => 1e300,
-            4 => -1e300,
-            5 => 0.0,
-            6 => 1e-300,
-            7 => -typical,
-            _ => typical * (0.5 + self.unit()),
-        }
+use drins::rng::SplitMix64;
+
+/// A value of typical size, or one of the awkward ones.
+fn value(r: &mut SplitMix64, typical: f64) -> f64 {
+    match r.below(12) {
+        0 => f64::NAN,
+        1 => f64::INFINITY,
+        2 => f64::NEG_INFINITY,
+        3 => 1e300,
+        4 => -1e300,
+        5 => 0.0,
+        6 => 1e-300,
+        7 => -typical,
+        _ => typical * (0.5 + r.unit()),
     }
 }
 
@@ -61,7 +48,7 @@ fn state_of(c: Fmi2Component) -> FmiState {
 }
 
 fn run_seed(seed: u64, budget: Duration, max_calls: u64) -> (u64, [u64; 6]) {
-    let mut r = SplitMix(seed);
+    let mut r = SplitMix64(seed);
     let cb = Fmi2CallbackFunctions {
         logger: None,
         allocate_memory: None,
@@ -100,7 +87,7 @@ fn run_seed(seed: u64, budget: Duration, max_calls: u64) -> (u64, [u64; 6]) {
             o => o,
         };
         let vr = if r.below(8) == 0 {
-            r.next() as u32
+            r.next_u64() as u32
         } else {
             vrs[r.below(vrs.len() as u64) as usize]
         };
@@ -111,7 +98,7 @@ fn run_seed(seed: u64, budget: Duration, max_calls: u64) -> (u64, [u64; 6]) {
         let (status, m) = unsafe {
             match op {
                 0 => (
-                    fmi2SetupExperiment(c, 0, 0.0, 0.0, r.below(2) as i32, r.value(100.0)),
+                    fmi2SetupExperiment(c, 0, 0.0, 0.0, r.below(2) as i32, value(&mut r, 100.0)),
                     mask::SETUP_EXPERIMENT,
                 ),
                 1 => (fmi2EnterInitializationMode(c), mask::ENTER_INIT),
@@ -130,7 +117,7 @@ fn run_seed(seed: u64, budget: Duration, max_calls: u64) -> (u64, [u64; 6]) {
                     (s, mask::DO_STEP)
                 }
                 6 | 7 => {
-                    let v = r.value(typical);
+                    let v = value(&mut r, typical);
                     let p = if null_array { null() } else { &v as *const f64 };
                     (fmi2SetReal(c, &vr, 1, p), mask::SET)
                 }
@@ -153,7 +140,7 @@ fn run_seed(seed: u64, budget: Duration, max_calls: u64) -> (u64, [u64; 6]) {
                     (fmi2GetReal(c, vv.as_ptr(), 2, p), mask::GET)
                 }
                 11 => {
-                    let d = [r.value(1e-3)];
+                    let d = [value(&mut r, 1e-3)];
                     let o = [r.below(3) as i32];
                     (
                         fmi2SetRealInputDerivatives(c, &vr, 1, o.as_ptr(), d.as_ptr()),
@@ -182,7 +169,7 @@ fn run_seed(seed: u64, budget: Duration, max_calls: u64) -> (u64, [u64; 6]) {
                     if corrupt {
                         for _ in 0..1 + r.below(4) {
                             let i = r.below(size as u64) as usize;
-                            buf[i] = r.next() as Fmi2Byte;
+                            buf[i] = r.next_u64() as Fmi2Byte;
                         }
                     }
                     let mut s2: Fmi2FmuState = null_mut();
