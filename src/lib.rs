@@ -47,6 +47,7 @@ pub mod limits;
 pub mod mechanization;
 pub mod metrics;
 pub mod montecarlo;
+pub mod outputs;
 pub mod psi_model;
 pub mod reset;
 pub mod rng;

@@ -3,75 +3,62 @@
 //! summarises. The CLI, the examples and the Monte Carlo runner all use it.
 
 use crate::error::Result;
-use crate::errors::NavErrors;
+use crate::outputs::{self, Kind, OUTPUTS};
 use crate::scenario::Scenario;
-use crate::sim::{NavSolution, Simulator};
+use crate::sim::Simulator;
 use crate::stepper::SourceStepper;
 use crate::truth::source::TruthSource;
-use crate::units::{ARCMIN, DEG, HOUR_S};
+use crate::units::{ARCMIN, HOUR_S};
 use serde::Serialize;
 
-/// One decimated output row (the CLI's results CSV), in datasheet units.
-#[derive(Debug, Clone, Copy, Serialize)]
+/// One decimated output row of the CLI's results CSV: the time, then every
+/// output of [`crate::outputs::OUTPUTS`] in its datasheet unit, in table order.
+#[derive(Debug, Clone, PartialEq)]
 pub struct Record {
     pub time_h: f64,
-    pub ins_latitude_deg: f64,
-    pub ins_longitude_deg: f64,
-    pub ins_height_m: f64,
-    pub ins_v_east_mps: f64,
-    pub ins_v_north_mps: f64,
-    pub ins_roll_deg: f64,
-    pub ins_pitch_deg: f64,
-    pub ins_heading_deg: f64,
-    pub error_north_m: f64,
-    pub error_east_m: f64,
-    pub error_radial_m: f64,
-    pub error_phi_east_arcmin: f64,
-    pub error_phi_north_arcmin: f64,
-    pub error_phi_up_arcmin: f64,
-    pub error_psi_up_arcmin: f64,
-    pub error_heading_arcmin: f64,
-    pub error_v_east_mps: f64,
-    pub error_v_north_mps: f64,
-    pub turntable_inner_deg: f64,
-    pub turntable_outer_deg: f64,
-    pub reset_count: u32,
-    pub tpr_azimuth_estimate_arcmin: f64,
-    pub truth_tracking_error_m: f64,
+    /// One value per row of [`OUTPUTS`], in table order.
+    pub values: Vec<f64>,
 }
 
 impl Record {
     pub fn from_sim(sim: &Simulator) -> Self {
-        let e: NavErrors = sim.errors();
-        let n: NavSolution = sim.nav();
-        let g = sim.gimbals_measured();
-        let r = sim.reset_state();
         Record {
             time_h: sim.time_s() / HOUR_S,
-            ins_latitude_deg: n.lat_rad / DEG,
-            ins_longitude_deg: n.lon_rad / DEG,
-            ins_height_m: n.h_m,
-            ins_v_east_mps: n.v_eb_n.x,
-            ins_v_north_mps: n.v_eb_n.y,
-            ins_roll_deg: n.euler.roll_rad / DEG,
-            ins_pitch_deg: n.euler.pitch_rad / DEG,
-            ins_heading_deg: n.euler.heading_rad / DEG,
-            error_north_m: e.north_m,
-            error_east_m: e.east_m,
-            error_radial_m: e.radial_m,
-            error_phi_east_arcmin: e.phi_n.x / ARCMIN,
-            error_phi_north_arcmin: e.phi_n.y / ARCMIN,
-            error_phi_up_arcmin: e.phi_n.z / ARCMIN,
-            error_psi_up_arcmin: e.psi_n.z / ARCMIN,
-            error_heading_arcmin: e.heading_rad / ARCMIN,
-            error_v_east_mps: e.dv_n.x,
-            error_v_north_mps: e.dv_n.y,
-            turntable_inner_deg: g.inner_rad / DEG,
-            turntable_outer_deg: g.outer_rad / DEG,
-            reset_count: r.count,
-            tpr_azimuth_estimate_arcmin: r.azimuth_estimate_rad.unwrap_or(0.0) / ARCMIN,
-            truth_tracking_error_m: sim.tracking_error_m(),
+            values: outputs::values(sim),
         }
+    }
+
+    /// The CSV header: `time_h`, then [`Output::column`](crate::outputs::Output::column)
+    /// of every output (`error_north_m`, `ins_latitude_deg`, …).
+    pub fn header() -> Vec<String> {
+        std::iter::once("time_h".to_string())
+            .chain(OUTPUTS.iter().map(|o| o.column()))
+            .collect()
+    }
+
+    /// The value of the output called `name`, if it exists.
+    pub fn get(&self, name: &str) -> Option<f64> {
+        OUTPUTS
+            .iter()
+            .position(|o| o.name == name)
+            .map(|i| self.values[i])
+    }
+}
+
+/// A record serializes as a sequence of fields (Integer outputs as integers),
+/// under the header of [`Record::header`].
+impl Serialize for Record {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        use serde::ser::SerializeSeq;
+        let mut seq = s.serialize_seq(Some(1 + self.values.len()))?;
+        seq.serialize_element(&self.time_h)?;
+        for (o, v) in OUTPUTS.iter().zip(&self.values) {
+            match o.kind {
+                Kind::Real => seq.serialize_element(v)?,
+                Kind::Integer => seq.serialize_element(&(*v as i64))?,
+            }
+        }
+        seq.end()
     }
 }
 

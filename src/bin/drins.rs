@@ -230,6 +230,9 @@ fn cmd_run(args: &RunArgs) -> Result<(), String> {
         .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
     );
     let mut last = 0u64;
+    if let Err(e) = writer.write_record(Record::header()) {
+        write_err.get_or_insert(e.to_string());
+    }
     let (_sim, summary) = run(
         &scenario,
         |sim| {

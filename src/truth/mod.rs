@@ -13,6 +13,7 @@
 //! from it are exactly consistent with the strapdown equations. The distance
 //! between the internal truth and the inputs is reported as the tracking error.
 
+pub mod inputs;
 pub mod plausibility;
 pub mod routes;
 pub mod source;
@@ -22,6 +23,8 @@ use crate::earth::radii;
 use crate::error::{finite, Error, Result};
 use nalgebra::{UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
+
+pub use inputs::{InputDerivatives, TruthInputs};
 
 /// Largest |latitude| the local-level (ENU) mechanization accepts (rad):
 /// the transport rate has a tan L term, and above 89.5° it is ill-conditioned.
@@ -221,7 +224,7 @@ pub struct Segment {
 }
 
 /// d(lat)/dt, d(lon)/dt (rad/s) of a ground velocity at a point (also the
-/// FMU's input extrapolation uses it).
+/// input extrapolation, [`TruthInputs::extrapolate`], uses it).
 #[inline]
 pub fn geodetic_rates(lat_rad: f64, h_m: f64, v: &[f64; 3]) -> (f64, f64) {
     let (s, c) = lat_rad.sin_cos();

@@ -2,7 +2,7 @@
 //! route generator for land vehicles and ships. Each yields [`TruthSample`]s
 //! at any time; the core's internal truth ([`super::Segment`]) tracks them.
 
-use super::TruthSample;
+use super::{TruthInputs, TruthSample};
 use crate::attitude::{wrap_pi, Euler};
 use crate::earth::radii;
 use crate::error::{Error, Result};
@@ -551,19 +551,18 @@ impl CsvTable {
                 source_name: source_name.into(),
                 reason: format!("row {}: {e}", i + 1),
             })?;
-            let s = TruthSample {
-                t_s: r.time_s,
-                lat_rad: r.latitude_deg * DEG,
-                lon_rad: r.longitude_deg * DEG,
+            let s = TruthInputs {
+                lat_deg: r.latitude_deg,
+                lon_deg: r.longitude_deg,
                 h_m: r.height_m,
-                v_eb_n: [r.v_east_mps, r.v_north_mps, r.v_up_mps],
-                euler: Euler {
-                    roll_rad: r.roll_deg * DEG,
-                    pitch_rad: r.pitch_deg * DEG,
-                    heading_rad: r.heading_deg * DEG,
-                },
-                euler_rate_rad_s: None,
-            };
+                v_east_mps: r.v_east_mps,
+                v_north_mps: r.v_north_mps,
+                v_up_mps: r.v_up_mps,
+                roll_deg: r.roll_deg,
+                pitch_deg: r.pitch_deg,
+                heading_deg: r.heading_deg,
+            }
+            .to_sample(r.time_s, None);
             s.validate().map_err(|e| Error::Parse {
                 source_name: source_name.into(),
                 reason: format!("row {}: {e}", i + 1),
@@ -675,17 +674,18 @@ impl TruthSource {
                 pitch_deg,
                 heading_deg,
             } => {
-                let s = TruthSample::stationary(
-                    0.0,
-                    latitude_deg * DEG,
-                    longitude_deg * DEG,
-                    *height_m,
-                    Euler {
-                        roll_rad: roll_deg * DEG,
-                        pitch_rad: pitch_deg * DEG,
-                        heading_rad: heading_deg * DEG,
-                    },
-                );
+                let s = TruthInputs {
+                    lat_deg: *latitude_deg,
+                    lon_deg: *longitude_deg,
+                    h_m: *height_m,
+                    v_east_mps: 0.0,
+                    v_north_mps: 0.0,
+                    v_up_mps: 0.0,
+                    roll_deg: *roll_deg,
+                    pitch_deg: *pitch_deg,
+                    heading_deg: *heading_deg,
+                }
+                .to_sample(0.0, Some([0.0; 3]));
                 s.validate()
                     .map_err(|e| Error::config("truth", e.to_string()))?;
                 TruthSource::Stationary(s)
