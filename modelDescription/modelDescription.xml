@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from the variable table in fmu/src/vars.rs by `cargo xtask fmu`. Do not edit. -->
-<fmiModelDescription fmiVersion="2.0" modelName="DualAxisINS" guid="{5789f53a-ad3c-36b0-a4e4-ad6d61d9de51}" description="Dual-axis rotational INS simulator (Zheng et al. 2015): turntable, IMU errors, damped strapdown, TPR resets" generationTool="drins-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="DualAxisINS" guid="{e108ba5e-02fe-5042-7ae7-6a155f4ed5eb}" description="Dual-axis rotational INS simulator (Zheng et al. 2015): turntable, IMU errors, damped strapdown, TPR resets" generationTool="drins-fmu 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="DualAxisINS" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="deg">
@@ -458,86 +458,118 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="error.radial" valueReference="212" description="Horizontal radial position error" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="error.up" valueReference="233" description="Height error (INS - truth)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="error.phi_east" valueReference="213" description="Attitude error phi_E" causality="output" variability="continuous" initial="calculated">
-      <Real unit="arcmin"/>
+    <ScalarVariable name="error.radial" valueReference="212" description="Horizontal radial position error" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="error.phi_north" valueReference="214" description="Attitude error phi_N" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="error.delta_latitude" valueReference="234" description="Latitude error delta-L (INS - truth)" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="error.phi_up" valueReference="215" description="Attitude error phi_U (&gt; 0: INS heading too large)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="error.delta_longitude" valueReference="235" description="Longitude error delta-lambda (INS - truth)" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="error.psi_up" valueReference="216" description="Psi-angle error psi_U = phi_U - delta-theta_U" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="error.phi_east" valueReference="213" description="Attitude error phi_E" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="error.heading" valueReference="217" description="Vehicle heading error, INS - truth" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="error.phi_north" valueReference="214" description="Attitude error phi_N" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="error.v_east" valueReference="218" description="Velocity error east (INS - truth)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="error.phi_up" valueReference="215" description="Attitude error phi_U (&gt; 0: INS heading too large)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="arcmin"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="error.v_north" valueReference="219" description="Velocity error north (INS - truth)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="error.psi_east" valueReference="236" description="Psi-angle error psi_E = phi_E - delta-theta_E (eq 8)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="arcmin"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="turntable.inner" valueReference="220" description="Inner (azimuth) gimbal angle, encoder reading" causality="output" variability="continuous" initial="calculated">
-      <Real unit="deg"/>
+    <ScalarVariable name="error.psi_north" valueReference="237" description="Psi-angle error psi_N = phi_N - delta-theta_N (eq 8)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="arcmin"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="turntable.outer" valueReference="221" description="Outer (roll) gimbal angle, encoder reading" causality="output" variability="continuous" initial="calculated">
-      <Real unit="deg"/>
+    <ScalarVariable name="error.psi_up" valueReference="216" description="Psi-angle error psi_U = phi_U - delta-theta_U" causality="output" variability="continuous" initial="calculated">
+      <Real unit="arcmin"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="turntable.position" valueReference="222" description="Index of the current scheme position" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="error.roll" valueReference="238" description="Vehicle roll error, INS - truth (wrapped to [-180, 180) deg)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="arcmin"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="tpr.azimuth_estimate" valueReference="223" description="TPR azimuth error estimate of the last reset pair (0 before the first)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="error.pitch" valueReference="239" description="Vehicle pitch error, INS - truth" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
     <!-- index 110 -->
+    <ScalarVariable name="error.heading" valueReference="217" description="Vehicle heading error, INS - truth" causality="output" variability="continuous" initial="calculated">
+      <Real unit="arcmin"/>
+    </ScalarVariable>
+    <!-- index 111 -->
+    <ScalarVariable name="error.v_east" valueReference="218" description="Velocity error east (INS - truth)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="error.v_north" valueReference="219" description="Velocity error north (INS - truth)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 113 -->
+    <ScalarVariable name="error.v_up" valueReference="240" description="Velocity error up (INS - truth)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 114 -->
+    <ScalarVariable name="turntable.inner" valueReference="220" description="Inner (azimuth) gimbal angle, encoder reading" causality="output" variability="continuous" initial="calculated">
+      <Real unit="deg"/>
+    </ScalarVariable>
+    <!-- index 115 -->
+    <ScalarVariable name="turntable.outer" valueReference="221" description="Outer (roll) gimbal angle, encoder reading" causality="output" variability="continuous" initial="calculated">
+      <Real unit="deg"/>
+    </ScalarVariable>
+    <!-- index 116 -->
+    <ScalarVariable name="turntable.position" valueReference="222" description="Index of the current scheme position" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 117 -->
+    <ScalarVariable name="tpr.azimuth_estimate" valueReference="223" description="TPR azimuth error estimate of the last reset pair (0 before the first)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="arcmin"/>
+    </ScalarVariable>
+    <!-- index 118 -->
     <ScalarVariable name="reset.count" valueReference="224" description="Number of position resets applied" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 111 -->
+    <!-- index 119 -->
     <ScalarVariable name="reset.last_time" valueReference="225" description="Time of the last reset (-1 before the first)" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 112 -->
+    <!-- index 120 -->
     <ScalarVariable name="truth.tracking_error" valueReference="226" description="Distance of the internal truth from the truth inputs at the start of the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 113 -->
+    <!-- index 121 -->
     <ScalarVariable name="imu.gyro_x" valueReference="227" description="Mean measured angular rate over the last step, sensor x" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg/h"/>
     </ScalarVariable>
-    <!-- index 114 -->
+    <!-- index 122 -->
     <ScalarVariable name="imu.gyro_y" valueReference="228" description="Mean measured angular rate over the last step, sensor y" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg/h"/>
     </ScalarVariable>
-    <!-- index 115 -->
+    <!-- index 123 -->
     <ScalarVariable name="imu.gyro_z" valueReference="229" description="Mean measured angular rate over the last step, sensor z" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg/h"/>
     </ScalarVariable>
-    <!-- index 116 -->
+    <!-- index 124 -->
     <ScalarVariable name="imu.accel_x" valueReference="230" description="Mean measured specific force over the last step, sensor x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 117 -->
+    <!-- index 125 -->
     <ScalarVariable name="imu.accel_y" valueReference="231" description="Mean measured specific force over the last step, sensor y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 118 -->
+    <!-- index 126 -->
     <ScalarVariable name="imu.accel_z" valueReference="232" description="Mean measured specific force over the last step, sensor z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
@@ -576,6 +608,14 @@
       <Unknown index="116" dependencies=""/>
       <Unknown index="117" dependencies=""/>
       <Unknown index="118" dependencies=""/>
+      <Unknown index="119" dependencies=""/>
+      <Unknown index="120" dependencies=""/>
+      <Unknown index="121" dependencies=""/>
+      <Unknown index="122" dependencies=""/>
+      <Unknown index="123" dependencies=""/>
+      <Unknown index="124" dependencies=""/>
+      <Unknown index="125" dependencies=""/>
+      <Unknown index="126" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="87" dependencies=""/>
@@ -610,6 +650,14 @@
       <Unknown index="116" dependencies=""/>
       <Unknown index="117" dependencies=""/>
       <Unknown index="118" dependencies=""/>
+      <Unknown index="119" dependencies=""/>
+      <Unknown index="120" dependencies=""/>
+      <Unknown index="121" dependencies=""/>
+      <Unknown index="122" dependencies=""/>
+      <Unknown index="123" dependencies=""/>
+      <Unknown index="124" dependencies=""/>
+      <Unknown index="125" dependencies=""/>
+      <Unknown index="126" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

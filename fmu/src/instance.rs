@@ -3,9 +3,9 @@
 //! `extern "C"` layer in `lib.rs` only checks pointers and delegates here.
 
 use crate::vars::{self, Access, Causality, Inputs, OutputCtx, Params, N_TRUTH};
-use drins::attitude::Euler;
+use drins::truth::InputDerivatives;
 use drins::units::DEG;
-use drins::{Simulator, TruthSample};
+use drins::Simulator;
 use serde::{Deserialize, Serialize};
 
 /// Tolerance on the communication point and on the stop time (s): masters
@@ -29,7 +29,7 @@ pub struct Core {
     pub params: Params,
     pub inputs: Inputs,
     /// First-order input derivatives for the next step (cleared after it).
-    pub input_der: [Option<f64>; N_TRUTH],
+    pub input_der: InputDerivatives,
     /// fix.valid at the last step (rising-edge detection).
     pub fix_valid_prev: bool,
     pub sim: Option<Simulator>,
@@ -80,7 +80,7 @@ impl Core {
             .sim_config()
             .validate()
             .map_err(|e| e.to_string())?;
-        for v in vars::VARS {
+        for v in vars::VARS.iter() {
             let x = match v.access {
                 Access::Param { get, .. } => get(&self.params),
                 Access::Input { get, .. } => get(&self.inputs),
@@ -139,63 +139,6 @@ pub struct Instance {
 
 type R<T = ()> = Result<T, String>;
 
-/// Truth sample in SI from the inputs (FMU units) at time `t_s`.
-pub fn sample_at(inputs: &Inputs, t_s: f64, rates_rad_s: Option<[f64; 3]>) -> TruthSample {
-    let x = &inputs.truth;
-    TruthSample {
-        t_s,
-        lat_rad: x[vars::LAT] * DEG,
-        lon_rad: x[vars::LON] * DEG,
-        h_m: x[vars::HGT],
-        v_eb_n: [x[vars::VE], x[vars::VN], x[vars::VU]],
-        euler: Euler {
-            roll_rad: x[vars::ROLL] * DEG,
-            pitch_rad: x[vars::PITCH] * DEG,
-            heading_rad: x[vars::HEADING] * DEG,
-        },
-        euler_rate_rad_s: rates_rad_s,
-    }
-}
-
-/// The target sample at t + h from the inputs at t: with input derivatives,
-/// x(t+h) = x(t) + h·der(x) and the attitude rates are the derivatives of the
-/// attitude inputs; without, the position moves along the input velocity and
-/// velocity and attitude are held (rates unknown).
-pub fn extrapolate(
-    inputs: &Inputs,
-    der: &[Option<f64>; N_TRUTH],
-    t_s: f64,
-    h_s: f64,
-) -> TruthSample {
-    let x = &inputs.truth;
-    let mut y = *x;
-    // Position along the velocity where no derivative is given.
-    let (dlat, dlon) = drins::truth::geodetic_rates(
-        x[vars::LAT] * DEG,
-        x[vars::HGT],
-        &[x[vars::VE], x[vars::VN], x[vars::VU]],
-    );
-    let vel_rate = [dlat / DEG, dlon / DEG, x[vars::VU]];
-    for i in 0..N_TRUTH {
-        y[i] = match (der[i], i) {
-            (Some(d), _) => x[i] + h_s * d,
-            (None, i) if i <= vars::HGT => x[i] + h_s * vel_rate[i],
-            (None, _) => x[i],
-        };
-    }
-    let att = [vars::ROLL, vars::PITCH, vars::HEADING];
-    let rates = if att.iter().any(|i| der[*i].is_some()) {
-        Some(att.map(|i| der[i].unwrap_or(0.0) * DEG))
-    } else {
-        None
-    };
-    let moved = Inputs {
-        truth: y,
-        ..inputs.clone()
-    };
-    sample_at(&moved, t_s + h_s, rates)
-}
-
 impl Instance {
     pub fn new() -> Self {
         Instance::default()
@@ -238,7 +181,7 @@ impl Instance {
 
     fn build(&self) -> R<Simulator> {
         let c = &self.core;
-        let sample = sample_at(&c.inputs, c.start_time_s, None);
+        let sample = c.inputs.truth.to_sample(c.start_time_s, None);
         Simulator::new(&c.params.sim_config(), &sample).map_err(|e| e.to_string())
     }
 
@@ -292,7 +235,7 @@ impl Instance {
             Access::Param { get, .. } => get(&self.core.params),
             Access::Input { get, .. } => get(&self.core.inputs),
             Access::Output(get) => match &self.core.sim {
-                Some(sim) => get(&OutputCtx {
+                Some(sim) => get.eval(&OutputCtx {
                     sim,
                     tracking_error_m: self.core.tracking_error_m,
                 }),
@@ -301,7 +244,7 @@ impl Instance {
                     let sim = self
                         .build()
                         .map_err(|e| format!("{} (vr {vr}) cannot be computed yet: {e}", v.name))?;
-                    get(&OutputCtx {
+                    get.eval(&OutputCtx {
                         sim: &sim,
                         tracking_error_m: 0.0,
                     })
@@ -404,9 +347,9 @@ impl Instance {
                 return Err(format!("currentCommunicationPoint + communicationStepSize expected <= stopTime = {stop} but was {}", t_s + h_s));
             }
         }
-        let sample = sample_at(&c.inputs, t_s, None);
+        let sample = c.inputs.truth.to_sample(t_s, None);
         sample.validate().map_err(|e| e.to_string())?;
-        let target = extrapolate(&c.inputs, &c.input_der, t_s, h_s);
+        let target = c.inputs.truth.extrapolate(&c.input_der, t_s, h_s);
         let sim = c
             .sim
             .as_mut()
@@ -715,17 +658,21 @@ mod tests {
 
     #[test]
     fn derivatives_extrapolate_linearly_and_are_cleared() {
-        let inputs = Inputs::default();
-        let mut der = [None; N_TRUTH];
-        der[vars::HEADING] = Some(2.0);
-        der[vars::LAT] = Some(1e-4);
-        let s = extrapolate(&inputs, &der, 10.0, 0.5);
-        assert_eq!(s.t_s, 10.5);
-        assert!((s.euler.heading_rad - 1.0 * DEG).abs() < 1e-15);
-        assert!((s.lat_rad - (inputs.truth[vars::LAT] + 0.5e-4) * DEG).abs() < 1e-15);
-        assert_eq!(s.euler_rate_rad_s.unwrap()[2], 2.0 * DEG);
-        let s = extrapolate(&inputs, &[None; N_TRUTH], 10.0, 0.5);
-        assert!(s.euler_rate_rad_s.is_none());
+        // The continuous inputs, in table order, are the fields of
+        // TruthInputs in array order: derivative i belongs to field i.
+        let mut inputs = Inputs::default();
+        let continuous: Vec<_> = vars::VARS
+            .iter()
+            .filter(|v| v.causality() == Causality::Input && v.variability() == "continuous")
+            .collect();
+        assert_eq!(continuous.len(), N_TRUTH);
+        for (k, v) in continuous.iter().enumerate() {
+            if let Access::Input { set, .. } = v.access {
+                set(&mut inputs, k as f64);
+            }
+        }
+        let expect: Vec<f64> = (0..N_TRUTH).map(|k| k as f64).collect();
+        assert_eq!(inputs.truth.to_array().to_vec(), expect);
         let mut i = ready();
         i.set_input_derivative(vr("truth.heading"), 1, 0.0).unwrap();
         assert!(i.set_input_derivative(vr("fix.latitude"), 1, 0.0).is_err());

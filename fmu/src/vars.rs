@@ -21,7 +21,9 @@ use drins::config::{
 use drins::imu::{
     MAX_G_SENSITIVITY_DEG_PER_H_PER_G, MAX_MISALIGNMENT_ARCSEC, MAX_SCALE_FACTOR_PPM,
 };
+use drins::outputs::{self, Kind, Output, OUTPUTS};
 use drins::reset::ResetMethod;
+use drins::truth::TruthInputs;
 use drins::truth::{
     MAX_ABS_HEADING_DEG, MAX_ABS_HEIGHT_M, MAX_ABS_LAT_DEG, MAX_ABS_LON_DEG, MAX_ABS_PITCH_DEG,
     MAX_ABS_ROLL_DEG,
@@ -30,6 +32,7 @@ use drins::turntable::Scheme;
 use drins::units::{ARCMIN, DEG, DEG_PER_H};
 use drins::{SimConfig, Simulator};
 use serde::{Deserialize, Serialize};
+use std::sync::LazyLock;
 
 /// FMI base type of a variable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -74,7 +77,25 @@ pub enum Access {
         discrete: bool,
     },
     /// A calculated output.
-    Output(fn(&OutputCtx) -> f64),
+    Output(Getter),
+}
+
+/// How an output is computed.
+#[derive(Clone, Copy)]
+pub enum Getter {
+    /// A row of the core's output table ([`drins::outputs`]).
+    Core(fn(&Simulator) -> f64),
+    /// An FMU-specific value.
+    Fmu(fn(&OutputCtx) -> f64),
+}
+
+impl Getter {
+    pub fn eval(self, c: &OutputCtx) -> f64 {
+        match self {
+            Getter::Core(get) => get(c.sim),
+            Getter::Fmu(get) => get(c),
+        }
+    }
 }
 
 /// One row of the table.
@@ -299,24 +320,15 @@ impl Params {
     }
 }
 
-/// Number of continuous truth inputs (they take input derivatives).
-pub const N_TRUTH: usize = 9;
-/// Indices into [`Inputs::truth`].
-pub const LAT: usize = 0;
-pub const LON: usize = 1;
-pub const HGT: usize = 2;
-pub const VE: usize = 3;
-pub const VN: usize = 4;
-pub const VU: usize = 5;
-pub const ROLL: usize = 6;
-pub const PITCH: usize = 7;
-pub const HEADING: usize = 8;
+/// Number of continuous truth inputs (they take input derivatives), in the
+/// order of [`TruthInputs::to_array`].
+pub const N_TRUTH: usize = TruthInputs::N;
 
 /// Input values in FMU units (deg, m, m/s).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Inputs {
-    /// latitude, longitude [deg], height [m], v_east, v_north, v_up [m/s], roll, pitch, heading [deg].
-    pub truth: [f64; N_TRUTH],
+    /// The nine `truth.*` inputs.
+    pub truth: TruthInputs,
     pub fix_lat_deg: f64,
     pub fix_lon_deg: f64,
     pub fix_valid: bool,
@@ -328,7 +340,17 @@ pub struct Inputs {
 impl Default for Inputs {
     fn default() -> Self {
         Inputs {
-            truth: [30.3947, 114.3494, 25.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+            truth: TruthInputs {
+                lat_deg: 30.3947,
+                lon_deg: 114.3494,
+                h_m: 25.0,
+                v_east_mps: 0.0,
+                v_north_mps: 0.0,
+                v_up_mps: 0.0,
+                roll_deg: 0.0,
+                pitch_deg: 0.0,
+                heading_deg: 0.0,
+            },
             fix_lat_deg: 0.0,
             fix_lon_deg: 0.0,
             fix_valid: false,
@@ -427,143 +449,108 @@ const fn pr(
         access: Access::Param { get, set },
     }
 }
-/// A continuous Real truth input.
-const fn truth_in(
-    name: &'static str,
-    vr: u32,
-    unit: &'static str,
-    min: Option<f64>,
-    max: Option<f64>,
-    i: usize,
-    description: &'static str,
-) -> Var {
-    // Non-capturing closures cannot see `i`; dispatch through a per-index table.
-    Var {
-        name,
-        vr,
-        ty: Type::Real,
-        unit: Some(unit),
-        min,
-        max,
-        description,
-        access: Access::Input {
-            get: TRUTH_GET[i],
-            set: TRUTH_SET[i],
-            discrete: false,
-        },
-    }
-}
-macro_rules! truth_acc {
-    ($($i:literal),*) => {
-        const TRUTH_GET: [fn(&Inputs) -> f64; N_TRUTH] = [$(|x: &Inputs| x.truth[$i]),*];
-        const TRUTH_SET: [fn(&mut Inputs, f64); N_TRUTH] = [$(|x: &mut Inputs, v| x.truth[$i] = v),*];
+/// A continuous Real truth input (a field of [`TruthInputs`]).
+macro_rules! truth_in {
+    ($name:literal, $vr:literal, $unit:literal, $min:expr, $max:expr, $field:ident, $desc:literal $(,)?) => {
+        Var {
+            name: $name,
+            vr: $vr,
+            ty: Type::Real,
+            unit: Some($unit),
+            min: $min,
+            max: $max,
+            description: $desc,
+            access: Access::Input {
+                get: |x| x.truth.$field,
+                set: |x, v| x.truth.$field = v,
+                discrete: false,
+            },
+        }
     };
 }
-truth_acc!(0, 1, 2, 3, 4, 5, 6, 7, 8);
 
-/// A Real output.
-const fn out(
-    name: &'static str,
-    vr: u32,
-    unit: &'static str,
-    description: &'static str,
-    get: fn(&OutputCtx) -> f64,
-) -> Var {
-    Var {
-        name,
-        vr,
-        ty: Type::Real,
-        unit: Some(unit),
-        min: None,
-        max: None,
-        description,
-        access: Access::Output(get),
-    }
-}
-
-/// The table. Order = order in ModelVariables (index = position + 1).
-/// Value references are unique across all types.
-pub static VARS: &[Var] = &[
+/// The parameters and inputs, in the order of ModelVariables.
+static LOCAL: &[Var] = &[
     // ---- inputs: truth (continuous, take input derivatives) ----
-    truth_in(
+    truth_in!(
         "truth.latitude",
         0,
         "deg",
         Some(-MAX_ABS_LAT_DEG),
         Some(MAX_ABS_LAT_DEG),
-        LAT,
+        lat_deg,
         "True geodetic latitude",
     ),
-    truth_in(
+    truth_in!(
         "truth.longitude",
         1,
         "deg",
         Some(-MAX_ABS_LON_DEG),
         Some(MAX_ABS_LON_DEG),
-        LON,
+        lon_deg,
         "True longitude",
     ),
-    truth_in(
+    truth_in!(
         "truth.height",
         2,
         "m",
         Some(-MAX_ABS_HEIGHT_M),
         Some(MAX_ABS_HEIGHT_M),
-        HGT,
+        h_m,
         "True height above the WGS-84 ellipsoid",
     ),
-    truth_in(
+    truth_in!(
         "truth.v_east",
         3,
         "m/s",
         None,
         None,
-        VE,
+        v_east_mps,
         "True ground velocity, east",
     ),
-    truth_in(
+    truth_in!(
         "truth.v_north",
         4,
         "m/s",
         None,
         None,
-        VN,
+        v_north_mps,
         "True ground velocity, north",
     ),
-    truth_in(
+    truth_in!(
         "truth.v_up",
         5,
         "m/s",
         None,
         None,
-        VU,
+        v_up_mps,
         "True ground velocity, up",
     ),
-    truth_in(
+    truth_in!(
         "truth.roll",
         6,
         "deg",
         Some(-MAX_ABS_ROLL_DEG),
         Some(MAX_ABS_ROLL_DEG),
-        ROLL,
+        roll_deg,
         "True roll (right side down positive)",
     ),
-    truth_in(
+    truth_in!(
         "truth.pitch",
         7,
         "deg",
         Some(-MAX_ABS_PITCH_DEG),
         Some(MAX_ABS_PITCH_DEG),
-        PITCH,
+        pitch_deg,
         "True pitch (nose up positive)",
     ),
-    truth_in(
+    truth_in!(
         "truth.heading",
         8,
         "deg",
         Some(-MAX_ABS_HEADING_DEG),
         Some(MAX_ABS_HEADING_DEG),
-        HEADING,
+        heading_deg,
         "True heading, clockwise from north; may be unwrapped (taken modulo 360)",
     ),
     // ---- inputs: external fix and damping reference (discrete) ----
@@ -1129,210 +1116,48 @@ pub static VARS: &[Var] = &[
         |p| p.cfg.plausibility.jump_max_m,
         |p, v| p.cfg.plausibility.jump_max_m = v,
     ),
-    // ---- outputs: navigation solution ----
-    out("ins.latitude", 200, "deg", "INS latitude", |c| {
-        c.sim.nav().lat_rad / DEG
-    }),
-    out(
-        "ins.longitude",
-        201,
-        "deg",
-        "INS longitude in [-180, 180)",
-        |c| c.sim.nav().lon_rad / DEG,
-    ),
-    out("ins.height", 202, "m", "INS height", |c| c.sim.nav().h_m),
-    out("ins.v_east", 203, "m/s", "INS velocity, east", |c| {
-        c.sim.nav().v_eb_n.x
-    }),
-    out("ins.v_north", 204, "m/s", "INS velocity, north", |c| {
-        c.sim.nav().v_eb_n.y
-    }),
-    out("ins.v_up", 205, "m/s", "INS velocity, up", |c| {
-        c.sim.nav().v_eb_n.z
-    }),
-    out("ins.roll", 206, "deg", "INS vehicle roll", |c| {
-        c.sim.nav().euler.roll_rad / DEG
-    }),
-    out("ins.pitch", 207, "deg", "INS vehicle pitch", |c| {
-        c.sim.nav().euler.pitch_rad / DEG
-    }),
-    out(
-        "ins.heading",
-        208,
-        "deg",
-        "INS vehicle heading in [0, 360)",
-        |c| c.sim.nav().euler.heading_rad / DEG,
-    ),
-    // ---- outputs: errors against the internal truth ----
-    out(
-        "error.north",
-        210,
-        "m",
-        "Position error north (INS - truth)",
-        |c| c.sim.errors().north_m,
-    ),
-    out(
-        "error.east",
-        211,
-        "m",
-        "Position error east (INS - truth)",
-        |c| c.sim.errors().east_m,
-    ),
-    out(
-        "error.radial",
-        212,
-        "m",
-        "Horizontal radial position error",
-        |c| c.sim.errors().radial_m,
-    ),
-    out(
-        "error.phi_east",
-        213,
-        "arcmin",
-        "Attitude error phi_E",
-        |c| c.sim.errors().phi_n.x / ARCMIN,
-    ),
-    out(
-        "error.phi_north",
-        214,
-        "arcmin",
-        "Attitude error phi_N",
-        |c| c.sim.errors().phi_n.y / ARCMIN,
-    ),
-    out(
-        "error.phi_up",
-        215,
-        "arcmin",
-        "Attitude error phi_U (> 0: INS heading too large)",
-        |c| c.sim.errors().phi_n.z / ARCMIN,
-    ),
-    out(
-        "error.psi_up",
-        216,
-        "arcmin",
-        "Psi-angle error psi_U = phi_U - delta-theta_U",
-        |c| c.sim.errors().psi_n.z / ARCMIN,
-    ),
-    out(
-        "error.heading",
-        217,
-        "arcmin",
-        "Vehicle heading error, INS - truth",
-        |c| c.sim.errors().heading_rad / ARCMIN,
-    ),
-    out(
-        "error.v_east",
-        218,
-        "m/s",
-        "Velocity error east (INS - truth)",
-        |c| c.sim.errors().dv_n.x,
-    ),
-    out(
-        "error.v_north",
-        219,
-        "m/s",
-        "Velocity error north (INS - truth)",
-        |c| c.sim.errors().dv_n.y,
-    ),
-    // ---- outputs: turntable, resets, tracking, IMU ----
-    out(
-        "turntable.inner",
-        220,
-        "deg",
-        "Inner (azimuth) gimbal angle, encoder reading",
-        |c| c.sim.gimbals_measured().inner_rad / DEG,
-    ),
-    out(
-        "turntable.outer",
-        221,
-        "deg",
-        "Outer (roll) gimbal angle, encoder reading",
-        |c| c.sim.gimbals_measured().outer_rad / DEG,
-    ),
-    Var {
-        name: "turntable.position",
-        vr: 222,
-        ty: Type::Integer,
-        unit: None,
-        min: None,
-        max: None,
-        description: "Index of the current scheme position",
-        access: Access::Output(|c| c.sim.gimbals_measured().position as f64),
-    },
-    out(
-        "tpr.azimuth_estimate",
-        223,
-        "arcmin",
-        "TPR azimuth error estimate of the last reset pair (0 before the first)",
-        |c| c.sim.reset_state().azimuth_estimate_rad.unwrap_or(0.0) / ARCMIN,
-    ),
-    Var {
-        name: "reset.count",
-        vr: 224,
-        ty: Type::Integer,
-        unit: None,
-        min: None,
-        max: None,
-        description: "Number of position resets applied",
-        access: Access::Output(|c| c.sim.reset_state().count as f64),
-    },
-    out(
-        "reset.last_time",
-        225,
-        "s",
-        "Time of the last reset (-1 before the first)",
-        |c| c.sim.reset_state().last_reset_s.unwrap_or(-1.0),
-    ),
-    out(
-        "truth.tracking_error",
-        226,
-        "m",
-        "Distance of the internal truth from the truth inputs at the start of the last step",
-        |c| c.tracking_error_m,
-    ),
-    out(
-        "imu.gyro_x",
-        227,
-        "deg/h",
-        "Mean measured angular rate over the last step, sensor x",
-        |c| c.sim.imu_means().0.x / DEG_PER_H,
-    ),
-    out(
-        "imu.gyro_y",
-        228,
-        "deg/h",
-        "Mean measured angular rate over the last step, sensor y",
-        |c| c.sim.imu_means().0.y / DEG_PER_H,
-    ),
-    out(
-        "imu.gyro_z",
-        229,
-        "deg/h",
-        "Mean measured angular rate over the last step, sensor z",
-        |c| c.sim.imu_means().0.z / DEG_PER_H,
-    ),
-    out(
-        "imu.accel_x",
-        230,
-        "m/s2",
-        "Mean measured specific force over the last step, sensor x",
-        |c| c.sim.imu_means().1.x,
-    ),
-    out(
-        "imu.accel_y",
-        231,
-        "m/s2",
-        "Mean measured specific force over the last step, sensor y",
-        |c| c.sim.imu_means().1.y,
-    ),
-    out(
-        "imu.accel_z",
-        232,
-        "m/s2",
-        "Mean measured specific force over the last step, sensor z",
-        |c| c.sim.imu_means().1.z,
-    ),
 ];
+
+/// The table: parameters and inputs ([`LOCAL`]), then every output of the
+/// core's table ([`drins::outputs::OUTPUTS`], value reference = the output's
+/// id). Order = order in ModelVariables (index = position + 1); value
+/// references are unique across all types.
+pub static VARS: LazyLock<Vec<Var>> = LazyLock::new(|| {
+    LOCAL
+        .iter()
+        .copied()
+        .chain(OUTPUTS.iter().map(output_var))
+        .collect()
+});
+
+/// The FMU variable of a core output. One row differs: `truth.tracking_error`
+/// is measured by the FMU at the start of each step against the inputs at t
+/// (the core's value is measured at the end of a step against the sample it
+/// reached, which in the FMU is only the extrapolated target).
+fn output_var(o: &'static Output) -> Var {
+    let fmu_tracking = o.name == outputs::TRUTH_TRACKING_ERROR.name;
+    Var {
+        name: o.name,
+        vr: o.id,
+        ty: match o.kind {
+            Kind::Real => Type::Real,
+            Kind::Integer => Type::Integer,
+        },
+        unit: o.unit,
+        min: None,
+        max: None,
+        description: if fmu_tracking {
+            "Distance of the internal truth from the truth inputs at the start of the last step"
+        } else {
+            o.description
+        },
+        access: Access::Output(if fmu_tracking {
+            Getter::Fmu(|c| c.tracking_error_m)
+        } else {
+            Getter::Core(o.get)
+        }),
+    }
+}
 
 /// Looks a variable up by value reference.
 pub fn by_vr(vr: u32) -> Option<&'static Var> {
@@ -1364,7 +1189,7 @@ mod tests {
     fn names_and_vrs_are_unique() {
         let mut names = HashSet::new();
         let mut vrs = HashSet::new();
-        for v in VARS {
+        for v in VARS.iter() {
             assert!(names.insert(v.name), "duplicate name {}", v.name);
             assert!(vrs.insert(v.vr), "duplicate vr {}", v.vr);
         }
@@ -1372,7 +1197,7 @@ mod tests {
 
     #[test]
     fn every_unit_is_declared() {
-        for v in VARS {
+        for v in VARS.iter() {
             if let Some(u) = v.unit {
                 assert!(
                     UNITS.iter().any(|d| d.name == u),
@@ -1397,7 +1222,7 @@ mod tests {
     fn setters_round_trip_through_getters() {
         let mut p = Params::default();
         let mut i = Inputs::default();
-        for v in VARS {
+        for v in VARS.iter() {
             let x = match v.ty {
                 Type::Real => 0.25,
                 Type::Boolean => 1.0,
@@ -1420,7 +1245,7 @@ mod tests {
 
     #[test]
     fn start_values_pass_their_own_checks() {
-        for v in VARS {
+        for v in VARS.iter() {
             if let Some(s) = v.start() {
                 check_value(v, s).unwrap_or_else(|e| panic!("{e}"));
             }
@@ -1446,7 +1271,7 @@ mod tests {
         for (name, v, _) in CHOICES[CHOICE_RESET].items {
             assert_eq!(ResetMethod::ALL[*v as usize].name(), *name);
         }
-        for v in VARS {
+        for v in VARS.iter() {
             if let Type::Choice(e) = v.ty {
                 let (lo, hi) = drins_fmi2_shell::xml::choice_range(CHOICES[e].items);
                 assert_eq!((v.min, v.max), (Some(lo), Some(hi)), "{}", v.name);
