@@ -478,6 +478,55 @@ enum drins_status drins_sim_get_nav(struct drins_sim *sim, struct drins_nav *out
 enum drins_status drins_sim_get_errors(struct drins_sim *sim, struct drins_errors *out);
 
 /**
+ * Number of rows of the output table (every quantity the simulator
+ * reports, in datasheet units): the valid indices of `drins_output_name`,
+ * `drins_output_unit`, `drins_output_description`, and the number of values
+ * `drins_sim_get_outputs` writes. The `drins_nav` and `drins_errors` structs
+ * hold a subset of them.
+ */
+size_t drins_output_count(void);
+
+/**
+ * Name of output `index` (e.g. "error.north"), a static string; NULL if
+ * `index >= drins_output_count()`. Do not free.
+ */
+const char *drins_output_name(size_t index);
+
+/**
+ * Unit of output `index` (e.g. "m", "arcmin"; "" for counts and indices), a
+ * static string; NULL if `index` is out of range. Do not free.
+ */
+const char *drins_output_unit(size_t index);
+
+/**
+ * One-line description of output `index`, a static string; NULL if `index`
+ * is out of range. Do not free.
+ */
+const char *drins_output_description(size_t index);
+
+/**
+ * Index of the output called `name` into `*out_index`.
+ *
+ * Errors: `DRINS_NULL_POINTER`, `DRINS_INVALID_ARGUMENT` (no such output).
+ *
+ * # Safety
+ * `name` is NULL or a NUL-terminated string; `out_index` is writable.
+ */
+enum drins_status drins_output_index(const char *name, size_t *out_index);
+
+/**
+ * Writes the value of every output at the current tick, in table order and
+ * in the units of `drins_output_unit`, to `values[0 .. drins_output_count()]`.
+ *
+ * Errors: `DRINS_NULL_POINTER` (`values`), `DRINS_BUFFER_TOO_SMALL`
+ * (`len < drins_output_count()`; nothing written).
+ *
+ * # Safety
+ * `sim` is a live handle; `values` is writable for `len` doubles.
+ */
+enum drins_status drins_sim_get_outputs(struct drins_sim *sim, double *values, size_t len);
+
+/**
  * Serializes the whole simulator state and the position of
  * `drins_sim_step_source` among the communication points (versioned bytes,
  * see the core's `stepper::save`) into `buf`.

@@ -25,10 +25,11 @@
 #![allow(non_camel_case_types)]
 #![deny(unsafe_op_in_unsafe_fn)]
 
-use drins_core::attitude::Euler;
+use drins_core::outputs::{self as out, Output, OUTPUTS};
 use drins_core::stepper::{self, SourceStepper};
 use drins_core::truth::source::TruthSource;
-use drins_core::units::{ARCMIN, DEG};
+use drins_core::truth::TruthInputs;
+use drins_core::units::DEG;
 use drins_core::{Error, Scenario, Simulator, TruthSample};
 use std::cell::RefCell;
 use std::ffi::{c_char, CStr, CString};
@@ -363,23 +364,21 @@ unsafe fn parse_scenario(json: *const c_char) -> Result<Scenario, Fail> {
 }
 
 fn sample_from_c(s: &drins_truth_sample) -> TruthSample {
-    TruthSample {
-        t_s: s.time_s,
-        lat_rad: s.latitude_deg * DEG,
-        lon_rad: s.longitude_deg * DEG,
+    TruthInputs {
+        lat_deg: s.latitude_deg,
+        lon_deg: s.longitude_deg,
         h_m: s.height_m,
-        v_eb_n: [s.v_east_mps, s.v_north_mps, s.v_up_mps],
-        euler: Euler {
-            roll_rad: s.roll_deg * DEG,
-            pitch_rad: s.pitch_deg * DEG,
-            heading_rad: s.heading_deg * DEG,
-        },
-        euler_rate_rad_s: (s.has_rates != 0).then_some([
-            s.roll_rate_deg_s * DEG,
-            s.pitch_rate_deg_s * DEG,
-            s.heading_rate_deg_s * DEG,
-        ]),
+        v_east_mps: s.v_east_mps,
+        v_north_mps: s.v_north_mps,
+        v_up_mps: s.v_up_mps,
+        roll_deg: s.roll_deg,
+        pitch_deg: s.pitch_deg,
+        heading_deg: s.heading_deg,
     }
+    .to_sample(
+        s.time_s,
+        (s.has_rates != 0).then_some([s.roll_rate_deg_s, s.pitch_rate_deg_s, s.heading_rate_deg_s]),
+    )
 }
 
 /// # Safety
@@ -746,28 +745,26 @@ pub unsafe extern "C" fn drins_sim_get_nav(
                 return Err(Fail::null("out"));
             }
             let s = &h.sim;
-            let n = s.nav();
-            let g = s.gimbals_measured();
-            let r = s.reset_state();
+            let v = |o: &Output| o.value(s);
             let nav = drins_nav {
                 time_s: s.time_s(),
                 tick: s.tick(),
-                latitude_deg: n.lat_rad / DEG,
-                longitude_deg: n.lon_rad / DEG,
-                height_m: n.h_m,
-                v_east_mps: n.v_eb_n.x,
-                v_north_mps: n.v_eb_n.y,
-                v_up_mps: n.v_eb_n.z,
-                roll_deg: n.euler.roll_rad / DEG,
-                pitch_deg: n.euler.pitch_rad / DEG,
-                heading_deg: n.euler.heading_rad / DEG,
-                turntable_inner_deg: g.inner_rad / DEG,
-                turntable_outer_deg: g.outer_rad / DEG,
-                turntable_position: g.position,
-                reset_count: r.count,
-                has_azimuth_estimate: r.azimuth_estimate_rad.is_some() as i32,
-                tpr_azimuth_estimate_arcmin: r.azimuth_estimate_rad.unwrap_or(0.0) / ARCMIN,
-                truth_tracking_error_m: s.tracking_error_m(),
+                latitude_deg: v(&out::INS_LATITUDE),
+                longitude_deg: v(&out::INS_LONGITUDE),
+                height_m: v(&out::INS_HEIGHT),
+                v_east_mps: v(&out::INS_V_EAST),
+                v_north_mps: v(&out::INS_V_NORTH),
+                v_up_mps: v(&out::INS_V_UP),
+                roll_deg: v(&out::INS_ROLL),
+                pitch_deg: v(&out::INS_PITCH),
+                heading_deg: v(&out::INS_HEADING),
+                turntable_inner_deg: v(&out::TURNTABLE_INNER),
+                turntable_outer_deg: v(&out::TURNTABLE_OUTER),
+                turntable_position: v(&out::TURNTABLE_POSITION) as u32,
+                reset_count: v(&out::RESET_COUNT) as u32,
+                has_azimuth_estimate: s.reset_state().azimuth_estimate_rad.is_some() as i32,
+                tpr_azimuth_estimate_arcmin: v(&out::TPR_AZIMUTH_ESTIMATE),
+                truth_tracking_error_m: v(&out::TRUTH_TRACKING_ERROR),
             };
             // SAFETY: checked non-NULL; the caller guarantees writability.
             *out = nav;
@@ -791,29 +788,154 @@ pub unsafe extern "C" fn drins_sim_get_errors(
             if out.is_null() {
                 return Err(Fail::null("out"));
             }
-            let e = h.sim.errors();
+            let v = |o: &Output| o.value(&h.sim);
             let errs = drins_errors {
-                phi_east_arcmin: e.phi_n.x / ARCMIN,
-                phi_north_arcmin: e.phi_n.y / ARCMIN,
-                phi_up_arcmin: e.phi_n.z / ARCMIN,
-                psi_east_arcmin: e.psi_n.x / ARCMIN,
-                psi_north_arcmin: e.psi_n.y / ARCMIN,
-                psi_up_arcmin: e.psi_n.z / ARCMIN,
-                delta_latitude_arcmin: e.dlat_rad / ARCMIN,
-                delta_longitude_arcmin: e.dlon_rad / ARCMIN,
-                north_m: e.north_m,
-                east_m: e.east_m,
-                up_m: e.up_m,
-                radial_m: e.radial_m,
-                v_east_mps: e.dv_n.x,
-                v_north_mps: e.dv_n.y,
-                v_up_mps: e.dv_n.z,
-                roll_arcmin: e.roll_rad / ARCMIN,
-                pitch_arcmin: e.pitch_rad / ARCMIN,
-                heading_arcmin: e.heading_rad / ARCMIN,
+                phi_east_arcmin: v(&out::ERROR_PHI_EAST),
+                phi_north_arcmin: v(&out::ERROR_PHI_NORTH),
+                phi_up_arcmin: v(&out::ERROR_PHI_UP),
+                psi_east_arcmin: v(&out::ERROR_PSI_EAST),
+                psi_north_arcmin: v(&out::ERROR_PSI_NORTH),
+                psi_up_arcmin: v(&out::ERROR_PSI_UP),
+                delta_latitude_arcmin: v(&out::ERROR_DELTA_LATITUDE),
+                delta_longitude_arcmin: v(&out::ERROR_DELTA_LONGITUDE),
+                north_m: v(&out::ERROR_NORTH),
+                east_m: v(&out::ERROR_EAST),
+                up_m: v(&out::ERROR_UP),
+                radial_m: v(&out::ERROR_RADIAL),
+                v_east_mps: v(&out::ERROR_V_EAST),
+                v_north_mps: v(&out::ERROR_V_NORTH),
+                v_up_mps: v(&out::ERROR_V_UP),
+                roll_arcmin: v(&out::ERROR_ROLL),
+                pitch_arcmin: v(&out::ERROR_PITCH),
+                heading_arcmin: v(&out::ERROR_HEADING),
             };
             // SAFETY: checked non-NULL; the caller guarantees writability.
             *out = errs;
+            Ok(())
+        })
+    }
+}
+
+/// Number of rows of the output table (every quantity the simulator
+/// reports, in datasheet units): the valid indices of `drins_output_name`,
+/// `drins_output_unit`, `drins_output_description`, and the number of values
+/// `drins_sim_get_outputs` writes. The `drins_nav` and `drins_errors` structs
+/// hold a subset of them.
+#[no_mangle]
+pub extern "C" fn drins_output_count() -> usize {
+    OUTPUTS.len()
+}
+
+/// The output table as NUL-terminated strings: (name, unit, description).
+fn output_strings() -> &'static [[CString; 3]] {
+    static S: std::sync::OnceLock<Vec<[CString; 3]>> = std::sync::OnceLock::new();
+    S.get_or_init(|| {
+        OUTPUTS
+            .iter()
+            .map(|o| {
+                [
+                    to_cstring(o.name),
+                    to_cstring(o.unit.unwrap_or("")),
+                    to_cstring(o.description),
+                ]
+            })
+            .collect()
+    })
+}
+
+fn output_string(index: usize, field: usize) -> *const c_char {
+    catch_unwind(|| {
+        output_strings()
+            .get(index)
+            .map_or(std::ptr::null(), |s| s[field].as_ptr())
+    })
+    .unwrap_or(std::ptr::null())
+}
+
+/// Name of output `index` (e.g. "error.north"), a static string; NULL if
+/// `index >= drins_output_count()`. Do not free.
+#[no_mangle]
+pub extern "C" fn drins_output_name(index: usize) -> *const c_char {
+    output_string(index, 0)
+}
+
+/// Unit of output `index` (e.g. "m", "arcmin"; "" for counts and indices), a
+/// static string; NULL if `index` is out of range. Do not free.
+#[no_mangle]
+pub extern "C" fn drins_output_unit(index: usize) -> *const c_char {
+    output_string(index, 1)
+}
+
+/// One-line description of output `index`, a static string; NULL if `index`
+/// is out of range. Do not free.
+#[no_mangle]
+pub extern "C" fn drins_output_description(index: usize) -> *const c_char {
+    output_string(index, 2)
+}
+
+/// Index of the output called `name` into `*out_index`.
+///
+/// Errors: `DRINS_NULL_POINTER`, `DRINS_INVALID_ARGUMENT` (no such output).
+///
+/// # Safety
+/// `name` is NULL or a NUL-terminated string; `out_index` is writable.
+#[no_mangle]
+pub unsafe extern "C" fn drins_output_index(
+    name: *const c_char,
+    out_index: *mut usize,
+) -> drins_status {
+    guard(|| {
+        if name.is_null() {
+            return Err(Fail::null("name"));
+        }
+        if out_index.is_null() {
+            return Err(Fail::null("out_index"));
+        }
+        // SAFETY: checked non-NULL; the caller guarantees a NUL-terminated string.
+        let n = unsafe { CStr::from_ptr(name) }.to_string_lossy();
+        let i = OUTPUTS.iter().position(|o| o.name == n).ok_or_else(|| {
+            Fail::new(
+                drins_status::DRINS_INVALID_ARGUMENT,
+                format!("invalid argument `name`: no output is called {n:?}"),
+            )
+        })?;
+        // SAFETY: checked non-NULL; the caller guarantees writability.
+        unsafe { *out_index = i };
+        Ok(())
+    })
+}
+
+/// Writes the value of every output at the current tick, in table order and
+/// in the units of `drins_output_unit`, to `values[0 .. drins_output_count()]`.
+///
+/// Errors: `DRINS_NULL_POINTER` (`values`), `DRINS_BUFFER_TOO_SMALL`
+/// (`len < drins_output_count()`; nothing written).
+///
+/// # Safety
+/// `sim` is a live handle; `values` is writable for `len` doubles.
+#[no_mangle]
+pub unsafe extern "C" fn drins_sim_get_outputs(
+    sim: *mut drins_sim,
+    values: *mut f64,
+    len: usize,
+) -> drins_status {
+    // SAFETY: forwarded caller guarantees.
+    unsafe {
+        with_sim(sim, |h| {
+            if values.is_null() {
+                return Err(Fail::null("values"));
+            }
+            if len < OUTPUTS.len() {
+                return Err(Fail::new(
+                    drins_status::DRINS_BUFFER_TOO_SMALL,
+                    format!(
+                        "output buffer too small: {} values needed, {len} given",
+                        OUTPUTS.len()
+                    ),
+                ));
+            }
+            let v = out::values(&h.sim);
+            std::ptr::copy_nonoverlapping(v.as_ptr(), values, v.len());
             Ok(())
         })
     }

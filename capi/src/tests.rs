@@ -3,6 +3,7 @@
 //! crash; outputs are untouched on failure.
 
 use super::*;
+use drins_core::units::ARCMIN;
 use drins_status::*;
 use std::ptr::{null, null_mut};
 
@@ -586,4 +587,93 @@ fn random_mutated_json_through_drins_sim_new() {
     }
     println!("mutated JSON: {ok} accepted, {bad} rejected");
     assert!(ok > 0 && bad > 0);
+}
+
+#[test]
+fn output_table_queries_and_structs_agree_with_the_core_table() {
+    let s = |p: *const c_char| {
+        assert!(!p.is_null());
+        // SAFETY: a static NUL-terminated string from the library.
+        unsafe { CStr::from_ptr(p) }.to_str().unwrap().to_owned()
+    };
+    let n = drins_output_count();
+    assert_eq!(n, OUTPUTS.len());
+    for (i, o) in OUTPUTS.iter().enumerate() {
+        assert_eq!(s(drins_output_name(i)), o.name);
+        assert_eq!(s(drins_output_unit(i)), o.unit.unwrap_or(""));
+        assert_eq!(s(drins_output_description(i)), o.description);
+        let c = CString::new(o.name).unwrap();
+        let mut k = usize::MAX;
+        // SAFETY: valid C string and out pointer.
+        assert_eq!(unsafe { drins_output_index(c.as_ptr(), &mut k) }, DRINS_OK);
+        assert_eq!(k, i);
+    }
+    assert!(drins_output_name(n).is_null() && drins_output_unit(n).is_null());
+    let bad = CString::new("error.nowhere").unwrap();
+    let mut k = 7;
+    // SAFETY: valid C string and out pointer.
+    assert_eq!(
+        unsafe { drins_output_index(bad.as_ptr(), &mut k) },
+        DRINS_INVALID_ARGUMENT
+    );
+    assert!(msg(null()).contains("error.nowhere") && k == 7);
+
+    let (st, h) = new(Some(r#"{"run": {"duration_h": 0.2}}"#));
+    assert_eq!(st, DRINS_OK);
+    unsafe {
+        assert_eq!(drins_sim_step_source(h, 600.0), DRINS_OK);
+        let mut v = vec![f64::NAN; n];
+        assert_eq!(
+            drins_sim_get_outputs(h, v.as_mut_ptr(), n - 1),
+            DRINS_BUFFER_TOO_SMALL
+        );
+        assert!(v.iter().all(|x| x.is_nan()), "written on failure");
+        assert_eq!(drins_sim_get_outputs(h, null_mut(), n), DRINS_NULL_POINTER);
+        assert_eq!(drins_sim_get_outputs(h, v.as_mut_ptr(), n), DRINS_OK);
+        let mut nav = drins_nav::default();
+        let mut e = drins_errors::default();
+        assert_eq!(drins_sim_get_nav(h, &mut nav), DRINS_OK);
+        assert_eq!(drins_sim_get_errors(h, &mut e), DRINS_OK);
+        let by = |name: &str| v[OUTPUTS.iter().position(|o| o.name == name).unwrap()];
+        // Every struct field is the table's value of the same quantity.
+        for (field, name) in [
+            (nav.latitude_deg, "ins.latitude"),
+            (nav.longitude_deg, "ins.longitude"),
+            (nav.height_m, "ins.height"),
+            (nav.v_east_mps, "ins.v_east"),
+            (nav.v_north_mps, "ins.v_north"),
+            (nav.v_up_mps, "ins.v_up"),
+            (nav.roll_deg, "ins.roll"),
+            (nav.pitch_deg, "ins.pitch"),
+            (nav.heading_deg, "ins.heading"),
+            (nav.turntable_inner_deg, "turntable.inner"),
+            (nav.turntable_outer_deg, "turntable.outer"),
+            (nav.turntable_position as f64, "turntable.position"),
+            (nav.reset_count as f64, "reset.count"),
+            (nav.tpr_azimuth_estimate_arcmin, "tpr.azimuth_estimate"),
+            (nav.truth_tracking_error_m, "truth.tracking_error"),
+            (e.phi_east_arcmin, "error.phi_east"),
+            (e.phi_north_arcmin, "error.phi_north"),
+            (e.phi_up_arcmin, "error.phi_up"),
+            (e.psi_east_arcmin, "error.psi_east"),
+            (e.psi_north_arcmin, "error.psi_north"),
+            (e.psi_up_arcmin, "error.psi_up"),
+            (e.delta_latitude_arcmin, "error.delta_latitude"),
+            (e.delta_longitude_arcmin, "error.delta_longitude"),
+            (e.north_m, "error.north"),
+            (e.east_m, "error.east"),
+            (e.up_m, "error.up"),
+            (e.radial_m, "error.radial"),
+            (e.v_east_mps, "error.v_east"),
+            (e.v_north_mps, "error.v_north"),
+            (e.v_up_mps, "error.v_up"),
+            (e.roll_arcmin, "error.roll"),
+            (e.pitch_arcmin, "error.pitch"),
+            (e.heading_arcmin, "error.heading"),
+        ] {
+            assert_eq!(field.to_bits(), by(name).to_bits(), "{name}");
+        }
+        assert!(e.up_m != 0.0);
+        drins_sim_free(h);
+    }
 }
