@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from the variable table in fmu/src/vars.rs by `cargo xtask fmu`. Do not edit. -->
-<fmiModelDescription fmiVersion="2.0" modelName="DualAxisINS" guid="{e108ba5e-02fe-5042-7ae7-6a155f4ed5eb}" description="Dual-axis rotational INS simulator (Zheng et al. 2015): turntable, IMU errors, damped strapdown, TPR resets" generationTool="drins-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="DualAxisINS" guid="{87e46e22-230e-fa26-9dc2-64b62ebd2e0d}" description="Dual-axis rotational INS simulator (Zheng et al. 2015): turntable, IMU errors, damped strapdown, TPR resets" generationTool="drins-fmu 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="DualAxisINS" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="deg">
@@ -390,194 +390,220 @@
       <Integer min="0" start="1"/>
     </ScalarVariable>
     <!-- index 81 -->
+    <ScalarVariable name="metrics.t2" valueReference="147" description="Second fix time t2 of the metrics.* outputs (0 = reset.t2; set it for external fixes)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="h" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="metrics.window" valueReference="148" description="Window W after t2 of metrics.max_radial_window (the paper's 51 h)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="h" min="0" start="51"/>
+    </ScalarVariable>
+    <!-- index 83 -->
     <ScalarVariable name="plausibility.speed_warn" valueReference="141" description="Ground speed of the truth inputs above which fmi2Warning is returned (once per episode)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0.001" start="100"/>
     </ScalarVariable>
-    <!-- index 82 -->
+    <!-- index 84 -->
     <ScalarVariable name="plausibility.speed_max" valueReference="142" description="Ground speed of the truth inputs above which fmi2DoStep fails" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0.001" start="400"/>
     </ScalarVariable>
-    <!-- index 83 -->
+    <!-- index 85 -->
     <ScalarVariable name="plausibility.accel_warn" valueReference="143" description="Acceleration implied by the velocity inputs over a step, warning bound" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0.001" start="20"/>
     </ScalarVariable>
-    <!-- index 84 -->
+    <!-- index 86 -->
     <ScalarVariable name="plausibility.accel_max" valueReference="144" description="Acceleration implied by the velocity inputs over a step, error bound" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0.001" start="100"/>
     </ScalarVariable>
-    <!-- index 85 -->
+    <!-- index 87 -->
     <ScalarVariable name="plausibility.jump_warn" valueReference="145" description="Distance of the truth inputs from the internal truth, warning bound" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" start="100"/>
     </ScalarVariable>
-    <!-- index 86 -->
+    <!-- index 88 -->
     <ScalarVariable name="plausibility.jump_max" valueReference="146" description="Distance of the truth inputs from the internal truth, error bound (inputs not connected at initialization?)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" start="10000"/>
     </ScalarVariable>
-    <!-- index 87 -->
+    <!-- index 89 -->
     <ScalarVariable name="ins.latitude" valueReference="200" description="INS latitude" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- index 88 -->
+    <!-- index 90 -->
     <ScalarVariable name="ins.longitude" valueReference="201" description="INS longitude in [-180, 180)" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- index 89 -->
+    <!-- index 91 -->
     <ScalarVariable name="ins.height" valueReference="202" description="INS height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 90 -->
+    <!-- index 92 -->
     <ScalarVariable name="ins.v_east" valueReference="203" description="INS velocity, east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 91 -->
+    <!-- index 93 -->
     <ScalarVariable name="ins.v_north" valueReference="204" description="INS velocity, north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 92 -->
+    <!-- index 94 -->
     <ScalarVariable name="ins.v_up" valueReference="205" description="INS velocity, up" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 93 -->
+    <!-- index 95 -->
     <ScalarVariable name="ins.roll" valueReference="206" description="INS vehicle roll" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- index 94 -->
+    <!-- index 96 -->
     <ScalarVariable name="ins.pitch" valueReference="207" description="INS vehicle pitch" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- index 95 -->
+    <!-- index 97 -->
     <ScalarVariable name="ins.heading" valueReference="208" description="INS vehicle heading in [0, 360)" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- index 96 -->
+    <!-- index 98 -->
     <ScalarVariable name="error.north" valueReference="210" description="Position error north (INS - truth)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 97 -->
+    <!-- index 99 -->
     <ScalarVariable name="error.east" valueReference="211" description="Position error east (INS - truth)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 98 -->
+    <!-- index 100 -->
     <ScalarVariable name="error.up" valueReference="233" description="Height error (INS - truth)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 99 -->
+    <!-- index 101 -->
     <ScalarVariable name="error.radial" valueReference="212" description="Horizontal radial position error" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 100 -->
+    <!-- index 102 -->
     <ScalarVariable name="error.delta_latitude" valueReference="234" description="Latitude error delta-L (INS - truth)" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 101 -->
+    <!-- index 103 -->
     <ScalarVariable name="error.delta_longitude" valueReference="235" description="Longitude error delta-lambda (INS - truth)" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 102 -->
+    <!-- index 104 -->
     <ScalarVariable name="error.phi_east" valueReference="213" description="Attitude error phi_E" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 103 -->
+    <!-- index 105 -->
     <ScalarVariable name="error.phi_north" valueReference="214" description="Attitude error phi_N" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 104 -->
+    <!-- index 106 -->
     <ScalarVariable name="error.phi_up" valueReference="215" description="Attitude error phi_U (&gt; 0: INS heading too large)" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 105 -->
+    <!-- index 107 -->
     <ScalarVariable name="error.psi_east" valueReference="236" description="Psi-angle error psi_E = phi_E - delta-theta_E (eq 8)" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 106 -->
+    <!-- index 108 -->
     <ScalarVariable name="error.psi_north" valueReference="237" description="Psi-angle error psi_N = phi_N - delta-theta_N (eq 8)" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 107 -->
+    <!-- index 109 -->
     <ScalarVariable name="error.psi_up" valueReference="216" description="Psi-angle error psi_U = phi_U - delta-theta_U" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 108 -->
+    <!-- index 110 -->
     <ScalarVariable name="error.roll" valueReference="238" description="Vehicle roll error, INS - truth (wrapped to [-180, 180) deg)" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 109 -->
+    <!-- index 111 -->
     <ScalarVariable name="error.pitch" valueReference="239" description="Vehicle pitch error, INS - truth" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 110 -->
+    <!-- index 112 -->
     <ScalarVariable name="error.heading" valueReference="217" description="Vehicle heading error, INS - truth" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 111 -->
+    <!-- index 113 -->
     <ScalarVariable name="error.v_east" valueReference="218" description="Velocity error east (INS - truth)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 112 -->
+    <!-- index 114 -->
     <ScalarVariable name="error.v_north" valueReference="219" description="Velocity error north (INS - truth)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 113 -->
+    <!-- index 115 -->
     <ScalarVariable name="error.v_up" valueReference="240" description="Velocity error up (INS - truth)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 114 -->
+    <!-- index 116 -->
     <ScalarVariable name="turntable.inner" valueReference="220" description="Inner (azimuth) gimbal angle, encoder reading" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- index 115 -->
+    <!-- index 117 -->
     <ScalarVariable name="turntable.outer" valueReference="221" description="Outer (roll) gimbal angle, encoder reading" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- index 116 -->
+    <!-- index 118 -->
     <ScalarVariable name="turntable.position" valueReference="222" description="Index of the current scheme position" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 117 -->
+    <!-- index 119 -->
     <ScalarVariable name="tpr.azimuth_estimate" valueReference="223" description="TPR azimuth error estimate of the last reset pair (0 before the first)" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 118 -->
+    <!-- index 120 -->
     <ScalarVariable name="reset.count" valueReference="224" description="Number of position resets applied" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 119 -->
+    <!-- index 121 -->
     <ScalarVariable name="reset.last_time" valueReference="225" description="Time of the last reset (-1 before the first)" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 120 -->
+    <!-- index 122 -->
     <ScalarVariable name="truth.tracking_error" valueReference="226" description="Distance of the internal truth from the truth inputs at the start of the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 121 -->
+    <!-- index 123 -->
     <ScalarVariable name="imu.gyro_x" valueReference="227" description="Mean measured angular rate over the last step, sensor x" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg/h"/>
     </ScalarVariable>
-    <!-- index 122 -->
+    <!-- index 124 -->
     <ScalarVariable name="imu.gyro_y" valueReference="228" description="Mean measured angular rate over the last step, sensor y" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg/h"/>
     </ScalarVariable>
-    <!-- index 123 -->
+    <!-- index 125 -->
     <ScalarVariable name="imu.gyro_z" valueReference="229" description="Mean measured angular rate over the last step, sensor z" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg/h"/>
     </ScalarVariable>
-    <!-- index 124 -->
+    <!-- index 126 -->
     <ScalarVariable name="imu.accel_x" valueReference="230" description="Mean measured specific force over the last step, sensor x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 125 -->
+    <!-- index 127 -->
     <ScalarVariable name="imu.accel_y" valueReference="231" description="Mean measured specific force over the last step, sensor y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 126 -->
+    <!-- index 128 -->
     <ScalarVariable name="imu.accel_z" valueReference="232" description="Mean measured specific force over the last step, sensor z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 129 -->
+    <ScalarVariable name="metrics.phi_up_before_t2" valueReference="300" description="phi_U at the last communication point before t2 (drins::metrics)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="arcmin"/>
+    </ScalarVariable>
+    <!-- index 130 -->
+    <ScalarVariable name="metrics.phi_up_after_t2" valueReference="301" description="phi_U at the first communication point at or after t2: the residual azimuth error (0 before)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="arcmin"/>
+    </ScalarVariable>
+    <!-- index 131 -->
+    <ScalarVariable name="metrics.max_radial_window" valueReference="302" description="Max radial error over t2 &lt;= t &lt;= t2 + metrics.window" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 132 -->
+    <ScalarVariable name="metrics.max_radial_after_t2" valueReference="303" description="Max radial error over t &gt;= t2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 133 -->
+    <ScalarVariable name="metrics.rms_radial_after_t2" valueReference="304" description="RMS radial error over the communication points t &gt;= t2 (0 before)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="87" dependencies=""/>
-      <Unknown index="88" dependencies=""/>
       <Unknown index="89" dependencies=""/>
       <Unknown index="90" dependencies=""/>
       <Unknown index="91" dependencies=""/>
@@ -616,10 +642,15 @@
       <Unknown index="124" dependencies=""/>
       <Unknown index="125" dependencies=""/>
       <Unknown index="126" dependencies=""/>
+      <Unknown index="127" dependencies=""/>
+      <Unknown index="128" dependencies=""/>
+      <Unknown index="129" dependencies=""/>
+      <Unknown index="130" dependencies=""/>
+      <Unknown index="131" dependencies=""/>
+      <Unknown index="132" dependencies=""/>
+      <Unknown index="133" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="87" dependencies=""/>
-      <Unknown index="88" dependencies=""/>
       <Unknown index="89" dependencies=""/>
       <Unknown index="90" dependencies=""/>
       <Unknown index="91" dependencies=""/>
@@ -658,6 +689,13 @@
       <Unknown index="124" dependencies=""/>
       <Unknown index="125" dependencies=""/>
       <Unknown index="126" dependencies=""/>
+      <Unknown index="127" dependencies=""/>
+      <Unknown index="128" dependencies=""/>
+      <Unknown index="129" dependencies=""/>
+      <Unknown index="130" dependencies=""/>
+      <Unknown index="131" dependencies=""/>
+      <Unknown index="132" dependencies=""/>
+      <Unknown index="133" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

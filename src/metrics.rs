@@ -18,6 +18,7 @@
 
 use crate::sim::Simulator;
 use crate::units::HOUR_S;
+use serde::{Deserialize, Serialize};
 
 /// The time tolerance of the window rules: output times are t₀ + k·Δt in
 /// floating point, a few ulp of a 10⁶-s time (≈ 2e-10 s) off their nominal
@@ -43,8 +44,10 @@ pub struct TprMetrics {
 
 /// Accumulates [`TprMetrics`] from the observations of a run; feed it every
 /// output point with [`observe`](Self::observe) and close it with
-/// [`finish`](Self::finish).
-#[derive(Debug, Clone)]
+/// [`finish`](Self::finish) (or read it at any point with [`current`](Self::current);
+/// the FMU does, at every communication point). Serializable, so that a
+/// saved FMU state holds it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct TprMetricsBuilder {
     t2_s: f64,
     windows_s: Vec<f64>,
@@ -77,6 +80,16 @@ impl TprMetricsBuilder {
     pub fn for_fix_times(fix_times_h: &[f64], windows_h: &[f64]) -> Option<Self> {
         let t2_h = fix_times_h.get(1)?;
         Some(Self::new(t2_h * HOUR_S, windows_h))
+    }
+
+    /// The second fix time t₂ (s).
+    pub fn t2_s(&self) -> f64 {
+        self.t2_s
+    }
+
+    /// The metrics of the observations so far, with the current reset state.
+    pub fn current(&self, sim: &Simulator) -> TprMetrics {
+        self.clone().finish(sim)
     }
 
     /// Whether an observation at `t_s` counts as after t₂.

@@ -3,8 +3,9 @@
 //! `extern "C"` layer in `lib.rs` only checks pointers and delegates here.
 
 use crate::vars::{self, Access, Causality, Inputs, OutputCtx, Params, N_TRUTH};
+use drins::metrics::TprMetricsBuilder;
 use drins::truth::InputDerivatives;
-use drins::units::DEG;
+use drins::units::{DEG, HOUR_S};
 use drins::Simulator;
 use serde::{Deserialize, Serialize};
 
@@ -15,7 +16,7 @@ pub const TIME_TOL_S: f64 = 1e-6;
 
 /// Magic and version of the FMU-state bytes.
 const STATE_MAGIC: &[u8; 8] = b"DRINSFMU";
-const STATE_VERSION: u32 = 1;
+const STATE_VERSION: u32 = 2;
 
 pub use drins_fmi2_shell::{mask, FmiState};
 
@@ -34,6 +35,12 @@ pub struct Core {
     pub fix_valid_prev: bool,
     pub sim: Option<Simulator>,
     pub tracking_error_m: f64,
+    /// The reset metrics of the run (None: no t₂).
+    pub metrics: Option<TprMetricsBuilder>,
+    /// The communication point the simulator stands at is not yet observed
+    /// by `metrics`: it is at the start of the next step, after an external
+    /// fix taken there (or by an output read before that).
+    pub metrics_pending: bool,
 }
 
 impl Default for Core {
@@ -49,6 +56,8 @@ impl Default for Core {
             fix_valid_prev: false,
             sim: None,
             tracking_error_m: 0.0,
+            metrics: None,
+            metrics_pending: false,
         }
     }
 }
@@ -194,6 +203,14 @@ impl Instance {
         // first communication point (taken by the first fmi2DoStep).
         self.core.fix_valid_prev = false;
         self.core.tracking_error_m = 0.0;
+        let t2_h = self.core.params.metrics_t2_h();
+        self.core.metrics = (t2_h > 0.0).then(|| {
+            TprMetricsBuilder::new(
+                self.core.start_time_s + t2_h * HOUR_S,
+                &[self.core.params.metrics_window_h],
+            )
+        });
+        self.core.metrics_pending = true;
         self.core.state = FmiState::StepComplete;
         self.event(
             crate::xml::LOG_EVENTS,
@@ -238,6 +255,13 @@ impl Instance {
                 Some(sim) => get.eval(&OutputCtx {
                     sim,
                     tracking_error_m: self.core.tracking_error_m,
+                    metrics: self.core.metrics.as_ref().map(|m| {
+                        let mut m = m.clone();
+                        if self.core.metrics_pending {
+                            m.observe(sim);
+                        }
+                        m.finish(sim)
+                    }),
                 }),
                 None => {
                     // InitializationMode: outputs of the simulator as it would be built now.
@@ -247,6 +271,7 @@ impl Instance {
                     get.eval(&OutputCtx {
                         sim: &sim,
                         tracking_error_m: 0.0,
+                        metrics: None,
                     })
                 }
             },
@@ -386,6 +411,10 @@ impl Instance {
         sim.set_reference_velocity(reference)
             .map_err(|e| e.to_string())?;
         c.tracking_error_m = sim.tracking_error_to(&sample);
+        if let (Some(m), true) = (c.metrics.as_mut(), c.metrics_pending) {
+            m.observe(sim);
+        }
+        c.metrics_pending = true;
         sim.set_target(&target).map_err(|e| e.to_string())?;
         sim.run_until(t_s + h_s).map_err(|e| e.to_string())?;
         c.fix_valid_prev = c.inputs.fix_valid;

@@ -21,6 +21,7 @@ use drins::config::{
 use drins::imu::{
     MAX_G_SENSITIVITY_DEG_PER_H_PER_G, MAX_MISALIGNMENT_ARCSEC, MAX_SCALE_FACTOR_PPM,
 };
+use drins::metrics::{TprMetrics, PAPER_WINDOW_H};
 use drins::outputs::{self, Kind, Output, OUTPUTS};
 use drins::reset::ResetMethod;
 use drins::truth::TruthInputs;
@@ -296,6 +297,10 @@ pub struct Params {
     /// Scheduled fixes (h); 0 = none.
     pub reset_t1_h: f64,
     pub reset_t2_h: f64,
+    /// Second fix time of the reset metrics (h); 0 = `reset_t2_h`.
+    pub metrics_t2_h: f64,
+    /// Window after t₂ of `metrics.max_radial_window` (h).
+    pub metrics_window_h: f64,
 }
 
 impl Default for Params {
@@ -304,6 +309,8 @@ impl Default for Params {
             cfg: SimConfig::default(),
             reset_t1_h: 0.0,
             reset_t2_h: 0.0,
+            metrics_t2_h: 0.0,
+            metrics_window_h: PAPER_WINDOW_H,
         }
     }
 }
@@ -317,6 +324,15 @@ impl Params {
             .filter(|t| *t != 0.0)
             .collect();
         cfg
+    }
+
+    /// t₂ of the reset metrics (h; 0 = none).
+    pub fn metrics_t2_h(&self) -> f64 {
+        if self.metrics_t2_h > 0.0 {
+            self.metrics_t2_h
+        } else {
+            self.reset_t2_h
+        }
     }
 }
 
@@ -365,6 +381,79 @@ impl Default for Inputs {
 pub struct OutputCtx<'a> {
     pub sim: &'a Simulator,
     pub tracking_error_m: f64,
+    /// The reset metrics so far (None: no t₂), the current point included.
+    pub metrics: Option<TprMetrics>,
+}
+
+/// A metrics output: 0 while undefined (no t₂, or no point after t₂ yet).
+fn metric(c: &OutputCtx, f: fn(&TprMetrics) -> f64) -> f64 {
+    c.metrics
+        .as_ref()
+        .map(f)
+        .filter(|x| x.is_finite())
+        .unwrap_or(0.0)
+}
+
+/// The FMU's own outputs, after the core's: the figures of merit of a
+/// two-fix reset ([`drins::metrics`], one definition for the tests, the CLI
+/// and the examples), observed at every communication point (after an
+/// external fix taken there). Their value references start at 300, clear of
+/// the core's output ids.
+static FMU_OUTPUTS: &[Var] = &[
+    fmu_out(
+        "metrics.phi_up_before_t2",
+        300,
+        "arcmin",
+        "phi_U at the last communication point before t2 (drins::metrics)",
+        |c| metric(c, |m| m.phi_up_before_t2_rad / ARCMIN),
+    ),
+    fmu_out(
+        "metrics.phi_up_after_t2",
+        301,
+        "arcmin",
+        "phi_U at the first communication point at or after t2: the residual azimuth error (0 before)",
+        |c| metric(c, |m| m.phi_up_after_t2_rad / ARCMIN),
+    ),
+    fmu_out(
+        "metrics.max_radial_window",
+        302,
+        "m",
+        "Max radial error over t2 <= t <= t2 + metrics.window",
+        |c| metric(c, |m| m.max_radial_m[0]),
+    ),
+    fmu_out(
+        "metrics.max_radial_after_t2",
+        303,
+        "m",
+        "Max radial error over t >= t2",
+        |c| metric(c, |m| m.max_radial_to_end_m),
+    ),
+    fmu_out(
+        "metrics.rms_radial_after_t2",
+        304,
+        "m",
+        "RMS radial error over the communication points t >= t2 (0 before)",
+        |c| metric(c, |m| m.rms_radial_m),
+    ),
+];
+
+const fn fmu_out(
+    name: &'static str,
+    vr: u32,
+    unit: &'static str,
+    description: &'static str,
+    get: fn(&OutputCtx) -> f64,
+) -> Var {
+    Var {
+        name,
+        vr,
+        ty: Type::Real,
+        unit: Some(unit),
+        min: None,
+        max: None,
+        description,
+        access: Access::Output(Getter::Fmu(get)),
+    }
 }
 
 fn b(x: bool) -> f64 {
@@ -1061,6 +1150,25 @@ static LOCAL: &[Var] = &[
             set: |p, v| p.cfg.seed = v as u64,
         },
     },
+    // ---- parameters: reset metrics (drins::metrics) ----
+    pr(
+        "metrics.t2",
+        147,
+        "h",
+        NONNEG,
+        "Second fix time t2 of the metrics.* outputs (0 = reset.t2; set it for external fixes)",
+        |p| p.metrics_t2_h,
+        |p, v| p.metrics_t2_h = v,
+    ),
+    pr(
+        "metrics.window",
+        148,
+        "h",
+        NONNEG,
+        "Window W after t2 of metrics.max_radial_window (the paper's 51 h)",
+        |p| p.metrics_window_h,
+        |p, v| p.metrics_window_h = v,
+    ),
     // ---- parameters: plausibility of the truth inputs (drins::truth::plausibility) ----
     pr(
         "plausibility.speed_warn",
@@ -1120,13 +1228,14 @@ static LOCAL: &[Var] = &[
 
 /// The table: parameters and inputs ([`LOCAL`]), then every output of the
 /// core's table ([`drins::outputs::OUTPUTS`], value reference = the output's
-/// id). Order = order in ModelVariables (index = position + 1); value
+/// id), then [`FMU_OUTPUTS`]. Order = order in ModelVariables (index = position + 1); value
 /// references are unique across all types.
 pub static VARS: LazyLock<Vec<Var>> = LazyLock::new(|| {
     LOCAL
         .iter()
         .copied()
         .chain(OUTPUTS.iter().map(output_var))
+        .chain(FMU_OUTPUTS.iter().copied())
         .collect()
 });
 
