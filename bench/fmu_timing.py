@@ -1,6 +1,6 @@
 """Wall time of a long co-simulation of DualAxisINS.fmu through fmpy (BENCHMARKS.md).
 
-Runs examples/fmu_driver.py's FMU2Slave loop (one instance, the Wuhan-Kaifeng land vehicle,
+Runs examples/cosim's FMU2Slave loop (one instance, the Wuhan-Kaifeng land vehicle,
 1 s communication step, 200 Hz IMU inside the FMU) for --hours and prints the split between the
 truth model, the FMU calls and recording, plus the FMU-internal share estimated from the native
 rate (--native-msps, from `cargo bench --bench pipeline`).
@@ -16,7 +16,7 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO / "examples"))
 
-from fmu_driver import cosimulate, format_timing  # noqa: E402
+from cosim import cosimulate, format_timing  # noqa: E402
 from models.land_vehicle import LandVehicle  # noqa: E402
 
 ap = argparse.ArgumentParser()

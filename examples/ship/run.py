@@ -31,8 +31,8 @@ import numpy as np
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent))
 
-from fmu_driver import (CALIBRATED, METHODS, write_report, cosimulate, load_csv, default_fmu_path, format_timing, gps_fixes,  # noqa: E402
-                        make_plots, markdown_table, summary)
+from cosim import (CALIBRATED, METHODS, cosimulate, default_fmu_path, format_timing, gps_fixes,  # noqa: E402
+                   load_csv, make_plots, markdown_table, summary, write_report)
 from models import Ship  # noqa: E402
 from models.trajectory_fmu import TrajectoryFMU  # noqa: E402
 
@@ -51,9 +51,11 @@ def log_reference(state, t):
             state["v_north"] * (1.0 + LOG_SCALE) + CURRENT[1])
 
 
-def params(method, seed):
+def params(method, seed, t2_h):
+    # External fixes: the metrics' t2 is the communication point of the second fix.
     return {**CALIBRATED, "turntable.scheme": 2, "damping.enabled": True, "damping.ratio": 0.707,
-            "reset.method": METHODS[method], "reset.t1": 0.0, "reset.t2": 0.0, "seed": seed}
+            "reset.method": METHODS[method], "reset.t1": 0.0, "reset.t2": 0.0, "seed": seed,
+            "metrics.t2": t2_h}
 
 
 def main(argv=None, callbacks=None):
@@ -85,7 +87,7 @@ def main(argv=None, callbacks=None):
     fixes = gps_fixes(model, ft, noise_m=FIX_NOISE_M, seed=a.seed)
     print("Ship: %.4g h, external fixes at %.4g h and %.4g h, log ref x(1+%.3g) + current %s m/s, seed %d"
           % (hours, t1, t2, LOG_SCALE, CURRENT, a.seed))
-    configs = {m: params(m, a.seed) for m in ("tpr", "conventional")}
+    configs = {m: params(m, a.seed, ft[1] / 3600.0) for m in ("tpr", "conventional")}
     if a.replot:
         res = load_csv({m: a.out / ("ship_%s.csv" % m) for m in configs})
         tj = a.out / "timing.json"
@@ -100,8 +102,7 @@ def main(argv=None, callbacks=None):
     csvs = [a.out / ("ship_%s.csv" % m) for m in res.runs]
     if not a.replot:
         csvs = [res.write_csv(p, m) for p, m in zip(csvs, res.runs)]
-    windows = [("after t2", t2, hours)]
-    rows = summary(res, t1, t2, windows)
+    rows = summary(res)
     table = markdown_table(rows)
     pngs = make_plots(res, a.out, "ship", t1, t2, t2, "Ship", start_label="start (30 N, 124 E)")
     write_report(a.out, "Ship co-simulation summary",

@@ -33,14 +33,14 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent))
 
-from fmu_driver import (CALIBRATED, METHODS, write_report, cosimulate, load_csv, default_fmu_path, format_timing,  # noqa: E402
-                        make_plots, markdown_table, summary)
+from cosim import (CALIBRATED, METHODS, cosimulate, default_fmu_path, format_timing, load_csv,  # noqa: E402
+                   make_plots, markdown_table, summary, write_report)
 from models import LandVehicle  # noqa: E402
 from models.trajectory_fmu import TrajectoryFMU  # noqa: E402
 
 FULL_H = 133.0
 PAPER_T1, PAPER_T2 = 72.0, 76.0
-TAIL_H = 51.0
+TAIL_H = 51.0  # the paper's window after t2 (drins::metrics::PAPER_WINDOW_H)
 CSV = "wuhan_kaifeng"
 
 
@@ -55,7 +55,7 @@ def params(method, t1, t2, seed):
     # Table 1 sensor values are the FMU defaults; set the scenario ones explicitly.
     return {**CALIBRATED, "turntable.scheme": 2, "damping.enabled": True, "damping.ratio": 0.707,
             "reset.method": METHODS[method], "reset.t1": t1, "reset.t2": t2,
-            "fix.noise": 3.0, "seed": seed}
+            "fix.noise": 3.0, "seed": seed, "metrics.window": TAIL_H}
 
 
 def main(argv=None, callbacks=None):
@@ -107,13 +107,10 @@ def main(argv=None, callbacks=None):
     csvs = [a.out / ("%s_%s.csv" % (CSV, m)) for m in res.runs]
     if not a.replot:
         csvs = [res.write_csv(p, m) for p, m in zip(csvs, res.runs)]
-    if hours - t2 >= TAIL_H:
-        windows = [("last 51 h", hours - TAIL_H, hours), ("after t2", t2, hours)]
-        tail_from = hours - TAIL_H
-    else:
-        windows = [("after t2", t2, hours)]
-        tail_from = t2
-    rows = summary(res, t1, t2, windows)
+    # The figures of merit are the FMU's metrics.* outputs (drins::metrics): the max radial error
+    # over the paper's 51 h after t2 gets its own column when the run is longer than that.
+    tail_from = hours - TAIL_H if hours - t2 >= TAIL_H else t2
+    rows = summary(res, TAIL_H if hours - t2 > TAIL_H else None)
     table = markdown_table(rows)
     pngs = make_plots(res, a.out, "wk", t1, t2, tail_from, "Wuhan-Kaifeng", start_label="Wuhan (start)")
     write_report(a.out, "Wuhan -> Kaifeng co-simulation summary",

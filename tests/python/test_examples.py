@@ -23,7 +23,7 @@ sys.path.insert(0, str(EX))
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import test_models as tm  # noqa: E402  (model-check helpers: kinematics, KNOT, KEYS)
-from fmu_driver import cosimulate  # noqa: E402
+from cosim import cosimulate  # noqa: E402
 from models import LandVehicle, Ship  # noqa: E402
 
 

@@ -6,11 +6,12 @@ gives full control over fixes, damping references and what is recorded.
 
 Usage (library)::
 
-    from fmu_driver import cosimulate, default_fmu_path
+    from cosim import cosimulate, default_fmu_path
     res = cosimulate(LandVehicle(2.0), {"tpr": {"reset.method": 2, ...},
                                          "conventional": {"reset.method": 1, ...}},
                      t_end=7200.0)
-    res.runs["tpr"]["error.radial"]       # decimated outputs (numpy arrays)
+    res.runs["tpr"]["error.radial"]       # decimated outputs (numpy arrays): every output of
+                                          # the FMU's modelDescription.xml by default
     res.truth["latitude"]                 # truth at the same record times
     res.timing                            # wall-time split
 
@@ -35,8 +36,6 @@ truth, which stays self-consistent. ``"none"`` sends no derivatives.
 
 from __future__ import annotations
 
-import csv
-import ctypes
 import math
 import shutil
 import sys
@@ -46,25 +45,14 @@ from pathlib import Path
 
 import numpy as np
 
-HERE = Path(__file__).resolve().parent
-REPO = HERE.parent
-if str(HERE) not in sys.path:
-    sys.path.insert(0, str(HERE))
+EXAMPLES = Path(__file__).resolve().parents[1]
+REPO = EXAMPLES.parent
+if str(EXAMPLES) not in sys.path:
+    sys.path.insert(0, str(EXAMPLES))
 
 from models.land_vehicle import STATE_KEYS  # noqa: E402  (the nine truth quantities, FMU order)
 
 TRUTH_INPUTS = tuple("truth." + k for k in STATE_KEYS)
-
-#: Real outputs recorded by default (all exist in DualAxisINS.fmu's modelDescription).
-DEFAULT_REAL_OUTPUTS = (
-    "ins.latitude", "ins.longitude", "ins.height", "ins.v_east", "ins.v_north",
-    "ins.roll", "ins.pitch", "ins.heading",
-    "error.north", "error.east", "error.radial",
-    "error.phi_east", "error.phi_north", "error.phi_up", "error.psi_up", "error.heading",
-    "error.v_east", "error.v_north",
-    "turntable.inner", "turntable.outer", "tpr.azimuth_estimate", "truth.tracking_error",
-)
-DEFAULT_INT_OUTPUTS = ("turntable.position", "reset.count")
 
 R_EARTH_A = 6378137.0
 E2 = (1.0 / 298.257223563) * (2.0 - 1.0 / 298.257223563)
@@ -72,6 +60,15 @@ E2 = (1.0 / 298.257223563) * (2.0 - 1.0 / 298.257223563)
 
 def default_fmu_path() -> Path:
     return REPO / "target" / "fmu" / "DualAxisINS.fmu"
+
+
+def output_names(md):
+    """(Real, Integer) output names of a model description, in its order: the FMU's outputs
+    are the core's output table (drins::outputs) plus its metrics.* outputs, so this list is
+    never written here."""
+    outs = [v for v in md.modelVariables if v.causality == "output"]
+    return (tuple(v.name for v in outs if v.type == "Real"),
+            tuple(v.name for v in outs if v.type == "Integer"))
 
 
 def metres_to_deg(lat_deg, d_north_m, d_east_m):
@@ -83,7 +80,6 @@ def metres_to_deg(lat_deg, d_north_m, d_east_m):
     return math.degrees(d_north_m / rm), math.degrees(d_east_m / (rn * math.cos(math.radians(lat_deg))))
 
 
-# ---------------------------------------------------------------------------------------------
 @dataclass
 class Fix:
     """External position fix taken at communication point ``t_s`` (lat/lon in deg)."""
@@ -231,27 +227,14 @@ class Result:
     fixes: dict = field(default_factory=dict)
 
     def write_csv(self, path, name):
-        """CSV of one instance: time_h, truth.*, then its recorded outputs."""
-        path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        cols = {"time_s": self.time, "time_h": self.time / 3600.0}
-        for k in STATE_KEYS:
-            cols["truth." + k] = self.truth[k]
-        for k, v in self.runs[name].items():
-            cols[k] = v
-        names = list(cols)
-        data = np.column_stack([np.asarray(cols[n], float) for n in names])
-        with open(path, "w", newline="") as fh:
-            w = csv.writer(fh)
-            w.writerow(names)
-            for row in data:
-                w.writerow(["%.10g" % x for x in row])
-        return path
+        """CSV of one instance: time, truth.*, then its recorded outputs (cosim.csvio)."""
+        from .csvio import write_csv
 
+        return write_csv(self, path, name)
 
 def cosimulate(model, configs, t_end, step=1.0, record_every=60.0, fmu_path=None,
                fixes=None, reference=None, derivatives="secant", chunk=3600, progress=True,
-               real_outputs=DEFAULT_REAL_OUTPUTS, int_outputs=DEFAULT_INT_OUTPUTS, desc="co-sim",
+               real_outputs=None, int_outputs=None, desc="co-sim",
                callbacks=None):
     """Run one or more FMU instances side by side on the same truth.
 
@@ -266,6 +249,8 @@ def cosimulate(model, configs, t_end, step=1.0, record_every=60.0, fmu_path=None
                  reference (``ref.valid`` = true for the whole run), or None.
     derivatives: "secant" (default), "exact" or "none" (see the module docs).
     chunk      : number of steps per vectorized model evaluation.
+    real_outputs, int_outputs: the Real and Integer outputs to record; None (default): every
+                 output the FMU's modelDescription.xml declares (``output_names``).
     callbacks  : fmi2CallbackFunctions for fmi2Instantiate (None: fmpy's default printing
                  logger). fmpy's native logger proxy has ONE process-global target: keep the
                  callbacks alive for the whole process (see /work/notes/tooling.md).
@@ -299,6 +284,9 @@ def cosimulate(model, configs, t_end, step=1.0, record_every=60.0, fmu_path=None
     timing = {"model": 0.0, "fmu": 0.0, "record": 0.0, "setup": 0.0}
     t_wall0 = time.perf_counter()
     md = read_model_description(str(fmu_path))
+    all_real, all_int = output_names(md)
+    real_outputs = all_real if real_outputs is None else tuple(real_outputs)
+    int_outputs = all_int if int_outputs is None else tuple(int_outputs)
     unzip = extract(str(fmu_path))  # private copy: a rebuild of target/fmu mid-run is harmless
     insts = {}
     try:
@@ -400,229 +388,3 @@ def cosimulate(model, configs, t_end, step=1.0, record_every=60.0, fmu_path=None
     runs = {name: {n: rec[name][:, j] for j, n in enumerate(names)} for name in rec}
     return Result(time=rec_t, truth=truth, runs=runs, timing=timing, steps=n_steps,
                   max_tracking_error=max_track, fixes=fixes)
-
-
-def load_csv(paths: dict) -> Result:
-    """Rebuild a Result (no timing) from CSVs written by Result.write_csv: {name: path}."""
-    runs, truth, t = {}, None, None
-    for name, p in paths.items():
-        with open(p) as fh:
-            header = fh.readline().strip().split(",")
-        data = np.loadtxt(p, delimiter=",", skiprows=1, ndmin=2)
-        cols = {h: data[:, j] for j, h in enumerate(header)}
-        t = cols["time_s"]
-        truth = {k: cols["truth." + k] for k in STATE_KEYS}
-        truth["speed"] = np.hypot(truth["v_east"], truth["v_north"])
-        runs[name] = {h: v for h, v in cols.items() if not (h.startswith("time_") or h[6:] in STATE_KEYS and h.startswith("truth."))}
-    mx = {n: float(np.max(r["truth.tracking_error_max"])) for n, r in runs.items()}
-    return Result(time=t, truth=truth, runs=runs, timing={}, steps=0, max_tracking_error=mx)
-
-
-def format_timing(res: Result) -> str:
-    if not res.timing:
-        return "timing: (re-plotted from CSV)"
-    t = res.timing
-    n = len(res.runs)
-    return ("wall %.1f s: model %.1f s, FMU calls %.1f s (%d instance(s) x %d steps, %.0f us per "
-            "step and instance), recording %.2f s, setup %.2f s"
-            % (t["total"], t["model"], t["fmu"], n, res.steps, t["fmu_step_us"], t["record"], t["setup"]))
-
-
-# ---------------------------------------------------------------------------------------------
-def write_report(out_dir, title, run_line, table, res, hours, csvs, pngs, replot=False):
-    """Writes summary.md (and timing.json for a fresh run) and prints the run's report."""
-    import json
-    max_track = max(res.max_tracking_error.values())
-    md = ["# " + title, "", run_line, "", table, "",
-          "Max truth.tracking_error: %.3g m. %s." % (max_track, format_timing(res)), ""]
-    (out_dir / "summary.md").write_text("\n".join(md))
-    if not replot:
-        (out_dir / "timing.json").write_text(json.dumps({"hours": hours, **res.timing,
-                                                       "max_tracking_error_m": max_track}, indent=1))
-    print()
-    print(table)
-    print()
-    print("max truth.tracking_error %.3g m" % max_track)
-    print("CSV: " + ", ".join(str(p) for p in csvs))
-    print("plots: " + ", ".join(str(p) for p in pngs))
-    print("summary: %s" % (out_dir / "summary.md"))
-
-
-# Reporting helpers shared by examples/wuhan_kaifeng and examples/ship
-# ---------------------------------------------------------------------------------------------
-METHODS = {"tpr": 2, "conventional": 1}
-
-# Table 1 after calibration, the sensor model of the paper's analysis (eqs 10-11):
-# biases, g-dependent bias and noise at their Table 1 values (the FMU defaults),
-# scale factors and misalignments calibrated out. With the raw 30 ppm / 20"
-# every 180-degree turntable flip tilts the IMU by about pi*20" = 1' and the
-# level errors ripple by +-0.7', which the paper's Fig. 11 (< 0.1') does not show.
-CALIBRATED = {"gyro.scale_factor_sigma": 0.0, "gyro.misalignment_sigma": 0.0,
-              "accel.scale_factor_sigma": 0.0, "accel.misalignment_sigma": 0.0}
-LABELS = {"tpr": "TPR", "conventional": "conventional reset"}
-COLORS = {"tpr": "tab:red", "conventional": "tab:blue"}
-
-
-def window_stats(res: Result, name: str, t_from_h: float, t_to_h: float):
-    """Max and RMS radial error [m] over [t_from_h, t_to_h] (record samples)."""
-    th = res.time / 3600.0
-    m = (th >= t_from_h - 1e-9) & (th <= t_to_h + 1e-9)
-    e = res.runs[name]["error.radial"][m]
-    return float(np.max(e)), float(np.sqrt(np.mean(e * e)))
-
-
-def summary(res: Result, t1_h: float, t2_h: float, windows):
-    """Rows of the summary table, one per method.
-
-    windows: list of (label, t_from_h, t_to_h) for the radial-error statistics.
-    The residual azimuth is phi_U at the first record after t2 (INS heading error, arcmin) and
-    its RMS over [t2, end].
-    """
-    th = res.time / 3600.0
-    after = np.flatnonzero(th > t2_h + 1e-9)
-    rows = []
-    for name in res.runs:
-        r = res.runs[name]
-        row = {"method": LABELS.get(name, name)}
-        j = after[0] if after.size else len(th) - 1
-        row["phi_U just after t2 [arcmin]"] = float(r["error.phi_up"][j])
-        row["RMS phi_U after t2 [arcmin]"] = float(np.sqrt(np.mean(r["error.phi_up"][after] ** 2))) if after.size else float("nan")
-        before = np.flatnonzero(th < t2_h - 1e-6)
-        row["phi_U just before t2 [arcmin]"] = float(r["error.phi_up"][before[-1]]) if before.size else float("nan")
-        row["TPR estimate [arcmin]"] = float(r["tpr.azimuth_estimate"][-1])
-        for label, a, b in windows:
-            mx, rms = window_stats(res, name, a, b)
-            row["max radial %s [m]" % label] = mx
-            row["RMS radial %s [m]" % label] = rms
-        row["resets"] = int(r["reset.count"][-1])
-        rows.append(row)
-    return rows
-
-
-def markdown_table(rows):
-    cols = list(rows[0])
-    out = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
-    for r in rows:
-        cells = []
-        for c in cols:
-            v = r[c]
-            cells.append(v if isinstance(v, str) else ("%d" % v if isinstance(v, int) else "%.4g" % v))
-        out.append("| " + " | ".join(cells) + " |")
-    return "\n".join(out)
-
-
-def make_plots(res: Result, out_dir, prefix, t1_h, t2_h, tail_from_h, title, start_label="start"):
-    """PNGs like Figs 10-14 of Zheng et al. 2015; returns the list of paths."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    out_dir = Path(out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
-    th = res.time / 3600.0
-    tru = res.truth
-    paths = []
-
-    def save(fig, name):
-        p = out_dir / ("%s_%s.png" % (prefix, name))
-        fig.tight_layout()
-        fig.savefig(p, dpi=110)
-        plt.close(fig)
-        paths.append(p)
-
-    def vlines(ax):
-        for t in (t1_h, t2_h):
-            if t > 0:
-                ax.axvline(t, color="0.5", ls=":", lw=1)
-
-    # Fig 10: trajectory
-    fig, ax = plt.subplots(figsize=(6, 6))
-    ax.plot(tru["longitude"], tru["latitude"], "k-", lw=1, label="trajectory")
-    ax.plot(tru["longitude"][0], tru["latitude"][0], "r*", ms=16, label=start_label)
-    ax.plot(tru["longitude"][-1], tru["latitude"][-1], "bs", ms=7, label="end")
-    for t, mk in ((t1_h, "^"), (t2_h, "v")):
-        if t > 0:
-            j = int(np.argmin(np.abs(th - t)))
-            ax.plot(tru["longitude"][j], tru["latitude"][j], mk, color="tab:green", ms=9, label="fix at %.3g h" % t)
-    ax.set_xlabel("longitude [deg E]")
-    ax.set_ylabel("latitude [deg N]")
-    ax.set_aspect(1.0 / math.cos(math.radians(float(np.mean(tru["latitude"])))), adjustable="datalim")
-    ax.grid(True, alpha=0.3)
-    ax.legend(loc="best", fontsize=8)
-    ax.set_title(title + ": trajectory")
-    save(fig, "trajectory")
-
-    # Fig 11: pitch and roll errors (INS - truth, arcmin)
-    fig, axs = plt.subplots(2, 1, figsize=(8, 5.5), sharex=True)
-    for name in res.runs:
-        r = res.runs[name]
-        dp = (r["ins.pitch"] - tru["pitch"]) * 60.0
-        dr = ((r["ins.roll"] - tru["roll"] + 180.0) % 360.0 - 180.0) * 60.0
-        axs[0].plot(th, dp, color=COLORS.get(name), lw=0.8, label=LABELS.get(name, name))
-        axs[1].plot(th, dr, color=COLORS.get(name), lw=0.8, label=LABELS.get(name, name))
-    axs[0].set_ylabel("pitch error [arcmin]")
-    axs[1].set_ylabel("roll error [arcmin]")
-    axs[1].set_xlabel("time [h]")
-    for ax in axs:
-        vlines(ax)
-        ax.grid(True, alpha=0.3)
-    axs[0].legend(fontsize=8)
-    axs[0].set_title(title + ": vehicle pitch/roll errors (INS - truth, incl. encoder noise)")
-    save(fig, "pitch_roll_error")
-
-    # Fig 11 (as in the paper): level errors phi_E, phi_N of the damped system
-    fig, axs = plt.subplots(2, 1, figsize=(8, 5.5), sharex=True)
-    for name in res.runs:
-        r = res.runs[name]
-        axs[0].plot(th, r["error.phi_east"], color=COLORS.get(name), lw=0.8, label=LABELS.get(name, name))
-        axs[1].plot(th, r["error.phi_north"], color=COLORS.get(name), lw=0.8, label=LABELS.get(name, name))
-    axs[0].set_ylabel("phi_E [arcmin]")
-    axs[1].set_ylabel("phi_N [arcmin]")
-    axs[1].set_xlabel("time [h]")
-    for ax in axs:
-        vlines(ax)
-        ax.grid(True, alpha=0.3)
-    axs[0].legend(fontsize=8)
-    axs[0].set_title(title + ": level attitude errors (damped)")
-    save(fig, "level_error")
-
-    # Fig 12: azimuth error
-    fig, ax = plt.subplots(figsize=(8, 4))
-    for name in res.runs:
-        ax.plot(th, res.runs[name]["error.phi_up"], color=COLORS.get(name), lw=1, label=LABELS.get(name, name))
-    vlines(ax)
-    ax.set_xlabel("time [h]")
-    ax.set_ylabel("azimuth error phi_U [arcmin]")
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=8)
-    ax.set_title(title + ": azimuth error (fixes at %.3g h and %.3g h)" % (t1_h, t2_h))
-    save(fig, "azimuth_error")
-
-    tail = th >= tail_from_h - 1e-9
-    # Fig 13: latitude / longitude errors (north / east, m) in the tail
-    fig, axs = plt.subplots(2, 1, figsize=(8, 5.5), sharex=True)
-    for name in res.runs:
-        r = res.runs[name]
-        axs[0].plot(th[tail], r["error.north"][tail], color=COLORS.get(name), lw=1, label=LABELS.get(name, name))
-        axs[1].plot(th[tail], r["error.east"][tail], color=COLORS.get(name), lw=1, label=LABELS.get(name, name))
-    axs[0].set_ylabel("latitude error (north) [m]")
-    axs[1].set_ylabel("longitude error (east) [m]")
-    axs[1].set_xlabel("time [h]")
-    for ax in axs:
-        ax.grid(True, alpha=0.3)
-    axs[0].legend(fontsize=8)
-    axs[0].set_title(title + ": position errors from %.3g h" % tail_from_h)
-    save(fig, "latlon_error")
-
-    # Fig 14: radial error in the tail
-    fig, ax = plt.subplots(figsize=(8, 4))
-    for name in res.runs:
-        ax.plot(th[tail], res.runs[name]["error.radial"][tail], color=COLORS.get(name), lw=1, label=LABELS.get(name, name))
-    ax.set_xlabel("time [h]")
-    ax.set_ylabel("radial position error [m]")
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=8)
-    ax.set_title(title + ": radial error from %.3g h" % tail_from_h)
-    save(fig, "radial_error")
-    return paths
