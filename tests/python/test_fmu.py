@@ -380,6 +380,50 @@ def test_external_fix_rising_edge_counts_resets(fmu_path, fmu_log):
         s.close()
 
 
+def test_new_error_outputs_are_ins_minus_truth(fmu_path, fmu_log):
+    """error.up, error.pitch, error.roll are INS minus truth in their declared units (a level
+    attitude with 2 deg pitch and -1 deg roll; the internal truth sits on the inputs), and the
+    psi and position-angle outputs satisfy eq (8): phi = psi + delta-theta."""
+    s = Slave(fmu_path, fmu_log, extra={"truth.pitch": 2.0, "truth.roll": -1.0, "truth.height": 40.0,
+                                        "seed": 4})
+    try:
+        for k in range(600):
+            s.f.doStep(float(k), 1.0)
+        g = dict(zip(["ins.height", "ins.pitch", "ins.roll", "ins.latitude",
+                      "error.up", "error.pitch", "error.roll", "error.delta_latitude", "error.delta_longitude",
+                      "error.phi_east", "error.psi_east", "error.phi_up", "error.psi_up", "error.north"],
+                     s.f.getReal([s.vr[n] for n in [
+                         "ins.height", "ins.pitch", "ins.roll", "ins.latitude",
+                         "error.up", "error.pitch", "error.roll", "error.delta_latitude",
+                         "error.delta_longitude", "error.phi_east", "error.psi_east", "error.phi_up",
+                         "error.psi_up", "error.north"]])))
+        assert g["error.up"] == pytest.approx(g["ins.height"] - 40.0, abs=1e-9)
+        assert g["error.pitch"] == pytest.approx((g["ins.pitch"] - 2.0) * 60.0, abs=1e-6)
+        assert g["error.roll"] == pytest.approx((g["ins.roll"] + 1.0) * 60.0, abs=1e-6)
+        assert abs(g["error.pitch"]) > 1e-4 and g["error.up"] != 0.0
+        lat = math.radians(30.3947)  # the truth latitude (the default truth.latitude)
+        # delta-theta = [-dL, dlon cos L, dlon sin L] (arcmin)
+        assert g["error.phi_east"] - g["error.psi_east"] == pytest.approx(-g["error.delta_latitude"], abs=1e-9)
+        assert g["error.phi_up"] - g["error.psi_up"] == pytest.approx(g["error.delta_longitude"] * math.sin(lat),
+                                                                    abs=1e-6)
+        assert np.sign(g["error.delta_latitude"]) == np.sign(g["error.north"])
+    finally:
+        s.close()
+
+
+def test_output_list_is_the_core_table_plus_metrics(fmu_path):
+    """The FMU's outputs are the core's output table (the CLI's CSV columns, name + unit) and
+    the FMU's metrics.* outputs; examples/cosim reads this list instead of writing it."""
+    from cosim import output_names
+    md = read_model_description(str(fmu_path))
+    reals, ints = output_names(md)
+    names = list(reals) + list(ints)
+    for n in ("error.up", "error.v_up", "error.psi_east", "error.psi_north", "error.roll", "error.pitch",
+              "error.delta_latitude", "error.delta_longitude", "ins.v_up", "metrics.phi_up_after_t2"):
+        assert n in names, n
+    assert set(ints) == {"turntable.position", "reset.count"}
+
+
 # ------------------------------------------------------------------ Trajectory.fmu through FMU2Slave
 
 def test_trajectory_fmu_state_errors_and_fixes(fmu_path, fmu_log):
