@@ -3,7 +3,7 @@ Wuhan-Kaifeng route and the ship (drins::truth::routes, in the Rust core), sampl
 
 ``TrajectoryFMU(kind=1, duration_h=133.0, seed=1)`` has the ``state(t_array)`` interface of the
 numpy models in this package (keys ``latitude ... heading``, ``heading_unwrapped``), so
-``examples/fmu_driver.cosimulate`` drives DualAxisINS from it. Times must not decrease within a call;
+``examples/cosim.cosimulate`` drives DualAxisINS from it. Times must not decrease within a call;
 a call that starts before the FMU's current time restores the FMU state saved at t = 0
 (canGetAndSetFMUstate) and steps forward again. There are no exact derivatives (``d_*``): use the
 driver's secant or no derivatives.

@@ -242,7 +242,7 @@ def test_win64_exports_every_function_and_imports_system_dlls_only(fmus, tmp_pat
 def moving_inputs(md, dt_s: float, n_steps: int) -> dict[str, tuple[np.ndarray, np.ndarray]]:
     """The first hour of the Wuhan-Kaifeng land vehicle (examples/models) for every continuous
     `truth.*` input the FMU has: values at the step starts and secant derivatives (the driver's
-    default, examples/fmu_driver.py)."""
+    default, examples/cosim)."""
     from models.land_vehicle import STATE_KEYS, LandVehicle
 
     names = {v.name for v in md.modelVariables

@@ -59,7 +59,7 @@ pub const OBSERVED: [(&str, &str); 6] = [
     ("ins.latitude", "<ssc:Real/>"),
 ];
 
-/// Table 1 after calibration with the main job's rotation and damping (examples/fmu_driver.py CALIBRATED).
+/// Table 1 after calibration with the main job's rotation and damping (`CALIBRATED` in examples/cosim/report.py).
 fn main_job_sensors() -> Vec<(&'static str, Val)> {
     vec![
         ("gyro.scale_factor_sigma", Val::Real(0.0)),
