@@ -419,7 +419,7 @@ static FMU_OUTPUTS: &[Var] = &[
         302,
         "m",
         "Max radial error over t2 <= t <= t2 + metrics.window",
-        |c| metric(c, |m| m.max_radial_m[0]),
+        |c| metric(c, |m| m.max_radial_m.first().copied().unwrap_or(f64::NAN)),
     ),
     fmu_out(
         "metrics.max_radial_after_t2",

@@ -132,6 +132,16 @@ def test_ship_short_run_end_to_end(fmu_path, fmu_log, tmp_path):
     cnt = res.runs["conventional"]["reset.count"]
     assert cnt[th < t1 - 1e-6].max() == 0 and cnt[(th > t1 + 1e-6) & (th < t2 - 1e-6)].min() == 1
     assert res.runs["tpr"]["tpr.azimuth_estimate"][-1] != 0.0
+    # metrics.* (drins::metrics, fed by the FMU at every communication point): the point of the
+    # second external fix is observed after the fix, so phi_U "after t2" is the corrected heading
+    # error (the record at t2 itself was read before the fix was taken)
+    tpr = res.runs["tpr"]
+    j2 = int(np.flatnonzero(np.abs(th - t2) < 1e-6)[0])
+    after = tpr["metrics.phi_up_after_t2"][-1]
+    assert after == pytest.approx(tpr["error.phi_up"][j2 + 1], abs=0.03)  # 60 s later
+    assert tpr["error.phi_up"][j2] - after == pytest.approx(tpr["tpr.azimuth_estimate"][-1], abs=0.01)
+    assert tpr["metrics.phi_up_before_t2"][-1] == pytest.approx(tpr["error.phi_up"][j2], abs=0.01)
+    assert tpr["metrics.max_radial_after_t2"][-1] == pytest.approx(np.max(tpr["error.radial"][j2 + 1:]), rel=0.05)
 
 
 def test_ship_truth_fed_to_the_fmu_is_continuous_and_within_limits():
