@@ -1,4 +1,7 @@
 //! THE variable table: the one place where every FMU variable is declared.
+//! Parameters and inputs are written here; the outputs are the rows of the
+//! core's output table ([`drins::outputs`], value reference = the row's id),
+//! plus the FMU's own `metrics.*` ([`FMU_OUTPUTS`]).
 //!
 //! It drives the get/set dispatch of the binary *and* generates
 //! `modelDescription.xml` and `documentation/index.html` ([`crate::xml`]).
