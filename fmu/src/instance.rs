@@ -3,9 +3,10 @@
 //! `extern "C"` layer in `lib.rs` only checks pointers and delegates here.
 
 use crate::vars::{self, Access, Causality, Inputs, OutputCtx, Params, N_TRUTH};
-use drins::attitude::Euler;
-use drins::units::DEG;
-use drins::{Simulator, TruthSample};
+use drins::metrics::TprMetricsBuilder;
+use drins::truth::InputDerivatives;
+use drins::units::{DEG, HOUR_S};
+use drins::Simulator;
 use serde::{Deserialize, Serialize};
 
 /// Tolerance on the communication point and on the stop time (s): masters
@@ -15,7 +16,7 @@ pub const TIME_TOL_S: f64 = 1e-6;
 
 /// Magic and version of the FMU-state bytes.
 const STATE_MAGIC: &[u8; 8] = b"DRINSFMU";
-const STATE_VERSION: u32 = 1;
+const STATE_VERSION: u32 = 2;
 
 pub use drins_fmi2_shell::{mask, FmiState};
 
@@ -29,11 +30,17 @@ pub struct Core {
     pub params: Params,
     pub inputs: Inputs,
     /// First-order input derivatives for the next step (cleared after it).
-    pub input_der: [Option<f64>; N_TRUTH],
+    pub input_der: InputDerivatives,
     /// fix.valid at the last step (rising-edge detection).
     pub fix_valid_prev: bool,
     pub sim: Option<Simulator>,
     pub tracking_error_m: f64,
+    /// The reset metrics of the run (None: no t₂).
+    pub metrics: Option<TprMetricsBuilder>,
+    /// The communication point the simulator stands at is not yet observed
+    /// by `metrics`: it is at the start of the next step, after an external
+    /// fix taken there (or by an output read before that).
+    pub metrics_pending: bool,
 }
 
 impl Default for Core {
@@ -49,6 +56,8 @@ impl Default for Core {
             fix_valid_prev: false,
             sim: None,
             tracking_error_m: 0.0,
+            metrics: None,
+            metrics_pending: false,
         }
     }
 }
@@ -80,7 +89,7 @@ impl Core {
             .sim_config()
             .validate()
             .map_err(|e| e.to_string())?;
-        for v in vars::VARS {
+        for v in vars::VARS.iter() {
             let x = match v.access {
                 Access::Param { get, .. } => get(&self.params),
                 Access::Input { get, .. } => get(&self.inputs),
@@ -139,63 +148,6 @@ pub struct Instance {
 
 type R<T = ()> = Result<T, String>;
 
-/// Truth sample in SI from the inputs (FMU units) at time `t_s`.
-pub fn sample_at(inputs: &Inputs, t_s: f64, rates_rad_s: Option<[f64; 3]>) -> TruthSample {
-    let x = &inputs.truth;
-    TruthSample {
-        t_s,
-        lat_rad: x[vars::LAT] * DEG,
-        lon_rad: x[vars::LON] * DEG,
-        h_m: x[vars::HGT],
-        v_eb_n: [x[vars::VE], x[vars::VN], x[vars::VU]],
-        euler: Euler {
-            roll_rad: x[vars::ROLL] * DEG,
-            pitch_rad: x[vars::PITCH] * DEG,
-            heading_rad: x[vars::HEADING] * DEG,
-        },
-        euler_rate_rad_s: rates_rad_s,
-    }
-}
-
-/// The target sample at t + h from the inputs at t: with input derivatives,
-/// x(t+h) = x(t) + h·der(x) and the attitude rates are the derivatives of the
-/// attitude inputs; without, the position moves along the input velocity and
-/// velocity and attitude are held (rates unknown).
-pub fn extrapolate(
-    inputs: &Inputs,
-    der: &[Option<f64>; N_TRUTH],
-    t_s: f64,
-    h_s: f64,
-) -> TruthSample {
-    let x = &inputs.truth;
-    let mut y = *x;
-    // Position along the velocity where no derivative is given.
-    let (dlat, dlon) = drins::truth::geodetic_rates(
-        x[vars::LAT] * DEG,
-        x[vars::HGT],
-        &[x[vars::VE], x[vars::VN], x[vars::VU]],
-    );
-    let vel_rate = [dlat / DEG, dlon / DEG, x[vars::VU]];
-    for i in 0..N_TRUTH {
-        y[i] = match (der[i], i) {
-            (Some(d), _) => x[i] + h_s * d,
-            (None, i) if i <= vars::HGT => x[i] + h_s * vel_rate[i],
-            (None, _) => x[i],
-        };
-    }
-    let att = [vars::ROLL, vars::PITCH, vars::HEADING];
-    let rates = if att.iter().any(|i| der[*i].is_some()) {
-        Some(att.map(|i| der[i].unwrap_or(0.0) * DEG))
-    } else {
-        None
-    };
-    let moved = Inputs {
-        truth: y,
-        ..inputs.clone()
-    };
-    sample_at(&moved, t_s + h_s, rates)
-}
-
 impl Instance {
     pub fn new() -> Self {
         Instance::default()
@@ -238,7 +190,7 @@ impl Instance {
 
     fn build(&self) -> R<Simulator> {
         let c = &self.core;
-        let sample = sample_at(&c.inputs, c.start_time_s, None);
+        let sample = c.inputs.truth.to_sample(c.start_time_s, None);
         Simulator::new(&c.params.sim_config(), &sample).map_err(|e| e.to_string())
     }
 
@@ -251,6 +203,14 @@ impl Instance {
         // first communication point (taken by the first fmi2DoStep).
         self.core.fix_valid_prev = false;
         self.core.tracking_error_m = 0.0;
+        let t2_h = self.core.params.metrics_t2_h();
+        self.core.metrics = (t2_h > 0.0).then(|| {
+            TprMetricsBuilder::new(
+                self.core.start_time_s + t2_h * HOUR_S,
+                &[self.core.params.metrics_window_h],
+            )
+        });
+        self.core.metrics_pending = true;
         self.core.state = FmiState::StepComplete;
         self.event(
             crate::xml::LOG_EVENTS,
@@ -292,18 +252,26 @@ impl Instance {
             Access::Param { get, .. } => get(&self.core.params),
             Access::Input { get, .. } => get(&self.core.inputs),
             Access::Output(get) => match &self.core.sim {
-                Some(sim) => get(&OutputCtx {
+                Some(sim) => get.eval(&OutputCtx {
                     sim,
                     tracking_error_m: self.core.tracking_error_m,
+                    metrics: self.core.metrics.as_ref().map(|m| {
+                        let mut m = m.clone();
+                        if self.core.metrics_pending {
+                            m.observe(sim);
+                        }
+                        m.finish(sim)
+                    }),
                 }),
                 None => {
                     // InitializationMode: outputs of the simulator as it would be built now.
                     let sim = self
                         .build()
                         .map_err(|e| format!("{} (vr {vr}) cannot be computed yet: {e}", v.name))?;
-                    get(&OutputCtx {
+                    get.eval(&OutputCtx {
                         sim: &sim,
                         tracking_error_m: 0.0,
+                        metrics: None,
                     })
                 }
             },
@@ -404,9 +372,9 @@ impl Instance {
                 return Err(format!("currentCommunicationPoint + communicationStepSize expected <= stopTime = {stop} but was {}", t_s + h_s));
             }
         }
-        let sample = sample_at(&c.inputs, t_s, None);
+        let sample = c.inputs.truth.to_sample(t_s, None);
         sample.validate().map_err(|e| e.to_string())?;
-        let target = extrapolate(&c.inputs, &c.input_der, t_s, h_s);
+        let target = c.inputs.truth.extrapolate(&c.input_der, t_s, h_s);
         let sim = c
             .sim
             .as_mut()
@@ -443,6 +411,10 @@ impl Instance {
         sim.set_reference_velocity(reference)
             .map_err(|e| e.to_string())?;
         c.tracking_error_m = sim.tracking_error_to(&sample);
+        if let (Some(m), true) = (c.metrics.as_mut(), c.metrics_pending) {
+            m.observe(sim);
+        }
+        c.metrics_pending = true;
         sim.set_target(&target).map_err(|e| e.to_string())?;
         sim.run_until(t_s + h_s).map_err(|e| e.to_string())?;
         c.fix_valid_prev = c.inputs.fix_valid;
@@ -715,17 +687,21 @@ mod tests {
 
     #[test]
     fn derivatives_extrapolate_linearly_and_are_cleared() {
-        let inputs = Inputs::default();
-        let mut der = [None; N_TRUTH];
-        der[vars::HEADING] = Some(2.0);
-        der[vars::LAT] = Some(1e-4);
-        let s = extrapolate(&inputs, &der, 10.0, 0.5);
-        assert_eq!(s.t_s, 10.5);
-        assert!((s.euler.heading_rad - 1.0 * DEG).abs() < 1e-15);
-        assert!((s.lat_rad - (inputs.truth[vars::LAT] + 0.5e-4) * DEG).abs() < 1e-15);
-        assert_eq!(s.euler_rate_rad_s.unwrap()[2], 2.0 * DEG);
-        let s = extrapolate(&inputs, &[None; N_TRUTH], 10.0, 0.5);
-        assert!(s.euler_rate_rad_s.is_none());
+        // The continuous inputs, in table order, are the fields of
+        // TruthInputs in array order: derivative i belongs to field i.
+        let mut inputs = Inputs::default();
+        let continuous: Vec<_> = vars::VARS
+            .iter()
+            .filter(|v| v.causality() == Causality::Input && v.variability() == "continuous")
+            .collect();
+        assert_eq!(continuous.len(), N_TRUTH);
+        for (k, v) in continuous.iter().enumerate() {
+            if let Access::Input { set, .. } = v.access {
+                set(&mut inputs, k as f64);
+            }
+        }
+        let expect: Vec<f64> = (0..N_TRUTH).map(|k| k as f64).collect();
+        assert_eq!(inputs.truth.to_array().to_vec(), expect);
         let mut i = ready();
         i.set_input_derivative(vr("truth.heading"), 1, 0.0).unwrap();
         assert!(i.set_input_derivative(vr("fix.latitude"), 1, 0.0).is_err());
