@@ -15,9 +15,11 @@
 use clap::{Args, Parser, Subcommand};
 use drins::covariance;
 use drins::limits::{MAX_RUNS, MAX_THREADS};
+use drins::metrics::{TprMetricsBuilder, PAPER_WINDOW_H};
 use drins::montecarlo::{quantile, run_seeds, shard_seeds};
 use drins::reset::ResetMethod;
 use drins::runner::{run, Record};
+use drins::units::ARCMIN;
 use drins::Scenario;
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -297,20 +299,38 @@ fn cmd_montecarlo(args: &McArgs) -> Result<(), String> {
     }
     let (shard, shards) = args.shard.unwrap_or((0, 1));
     let seeds = shard_seeds(base, runs, shard, shards);
+    let fix_times_h = &scenario.sim.reset.fix_times_h;
     let results = run_seeds(&seeds, args.threads as usize, |seed| {
         let mut sc = scenario.clone();
         sc.sim.seed = seed;
-        run(&sc, |_| {}, |_| {})
-            .map(|(_, s)| s)
-            .map_err(|e| e.to_string())
+        // The two-fix figures over the same record points (drins::metrics).
+        let mut m = TprMetricsBuilder::for_fix_times(fix_times_h, &[PAPER_WINDOW_H]);
+        run(
+            &sc,
+            |sim| {
+                if let Some(m) = m.as_mut() {
+                    m.observe(sim)
+                }
+            },
+            |_| {},
+        )
+        .map(|(sim, s)| (s, m.map(|m| m.finish(&sim))))
+        .map_err(|e| e.to_string())
     });
     let (atomic, mut w) = csv_out(&args.out)?;
     let out = args.out.display().to_string();
     w.write_record(MC_HEADER).map_err(|e| e.to_string())?;
     let mut radial = Vec::new();
     for (seed, r) in seeds.iter().zip(&results) {
-        let s = r.as_ref().map_err(|e| format!("seed {seed}: {e}"))?;
+        let (s, m) = r.as_ref().map_err(|e| format!("seed {seed}: {e}"))?;
         radial.push(s.max_radial_m);
+        let (window, after) = match m {
+            Some(m) => (
+                format!("{:.6}", m.max_radial_m[0]),
+                format!("{:.6}", m.phi_up_after_t2_rad / ARCMIN),
+            ),
+            None => Default::default(),
+        };
         w.write_record([
             seed.to_string(),
             format!("{:.6}", s.max_radial_m),
@@ -319,6 +339,8 @@ fn cmd_montecarlo(args: &McArgs) -> Result<(), String> {
             s.tpr_azimuth_estimate_arcmin
                 .map(|x| format!("{x:.6}"))
                 .unwrap_or_default(),
+            window,
+            after,
         ])
         .map_err(|e| e.to_string())?;
     }
@@ -340,12 +362,17 @@ fn print_stats(radial: &[f64]) {
     );
 }
 
-const MC_HEADER: [&str; 5] = [
+/// The columns of `drins montecarlo`. The last two are the two-fix figures of
+/// [`drins::metrics`] (empty with fewer than two fixes): the max radial error
+/// over the paper's 51 h after t₂ and φ_U at the first record at or after t₂.
+const MC_HEADER: [&str; 7] = [
     "seed",
     "max_radial_m",
     "final_radial_m",
     "final_phi_up_arcmin",
     "tpr_azimuth_estimate_arcmin",
+    "max_radial_51h_after_t2_m",
+    "phi_up_after_t2_arcmin",
 ];
 
 /// Rows of several `drins montecarlo` CSVs, sorted by seed. The fields are
@@ -461,8 +488,8 @@ mod tests {
 
     #[test]
     fn merge_sorts_by_seed() {
-        let a = file("a.csv", &["1,10.0,1,0.1,", "4,40.0,4,0.4,0.5"]);
-        let b = file("b.csv", &["2,20.0,2,0.2,", "3,30.0,3,0.3,0.25"]);
+        let a = file("a.csv", &["1,10.0,1,0.1,,,", "4,40.0,4,0.4,0.5,9.0,0.1"]);
+        let b = file("b.csv", &["2,20.0,2,0.2,,,", "3,30.0,3,0.3,0.25,8.0,-0.2"]);
         let rows = merge_rows(&[a, b]).unwrap();
         assert_eq!(
             rows.iter().map(|r| r.0).collect::<Vec<_>>(),
@@ -474,8 +501,8 @@ mod tests {
 
     #[test]
     fn merge_rejects_duplicate_seed_naming_it() {
-        let a = file("a.csv", &["1,10.0,1,0.1,", "7,40.0,4,0.4,"]);
-        let b = file("b.csv", &["7,20.0,2,0.2,"]);
+        let a = file("a.csv", &["1,10.0,1,0.1,,,", "7,40.0,4,0.4,,,"]);
+        let b = file("b.csv", &["7,20.0,2,0.2,,,"]);
         let e = merge_rows(&[a, b]).unwrap_err();
         assert!(
             e.contains("seed 7") && e.contains("a.csv") && e.contains("b.csv"),
