@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from the variable table in fmu/src/vars.rs by `cargo xtask fmu`. Do not edit. -->
-<fmiModelDescription fmiVersion="2.0" modelName="DualAxisINS" guid="{5789f53a-ad3c-36b0-a4e4-ad6d61d9de51}" description="Dual-axis rotational INS simulator (Zheng et al. 2015): turntable, IMU errors, damped strapdown, TPR resets" generationTool="drins-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="DualAxisINS" guid="{801c85e0-c11b-8db4-b806-9f2d21ad88a3}" description="Dual-axis rotational INS simulator (Zheng et al. 2015): turntable, IMU errors, damped strapdown, TPR resets" generationTool="drins-fmu 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="DualAxisINS" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="deg">
@@ -130,434 +130,476 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="gyro.bias_sigma" valueReference="100" description="Gyro constant bias, 1 sigma per axis (drawn per run)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gyro.bias_sigma" valueReference="100" description="Gyro constant bias, 1 sigma per axis (drawn per run) [sim] gyro.bias_sigma_deg_per_h" causality="parameter" variability="fixed" initial="exact">
       <Real unit="deg/h" min="0" start="0.005"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="gyro.arw" valueReference="101" description="Gyro angle random walk" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gyro.arw" valueReference="101" description="Gyro angle random walk [sim] gyro.arw_deg_per_sqrt_h" causality="parameter" variability="fixed" initial="exact">
       <Real unit="deg/h0.5" min="0" start="0.0007"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="gyro.scale_factor_sigma" valueReference="102" description="Gyro scale factor error, 1 sigma" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gyro.scale_factor_sigma" valueReference="102" description="Gyro scale factor error, 1 sigma [sim] gyro.scale_factor_sigma_ppm" causality="parameter" variability="fixed" initial="exact">
       <Real unit="ppm" min="0" start="30"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="gyro.misalignment_sigma" valueReference="103" description="Gyro misalignment, 1 sigma of each angle of eq (6)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gyro.misalignment_sigma" valueReference="103" description="Gyro misalignment, 1 sigma of each angle of eq (6) [sim] gyro.misalignment_sigma_arcsec" causality="parameter" variability="fixed" initial="exact">
       <Real unit="arcsec" min="0" start="20"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="gyro.g_sensitivity_sigma" valueReference="104" description="Gyro g-dependent bias, 1 sigma of each entry" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gyro.g_sensitivity_sigma" valueReference="104" description="Gyro g-dependent bias, 1 sigma of each entry [sim] gyro.g_sensitivity_sigma_deg_per_h_per_g" causality="parameter" variability="fixed" initial="exact">
       <Real unit="deg/h/g" min="0" start="0.0001"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="gyro.bias_x" valueReference="105" description="Fixed gyro bias added on top of the draw, sensor x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gyro.bias_x" valueReference="105" description="Fixed gyro bias added on top of the draw, sensor x [sim] gyro.bias_deg_per_h[0]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="deg/h" start="0"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="gyro.bias_y" valueReference="106" description="Fixed gyro bias added on top of the draw, sensor y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gyro.bias_y" valueReference="106" description="Fixed gyro bias added on top of the draw, sensor y [sim] gyro.bias_deg_per_h[1]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="deg/h" start="0"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="gyro.bias_z" valueReference="107" description="Fixed gyro bias added on top of the draw, sensor z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gyro.bias_z" valueReference="107" description="Fixed gyro bias added on top of the draw, sensor z [sim] gyro.bias_deg_per_h[2]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="deg/h" start="0"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="gyro.gm_sigma" valueReference="108" description="Gyro Gauss-Markov bias instability, 1 sigma (0 = off)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gyro.gm_sigma" valueReference="108" description="Gyro Gauss-Markov bias instability, 1 sigma (0 = off) [sim] gyro.gm_sigma_deg_per_h" causality="parameter" variability="fixed" initial="exact">
       <Real unit="deg/h" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="gyro.gm_tau" valueReference="109" description="Gyro Gauss-Markov correlation time" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gyro.gm_tau" valueReference="109" description="Gyro Gauss-Markov correlation time [sim] gyro.gm_tau_s" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.001" start="3600"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="accel.bias_sigma" valueReference="110" description="Accelerometer constant bias, 1 sigma per axis (drawn per run)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="accel.bias_sigma" valueReference="110" description="Accelerometer constant bias, 1 sigma per axis (drawn per run) [sim] accel.bias_sigma_ug" causality="parameter" variability="fixed" initial="exact">
       <Real unit="ug" min="0" start="100"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="accel.vrw" valueReference="111" description="Accelerometer velocity random walk" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="accel.vrw" valueReference="111" description="Accelerometer velocity random walk [sim] accel.vrw_ug_per_sqrt_hz" causality="parameter" variability="fixed" initial="exact">
       <Real unit="ug/Hz0.5" min="0" start="50"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="accel.scale_factor_sigma" valueReference="112" description="Accelerometer scale factor error, 1 sigma" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="accel.scale_factor_sigma" valueReference="112" description="Accelerometer scale factor error, 1 sigma [sim] accel.scale_factor_sigma_ppm" causality="parameter" variability="fixed" initial="exact">
       <Real unit="ppm" min="0" start="30"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="accel.misalignment_sigma" valueReference="113" description="Accelerometer misalignment, 1 sigma of each angle of eq (7)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="accel.misalignment_sigma" valueReference="113" description="Accelerometer misalignment, 1 sigma of each angle of eq (7) [sim] accel.misalignment_sigma_arcsec" causality="parameter" variability="fixed" initial="exact">
       <Real unit="arcsec" min="0" start="20"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="accel.bias_x" valueReference="114" description="Fixed accelerometer bias added on top of the draw, sensor x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="accel.bias_x" valueReference="114" description="Fixed accelerometer bias added on top of the draw, sensor x [sim] accel.bias_ug[0]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="ug" start="0"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="accel.bias_y" valueReference="115" description="Fixed accelerometer bias added on top of the draw, sensor y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="accel.bias_y" valueReference="115" description="Fixed accelerometer bias added on top of the draw, sensor y [sim] accel.bias_ug[1]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="ug" start="0"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="accel.bias_z" valueReference="116" description="Fixed accelerometer bias added on top of the draw, sensor z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="accel.bias_z" valueReference="116" description="Fixed accelerometer bias added on top of the draw, sensor z [sim] accel.bias_ug[2]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="ug" start="0"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="accel.gm_sigma" valueReference="117" description="Accelerometer Gauss-Markov bias instability, 1 sigma (0 = off)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="accel.gm_sigma" valueReference="117" description="Accelerometer Gauss-Markov bias instability, 1 sigma (0 = off) [sim] accel.gm_sigma_ug" causality="parameter" variability="fixed" initial="exact">
       <Real unit="ug" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="accel.gm_tau" valueReference="118" description="Accelerometer Gauss-Markov correlation time" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="accel.gm_tau" valueReference="118" description="Accelerometer Gauss-Markov correlation time [sim] accel.gm_tau_s" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.001" start="3600"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="gyro.scale_factor_x" valueReference="160" description="Fixed gyro scale factor residual added on top of the draw, sensor x (diagonal of S_g)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gyro.scale_factor_x" valueReference="160" description="Fixed gyro scale factor residual added on top of the draw, sensor x (diagonal of S_g) [sim] gyro.scale_factor_ppm[0]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="ppm" min="-100000" max="100000" start="0"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="gyro.scale_factor_y" valueReference="161" description="Fixed gyro scale factor residual added on top of the draw, sensor y (diagonal of S_g)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gyro.scale_factor_y" valueReference="161" description="Fixed gyro scale factor residual added on top of the draw, sensor y (diagonal of S_g) [sim] gyro.scale_factor_ppm[1]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="ppm" min="-100000" max="100000" start="0"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="gyro.scale_factor_z" valueReference="162" description="Fixed gyro scale factor residual added on top of the draw, sensor z (diagonal of S_g)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gyro.scale_factor_z" valueReference="162" description="Fixed gyro scale factor residual added on top of the draw, sensor z (diagonal of S_g) [sim] gyro.scale_factor_ppm[2]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="ppm" min="-100000" max="100000" start="0"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="gyro.misalignment_yz" valueReference="163" description="Fixed gyro misalignment beta_yz of eq (6), added on top of the draw" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gyro.misalignment_yz" valueReference="163" description="Fixed gyro misalignment beta_yz of eq (6), added on top of the draw [sim] gyro.misalignment_arcsec.yz" causality="parameter" variability="fixed" initial="exact">
       <Real unit="arcsec" min="-20000" max="20000" start="0"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="gyro.misalignment_zy" valueReference="164" description="Fixed gyro misalignment beta_zy of eq (6), added on top of the draw" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gyro.misalignment_zy" valueReference="164" description="Fixed gyro misalignment beta_zy of eq (6), added on top of the draw [sim] gyro.misalignment_arcsec.zy" causality="parameter" variability="fixed" initial="exact">
       <Real unit="arcsec" min="-20000" max="20000" start="0"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="gyro.misalignment_zx" valueReference="165" description="Fixed gyro misalignment beta_zx of eq (6), added on top of the draw" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gyro.misalignment_zx" valueReference="165" description="Fixed gyro misalignment beta_zx of eq (6), added on top of the draw [sim] gyro.misalignment_arcsec.zx" causality="parameter" variability="fixed" initial="exact">
       <Real unit="arcsec" min="-20000" max="20000" start="0"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="gyro.g_sensitivity_xx" valueReference="166" description="Fixed g-dependent gyro bias K_g, gyro x per g of specific force along x, added on top of the draw" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gyro.g_sensitivity_xx" valueReference="166" description="Fixed g-dependent gyro bias K_g, gyro x per g of specific force along x, added on top of the draw [sim] gyro.g_sensitivity_deg_per_h_per_g[0][0]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="deg/h/g" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="gyro.g_sensitivity_xy" valueReference="167" description="Fixed g-dependent gyro bias K_g, gyro x per g of specific force along y, added on top of the draw" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gyro.g_sensitivity_xy" valueReference="167" description="Fixed g-dependent gyro bias K_g, gyro x per g of specific force along y, added on top of the draw [sim] gyro.g_sensitivity_deg_per_h_per_g[0][1]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="deg/h/g" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="gyro.g_sensitivity_xz" valueReference="168" description="Fixed g-dependent gyro bias K_g, gyro x per g of specific force along z, added on top of the draw" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gyro.g_sensitivity_xz" valueReference="168" description="Fixed g-dependent gyro bias K_g, gyro x per g of specific force along z, added on top of the draw [sim] gyro.g_sensitivity_deg_per_h_per_g[0][2]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="deg/h/g" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="gyro.g_sensitivity_yx" valueReference="169" description="Fixed g-dependent gyro bias K_g, gyro y per g of specific force along x, added on top of the draw" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gyro.g_sensitivity_yx" valueReference="169" description="Fixed g-dependent gyro bias K_g, gyro y per g of specific force along x, added on top of the draw [sim] gyro.g_sensitivity_deg_per_h_per_g[1][0]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="deg/h/g" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="gyro.g_sensitivity_yy" valueReference="170" description="Fixed g-dependent gyro bias K_g, gyro y per g of specific force along y, added on top of the draw" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gyro.g_sensitivity_yy" valueReference="170" description="Fixed g-dependent gyro bias K_g, gyro y per g of specific force along y, added on top of the draw [sim] gyro.g_sensitivity_deg_per_h_per_g[1][1]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="deg/h/g" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="gyro.g_sensitivity_yz" valueReference="171" description="Fixed g-dependent gyro bias K_g, gyro y per g of specific force along z, added on top of the draw" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gyro.g_sensitivity_yz" valueReference="171" description="Fixed g-dependent gyro bias K_g, gyro y per g of specific force along z, added on top of the draw [sim] gyro.g_sensitivity_deg_per_h_per_g[1][2]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="deg/h/g" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="gyro.g_sensitivity_zx" valueReference="172" description="Fixed g-dependent gyro bias K_g, gyro z per g of specific force along x, added on top of the draw" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gyro.g_sensitivity_zx" valueReference="172" description="Fixed g-dependent gyro bias K_g, gyro z per g of specific force along x, added on top of the draw [sim] gyro.g_sensitivity_deg_per_h_per_g[2][0]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="deg/h/g" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="gyro.g_sensitivity_zy" valueReference="173" description="Fixed g-dependent gyro bias K_g, gyro z per g of specific force along y, added on top of the draw" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gyro.g_sensitivity_zy" valueReference="173" description="Fixed g-dependent gyro bias K_g, gyro z per g of specific force along y, added on top of the draw [sim] gyro.g_sensitivity_deg_per_h_per_g[2][1]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="deg/h/g" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="gyro.g_sensitivity_zz" valueReference="174" description="Fixed g-dependent gyro bias K_g, gyro z per g of specific force along z, added on top of the draw" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gyro.g_sensitivity_zz" valueReference="174" description="Fixed g-dependent gyro bias K_g, gyro z per g of specific force along z, added on top of the draw [sim] gyro.g_sensitivity_deg_per_h_per_g[2][2]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="deg/h/g" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="accel.scale_factor_x" valueReference="175" description="Fixed accelerometer scale factor residual added on top of the draw, sensor x (diagonal of S_a)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="accel.scale_factor_x" valueReference="175" description="Fixed accelerometer scale factor residual added on top of the draw, sensor x (diagonal of S_a) [sim] accel.scale_factor_ppm[0]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="ppm" min="-100000" max="100000" start="0"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="accel.scale_factor_y" valueReference="176" description="Fixed accelerometer scale factor residual added on top of the draw, sensor y (diagonal of S_a)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="accel.scale_factor_y" valueReference="176" description="Fixed accelerometer scale factor residual added on top of the draw, sensor y (diagonal of S_a) [sim] accel.scale_factor_ppm[1]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="ppm" min="-100000" max="100000" start="0"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="accel.scale_factor_z" valueReference="177" description="Fixed accelerometer scale factor residual added on top of the draw, sensor z (diagonal of S_a)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="accel.scale_factor_z" valueReference="177" description="Fixed accelerometer scale factor residual added on top of the draw, sensor z (diagonal of S_a) [sim] accel.scale_factor_ppm[2]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="ppm" min="-100000" max="100000" start="0"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="accel.misalignment_xz" valueReference="178" description="Fixed accelerometer misalignment eta_xz of eq (7), added on top of the draw" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="accel.misalignment_xz" valueReference="178" description="Fixed accelerometer misalignment eta_xz of eq (7), added on top of the draw [sim] accel.misalignment_arcsec.xz" causality="parameter" variability="fixed" initial="exact">
       <Real unit="arcsec" min="-20000" max="20000" start="0"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="accel.misalignment_xy" valueReference="179" description="Fixed accelerometer misalignment eta_xy of eq (7), added on top of the draw" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="accel.misalignment_xy" valueReference="179" description="Fixed accelerometer misalignment eta_xy of eq (7), added on top of the draw [sim] accel.misalignment_arcsec.xy" causality="parameter" variability="fixed" initial="exact">
       <Real unit="arcsec" min="-20000" max="20000" start="0"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="accel.misalignment_yz" valueReference="180" description="Fixed accelerometer misalignment eta_yz of eq (7), added on top of the draw" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="accel.misalignment_yz" valueReference="180" description="Fixed accelerometer misalignment eta_yz of eq (7), added on top of the draw [sim] accel.misalignment_arcsec.yz" causality="parameter" variability="fixed" initial="exact">
       <Real unit="arcsec" min="-20000" max="20000" start="0"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="accel.misalignment_yx" valueReference="181" description="Fixed accelerometer misalignment eta_yx of eq (7), added on top of the draw" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="accel.misalignment_yx" valueReference="181" description="Fixed accelerometer misalignment eta_yx of eq (7), added on top of the draw [sim] accel.misalignment_arcsec.yx" causality="parameter" variability="fixed" initial="exact">
       <Real unit="arcsec" min="-20000" max="20000" start="0"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="accel.misalignment_zy" valueReference="182" description="Fixed accelerometer misalignment eta_zy of eq (7), added on top of the draw" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="accel.misalignment_zy" valueReference="182" description="Fixed accelerometer misalignment eta_zy of eq (7), added on top of the draw [sim] accel.misalignment_arcsec.zy" causality="parameter" variability="fixed" initial="exact">
       <Real unit="arcsec" min="-20000" max="20000" start="0"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="accel.misalignment_zx" valueReference="183" description="Fixed accelerometer misalignment eta_zx of eq (7), added on top of the draw" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="accel.misalignment_zx" valueReference="183" description="Fixed accelerometer misalignment eta_zx of eq (7), added on top of the draw [sim] accel.misalignment_arcsec.zx" causality="parameter" variability="fixed" initial="exact">
       <Real unit="arcsec" min="-20000" max="20000" start="0"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="imu.rate" valueReference="119" description="IMU output rate" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="imu.rate" valueReference="119" description="IMU output rate [sim] imu_rate_hz" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" min="1" max="100000" start="200"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="turntable.scheme" valueReference="120" description="Rotation scheme: none = 0, single_axis_4 = 1, dual_axis_16 = 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="turntable.scheme" valueReference="120" description="Rotation scheme [sim] turntable.scheme: none = 0, single_axis_4 = 1, dual_axis_16 = 2" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2" start="2"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="turntable.rate" valueReference="121" description="Gimbal rotation rate" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="turntable.rate" valueReference="121" description="Gimbal rotation rate [sim] turntable.rate_deg_per_s" causality="parameter" variability="fixed" initial="exact">
       <Real unit="deg/s" min="0.001" start="10"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="turntable.accel" valueReference="122" description="Gimbal rotation acceleration" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="turntable.accel" valueReference="122" description="Gimbal rotation acceleration [sim] turntable.accel_deg_per_s2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="deg/s2" min="0.001" start="10"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="turntable.dwell" valueReference="123" description="Dwell after each rotation" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="turntable.dwell" valueReference="123" description="Dwell after each rotation [sim] turntable.dwell_s" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="180"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="turntable.encoder_noise" valueReference="124" description="Encoder angle noise, 1 sigma" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="turntable.encoder_noise" valueReference="124" description="Encoder angle noise, 1 sigma [sim] turntable.encoder_noise_arcsec" causality="parameter" variability="fixed" initial="exact">
       <Real unit="arcsec" min="0" start="18"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="align.error_east" valueReference="125" description="Initial attitude error phi_E" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="align.error_east" valueReference="125" description="Initial attitude error phi_E [sim] align.error_east_arcmin" causality="parameter" variability="fixed" initial="exact">
       <Real unit="arcmin" start="0"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="align.error_north" valueReference="126" description="Initial attitude error phi_N" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="align.error_north" valueReference="126" description="Initial attitude error phi_N [sim] align.error_north_arcmin" causality="parameter" variability="fixed" initial="exact">
       <Real unit="arcmin" start="0"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="align.error_up" valueReference="127" description="Initial attitude error phi_U" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="align.error_up" valueReference="127" description="Initial attitude error phi_U [sim] align.error_up_arcmin" causality="parameter" variability="fixed" initial="exact">
       <Real unit="arcmin" start="0"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="damping.enabled" valueReference="128" description="Horizontal velocity damping on/off" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="damping.enabled" valueReference="128" description="Horizontal velocity damping on/off [sim] damping.enabled" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="damping.ratio" valueReference="129" description="Damping ratio zeta" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="damping.ratio" valueReference="129" description="Damping ratio zeta [sim] damping.ratio" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="5" start="0.707"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="damping.log_scale_factor" valueReference="130" description="Scale factor error of the internal velocity reference (log)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="damping.log_scale_factor" valueReference="130" description="Scale factor error of the internal velocity reference (log) [sim] damping.log.scale_factor_ppm" causality="parameter" variability="fixed" initial="exact">
       <Real unit="ppm" start="0"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="damping.log_bias_east" valueReference="131" description="Bias of the internal velocity reference, east" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="damping.log_bias_east" valueReference="131" description="Bias of the internal velocity reference, east [sim] damping.log.bias_east_mps" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="damping.log_bias_north" valueReference="132" description="Bias of the internal velocity reference, north" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="damping.log_bias_north" valueReference="132" description="Bias of the internal velocity reference, north [sim] damping.log.bias_north_mps" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="damping.log_noise" valueReference="133" description="White noise of the internal velocity reference, 1 sigma per tick" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="damping.log_noise" valueReference="133" description="White noise of the internal velocity reference, 1 sigma per tick [sim] damping.log.noise_mps" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="damping.height_noise" valueReference="134" description="Height reference noise, 1 sigma per tick" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="damping.height_noise" valueReference="134" description="Height reference noise, 1 sigma per tick [sim] damping.height_noise_m" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="damping.vertical_time_constant" valueReference="135" description="Time constant of the vertical-channel loop" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="damping.vertical_time_constant" valueReference="135" description="Time constant of the vertical-channel loop [sim] damping.vertical_time_constant_s" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="10" start="100"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="reset.method" valueReference="136" description="Position reset method: none = 0, conventional = 1, tpr = 2, tpr_lag = 3, tpr_ls = 4, kalman = 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="reset.method" valueReference="136" description="Position reset method [sim] reset.method: none = 0, conventional = 1, tpr = 2, tpr_lag = 3, tpr_ls = 4, kalman = 5" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="5" start="0"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="reset.t1" valueReference="137" description="First scheduled fix (0 = none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="reset.t1" valueReference="137" description="First scheduled fix (0 = none) [sim] reset.fix_times_h[0]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="h" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="reset.t2" valueReference="138" description="Second scheduled fix (0 = none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="reset.t2" valueReference="138" description="Second scheduled fix (0 = none) [sim] reset.fix_times_h[1]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="h" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="fix.noise" valueReference="139" description="Horizontal noise of the scheduled fixes, 1 sigma per axis" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" start="0"/>
+    <ScalarVariable name="reset.t3" valueReference="184" description="Scheduled fix 3 (0 = none; the nonzero reset.t* in order are the fix times) [sim] reset.fix_times_h[2]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="h" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="seed" valueReference="140" description="Seed of every random stream" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" start="1"/>
+    <ScalarVariable name="reset.t4" valueReference="185" description="Scheduled fix 4 (0 = none; the nonzero reset.t* in order are the fix times) [sim] reset.fix_times_h[3]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="h" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="plausibility.speed_warn" valueReference="141" description="Ground speed of the truth inputs above which fmi2Warning is returned (once per episode)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0.001" start="100"/>
+    <ScalarVariable name="reset.t5" valueReference="186" description="Scheduled fix 5 (0 = none; the nonzero reset.t* in order are the fix times) [sim] reset.fix_times_h[4]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="h" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="plausibility.speed_max" valueReference="142" description="Ground speed of the truth inputs above which fmi2DoStep fails" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0.001" start="400"/>
+    <ScalarVariable name="reset.t6" valueReference="187" description="Scheduled fix 6 (0 = none; the nonzero reset.t* in order are the fix times) [sim] reset.fix_times_h[5]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="h" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="plausibility.accel_warn" valueReference="143" description="Acceleration implied by the velocity inputs over a step, warning bound" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0.001" start="20"/>
+    <ScalarVariable name="reset.t7" valueReference="188" description="Scheduled fix 7 (0 = none; the nonzero reset.t* in order are the fix times) [sim] reset.fix_times_h[6]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="h" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="plausibility.accel_max" valueReference="144" description="Acceleration implied by the velocity inputs over a step, error bound" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0.001" start="100"/>
+    <ScalarVariable name="reset.t8" valueReference="189" description="Scheduled fix 8 (0 = none; the nonzero reset.t* in order are the fix times) [sim] reset.fix_times_h[7]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="h" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="plausibility.jump_warn" valueReference="145" description="Distance of the truth inputs from the internal truth, warning bound" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" start="100"/>
+    <ScalarVariable name="reset.t9" valueReference="190" description="Scheduled fix 9 (0 = none; the nonzero reset.t* in order are the fix times) [sim] reset.fix_times_h[8]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="h" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="plausibility.jump_max" valueReference="146" description="Distance of the truth inputs from the internal truth, error bound (inputs not connected at initialization?)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.001" start="10000"/>
+    <ScalarVariable name="reset.t10" valueReference="191" description="Scheduled fix 10 (0 = none; the nonzero reset.t* in order are the fix times) [sim] reset.fix_times_h[9]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="h" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 87 -->
+    <ScalarVariable name="reset.t11" valueReference="192" description="Scheduled fix 11 (0 = none; the nonzero reset.t* in order are the fix times) [sim] reset.fix_times_h[10]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="h" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="reset.t12" valueReference="193" description="Scheduled fix 12 (0 = none; the nonzero reset.t* in order are the fix times) [sim] reset.fix_times_h[11]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="h" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="reset.t13" valueReference="194" description="Scheduled fix 13 (0 = none; the nonzero reset.t* in order are the fix times) [sim] reset.fix_times_h[12]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="h" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="reset.t14" valueReference="195" description="Scheduled fix 14 (0 = none; the nonzero reset.t* in order are the fix times) [sim] reset.fix_times_h[13]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="h" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="reset.t15" valueReference="196" description="Scheduled fix 15 (0 = none; the nonzero reset.t* in order are the fix times) [sim] reset.fix_times_h[14]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="h" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="reset.t16" valueReference="197" description="Scheduled fix 16 (0 = none; the nonzero reset.t* in order are the fix times) [sim] reset.fix_times_h[15]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="h" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="fix.noise" valueReference="139" description="Horizontal noise of the scheduled fixes, 1 sigma per axis [sim] reset.fix_noise_m" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="seed" valueReference="140" description="Seed of every random stream [sim] seed" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" start="1"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="plausibility.speed_warn" valueReference="141" description="Ground speed of the truth inputs above which fmi2Warning is returned (once per episode) [sim] plausibility.speed_warn_mps" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.001" start="100"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="plausibility.speed_max" valueReference="142" description="Ground speed of the truth inputs above which fmi2DoStep fails [sim] plausibility.speed_max_mps" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.001" start="400"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="plausibility.accel_warn" valueReference="143" description="Acceleration implied by the velocity inputs over a step, warning bound [sim] plausibility.accel_warn_mps2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.001" start="20"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable name="plausibility.accel_max" valueReference="144" description="Acceleration implied by the velocity inputs over a step, error bound [sim] plausibility.accel_max_mps2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.001" start="100"/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="plausibility.jump_warn" valueReference="145" description="Distance of the truth inputs from the internal truth, warning bound [sim] plausibility.jump_warn_m" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" start="100"/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable name="plausibility.jump_max" valueReference="146" description="Distance of the truth inputs from the internal truth, error bound (inputs not connected at initialization?) [sim] plausibility.jump_max_m" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" start="10000"/>
+    </ScalarVariable>
+    <!-- index 101 -->
     <ScalarVariable name="ins.latitude" valueReference="200" description="INS latitude" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- index 88 -->
+    <!-- index 102 -->
     <ScalarVariable name="ins.longitude" valueReference="201" description="INS longitude in [-180, 180)" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- index 89 -->
+    <!-- index 103 -->
     <ScalarVariable name="ins.height" valueReference="202" description="INS height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 90 -->
+    <!-- index 104 -->
     <ScalarVariable name="ins.v_east" valueReference="203" description="INS velocity, east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 91 -->
+    <!-- index 105 -->
     <ScalarVariable name="ins.v_north" valueReference="204" description="INS velocity, north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 92 -->
+    <!-- index 106 -->
     <ScalarVariable name="ins.v_up" valueReference="205" description="INS velocity, up" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 93 -->
+    <!-- index 107 -->
     <ScalarVariable name="ins.roll" valueReference="206" description="INS vehicle roll" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- index 94 -->
+    <!-- index 108 -->
     <ScalarVariable name="ins.pitch" valueReference="207" description="INS vehicle pitch" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- index 95 -->
+    <!-- index 109 -->
     <ScalarVariable name="ins.heading" valueReference="208" description="INS vehicle heading in [0, 360)" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- index 96 -->
+    <!-- index 110 -->
     <ScalarVariable name="error.north" valueReference="210" description="Position error north (INS - truth)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 97 -->
+    <!-- index 111 -->
     <ScalarVariable name="error.east" valueReference="211" description="Position error east (INS - truth)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 98 -->
+    <!-- index 112 -->
     <ScalarVariable name="error.radial" valueReference="212" description="Horizontal radial position error" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 99 -->
+    <!-- index 113 -->
     <ScalarVariable name="error.phi_east" valueReference="213" description="Attitude error phi_E" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 100 -->
+    <!-- index 114 -->
     <ScalarVariable name="error.phi_north" valueReference="214" description="Attitude error phi_N" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 101 -->
+    <!-- index 115 -->
     <ScalarVariable name="error.phi_up" valueReference="215" description="Attitude error phi_U (&gt; 0: INS heading too large)" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 102 -->
+    <!-- index 116 -->
     <ScalarVariable name="error.psi_up" valueReference="216" description="Psi-angle error psi_U = phi_U - delta-theta_U" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 103 -->
+    <!-- index 117 -->
     <ScalarVariable name="error.heading" valueReference="217" description="Vehicle heading error, INS - truth" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 104 -->
+    <!-- index 118 -->
     <ScalarVariable name="error.v_east" valueReference="218" description="Velocity error east (INS - truth)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 105 -->
+    <!-- index 119 -->
     <ScalarVariable name="error.v_north" valueReference="219" description="Velocity error north (INS - truth)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 106 -->
+    <!-- index 120 -->
     <ScalarVariable name="turntable.inner" valueReference="220" description="Inner (azimuth) gimbal angle, encoder reading" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- index 107 -->
+    <!-- index 121 -->
     <ScalarVariable name="turntable.outer" valueReference="221" description="Outer (roll) gimbal angle, encoder reading" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- index 108 -->
+    <!-- index 122 -->
     <ScalarVariable name="turntable.position" valueReference="222" description="Index of the current scheme position" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 109 -->
+    <!-- index 123 -->
     <ScalarVariable name="tpr.azimuth_estimate" valueReference="223" description="TPR azimuth error estimate of the last reset pair (0 before the first)" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 110 -->
+    <!-- index 124 -->
     <ScalarVariable name="reset.count" valueReference="224" description="Number of position resets applied" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 111 -->
+    <!-- index 125 -->
     <ScalarVariable name="reset.last_time" valueReference="225" description="Time of the last reset (-1 before the first)" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 112 -->
+    <!-- index 126 -->
     <ScalarVariable name="truth.tracking_error" valueReference="226" description="Distance of the internal truth from the truth inputs at the start of the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 113 -->
+    <!-- index 127 -->
     <ScalarVariable name="imu.gyro_x" valueReference="227" description="Mean measured angular rate over the last step, sensor x" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg/h"/>
     </ScalarVariable>
-    <!-- index 114 -->
+    <!-- index 128 -->
     <ScalarVariable name="imu.gyro_y" valueReference="228" description="Mean measured angular rate over the last step, sensor y" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg/h"/>
     </ScalarVariable>
-    <!-- index 115 -->
+    <!-- index 129 -->
     <ScalarVariable name="imu.gyro_z" valueReference="229" description="Mean measured angular rate over the last step, sensor z" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg/h"/>
     </ScalarVariable>
-    <!-- index 116 -->
+    <!-- index 130 -->
     <ScalarVariable name="imu.accel_x" valueReference="230" description="Mean measured specific force over the last step, sensor x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 117 -->
+    <!-- index 131 -->
     <ScalarVariable name="imu.accel_y" valueReference="231" description="Mean measured specific force over the last step, sensor y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 118 -->
+    <!-- index 132 -->
     <ScalarVariable name="imu.accel_z" valueReference="232" description="Mean measured specific force over the last step, sensor z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="87" dependencies=""/>
-      <Unknown index="88" dependencies=""/>
-      <Unknown index="89" dependencies=""/>
-      <Unknown index="90" dependencies=""/>
-      <Unknown index="91" dependencies=""/>
-      <Unknown index="92" dependencies=""/>
-      <Unknown index="93" dependencies=""/>
-      <Unknown index="94" dependencies=""/>
-      <Unknown index="95" dependencies=""/>
-      <Unknown index="96" dependencies=""/>
-      <Unknown index="97" dependencies=""/>
-      <Unknown index="98" dependencies=""/>
-      <Unknown index="99" dependencies=""/>
-      <Unknown index="100" dependencies=""/>
       <Unknown index="101" dependencies=""/>
       <Unknown index="102" dependencies=""/>
       <Unknown index="103" dependencies=""/>
@@ -576,22 +618,22 @@
       <Unknown index="116" dependencies=""/>
       <Unknown index="117" dependencies=""/>
       <Unknown index="118" dependencies=""/>
+      <Unknown index="119" dependencies=""/>
+      <Unknown index="120" dependencies=""/>
+      <Unknown index="121" dependencies=""/>
+      <Unknown index="122" dependencies=""/>
+      <Unknown index="123" dependencies=""/>
+      <Unknown index="124" dependencies=""/>
+      <Unknown index="125" dependencies=""/>
+      <Unknown index="126" dependencies=""/>
+      <Unknown index="127" dependencies=""/>
+      <Unknown index="128" dependencies=""/>
+      <Unknown index="129" dependencies=""/>
+      <Unknown index="130" dependencies=""/>
+      <Unknown index="131" dependencies=""/>
+      <Unknown index="132" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="87" dependencies=""/>
-      <Unknown index="88" dependencies=""/>
-      <Unknown index="89" dependencies=""/>
-      <Unknown index="90" dependencies=""/>
-      <Unknown index="91" dependencies=""/>
-      <Unknown index="92" dependencies=""/>
-      <Unknown index="93" dependencies=""/>
-      <Unknown index="94" dependencies=""/>
-      <Unknown index="95" dependencies=""/>
-      <Unknown index="96" dependencies=""/>
-      <Unknown index="97" dependencies=""/>
-      <Unknown index="98" dependencies=""/>
-      <Unknown index="99" dependencies=""/>
-      <Unknown index="100" dependencies=""/>
       <Unknown index="101" dependencies=""/>
       <Unknown index="102" dependencies=""/>
       <Unknown index="103" dependencies=""/>
@@ -610,6 +652,20 @@
       <Unknown index="116" dependencies=""/>
       <Unknown index="117" dependencies=""/>
       <Unknown index="118" dependencies=""/>
+      <Unknown index="119" dependencies=""/>
+      <Unknown index="120" dependencies=""/>
+      <Unknown index="121" dependencies=""/>
+      <Unknown index="122" dependencies=""/>
+      <Unknown index="123" dependencies=""/>
+      <Unknown index="124" dependencies=""/>
+      <Unknown index="125" dependencies=""/>
+      <Unknown index="126" dependencies=""/>
+      <Unknown index="127" dependencies=""/>
+      <Unknown index="128" dependencies=""/>
+      <Unknown index="129" dependencies=""/>
+      <Unknown index="130" dependencies=""/>
+      <Unknown index="131" dependencies=""/>
+      <Unknown index="132" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -11,6 +11,7 @@
 #![allow(clippy::missing_safety_doc)]
 
 pub mod instance;
+pub mod scenario_keys;
 pub mod vars;
 pub mod xml;
 

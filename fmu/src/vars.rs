@@ -268,21 +268,24 @@ pub static UNITS: &[Unit] = &[
     },
 ];
 
+/// Scheduled-fix slots `reset.t1` … `reset.t16` (FMI 2.0 has no array
+/// parameters): the nonzero ones, in slot order, are the core's
+/// `reset.fix_times_h`.
+pub const FIX_SLOTS: usize = 16;
+
 /// Parameters: the simulator configuration plus the scheduled fix times.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Params {
     pub cfg: SimConfig,
-    /// Scheduled fixes (h); 0 = none.
-    pub reset_t1_h: f64,
-    pub reset_t2_h: f64,
+    /// Scheduled fixes (h), slot k = `reset.t{k+1}`; 0 = none.
+    pub reset_t_h: [f64; FIX_SLOTS],
 }
 
 impl Default for Params {
     fn default() -> Self {
         Params {
             cfg: SimConfig::default(),
-            reset_t1_h: 0.0,
-            reset_t2_h: 0.0,
+            reset_t_h: [0.0; FIX_SLOTS],
         }
     }
 }
@@ -291,10 +294,7 @@ impl Params {
     /// The configuration the simulator is built from.
     pub fn sim_config(&self) -> SimConfig {
         let mut cfg = self.cfg.clone();
-        cfg.reset.fix_times_h = [self.reset_t1_h, self.reset_t2_h]
-            .into_iter()
-            .filter(|t| *t != 0.0)
-            .collect();
+        cfg.reset.fix_times_h = self.reset_t_h.into_iter().filter(|t| *t != 0.0).collect();
         cfg
     }
 }
@@ -404,6 +404,21 @@ macro_rules! residual {
                 set: |p, v| p.cfg.$($field)+ = v,
             },
         }
+    };
+}
+
+/// A scheduled-fix slot parameter (`reset.t1` … `reset.t16`, [`FIX_SLOTS`]).
+macro_rules! fix_slot {
+    ($name:literal, $vr:literal, $i:literal, $desc:literal) => {
+        pr(
+            $name,
+            $vr,
+            "h",
+            NONNEG,
+            $desc,
+            |p| p.reset_t_h[$i],
+            |p, v| p.reset_t_h[$i] = v,
+        )
     };
 }
 
@@ -1034,24 +1049,22 @@ pub static VARS: &[Var] = &[
             set: |p, v| p.cfg.reset.method = method_from(v),
         },
     },
-    pr(
-        "reset.t1",
-        137,
-        "h",
-        NONNEG,
-        "First scheduled fix (0 = none)",
-        |p| p.reset_t1_h,
-        |p, v| p.reset_t1_h = v,
-    ),
-    pr(
-        "reset.t2",
-        138,
-        "h",
-        NONNEG,
-        "Second scheduled fix (0 = none)",
-        |p| p.reset_t2_h,
-        |p, v| p.reset_t2_h = v,
-    ),
+    fix_slot!("reset.t1", 137, 0, "First scheduled fix (0 = none)"),
+    fix_slot!("reset.t2", 138, 1, "Second scheduled fix (0 = none)"),
+    fix_slot!("reset.t3", 184, 2, "Scheduled fix 3 (0 = none; the nonzero reset.t* in order are the fix times)"),
+    fix_slot!("reset.t4", 185, 3, "Scheduled fix 4 (0 = none; the nonzero reset.t* in order are the fix times)"),
+    fix_slot!("reset.t5", 186, 4, "Scheduled fix 5 (0 = none; the nonzero reset.t* in order are the fix times)"),
+    fix_slot!("reset.t6", 187, 5, "Scheduled fix 6 (0 = none; the nonzero reset.t* in order are the fix times)"),
+    fix_slot!("reset.t7", 188, 6, "Scheduled fix 7 (0 = none; the nonzero reset.t* in order are the fix times)"),
+    fix_slot!("reset.t8", 189, 7, "Scheduled fix 8 (0 = none; the nonzero reset.t* in order are the fix times)"),
+    fix_slot!("reset.t9", 190, 8, "Scheduled fix 9 (0 = none; the nonzero reset.t* in order are the fix times)"),
+    fix_slot!("reset.t10", 191, 9, "Scheduled fix 10 (0 = none; the nonzero reset.t* in order are the fix times)"),
+    fix_slot!("reset.t11", 192, 10, "Scheduled fix 11 (0 = none; the nonzero reset.t* in order are the fix times)"),
+    fix_slot!("reset.t12", 193, 11, "Scheduled fix 12 (0 = none; the nonzero reset.t* in order are the fix times)"),
+    fix_slot!("reset.t13", 194, 12, "Scheduled fix 13 (0 = none; the nonzero reset.t* in order are the fix times)"),
+    fix_slot!("reset.t14", 195, 13, "Scheduled fix 14 (0 = none; the nonzero reset.t* in order are the fix times)"),
+    fix_slot!("reset.t15", 196, 14, "Scheduled fix 15 (0 = none; the nonzero reset.t* in order are the fix times)"),
+    fix_slot!("reset.t16", 197, 15, "Scheduled fix 16 (0 = none; the nonzero reset.t* in order are the fix times)"),
     pr(
         "fix.noise",
         139,
@@ -1458,7 +1471,10 @@ mod tests {
     fn fix_times_zero_means_none() {
         let mut p = Params::default();
         assert!(p.sim_config().reset.fix_times_h.is_empty());
-        p.reset_t1_h = 2.0;
+        p.reset_t_h[0] = 2.0;
         assert_eq!(p.sim_config().reset.fix_times_h, vec![2.0]);
+        p.reset_t_h[5] = 9.0;
+        p.reset_t_h[FIX_SLOTS - 1] = 30.0;
+        assert_eq!(p.sim_config().reset.fix_times_h, vec![2.0, 9.0, 30.0]);
     }
 }

@@ -34,7 +34,8 @@ pub fn info() -> &'static ModelInfo {
         default_experiment: (DEFAULT_START_S, DEFAULT_STOP_S, DEFAULT_STEP_S),
         vars: VARS
             .iter()
-            .map(|v| VarInfo {
+            .zip(crate::scenario_keys::scenario_keys())
+            .map(|(v, key)| VarInfo {
                 name: v.name,
                 vr: v.vr,
                 ty: match v.ty {
@@ -53,7 +54,14 @@ pub fn info() -> &'static ModelInfo {
                 min: v.min,
                 max: v.max,
                 start: v.start().map(Start::Num),
-                description: v.description,
+                // The scenario key (crate::scenario_keys) of a parameter, for masters
+                // that map scenario files onto the FMU: "… [sim] gyro.bias_deg_per_h[0]".
+                description: match key {
+                    Some(k) => {
+                        Box::leak(format!("{} [sim] {k}", v.description).into_boxed_str())
+                    }
+                    None => v.description,
+                },
                 choices: match v.ty {
                     Type::Choice(e) => Some(CHOICES[e].items),
                     _ => None,
