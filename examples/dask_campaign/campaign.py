@@ -1,15 +1,22 @@
 """Monte Carlo campaign of DualAxisINS.fmu instances on a dask.distributed cluster.
 
     .venv/bin/python examples/dask_campaign/campaign.py examples/dask_campaign/scenario.toml \\
-        --runs 8 [--seed-base 1] [--scheduler tcp://host:8786] [--workers 2] [--fmu PATH] [--out runs.csv]
+        --runs 8 [--seed-base 1] [--scheduler tcp://host:8786] [--workers 2] [--fmu PATH]
+        [--trajectory-fmu PATH] [--out runs.csv]
 
 One task per seed (seeds seed-base .. seed-base+runs-1, as ``drins montecarlo``): the task
 instantiates the FMU (FMU2Slave; extracted once per worker), sets the parameters mapped from the
-scenario's ``[sim]`` table plus ``seed``, holds the stationary truth inputs constant (velocity 0),
-steps to the end at ``run.comm_step_s`` and records max radial error over the record points
-(every ``run.output_interval_s``), final radial error, final phi_U and the TPR azimuth estimate.
-The client gathers, sorts by seed, writes the same CSV as ``drins montecarlo`` (same columns, same
-``%.6f`` formatting) and prints the same statistics line.
+scenario's ``[sim]`` table plus ``seed``, feeds it the truth -- constant inputs (velocity 0) for a
+stationary ``[truth]``, the system Trajectory.fmu -> DualAxisINS.fmu for a named route
+(``kind = "wuhan_kaifeng"`` or ``"ship"``) -- steps to the end at ``run.comm_step_s`` and records,
+over the record points (every ``run.output_interval_s``), the max radial error and the two-fix
+figures (max radial over the 51 h after t2, phi_U after t2), plus final radial error, final phi_U
+and the TPR azimuth estimate. The client gathers, sorts by seed, writes the same CSV as
+``drins montecarlo`` (same columns, same ``%.6f`` formatting) and prints the same statistics line.
+
+The ``[sim]`` keys are mapped onto FMU parameters by the scenario keys the FMU states in its own
+modelDescription.xml (:func:`scenario_keys`); the fix times go to the scheduled-fix slots
+``reset.t1`` ... ``reset.t16`` (as many fixes as the FMU has slots).
 
 Without ``--scheduler`` a ``LocalCluster(n_workers=2, threads_per_worker=1, processes=True)`` is
 started. The FMU archive is scattered to the workers as bytes (no shared filesystem needed), and
@@ -21,6 +28,7 @@ from __future__ import annotations
 import argparse
 import csv
 import math
+import re
 import sys
 import time
 import tomllib
@@ -34,65 +42,64 @@ if str(HERE) not in sys.path:
 import fmu_task  # noqa: E402
 
 DEFAULT_FMU = REPO / "target" / "fmu" / "DualAxisINS.fmu"
+#: The system's truth FMU for named routes: beside the INS FMU unless --trajectory-fmu says otherwise.
+TRAJECTORY_FMU = "Trajectory.fmu"
 
-SCHEMES = {"none": 0, "single_axis_4": 1, "dual_axis_16": 2}
-METHODS = {"none": 0, "conventional": 1, "tpr": 2, "tpr_lag": 3, "tpr_ls": 4, "kalman": 5}
+#: Each DualAxisINS parameter's scenario key, as the FMU's own modelDescription.xml states it at
+#: the end of the variable description ("... [sim] gyro.bias_deg_per_h[0]"); drins-fmu derives it
+#: by probing the parameter's setter (fmu/src/scenario_keys.rs), so this table cannot drift.
+KEY_RE = re.compile(r"\[sim\] ([A-Za-z0-9_.\[\]]+)")
+CHOICE_RE = re.compile(r"(\w+) = (-?\d+)")
 
-# scenario [sim] key path -> FMU parameter name (or a list for 3-vectors: sensor x, y, z).
-SIM_TO_FMU = {
-    ("imu_rate_hz",): "imu.rate",
-    ("gyro", "bias_sigma_deg_per_h"): "gyro.bias_sigma",
-    ("gyro", "arw_deg_per_sqrt_h"): "gyro.arw",
-    ("gyro", "scale_factor_sigma_ppm"): "gyro.scale_factor_sigma",
-    ("gyro", "misalignment_sigma_arcsec"): "gyro.misalignment_sigma",
-    ("gyro", "g_sensitivity_sigma_deg_per_h_per_g"): "gyro.g_sensitivity_sigma",
-    ("gyro", "bias_deg_per_h"): ["gyro.bias_x", "gyro.bias_y", "gyro.bias_z"],
-    ("gyro", "gm_sigma_deg_per_h"): "gyro.gm_sigma",
-    ("gyro", "gm_tau_s"): "gyro.gm_tau",
-    ("accel", "bias_sigma_ug"): "accel.bias_sigma",
-    ("accel", "vrw_ug_per_sqrt_hz"): "accel.vrw",
-    ("accel", "scale_factor_sigma_ppm"): "accel.scale_factor_sigma",
-    ("accel", "misalignment_sigma_arcsec"): "accel.misalignment_sigma",
-    ("accel", "bias_ug"): ["accel.bias_x", "accel.bias_y", "accel.bias_z"],
-    ("accel", "gm_sigma_ug"): "accel.gm_sigma",
-    ("accel", "gm_tau_s"): "accel.gm_tau",
-    ("turntable", "scheme"): "turntable.scheme",
-    ("turntable", "rate_deg_per_s"): "turntable.rate",
-    ("turntable", "accel_deg_per_s2"): "turntable.accel",
-    ("turntable", "dwell_s"): "turntable.dwell",
-    ("turntable", "encoder_noise_arcsec"): "turntable.encoder_noise",
-    ("align", "error_east_arcmin"): "align.error_east",
-    ("align", "error_north_arcmin"): "align.error_north",
-    ("align", "error_up_arcmin"): "align.error_up",
-    ("damping", "enabled"): "damping.enabled",
-    ("damping", "ratio"): "damping.ratio",
-    ("damping", "height_noise_m"): "damping.height_noise",
-    ("damping", "vertical_time_constant_s"): "damping.vertical_time_constant",
-    ("damping", "log", "scale_factor_ppm"): "damping.log_scale_factor",
-    ("damping", "log", "bias_east_mps"): "damping.log_bias_east",
-    ("damping", "log", "bias_north_mps"): "damping.log_bias_north",
-    ("damping", "log", "noise_mps"): "damping.log_noise",
-    ("reset", "method"): "reset.method",
-    ("reset", "fix_noise_m"): "fix.noise",
-    # ("reset", "fix_times_h") -> reset.t1 / reset.t2, handled below
-}
+#: [truth] kinds that are named routes of drins::truth::routes, and their trajectory.kind.
+ROUTES = {"wuhan_kaifeng": 1, "ship": 2}
 
 
-def _leaves(d, prefix=()):
+def scenario_keys(fmu_path):
+    """{scenario key: (FMU variable name, {choice name: value} or None)} from the FMU's XML."""
+    from fmpy import read_model_description
+
+    keys = {}
+    for v in read_model_description(str(fmu_path), validate=False).modelVariables:
+        m = KEY_RE.search(v.description or "") if v.causality == "parameter" else None
+        if m:
+            rest = v.description[m.end():]
+            choices = dict((a, int(b)) for a, b in CHOICE_RE.findall(rest)) if rest.startswith(":") else None
+            keys[m.group(1)] = (v.name, choices)
+    return keys
+
+
+def _leaves(d, prefix=""):
+    """(key, value) of every leaf of a [sim] table: "a.b" for tables, "a[i]" for array elements."""
     for k, v in d.items():
+        key = "%s.%s" % (prefix, k) if prefix else k
         if isinstance(v, dict):
-            yield from _leaves(v, prefix + (k,))
+            yield from _leaves(v, key)
+        elif isinstance(v, list):
+            yield from _items(v, key)
         else:
-            yield prefix + (k,), v
+            yield key, v
 
 
-def fmu_setup(scenario: dict):
-    """(params, truth inputs, run) for the FMU from a parsed scenario TOML.
+def _items(values, key):
+    for i, v in enumerate(values):
+        if isinstance(v, list):
+            yield from _items(v, "%s[%d]" % (key, i))
+        elif isinstance(v, dict):
+            yield from _leaves(v, "%s[%d]" % (key, i))
+        else:
+            yield "%s[%d]" % (key, i), v
+
+
+def fmu_setup(scenario: dict, fmu_path=DEFAULT_FMU):
+    """(params, truth, run, trajectory, t2_s) for the FMU from a parsed scenario TOML.
 
     Only keys present in the scenario are set; the others keep the FMU's start values, which are
-    ``SimConfig::default()`` -- the same defaults the native runner's serde fills in. A scenario key
-    the FMU cannot represent (a non-stationary truth, more than two fixes, a custom turntable,
-    tpr_ls/kalman settings, ...) is an error rather than a silent mismatch.
+    ``SimConfig::default()`` -- the same defaults the native runner's serde fills in. ``truth`` is
+    the constant input sample of a stationary scenario (else None); ``trajectory`` the
+    Trajectory.fmu parameters of a named route (else None). A scenario key the FMU cannot
+    represent (a CSV truth, more fixes than the FMU has slots, a custom turntable, tpr_ls/kalman
+    settings, ...) is an error rather than a silent mismatch.
     """
     run = {"duration_h": 24.0, "comm_step_s": 1.0, "output_interval_s": 60.0}
     unknown = set(scenario.get("run", {})) - set(run)
@@ -100,41 +107,47 @@ def fmu_setup(scenario: dict):
         raise ValueError("[run]: unknown keys %s" % sorted(unknown))
     run.update(scenario.get("run", {}))
     t = dict(scenario.get("truth", {"kind": "stationary", "latitude_deg": 30.3947, "longitude_deg": 114.3494}))
-    if t.pop("kind", None) != "stationary":
-        raise ValueError("the FMU campaign supports only [truth] kind = \"stationary\"")
-    names = {"latitude_deg": "truth.latitude", "longitude_deg": "truth.longitude", "height_m": "truth.height",
-             "roll_deg": "truth.roll", "pitch_deg": "truth.pitch", "heading_deg": "truth.heading"}
-    if set(t) - set(names):
-        raise ValueError("[truth]: unknown keys %s" % sorted(set(t) - set(names)))
-    truth = {k: 0.0 for k in fmu_task.TRUTH_INPUTS}  # velocity 0, height/attitude default 0
-    for k, v in t.items():
-        truth[names[k]] = float(v)
+    kind = t.pop("kind", None)
+    truth = trajectory = None
+    if kind == "stationary":
+        names = {"latitude_deg": "truth.latitude", "longitude_deg": "truth.longitude", "height_m": "truth.height",
+                 "roll_deg": "truth.roll", "pitch_deg": "truth.pitch", "heading_deg": "truth.heading"}
+        if set(t) - set(names):
+            raise ValueError("[truth]: unknown keys %s" % sorted(set(t) - set(names)))
+        truth = {k: 0.0 for k in fmu_task.TRUTH_INPUTS}  # velocity 0, height/attitude default 0
+        for k, v in t.items():
+            truth[names[k]] = float(v)
+    elif kind in ROUTES:
+        names = {"duration_h": "trajectory.duration", "seed": "trajectory.seed"}
+        if set(t) - set(names):
+            raise ValueError("[truth]: unknown keys %s" % sorted(set(t) - set(names)))
+        # the native defaults of TruthSourceConfig (duration 0 = the route's own length, seed 1)
+        trajectory = {"trajectory.kind": ROUTES[kind], "trajectory.duration": 0.0, "trajectory.seed": 1}
+        trajectory.update({names[k]: v for k, v in t.items()})
+    else:
+        raise ValueError("the FMU campaign supports [truth] kind = \"stationary\", %s; got %r"
+                         % (", ".join('"%s"' % r for r in ROUTES), kind))
 
+    keys = scenario_keys(fmu_path)
     params = {}
-    for path, value in _leaves(scenario.get("sim", {})):
-        if path == ("seed",):
+    for key, value in _leaves(scenario.get("sim", {})):
+        if key == "seed":
             continue  # per run
-        if path == ("reset", "fix_times_h"):
-            if len(value) > 2 or any(x <= 0 for x in value):
-                raise ValueError("the FMU has two scheduled fixes (reset.t1, reset.t2 > 0); got %s" % value)
-            for name, x in zip(("reset.t1", "reset.t2"), value):
-                params[name] = float(x)
-            continue
-        target = SIM_TO_FMU.get(path)
+        target = keys.get(key)
         if target is None:
-            raise ValueError("[sim] %s has no FMU parameter" % ".".join(path))
-        if isinstance(target, list):
-            for name, x in zip(target, value, strict=True):
-                params[name] = float(x)
-        elif path == ("turntable", "scheme"):
-            params[target] = SCHEMES[value]
-        elif path == ("reset", "method"):
-            params[target] = METHODS[value]
+            raise ValueError("[sim] %s has no FMU parameter" % key)
+        name, choices = target
+        if choices is not None:
+            if value not in choices:
+                raise ValueError("[sim] %s = %r: expected one of %s" % (key, value, sorted(choices)))
+            params[name] = choices[value]
         elif isinstance(value, bool):
-            params[target] = value
+            params[name] = value
         else:
-            params[target] = float(value)
-    return params, truth, run
+            params[name] = float(value)
+    fixes = scenario.get("sim", {}).get("reset", {}).get("fix_times_h", [])
+    t2_s = float(fixes[1]) * 3600.0 if len(fixes) >= 2 else None
+    return params, truth, run, trajectory, t2_s
 
 
 def quantile(values, q):
@@ -153,26 +166,39 @@ def stats_line(rows) -> str:
     return "max radial error: median %.1f m, 90th percentile %.1f m" % (quantile(radial, 0.5), quantile(radial, 0.9))
 
 
+def _num(x):
+    """Rust ``{:.6}`` of an f64 (``NaN``, ``inf``), or empty for None."""
+    if x is None:
+        return ""
+    if math.isnan(x):
+        return "NaN"
+    if math.isinf(x):
+        return "inf" if x > 0 else "-inf"
+    return "%.6f" % x
+
+
 def write_csv(rows, path):
     """The CSV of ``drins montecarlo`` (Rust ``{:.6}`` and Python ``%.6f`` both round correctly)."""
     with open(path, "w", newline="") as fh:
         w = csv.writer(fh, lineterminator="\n")
         w.writerow(fmu_task.COLUMNS)
         for r in rows:
-            tpr = r["tpr_azimuth_estimate_arcmin"]
-            w.writerow([r["seed"], "%.6f" % r["max_radial_m"], "%.6f" % r["final_radial_m"],
-                        "%.6f" % r["final_phi_up_arcmin"], "" if tpr is None else "%.6f" % tpr])
+            w.writerow([r["seed"]] + [_num(r[k]) for k in fmu_task.COLUMNS[1:]])
 
 
-def run_campaign(scenario_path, seeds, client, fmu_path=DEFAULT_FMU):
+def run_campaign(scenario_path, seeds, client, fmu_path=DEFAULT_FMU, trajectory_fmu=None):
     """Runs one task per seed on ``client``; returns the rows sorted by seed (full precision)."""
     with open(scenario_path, "rb") as fh:
         scenario = tomllib.load(fh)
-    params, truth, run = fmu_setup(scenario)
+    params, truth, run, trajectory, t2_s = fmu_setup(scenario, fmu_path)
     client.upload_file(str(HERE / "fmu_task.py"))
     blob = client.scatter(fmu_task.fmu_blob(fmu_path), broadcast=True)
+    traj = None
+    if trajectory is not None:
+        tpath = trajectory_fmu or Path(fmu_path).parent / TRAJECTORY_FMU
+        traj = (client.scatter(fmu_task.fmu_blob(tpath), broadcast=True), trajectory)
     futures = [client.submit(fmu_task.run_seed, blob, int(s), params, truth, float(run["comm_step_s"]),
-                             float(run["duration_h"]) * 3600.0, float(run["output_interval_s"]),
+                             float(run["duration_h"]) * 3600.0, float(run["output_interval_s"]), t2_s, traj,
                              key="drins-seed-%d" % s, pure=False)
                for s in seeds]
     rows = client.gather(futures)
@@ -187,6 +213,7 @@ def main(argv=None):
     ap.add_argument("--scheduler", help="address of a running dask scheduler (default: a LocalCluster)")
     ap.add_argument("--workers", type=int, default=2, help="LocalCluster worker processes (default 2)")
     ap.add_argument("--fmu", default=str(DEFAULT_FMU))
+    ap.add_argument("--trajectory-fmu", help="Trajectory.fmu for named routes (default: beside --fmu)")
     ap.add_argument("--out", default="montecarlo_fmu.csv")
     a = ap.parse_args(argv)
 
@@ -203,7 +230,7 @@ def main(argv=None):
     try:
         t1 = time.perf_counter()
         seeds = range(a.seed_base, a.seed_base + a.runs)
-        rows = run_campaign(a.scenario, seeds, client, a.fmu)
+        rows = run_campaign(a.scenario, seeds, client, a.fmu, a.trajectory_fmu)
         t2 = time.perf_counter()
     finally:
         client.close()
