@@ -1,0 +1,151 @@
+#!/usr/bin/env python3
+"""Wuhan -> Kaifeng as statistics: a Monte Carlo of every reset method on the full 133-h route.
+
+    .venv/bin/python examples/wuhan_kaifeng/montecarlo.py --runs 200          # sharded CLI + merge + plot
+    .venv/bin/python examples/wuhan_kaifeng/montecarlo.py --replot            # plot + table from mc/*.csv
+
+For each method (default: conventional, tpr and the beyond-TPR tpr_lag, tpr_ls, kalman) the scenario
+``montecarlo.toml`` is copied to ``out/mc/<method>.toml`` with only ``[sim.reset] method`` changed; the
+seeds run as two shards in parallel (``drins montecarlo --shard 0/2`` and ``1/2``, one thread each),
+``drins merge`` joins them into ``mc/<method>.csv`` (committed, a few kB). The figures are the columns
+of ``drins montecarlo`` computed by the core (``drins::metrics``): ``max_radial_51h_after_t2_m`` (max
+radial error over the 51 h after t2 = 76 h, i.e. 76-127 h) and ``phi_up_after_t2_arcmin`` (phi_U at the
+first 60-s record at or after t2). The script writes ``mc/summary.md`` (median and P90 per method, wall
+times) and ``wk_mc_distributions.png`` beside this file.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import os
+import re
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+REPO = HERE.parents[1]
+DRINS = REPO / "target" / "release" / "drins"
+SCENARIO = HERE / "montecarlo.toml"
+MC = HERE / "mc"
+METHODS = ("conventional", "tpr", "tpr_lag", "tpr_ls", "kalman")
+LABELS = {"conventional": "conventional", "tpr": "TPR", "tpr_lag": "TPR + lag", "tpr_ls": "TPR least squares",
+          "kalman": "Kalman"}
+
+
+def quantile(values, q):
+    """drins::montecarlo::quantile (linear interpolation between order statistics)."""
+    v = sorted(values)
+    pos = q * (len(v) - 1)
+    i = int(pos)
+    j = min(i + 1, len(v) - 1)
+    return v[i] + (pos - i) * (v[j] - v[i])
+
+
+def scenario_for(method, work):
+    text = SCENARIO.read_text()
+    new, n = re.subn(r'(?m)^method = "tpr"', 'method = "%s"' % method, text)
+    assert n == 1, "montecarlo.toml: expected one 'method = \"tpr\"' line"
+    path = work / ("%s.toml" % method)
+    path.write_text(new)
+    return path
+
+
+def run_method(method, runs, seed_base, work, shards=2):
+    """Sharded CLI: `shards` processes in parallel (one thread each), then `drins merge`."""
+    sc = scenario_for(method, work)
+    parts = [work / ("%s_shard%d.csv" % (method, i)) for i in range(shards)]
+    t0 = time.perf_counter()
+    procs = [subprocess.Popen([str(DRINS), "montecarlo", str(sc), "--runs", str(runs), "--seed-base", str(seed_base),
+                               "--threads", "1", "--shard", "%d/%d" % (i, shards), "--out", str(p)],
+                              stdout=subprocess.PIPE, text=True) for i, p in enumerate(parts)]
+    for p in procs:
+        out, _ = p.communicate()
+        if p.returncode != 0:
+            raise SystemExit("drins montecarlo failed for %s" % method)
+    wall = time.perf_counter() - t0
+    dst = MC / ("%s.csv" % method)
+    subprocess.run([str(DRINS), "merge", *map(str, parts), "--out", str(dst)], check=True, stdout=subprocess.DEVNULL)
+    return wall
+
+
+def load(method):
+    rows = list(csv.DictReader(open(MC / ("%s.csv" % method))))
+    radial = [float(r["max_radial_51h_after_t2_m"]) for r in rows]
+    phi = [abs(float(r["phi_up_after_t2_arcmin"])) for r in rows]
+    return [int(r["seed"]) for r in rows], radial, phi
+
+
+def table(methods):
+    lines = ["| method | seeds | max radial 51 h after t2: median [m] | P90 [m] | abs(phi_U) after t2: median [arcmin] | P90 [arcmin] |",
+             "|---|---|---|---|---|---|"]
+    for m in methods:
+        seeds, radial, phi = load(m)
+        lines.append("| %s | %d (%d-%d) | %.0f | %.0f | %.4f | %.4f |" % (
+            LABELS[m], len(seeds), min(seeds), max(seeds), quantile(radial, 0.5), quantile(radial, 0.9),
+            quantile(phi, 0.5), quantile(phi, 0.9)))
+    return "\n".join(lines)
+
+
+def plot(methods, png):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    data = {m: load(m) for m in methods}
+    fig, ax = plt.subplots(1, 2, figsize=(12, 4.8))
+    for k, (i, title, unit) in enumerate(((1, "max radial error, 51 h after t2 (76-127 h)", "m"),
+                                          (2, "|phi_U| just after t2", "arcmin"))):
+        vals = [data[m][i] for m in methods]
+        ax[k].boxplot(vals, whis=(5, 95), showfliers=True, flierprops={"markersize": 2})
+        ax[k].set_xticks(range(1, len(methods) + 1), [LABELS[m] for m in methods], rotation=15)
+        for j, v in enumerate(vals):
+            ax[k].plot([j + 0.75, j + 1.25], [quantile(v, 0.9)] * 2, "r-", lw=1)
+        ax[k].set_title(title)
+        ax[k].set_ylabel(unit)
+        ax[k].grid(alpha=0.3)
+    n = min(len(d[0]) for d in data.values())
+    fig.suptitle("Wuhan-Kaifeng, 133 h, %d seeds per method (box: quartiles, whiskers 5-95 %%, red: P90)" % n)
+    fig.tight_layout()
+    fig.savefig(png, dpi=110)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--runs", type=int, default=200)
+    ap.add_argument("--seed-base", type=int, default=1)
+    ap.add_argument("--methods", default=",".join(METHODS))
+    ap.add_argument("--work", type=Path, default=HERE / "out" / "mc", help="scenario copies and shard CSVs")
+    ap.add_argument("--replot", action="store_true", help="no runs: table and plot from mc/*.csv")
+    a = ap.parse_args(argv)
+    methods = a.methods.split(",")
+    MC.mkdir(exist_ok=True)
+    timing_path = MC / "timing.json"
+    timing = json.loads(timing_path.read_text()) if timing_path.exists() else {}
+    if not a.replot:
+        a.work.mkdir(parents=True, exist_ok=True)
+        for m in methods:
+            load_before = os.getloadavg()
+            wall = run_method(m, a.runs, a.seed_base, a.work)
+            timing[m] = {"runs": a.runs, "wall_s": round(wall, 1), "shards": 2,
+                         "loadavg_before": [round(x, 2) for x in load_before],
+                         "loadavg_after": [round(x, 2) for x in os.getloadavg()]}
+            print("%-12s %d runs in %.0f s wall (2 shards)" % (m, a.runs, wall), flush=True)
+        timing_path.write_text(json.dumps(timing, indent=1) + "\n")
+    t = table(methods)
+    png = HERE / "wk_mc_distributions.png"
+    plot(methods, png)
+    (MC / "summary.md").write_text(t + "\n\nWall times (2 shards in parallel, one thread each):\n\n" + "\n".join(
+        "- %s: %d runs, %.0f s, load average before %s, after %s" % (
+            m, v["runs"], v["wall_s"], v["loadavg_before"], v["loadavg_after"]) for m, v in timing.items()) + "\n")
+    print(t)
+    print("plot: %s" % png)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
