@@ -21,6 +21,7 @@ import csv
 import json
 import os
 import re
+import resource
 import subprocess
 import sys
 import time
@@ -59,6 +60,7 @@ def run_method(method, runs, seed_base, work, shards=2):
     sc = scenario_for(method, work)
     parts = [work / ("%s_shard%d.csv" % (method, i)) for i in range(shards)]
     t0 = time.perf_counter()
+    cpu0 = resource.getrusage(resource.RUSAGE_CHILDREN).ru_utime
     procs = [subprocess.Popen([str(DRINS), "montecarlo", str(sc), "--runs", str(runs), "--seed-base", str(seed_base),
                                "--threads", "1", "--shard", "%d/%d" % (i, shards), "--out", str(p)],
                               stdout=subprocess.PIPE, text=True) for i, p in enumerate(parts)]
@@ -67,9 +69,10 @@ def run_method(method, runs, seed_base, work, shards=2):
         if p.returncode != 0:
             raise SystemExit("drins montecarlo failed for %s" % method)
     wall = time.perf_counter() - t0
+    cpu = resource.getrusage(resource.RUSAGE_CHILDREN).ru_utime - cpu0
     dst = MC / ("%s.csv" % method)
     subprocess.run([str(DRINS), "merge", *map(str, parts), "--out", str(dst)], check=True, stdout=subprocess.DEVNULL)
-    return wall
+    return wall, cpu
 
 
 def load(method):
@@ -130,18 +133,22 @@ def main(argv=None):
         a.work.mkdir(parents=True, exist_ok=True)
         for m in methods:
             load_before = os.getloadavg()
-            wall = run_method(m, a.runs, a.seed_base, a.work)
-            timing[m] = {"runs": a.runs, "wall_s": round(wall, 1), "shards": 2,
-                         "loadavg_before": [round(x, 2) for x in load_before],
-                         "loadavg_after": [round(x, 2) for x in os.getloadavg()]}
-            print("%-12s %d runs in %.0f s wall (2 shards)" % (m, a.runs, wall), flush=True)
-        timing_path.write_text(json.dumps(timing, indent=1) + "\n")
+            wall, cpu = run_method(m, a.runs, a.seed_base, a.work)
+            t = {"runs": a.runs, "wall_s": round(wall, 1), "user_cpu_s": round(cpu, 1), "shards": 2,
+                 "loadavg_before": [round(x, 2) for x in load_before],
+                 "loadavg_after": [round(x, 2) for x in os.getloadavg()]}
+            print("%-12s %d runs in %.0f s wall, %.0f s user CPU (2 shards)" % (m, a.runs, wall, cpu), flush=True)
+            # re-read: another invocation may have written other methods meanwhile
+            timing = json.loads(timing_path.read_text()) if timing_path.exists() else {}
+            timing[m] = t
+            timing_path.write_text(json.dumps(timing, indent=1) + "\n")
     t = table(methods)
     png = HERE / "wk_mc_distributions.png"
     plot(methods, png)
     (MC / "summary.md").write_text(t + "\n\nWall times (2 shards in parallel, one thread each):\n\n" + "\n".join(
-        "- %s: %d runs, %.0f s, load average before %s, after %s" % (
-            m, v["runs"], v["wall_s"], v["loadavg_before"], v["loadavg_after"]) for m, v in timing.items()) + "\n")
+        "- %s: %d runs, %.0f s wall, %s s user CPU, load average before %s, after %s" % (
+            m, v["runs"], v["wall_s"], v.get("user_cpu_s", "?"), v["loadavg_before"], v["loadavg_after"])
+        for m, v in timing.items()) + "\n")
     print(t)
     print("plot: %s" % png)
     return 0
