@@ -105,14 +105,13 @@ def plot(methods, png):
                                           (2, "|phi_U| just after t2", "arcmin"))):
         vals = [data[m][i] for m in methods]
         ax[k].boxplot(vals, whis=(5, 95), showfliers=True, flierprops={"markersize": 2})
-        ax[k].set_xticks(range(1, len(methods) + 1), [LABELS[m] for m in methods], rotation=15)
+        ax[k].set_xticks(range(1, len(methods) + 1), ["%s\n(%d seeds)" % (LABELS[m], len(data[m][0])) for m in methods])
         for j, v in enumerate(vals):
             ax[k].plot([j + 0.75, j + 1.25], [quantile(v, 0.9)] * 2, "r-", lw=1)
         ax[k].set_title(title)
         ax[k].set_ylabel(unit)
         ax[k].grid(alpha=0.3)
-    n = min(len(d[0]) for d in data.values())
-    fig.suptitle("Wuhan-Kaifeng, 133 h, %d seeds per method (box: quartiles, whiskers 5-95 %%, red: P90)" % n)
+    fig.suptitle("Wuhan-Kaifeng, 133 h, 10 Hz (box: quartiles and median, whiskers 5-95 %, red: P90)")
     fig.tight_layout()
     fig.savefig(png, dpi=110)
 
@@ -123,7 +122,7 @@ def main(argv=None):
     ap.add_argument("--seed-base", type=int, default=1)
     ap.add_argument("--methods", default=",".join(METHODS))
     ap.add_argument("--work", type=Path, default=HERE / "out" / "mc", help="scenario copies and shard CSVs")
-    ap.add_argument("--replot", action="store_true", help="no runs: table and plot from mc/*.csv")
+    ap.add_argument("--replot", action="store_true", help="no runs: table and plot from mc/*.csv of --methods")
     a = ap.parse_args(argv)
     methods = a.methods.split(",")
     MC.mkdir(exist_ok=True)
