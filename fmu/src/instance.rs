@@ -16,7 +16,7 @@ pub const TIME_TOL_S: f64 = 1e-6;
 
 /// Magic and version of the FMU-state bytes.
 const STATE_MAGIC: &[u8; 8] = b"DRINSFMU";
-const STATE_VERSION: u32 = 2;
+const STATE_VERSION: u32 = 3; // 3: 16 fix slots and the metrics parameters in Params
 
 pub use drins_fmi2_shell::{mask, FmiState};
 
