@@ -5,7 +5,8 @@
  * At row FIX_ROW a perfect external position fix is applied
  * (drins_sim_apply_fix). Halfway through, the state is saved to a caller
  * buffer; after the last row it is restored and the second half is replayed,
- * and the replay must end bit-identical.
+ * and the replay must end bit-identical in every output of the core's table
+ * (drins_output_count, drins_sim_get_outputs; a difference names the output).
  *
  * Usage: csv_truth TRUTH.csv [SCENARIO.json [FIX_ROW]]
  *   TRUTH.csv  columns time_s,latitude_deg,longitude_deg,height_m,v_east_mps,
@@ -95,17 +96,22 @@ static int run_rows(drins_sim *sim, const drins_truth_sample *rows, int from, in
     return 0;
 }
 
-/* Field by field: drins_nav has padding bytes, which memcmp would compare. */
-static int same_nav(const drins_nav *a, const drins_nav *b) {
-    return a->time_s == b->time_s && a->tick == b->tick && a->latitude_deg == b->latitude_deg &&
-           a->longitude_deg == b->longitude_deg && a->height_m == b->height_m && a->v_east_mps == b->v_east_mps &&
-           a->v_north_mps == b->v_north_mps && a->v_up_mps == b->v_up_mps && a->roll_deg == b->roll_deg &&
-           a->pitch_deg == b->pitch_deg && a->heading_deg == b->heading_deg &&
-           a->turntable_inner_deg == b->turntable_inner_deg && a->turntable_outer_deg == b->turntable_outer_deg &&
-           a->turntable_position == b->turntable_position && a->reset_count == b->reset_count &&
-           a->has_azimuth_estimate == b->has_azimuth_estimate &&
-           a->tpr_azimuth_estimate_arcmin == b->tpr_azimuth_estimate_arcmin &&
-           a->truth_tracking_error_m == b->truth_tracking_error_m;
+/* Every output of the core's table (drins_output_count values), into a new array. */
+static double *get_outputs(drins_sim *sim) {
+    size_t n = drins_output_count();
+    double *v = malloc(n * sizeof *v);
+    if (v && check(sim, drins_sim_get_outputs(sim, v, n), "drins_sim_get_outputs")) {
+        free(v);
+        v = NULL;
+    }
+    return v;
+}
+
+/* The first output that differs (bit for bit), or -1. */
+static long first_difference(const double *a, const double *b) {
+    for (size_t i = 0; i < drins_output_count(); i++)
+        if (memcmp(&a[i], &b[i], sizeof a[i]) != 0) return (long)i;
+    return -1;
 }
 
 int main(int argc, char **argv) {
@@ -115,8 +121,8 @@ int main(int argc, char **argv) {
     drins_sim *sim = NULL;
     unsigned char *state = NULL;
     size_t state_len = 0, written = 0;
-    drins_nav end1, end2;
-    drins_errors err1, err2;
+    double *end1 = NULL, *end2 = NULL;
+    long diff;
 
     if (argc < 2 || argc > 4) {
         fprintf(stderr, "usage: %s TRUTH.csv [SCENARIO.json [FIX_ROW]]\n", argv[0]);
@@ -150,22 +156,25 @@ int main(int argc, char **argv) {
     if (!state || check(sim, drins_sim_save_state(sim, state, state_len, &written), "drins_sim_save_state")) goto done;
 
     if (run_rows(sim, rows, mid, n, fix_row, 1)) goto done;
-    if (check(sim, drins_sim_get_nav(sim, &end1), "get_nav") || check(sim, drins_sim_get_errors(sim, &err1), "get_errors"))
-        goto done;
+    if (!(end1 = get_outputs(sim))) goto done;
 
     /* Restore and replay the second half. */
     if (check(sim, drins_sim_restore_state(sim, state, written), "drins_sim_restore_state")) goto done;
     if (run_rows(sim, rows, mid, n, fix_row, 0)) goto done;
-    if (check(sim, drins_sim_get_nav(sim, &end2), "get_nav") || check(sim, drins_sim_get_errors(sim, &err2), "get_errors"))
-        goto done;
-    if (same_nav(&end1, &end2) && memcmp(&err1, &err2, sizeof err1) == 0) {
-        printf("replay identical (%lu state bytes)\n", (unsigned long)written);
+    if (!(end2 = get_outputs(sim))) goto done;
+    diff = first_difference(end1, end2);
+    if (diff < 0) {
+        printf("replay identical (%lu state bytes, %lu outputs)\n", (unsigned long)written,
+               (unsigned long)drins_output_count());
         rc = 0;
     } else {
-        printf("replay DIFFERS\n");
+        printf("replay DIFFERS in %s [%s]: %.17g vs %.17g\n", drins_output_name((size_t)diff),
+               drins_output_unit((size_t)diff), end1[diff], end2[diff]);
     }
 done:
     drins_sim_free(sim);
+    free(end1);
+    free(end2);
     free(state);
     free(json);
     free(rows);

@@ -56,38 +56,26 @@ def make_plots(res: Result, out_dir, prefix, t1_h, t2_h, tail_from_h, title, sta
     ax.set_title(title + ": trajectory")
     save(fig, "trajectory")
 
-    # Fig 11: pitch and roll errors (INS - truth, arcmin)
-    fig, axs = plt.subplots(2, 1, figsize=(8, 5.5), sharex=True)
-    for name in res.runs:
-        r = res.runs[name]
-        dp, dr = r["error.pitch"], r["error.roll"]
-        axs[0].plot(th, dp, color=COLORS.get(name), lw=0.8, label=LABELS.get(name, name))
-        axs[1].plot(th, dr, color=COLORS.get(name), lw=0.8, label=LABELS.get(name, name))
-    axs[0].set_ylabel("pitch error [arcmin]")
-    axs[1].set_ylabel("roll error [arcmin]")
-    axs[1].set_xlabel("time [h]")
-    for ax in axs:
-        vlines(ax)
-        ax.grid(True, alpha=0.3)
-    axs[0].legend(fontsize=8)
-    axs[0].set_title(title + ": vehicle pitch/roll errors (INS - truth, incl. encoder noise)")
-    save(fig, "pitch_roll_error")
+    def two_panels(top, bottom, title_tail, name):
+        """Two stacked time series (FMU outputs, arcmin), one line per run."""
+        fig, axs = plt.subplots(2, 1, figsize=(8, 5.5), sharex=True)
+        for ax, (var, ylabel) in zip(axs, (top, bottom)):
+            for run in res.runs:
+                ax.plot(th, res.runs[run][var], color=COLORS.get(run), lw=0.8, label=LABELS.get(run, run))
+            ax.set_ylabel(ylabel)
+            vlines(ax)
+            ax.grid(True, alpha=0.3)
+        axs[1].set_xlabel("time [h]")
+        axs[0].legend(fontsize=8)
+        axs[0].set_title(title + ": " + title_tail)
+        save(fig, name)
 
+    # Fig 11: pitch and roll errors (INS - truth, arcmin)
+    two_panels(("error.pitch", "pitch error [arcmin]"), ("error.roll", "roll error [arcmin]"),
+               "vehicle pitch/roll errors (INS - truth, incl. encoder noise)", "pitch_roll_error")
     # Fig 11 (as in the paper): level errors phi_E, phi_N of the damped system
-    fig, axs = plt.subplots(2, 1, figsize=(8, 5.5), sharex=True)
-    for name in res.runs:
-        r = res.runs[name]
-        axs[0].plot(th, r["error.phi_east"], color=COLORS.get(name), lw=0.8, label=LABELS.get(name, name))
-        axs[1].plot(th, r["error.phi_north"], color=COLORS.get(name), lw=0.8, label=LABELS.get(name, name))
-    axs[0].set_ylabel("phi_E [arcmin]")
-    axs[1].set_ylabel("phi_N [arcmin]")
-    axs[1].set_xlabel("time [h]")
-    for ax in axs:
-        vlines(ax)
-        ax.grid(True, alpha=0.3)
-    axs[0].legend(fontsize=8)
-    axs[0].set_title(title + ": level attitude errors (damped)")
-    save(fig, "level_error")
+    two_panels(("error.phi_east", "phi_E [arcmin]"), ("error.phi_north", "phi_N [arcmin]"),
+               "level attitude errors (damped)", "level_error")
 
     # Fig 12: azimuth error
     fig, ax = plt.subplots(figsize=(8, 4))
