@@ -10,8 +10,8 @@ seeds run as two shards in parallel (``drins montecarlo --shard 0/2`` and ``1/2`
 ``drins merge`` joins them into ``mc/<method>.csv`` (committed, a few kB). The figures are the columns
 of ``drins montecarlo`` computed by the core (``drins::metrics``): ``max_radial_51h_after_t2_m`` (max
 radial error over the 51 h after t2 = 76 h, i.e. 76-127 h) and ``phi_up_after_t2_arcmin`` (phi_U at the
-first 60-s record at or after t2). The script writes ``mc/summary.md`` (median and P90 per method, wall
-times) and ``wk_mc_distributions.png`` beside this file.
+first 60-s record at or after t2). The script writes ``mc/summary.md`` (median and P90 per method with
+their bootstrap standard errors, the seed-by-seed comparison with the conventional reset, wall times) and ``wk_mc_distributions.png`` beside this file.
 """
 
 from __future__ import annotations
@@ -82,14 +82,44 @@ def load(method):
     return [int(r["seed"]) for r in rows], radial, phi
 
 
+def bootstrap_se(values, q, draws=2000, seed=1):
+    """Standard error of the q-quantile: half the central 90 % of its bootstrap distribution / 1.645."""
+    import random
+
+    rng = random.Random(seed)
+    n = len(values)
+    est = sorted(quantile([values[rng.randrange(n)] for _ in range(n)], q) for _ in range(draws))
+    return (est[int(0.95 * draws)] - est[int(0.05 * draws)]) / (2 * 1.645)
+
+
 def table(methods):
     lines = ["| method | seeds | max radial 51 h after t2: median [m] | P90 [m] | abs(phi_U) after t2: median [arcmin] | P90 [arcmin] |",
              "|---|---|---|---|---|---|"]
     for m in methods:
         seeds, radial, phi = load(m)
-        lines.append("| %s | %d (%d-%d) | %.0f | %.0f | %.4f | %.4f |" % (
-            LABELS[m], len(seeds), min(seeds), max(seeds), quantile(radial, 0.5), quantile(radial, 0.9),
-            quantile(phi, 0.5), quantile(phi, 0.9)))
+        cells = ["%s ± %s" % (fmt % quantile(v, q), fmt % bootstrap_se(v, q))
+                 for v, fmt in ((radial, "%.0f"), (phi, "%.4f")) for q in (0.5, 0.9)]
+        lines.append("| %s | %d (%d-%d) | %s |" % (LABELS[m], len(seeds), min(seeds), max(seeds), " | ".join(cells)))
+    return "\n".join(lines)
+
+
+def paired(methods, base="conventional"):
+    """Seed by seed against `base` (the same IMU errors and fix noise in both): how often a method
+    has the smaller figure, and the median ratio base/method."""
+    if base not in methods:
+        return ""
+    ref_seeds, ref_r, ref_p = load(base)
+    lines = ["| method vs %s (same seeds) | max radial smaller | median ratio %s/method | abs(phi_U) smaller | median ratio %s/method |" % (base, base, base),
+             "|---|---|---|---|---|"]
+    for m in methods:
+        if m == base:
+            continue
+        seeds, r, p = load(m)
+        assert seeds == ref_seeds, "%s and %s ran different seeds" % (m, base)
+        n = len(seeds)
+        lines.append("| %s | %d of %d | %.3f | %d of %d | %.2f |" % (
+            LABELS[m], sum(a < b for a, b in zip(r, ref_r)), n, quantile([b / a for a, b in zip(r, ref_r)], 0.5),
+            sum(a < b for a, b in zip(p, ref_p)), n, quantile([b / max(a, 1e-12) for a, b in zip(p, ref_p)], 0.5)))
     return "\n".join(lines)
 
 
@@ -141,7 +171,7 @@ def main(argv=None):
             timing = json.loads(timing_path.read_text()) if timing_path.exists() else {}
             timing[m] = t
             timing_path.write_text(json.dumps(timing, indent=1) + "\n")
-    t = table(methods)
+    t = table(methods) + "\n\n" + paired(methods)
     png = HERE / "wk_mc_distributions.png"
     plot(methods, png)
     (MC / "summary.md").write_text(t + "\n\nWall times (2 shards in parallel, one thread each):\n\n" + "\n".join(
