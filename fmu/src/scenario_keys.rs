@@ -112,11 +112,18 @@ mod tests {
         scenario_key(by_name(name).unwrap())
     }
 
+    /// Parameters of the FMU itself, not of the simulator: how its
+    /// `metrics.*` outputs are computed (the scenario's metrics are the
+    /// CLI's own columns).
+    const FMU_ONLY: [&str; 2] = ["metrics.t2", "metrics.window"];
+
     #[test]
     fn every_parameter_has_one_key_and_no_two_share_it() {
         let mut seen = std::collections::HashSet::new();
         for (v, k) in VARS.iter().zip(scenario_keys()) {
-            if v.causality() == Causality::Parameter {
+            if FMU_ONLY.contains(&v.name) {
+                assert!(k.is_none(), "{} is FMU-only but has the key {k:?}", v.name);
+            } else if v.causality() == Causality::Parameter {
                 let k = k
                     .as_ref()
                     .unwrap_or_else(|| panic!("{} has no scenario key", v.name));
