@@ -4,6 +4,9 @@
     .venv/bin/python examples/wuhan_kaifeng/montecarlo.py --runs 200          # sharded CLI + merge + plot
     .venv/bin/python examples/wuhan_kaifeng/montecarlo.py --replot            # plot + table from mc/*.csv
 
+With ``mc/dask_<method>.csv`` present (``examples/dask_campaign/campaign.py out/mc/<method>.toml --runs 200
+--out mc/dask_<method>.csv``), the summary also compares the co-simulation path with the CLI seed by seed.
+
 For each method (default: conventional, tpr and the beyond-TPR tpr_lag, tpr_ls, kalman) the scenario
 ``montecarlo.toml`` is copied to ``out/mc/<method>.toml`` with only ``[sim.reset] method`` changed; the
 seeds run as two shards in parallel (``drins montecarlo --shard 0/2`` and ``1/2``, one thread each),
@@ -75,8 +78,8 @@ def run_method(method, runs, seed_base, work, shards=2):
     return wall, cpu
 
 
-def load(method):
-    rows = list(csv.DictReader(open(MC / ("%s.csv" % method))))
+def load(method, prefix=""):
+    rows = list(csv.DictReader(open(MC / ("%s%s.csv" % (prefix, method)))))
     radial = [float(r["max_radial_51h_after_t2_m"]) for r in rows]
     phi = [abs(float(r["phi_up_after_t2_arcmin"])) for r in rows]
     return [int(r["seed"]) for r in rows], radial, phi
@@ -121,6 +124,32 @@ def paired(methods, base="conventional"):
             LABELS[m], sum(a < b for a, b in zip(r, ref_r)), n, quantile([b / a for a, b in zip(r, ref_r)], 0.5),
             sum(a < b for a, b in zip(p, ref_p)), n, quantile([b / max(a, 1e-12) for a, b in zip(p, ref_p)], 0.5)))
     return "\n".join(lines)
+
+
+def cosim_check(methods):
+    """The same seeds through the co-simulation path (examples/dask_campaign writes mc/dask_<method>.csv):
+    its median and P90, and the largest per-seed difference from the sharded CLI."""
+    lines = []
+    for m in methods:
+        if not (MC / ("dask_%s.csv" % m)).exists():
+            continue
+        seeds, radial, phi = load(m, "dask_")
+        cli = {s: (r, p) for s, r, p in zip(*load(m))}
+        missing = [s for s in seeds if s not in cli]
+        assert not missing, "dask_%s.csv has seeds the CLI did not run: %s" % (m, missing[:5])
+        dr = max(abs(r - cli[s][0]) for s, r in zip(seeds, radial))
+        rel = max(abs(r / cli[s][0] - 1) for s, r in zip(seeds, radial))
+        dp = max(abs(p - cli[s][1]) for s, p in zip(seeds, phi))
+        cr = [cli[s][0] for s in seeds]
+        cp = [cli[s][1] for s in seeds]
+        lines.append("| %s | %d | %.0f / %.0f | %.0f / %.0f | %.4f / %.4f | %.4f / %.4f | %.2f m (%.1e) | %.1e |" % (
+            LABELS[m], len(seeds), quantile(radial, 0.5), quantile(radial, 0.9), quantile(cr, 0.5), quantile(cr, 0.9),
+            quantile(phi, 0.5), quantile(phi, 0.9), quantile(cp, 0.5), quantile(cp, 0.9), dr, rel, dp))
+    if not lines:
+        return ""
+    head = ["| method | seeds | max radial 51 h, co-simulation: median / P90 [m] | CLI [m] | abs(phi_U) after t2, co-simulation [arcmin] | CLI [arcmin] | largest per-seed difference, radial (relative) | phi_U [arcmin] |",
+            "|---|---|---|---|---|---|---|---|"]
+    return "\n".join(head + lines)
 
 
 def plot(methods, png):
@@ -172,6 +201,9 @@ def main(argv=None):
             timing[m] = t
             timing_path.write_text(json.dumps(timing, indent=1) + "\n")
     t = table(methods) + "\n\n" + paired(methods)
+    c = cosim_check(methods)
+    if c:
+        t += "\n\nThe same seeds through the co-simulation path (examples/dask_campaign, Trajectory.fmu -> DualAxisINS.fmu):\n\n" + c
     png = HERE / "wk_mc_distributions.png"
     plot(methods, png)
     (MC / "summary.md").write_text(t + "\n\nWall times (2 shards in parallel, one thread each):\n\n" + "\n".join(
