@@ -185,3 +185,31 @@ class _Shifted:
 
     def state(self, t):
         return self.m.state(np.asarray(t, float) + self.t0)
+
+
+wk_mc = _load("wk_montecarlo", EX / "wuhan_kaifeng" / "montecarlo.py")
+
+
+def test_wuhan_kaifeng_statistics_in_the_readme_are_computed_from_the_committed_runs():
+    """The 200-seed tables of examples/wuhan_kaifeng/README.md are what montecarlo.py computes from
+    the per-seed CSVs in mc/ (the sharded CLI's and the dask campaign's), not typed in."""
+    readme = (EX / "wuhan_kaifeng" / "README.md").read_text()
+    table = wk_mc.table(wk_mc.METHODS)
+    paired = wk_mc.paired(wk_mc.METHODS)
+    cosim = wk_mc.cosim_check(wk_mc.METHODS)
+    for t in (table, paired, cosim):
+        assert t and t in readme, t[:200]
+    for m in wk_mc.METHODS:
+        seeds, radial, phi = wk_mc.load(m)
+        assert seeds == list(range(1, 201)) and len(radial) == len(phi) == 200, m
+    # the co-simulation path covers TPR and conventional, for the same seeds
+    rows = cosim.splitlines()[2:]
+    assert [r.split(" | ")[:2] for r in rows] == [["| conventional", "200"], ["| TPR", "200"]], rows
+
+
+def test_wuhan_kaifeng_quantile_matches_the_core_definition():
+    """montecarlo.py's quantile is drins::montecarlo::quantile (linear between order statistics)."""
+    v = [3.0, 1.0, 4.0, 1.5, 9.0]
+    assert wk_mc.quantile(v, 0.5) == 3.0
+    assert wk_mc.quantile(v, 0.0) == 1.0 and wk_mc.quantile(v, 1.0) == 9.0
+    assert abs(wk_mc.quantile(v, 0.9) - (4.0 + 0.6 * 5.0)) < 1e-12
