@@ -15,8 +15,10 @@
 //!
 //! Unit conversions of outputs happen here and nowhere else.
 
-use crate::sim::Simulator;
+use crate::errors::NavErrors;
+use crate::sim::{NavSolution, Simulator};
 use crate::units::{ARCMIN, DEG, DEG_PER_H};
+use std::cell::OnceCell;
 
 /// Value kind of an output (the FMI base type it maps to).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -39,7 +41,38 @@ pub struct Output {
     pub unit: Option<&'static str>,
     pub description: &'static str,
     /// The value in [`unit`](Self::unit).
-    pub get: fn(&Simulator) -> f64,
+    pub get: fn(&View) -> f64,
+}
+
+/// What a getter reads: the simulator at its current tick, with the
+/// navigation solution and the error set each computed at most once however
+/// many outputs are read (build one view per record, not one per output).
+pub struct View<'a> {
+    sim: &'a Simulator,
+    nav: OnceCell<NavSolution>,
+    errors: OnceCell<NavErrors>,
+}
+
+impl<'a> View<'a> {
+    pub fn new(sim: &'a Simulator) -> Self {
+        View {
+            sim,
+            nav: OnceCell::new(),
+            errors: OnceCell::new(),
+        }
+    }
+    pub fn sim(&self) -> &'a Simulator {
+        self.sim
+    }
+    /// [`Simulator::nav`], computed on first use.
+    pub fn nav(&self) -> &NavSolution {
+        self.nav.get_or_init(|| self.sim.nav())
+    }
+    /// [`Simulator::errors`], computed on first use (from the same [`nav`](Self::nav)).
+    pub fn errors(&self) -> &NavErrors {
+        self.errors
+            .get_or_init(|| self.sim.errors_given_nav(self.nav()))
+    }
 }
 
 impl std::fmt::Debug for Output {
@@ -53,9 +86,15 @@ impl std::fmt::Debug for Output {
 }
 
 impl Output {
-    /// The value of this output for the simulator's current tick.
+    /// The value of this output for the simulator's current tick (several
+    /// outputs: read them through one [`View`] with [`in_view`](Self::in_view)).
     pub fn value(&self, sim: &Simulator) -> f64 {
-        (self.get)(sim)
+        (self.get)(&View::new(sim))
+    }
+
+    /// The value of this output in `view`.
+    pub fn in_view(&self, view: &View) -> f64 {
+        (self.get)(view)
     }
 
     /// The CSV column name: the name with `.` → `_`, then the unit as a
@@ -84,7 +123,7 @@ const fn real(
     id: u32,
     unit: &'static str,
     description: &'static str,
-    get: fn(&Simulator) -> f64,
+    get: fn(&View) -> f64,
 ) -> Output {
     Output {
         name,
@@ -100,7 +139,7 @@ const fn integer(
     name: &'static str,
     id: u32,
     description: &'static str,
-    get: fn(&Simulator) -> f64,
+    get: fn(&View) -> f64,
 ) -> Output {
     Output {
         name,
@@ -114,249 +153,249 @@ const fn integer(
 
 // Rows are named constants so that a shell filling a struct field can name
 // the row it reads (`outputs::INS_LATITUDE.value(sim)`).
-pub const INS_LATITUDE: Output = real("ins.latitude", 200, "deg", "INS latitude", |s| {
-    s.nav().lat_rad / DEG
+pub const INS_LATITUDE: Output = real("ins.latitude", 200, "deg", "INS latitude", |v| {
+    v.nav().lat_rad / DEG
 });
 pub const INS_LONGITUDE: Output = real(
     "ins.longitude",
     201,
     "deg",
     "INS longitude in [-180, 180)",
-    |s| s.nav().lon_rad / DEG,
+    |v| v.nav().lon_rad / DEG,
 );
-pub const INS_HEIGHT: Output = real("ins.height", 202, "m", "INS height", |s| s.nav().h_m);
-pub const INS_V_EAST: Output = real("ins.v_east", 203, "m/s", "INS velocity, east", |s| {
-    s.nav().v_eb_n.x
+pub const INS_HEIGHT: Output = real("ins.height", 202, "m", "INS height", |v| v.nav().h_m);
+pub const INS_V_EAST: Output = real("ins.v_east", 203, "m/s", "INS velocity, east", |v| {
+    v.nav().v_eb_n.x
 });
-pub const INS_V_NORTH: Output = real("ins.v_north", 204, "m/s", "INS velocity, north", |s| {
-    s.nav().v_eb_n.y
+pub const INS_V_NORTH: Output = real("ins.v_north", 204, "m/s", "INS velocity, north", |v| {
+    v.nav().v_eb_n.y
 });
-pub const INS_V_UP: Output = real("ins.v_up", 205, "m/s", "INS velocity, up", |s| {
-    s.nav().v_eb_n.z
+pub const INS_V_UP: Output = real("ins.v_up", 205, "m/s", "INS velocity, up", |v| {
+    v.nav().v_eb_n.z
 });
-pub const INS_ROLL: Output = real("ins.roll", 206, "deg", "INS vehicle roll", |s| {
-    s.nav().euler.roll_rad / DEG
+pub const INS_ROLL: Output = real("ins.roll", 206, "deg", "INS vehicle roll", |v| {
+    v.nav().euler.roll_rad / DEG
 });
-pub const INS_PITCH: Output = real("ins.pitch", 207, "deg", "INS vehicle pitch", |s| {
-    s.nav().euler.pitch_rad / DEG
+pub const INS_PITCH: Output = real("ins.pitch", 207, "deg", "INS vehicle pitch", |v| {
+    v.nav().euler.pitch_rad / DEG
 });
 pub const INS_HEADING: Output = real(
     "ins.heading",
     208,
     "deg",
     "INS vehicle heading in [0, 360)",
-    |s| s.nav().euler.heading_rad / DEG,
+    |v| v.nav().euler.heading_rad / DEG,
 );
 pub const ERROR_NORTH: Output = real(
     "error.north",
     210,
     "m",
     "Position error north (INS - truth)",
-    |s| s.errors().north_m,
+    |v| v.errors().north_m,
 );
 pub const ERROR_EAST: Output = real(
     "error.east",
     211,
     "m",
     "Position error east (INS - truth)",
-    |s| s.errors().east_m,
+    |v| v.errors().east_m,
 );
-pub const ERROR_UP: Output = real("error.up", 233, "m", "Height error (INS - truth)", |s| {
-    s.errors().up_m
+pub const ERROR_UP: Output = real("error.up", 233, "m", "Height error (INS - truth)", |v| {
+    v.errors().up_m
 });
 pub const ERROR_RADIAL: Output = real(
     "error.radial",
     212,
     "m",
     "Horizontal radial position error",
-    |s| s.errors().radial_m,
+    |v| v.errors().radial_m,
 );
 pub const ERROR_DELTA_LATITUDE: Output = real(
     "error.delta_latitude",
     234,
     "arcmin",
     "Latitude error delta-L (INS - truth)",
-    |s| s.errors().dlat_rad / ARCMIN,
+    |v| v.errors().dlat_rad / ARCMIN,
 );
 pub const ERROR_DELTA_LONGITUDE: Output = real(
     "error.delta_longitude",
     235,
     "arcmin",
     "Longitude error delta-lambda (INS - truth)",
-    |s| s.errors().dlon_rad / ARCMIN,
+    |v| v.errors().dlon_rad / ARCMIN,
 );
 pub const ERROR_PHI_EAST: Output = real(
     "error.phi_east",
     213,
     "arcmin",
     "Attitude error phi_E",
-    |s| s.errors().phi_n.x / ARCMIN,
+    |v| v.errors().phi_n.x / ARCMIN,
 );
 pub const ERROR_PHI_NORTH: Output = real(
     "error.phi_north",
     214,
     "arcmin",
     "Attitude error phi_N",
-    |s| s.errors().phi_n.y / ARCMIN,
+    |v| v.errors().phi_n.y / ARCMIN,
 );
 pub const ERROR_PHI_UP: Output = real(
     "error.phi_up",
     215,
     "arcmin",
     "Attitude error phi_U (> 0: INS heading too large)",
-    |s| s.errors().phi_n.z / ARCMIN,
+    |v| v.errors().phi_n.z / ARCMIN,
 );
 pub const ERROR_PSI_EAST: Output = real(
     "error.psi_east",
     236,
     "arcmin",
     "Psi-angle error psi_E = phi_E - delta-theta_E (eq 8)",
-    |s| s.errors().psi_n.x / ARCMIN,
+    |v| v.errors().psi_n.x / ARCMIN,
 );
 pub const ERROR_PSI_NORTH: Output = real(
     "error.psi_north",
     237,
     "arcmin",
     "Psi-angle error psi_N = phi_N - delta-theta_N (eq 8)",
-    |s| s.errors().psi_n.y / ARCMIN,
+    |v| v.errors().psi_n.y / ARCMIN,
 );
 pub const ERROR_PSI_UP: Output = real(
     "error.psi_up",
     216,
     "arcmin",
     "Psi-angle error psi_U = phi_U - delta-theta_U",
-    |s| s.errors().psi_n.z / ARCMIN,
+    |v| v.errors().psi_n.z / ARCMIN,
 );
 pub const ERROR_ROLL: Output = real(
     "error.roll",
     238,
     "arcmin",
     "Vehicle roll error, INS - truth (wrapped to [-180, 180) deg)",
-    |s| s.errors().roll_rad / ARCMIN,
+    |v| v.errors().roll_rad / ARCMIN,
 );
 pub const ERROR_PITCH: Output = real(
     "error.pitch",
     239,
     "arcmin",
     "Vehicle pitch error, INS - truth",
-    |s| s.errors().pitch_rad / ARCMIN,
+    |v| v.errors().pitch_rad / ARCMIN,
 );
 pub const ERROR_HEADING: Output = real(
     "error.heading",
     217,
     "arcmin",
     "Vehicle heading error, INS - truth",
-    |s| s.errors().heading_rad / ARCMIN,
+    |v| v.errors().heading_rad / ARCMIN,
 );
 pub const ERROR_V_EAST: Output = real(
     "error.v_east",
     218,
     "m/s",
     "Velocity error east (INS - truth)",
-    |s| s.errors().dv_n.x,
+    |v| v.errors().dv_n.x,
 );
 pub const ERROR_V_NORTH: Output = real(
     "error.v_north",
     219,
     "m/s",
     "Velocity error north (INS - truth)",
-    |s| s.errors().dv_n.y,
+    |v| v.errors().dv_n.y,
 );
 pub const ERROR_V_UP: Output = real(
     "error.v_up",
     240,
     "m/s",
     "Velocity error up (INS - truth)",
-    |s| s.errors().dv_n.z,
+    |v| v.errors().dv_n.z,
 );
 pub const TURNTABLE_INNER: Output = real(
     "turntable.inner",
     220,
     "deg",
     "Inner (azimuth) gimbal angle, encoder reading",
-    |s| s.gimbals_measured().inner_rad / DEG,
+    |v| v.sim().gimbals_measured().inner_rad / DEG,
 );
 pub const TURNTABLE_OUTER: Output = real(
     "turntable.outer",
     221,
     "deg",
     "Outer (roll) gimbal angle, encoder reading",
-    |s| s.gimbals_measured().outer_rad / DEG,
+    |v| v.sim().gimbals_measured().outer_rad / DEG,
 );
 pub const TURNTABLE_POSITION: Output = integer(
     "turntable.position",
     222,
     "Index of the current scheme position",
-    |s| s.gimbals_measured().position as f64,
+    |v| v.sim().gimbals_measured().position as f64,
 );
 pub const TPR_AZIMUTH_ESTIMATE: Output = real(
     "tpr.azimuth_estimate",
     223,
     "arcmin",
     "TPR azimuth error estimate of the last reset pair (0 before the first)",
-    |s| s.reset_state().azimuth_estimate_rad.unwrap_or(0.0) / ARCMIN,
+    |v| v.sim().reset_state().azimuth_estimate_rad.unwrap_or(0.0) / ARCMIN,
 );
 pub const RESET_COUNT: Output = integer(
     "reset.count",
     224,
     "Number of position resets applied",
-    |s| s.reset_state().count as f64,
+    |v| v.sim().reset_state().count as f64,
 );
 pub const RESET_LAST_TIME: Output = real(
     "reset.last_time",
     225,
     "s",
     "Time of the last reset (-1 before the first)",
-    |s| s.reset_state().last_reset_s.unwrap_or(-1.0),
+    |v| v.sim().reset_state().last_reset_s.unwrap_or(-1.0),
 );
 pub const TRUTH_TRACKING_ERROR: Output = real(
     "truth.tracking_error",
     226,
     "m",
     "Distance of the internal truth from the last truth sample it reached",
-    |s| s.tracking_error_m(),
+    |v| v.sim().tracking_error_m(),
 );
 pub const IMU_GYRO_X: Output = real(
     "imu.gyro_x",
     227,
     "deg/h",
     "Mean measured angular rate over the last step, sensor x",
-    |s| s.imu_means().0.x / DEG_PER_H,
+    |v| v.sim().imu_means().0.x / DEG_PER_H,
 );
 pub const IMU_GYRO_Y: Output = real(
     "imu.gyro_y",
     228,
     "deg/h",
     "Mean measured angular rate over the last step, sensor y",
-    |s| s.imu_means().0.y / DEG_PER_H,
+    |v| v.sim().imu_means().0.y / DEG_PER_H,
 );
 pub const IMU_GYRO_Z: Output = real(
     "imu.gyro_z",
     229,
     "deg/h",
     "Mean measured angular rate over the last step, sensor z",
-    |s| s.imu_means().0.z / DEG_PER_H,
+    |v| v.sim().imu_means().0.z / DEG_PER_H,
 );
 pub const IMU_ACCEL_X: Output = real(
     "imu.accel_x",
     230,
     "m/s2",
     "Mean measured specific force over the last step, sensor x",
-    |s| s.imu_means().1.x,
+    |v| v.sim().imu_means().1.x,
 );
 pub const IMU_ACCEL_Y: Output = real(
     "imu.accel_y",
     231,
     "m/s2",
     "Mean measured specific force over the last step, sensor y",
-    |s| s.imu_means().1.y,
+    |v| v.sim().imu_means().1.y,
 );
 pub const IMU_ACCEL_Z: Output = real(
     "imu.accel_z",
     232,
     "m/s2",
     "Mean measured specific force over the last step, sensor z",
-    |s| s.imu_means().1.z,
+    |v| v.sim().imu_means().1.z,
 );
 
 /// The table, in the order of the FMU's ModelVariables and the CSV columns.
@@ -410,7 +449,8 @@ pub fn by_name(name: &str) -> Option<&'static Output> {
 
 /// Every output's value, in table order.
 pub fn values(sim: &Simulator) -> Vec<f64> {
-    OUTPUTS.iter().map(|o| o.value(sim)).collect()
+    let view = View::new(sim);
+    OUTPUTS.iter().map(|o| o.in_view(&view)).collect()
 }
 
 #[cfg(test)]

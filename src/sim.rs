@@ -581,7 +581,12 @@ impl Simulator {
 
     /// Every error output against the internal truth.
     pub fn errors(&self) -> NavErrors {
-        let ins_att = self.nav().euler;
+        self.errors_given_nav(&self.nav())
+    }
+
+    /// [`errors`](Self::errors) for `nav` = [`nav`](Self::nav)`()` already at hand.
+    pub fn errors_given_nav(&self, nav: &NavSolution) -> NavErrors {
+        let ins_att = nav.euler;
         let mut truth_att = crate::attitude::euler_from_q_b_n(&self.truth_att.q_b_n);
         truth_att.heading_rad = truth_att.heading_rad.rem_euclid(std::f64::consts::TAU);
         nav_errors(&self.ins, &self.truth, &ins_att, &truth_att)

@@ -745,7 +745,8 @@ pub unsafe extern "C" fn drins_sim_get_nav(
                 return Err(Fail::null("out"));
             }
             let s = &h.sim;
-            let v = |o: &Output| o.value(s);
+            let view = out::View::new(s);
+            let v = |o: &Output| o.in_view(&view);
             let nav = drins_nav {
                 time_s: s.time_s(),
                 tick: s.tick(),
@@ -788,7 +789,8 @@ pub unsafe extern "C" fn drins_sim_get_errors(
             if out.is_null() {
                 return Err(Fail::null("out"));
             }
-            let v = |o: &Output| o.value(&h.sim);
+            let view = out::View::new(&h.sim);
+            let v = |o: &Output| o.in_view(&view);
             let errs = drins_errors {
                 phi_east_arcmin: v(&out::ERROR_PHI_EAST),
                 phi_north_arcmin: v(&out::ERROR_PHI_NORTH),

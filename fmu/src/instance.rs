@@ -253,15 +253,13 @@ impl Instance {
             Access::Input { get, .. } => get(&self.core.inputs),
             Access::Output(get) => match &self.core.sim {
                 Some(sim) => get.eval(&OutputCtx {
-                    sim,
+                    view: drins::outputs::View::new(sim),
                     tracking_error_m: self.core.tracking_error_m,
-                    metrics: self.core.metrics.as_ref().map(|m| {
-                        let mut m = m.clone();
-                        if self.core.metrics_pending {
-                            m.observe(sim);
-                        }
-                        m.finish(sim)
-                    }),
+                    metrics: self
+                        .core
+                        .metrics
+                        .as_ref()
+                        .map(|m| (m, self.core.metrics_pending)),
                 }),
                 None => {
                     // InitializationMode: outputs of the simulator as it would be built now.
@@ -269,7 +267,7 @@ impl Instance {
                         .build()
                         .map_err(|e| format!("{} (vr {vr}) cannot be computed yet: {e}", v.name))?;
                     get.eval(&OutputCtx {
-                        sim: &sim,
+                        view: drins::outputs::View::new(&sim),
                         tracking_error_m: 0.0,
                         metrics: None,
                     })

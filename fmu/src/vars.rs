@@ -24,7 +24,7 @@ use drins::config::{
 use drins::imu::{
     MAX_G_SENSITIVITY_DEG_PER_H_PER_G, MAX_MISALIGNMENT_ARCSEC, MAX_SCALE_FACTOR_PPM,
 };
-use drins::metrics::{TprMetrics, PAPER_WINDOW_H};
+use drins::metrics::{TprMetrics, TprMetricsBuilder, PAPER_WINDOW_H};
 use drins::outputs::{self, Kind, Output, OUTPUTS};
 use drins::reset::ResetMethod;
 use drins::truth::TruthInputs;
@@ -34,7 +34,7 @@ use drins::truth::{
 };
 use drins::turntable::Scheme;
 use drins::units::{ARCMIN, DEG, DEG_PER_H};
-use drins::{SimConfig, Simulator};
+use drins::SimConfig;
 use serde::{Deserialize, Serialize};
 use std::sync::LazyLock;
 
@@ -88,7 +88,7 @@ pub enum Access {
 #[derive(Clone, Copy)]
 pub enum Getter {
     /// A row of the core's output table ([`drins::outputs`]).
-    Core(fn(&Simulator) -> f64),
+    Core(fn(&outputs::View) -> f64),
     /// An FMU-specific value.
     Fmu(fn(&OutputCtx) -> f64),
 }
@@ -96,7 +96,7 @@ pub enum Getter {
 impl Getter {
     pub fn eval(self, c: &OutputCtx) -> f64 {
         match self {
-            Getter::Core(get) => get(c.sim),
+            Getter::Core(get) => get(&c.view),
             Getter::Fmu(get) => get(c),
         }
     }
@@ -384,15 +384,31 @@ impl Default for Inputs {
 
 /// What an output getter sees.
 pub struct OutputCtx<'a> {
-    pub sim: &'a Simulator,
+    /// The simulator, its navigation solution and errors computed on demand.
+    pub view: outputs::View<'a>,
     pub tracking_error_m: f64,
-    /// The reset metrics so far (None: no t₂), the current point included.
-    pub metrics: Option<TprMetrics>,
+    /// The reset metrics builder (None: no t₂) and whether the current point
+    /// is still to be observed; finished only by a `metrics.*` getter.
+    pub metrics: Option<(&'a TprMetricsBuilder, bool)>,
+}
+
+impl OutputCtx<'_> {
+    /// The reset metrics so far, the current point included.
+    fn metrics(&self) -> Option<TprMetrics> {
+        let sim = self.view.sim();
+        self.metrics.map(|(m, pending)| {
+            let mut m = m.clone();
+            if pending {
+                m.observe(sim);
+            }
+            m.finish(sim)
+        })
+    }
 }
 
 /// A metrics output: 0 while undefined (no t₂, or no point after t₂ yet).
 fn metric(c: &OutputCtx, f: fn(&TprMetrics) -> f64) -> f64 {
-    c.metrics
+    c.metrics()
         .as_ref()
         .map(f)
         .filter(|x| x.is_finite())
