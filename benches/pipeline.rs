@@ -215,6 +215,7 @@ fn dump() {
         q_s_n: att.q_b_n * q_s_b_from_gimbals(g0.inner_rad, g0.outer_rad),
     };
     let mut prev = Increments::default();
+    let mut memo = drins::earth::LatMemo::default();
     let per_step = (COMM_S / dt).round() as u64;
     let steps = (minutes * 60.0 / COMM_S).round() as u64;
     let mut out = Vec::with_capacity((16 + 22 * steps * per_step) as usize * 8);
@@ -240,7 +241,7 @@ fn dump() {
             let q_b_n = drins::attitude::q_b_n_from_euler(&euler);
             let g = tt.angles(t);
             let q_s_n = q_b_n * q_s_b_from_gimbals(g.inner_rad, g.outer_rad);
-            let (dth, dv) = invert(&mut truth, &mut prev, &v, &q_s_n, dt);
+            let (dth, dv) = invert(&mut truth, &mut prev, &v, &q_s_n, dt, &mut memo);
             let (dth_m, dv_m) = imu.apply(&dth, &dv);
             put(&mut out, dth.as_slice());
             put(&mut out, dv.as_slice());
@@ -299,10 +300,11 @@ fn replay() {
     for rep in 0..5 {
         let mut k = k0;
         let mut prev = Increments::default();
+        let mut memo = drins::earth::LatMemo::default();
         rows.clear();
         let t0 = Instant::now();
         for (i, (dth, dv)) in inc.iter().enumerate() {
-            update(&mut k, &mut prev, dth, dv, &Corrections::default(), dt);
+            update(&mut k, &mut prev, dth, dv, &Corrections::default(), dt, &mut memo);
             if (i + 1) % per_s == 0 {
                 rows.push(kin_row(&k));
             }

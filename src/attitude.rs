@@ -37,7 +37,7 @@ const ANCHOR_SCALE: f64 = 128.0;
 /// Entries of the per-thread anchor memo (a power of two).
 const MEMO_SIZE: usize = 64;
 
-#[derive(Clone, Copy)]
+#[derive(Debug, Clone, Copy)]
 struct Anchor {
     k: i64,
     s: f64,
@@ -68,32 +68,100 @@ pub fn sin_cos(a: f64) -> (f64, f64) {
     }
     // |a·128| < 1.3e8: the saturating cast truncates exactly, as an unchecked one would.
     let k = (a * ANCHOR_SCALE) as i64;
-    let d = a - k as f64 * (1.0 / ANCHOR_SCALE);
     let (s0, c0) = ANCHORS.with(|m| {
         let cell = &m[(k as usize) & (MEMO_SIZE - 1)];
-        let e = cell.get();
-        if e.k == k {
-            (e.s, e.c)
-        } else {
-            let (s, c) = (k as f64 * (1.0 / ANCHOR_SCALE)).sin_cos();
-            cell.set(Anchor { k, s, c });
-            (s, c)
-        }
+        let mut e = cell.get();
+        let r = e.get(k);
+        cell.set(e);
+        r
     });
+    from_anchor(a, k, s0, c0)
+}
+
+impl Anchor {
+    /// The exact (sin, cos) at anchor k·2⁻⁷, from this entry or computed into it.
+    #[inline(always)]
+    fn get(&mut self, k: i64) -> (f64, f64) {
+        if self.k != k {
+            let (s, c) = (k as f64 * (1.0 / ANCHOR_SCALE)).sin_cos();
+            *self = Anchor { k, s, c };
+        }
+        (self.s, self.c)
+    }
+}
+
+/// sin/cos of a = k·h + δ from those of the anchor k·h (Taylor in δ).
+#[inline(always)]
+fn from_anchor(a: f64, k: i64, s0: f64, c0: f64) -> (f64, f64) {
+    let d = a - k as f64 * (1.0 / ANCHOR_SCALE);
     let d2 = d * d;
     let sd = d + d * d2 * (-1.0 / 6.0 + d2 * (1.0 / 120.0 + d2 * (-1.0 / 5040.0)));
     let cd = 1.0 + d2 * (-0.5 + d2 * (1.0 / 24.0 + d2 * (-1.0 / 720.0 + d2 * (1.0 / 40320.0))));
     (s0 * cd + c0 * sd, c0 * cd - s0 * sd)
 }
 
+/// [`sin_cos`] with a one-entry anchor memo owned by the caller instead of
+/// the per-thread one: for an angle that moves slowly (an Euler angle of the
+/// internal truth tick after tick) the anchor is nearly always the last one,
+/// and the memo is a field, not a thread-local lookup. The same pure function
+/// of `a` as [`sin_cos`], bit for bit (a test checks it).
+#[derive(Debug, Clone, Copy)]
+pub struct SinCosMemo(Anchor);
+
+impl Default for SinCosMemo {
+    fn default() -> Self {
+        SinCosMemo(Anchor {
+            k: i64::MIN,
+            s: 0.0,
+            c: 1.0,
+        })
+    }
+}
+
+impl SinCosMemo {
+    /// (sin a, cos a), identical to [`sin_cos`]`(a)`.
+    #[inline(always)]
+    pub fn sin_cos(&mut self, a: f64) -> (f64, f64) {
+        if !(a.abs() < 1.0e6) {
+            return a.sin_cos();
+        }
+        let k = (a * ANCHOR_SCALE) as i64;
+        let (s0, c0) = self.0.get(k);
+        from_anchor(a, k, s0, c0)
+    }
+}
+
 /// C_b^n from Euler angles: R_z(−ψ) R_x(θ) R_y(γ), as a quaternion.
 #[inline(always)]
 pub fn q_b_n_from_euler(e: &Euler) -> UnitQuaternion<f64> {
-    // Closed-form product of the three half-angle quaternions (faster than
-    // three generic multiplications; identical to rot_z(−ψ)*rot_x(θ)*rot_y(γ)).
-    let (sz, cz) = sin_cos(-0.5 * e.heading_rad);
-    let (sx, cx) = sin_cos(0.5 * e.pitch_rad);
-    let (sy, cy) = sin_cos(0.5 * e.roll_rad);
+    q_b_n_from_half_angles(
+        sin_cos(-0.5 * e.heading_rad),
+        sin_cos(0.5 * e.pitch_rad),
+        sin_cos(0.5 * e.roll_rad),
+    )
+}
+
+/// [`q_b_n_from_euler`] with the caller's anchor memos for heading, pitch and
+/// roll (in that order): the same quaternion bit for bit, without the
+/// per-thread memo (the internal truth evaluates it every IMU tick).
+#[inline(always)]
+pub fn q_b_n_from_euler_memo(e: &Euler, memo: &mut [SinCosMemo; 3]) -> UnitQuaternion<f64> {
+    q_b_n_from_half_angles(
+        memo[0].sin_cos(-0.5 * e.heading_rad),
+        memo[1].sin_cos(0.5 * e.pitch_rad),
+        memo[2].sin_cos(0.5 * e.roll_rad),
+    )
+}
+
+/// The closed-form product of the three half-angle quaternions (faster than
+/// three generic multiplications; identical to rot_z(−ψ)*rot_x(θ)*rot_y(γ)),
+/// from (sin, cos) of −ψ/2, θ/2 and γ/2.
+#[inline(always)]
+fn q_b_n_from_half_angles(
+    (sz, cz): (f64, f64),
+    (sx, cx): (f64, f64),
+    (sy, cy): (f64, f64),
+) -> UnitQuaternion<f64> {
     // qz*qx = (cz cx, cz sx, sz sx, sz cx) in (w, i, j, k)
     let (w1, x1, y1, z1) = (cz * cx, cz * sx, sz * sx, sz * cx);
     // (w1 + x1 i + y1 j + z1 k) * (cy + sy j)
@@ -244,6 +312,35 @@ mod tests {
         }
         assert!(worst < 2.0 * f64::EPSILON, "worst relative error {worst:e}");
         assert!(sin_cos(f64::NAN).0.is_nan() && sin_cos(f64::INFINITY).1.is_nan());
+    }
+
+    #[test]
+    fn caller_memo_gives_the_same_bits_as_the_thread_memo() {
+        // A slowly moving angle (mostly memo hits), jumps across anchors and
+        // back (misses), large and non-finite arguments.
+        let mut memo = SinCosMemo::default();
+        let mut angles: Vec<f64> = (0..50_000).map(|i| 0.3 + i as f64 * 3.1e-6).collect();
+        angles.extend((0..5_000).map(|i| ((i * 7919) % 1000) as f64 * 0.013 - 6.0));
+        angles.extend([1e-300, -0.0, 999_999.0, 2.0e6, f64::NAN, f64::INFINITY]);
+        for a in angles {
+            let (s, c) = memo.sin_cos(a);
+            let (s1, c1) = sin_cos(a);
+            assert!(
+                s.to_bits() == s1.to_bits() && c.to_bits() == c1.to_bits() || a.is_nan() || a.is_infinite(),
+                "{a}"
+            );
+        }
+        let mut m3 = [SinCosMemo::default(); 3];
+        for i in 0..10_000 {
+            let t = i as f64 * 0.01;
+            let e = Euler {
+                roll_rad: 0.1 * t.sin(),
+                pitch_rad: 0.05 * (0.3 * t).cos(),
+                heading_rad: 1.0 + 0.2 * t,
+            };
+            let (a, b) = (q_b_n_from_euler_memo(&e, &mut m3), q_b_n_from_euler(&e));
+            assert_eq!(a.coords.map(f64::to_bits), b.coords.map(f64::to_bits));
+        }
     }
 
     #[test]

@@ -22,7 +22,7 @@ const M_RATIO: f64 = 0.003_449_786_506_84;
 ///
 /// Everything the mechanization needs from the Earth model in one tick is
 /// computed here once. The latitude terms (sin L, cos L, R_M, R_N, γ₀) come
-/// from a per-thread memo of exact values at anchors 2⁻²² rad apart plus a
+/// from a memo (the caller's [`LatMemo`]) of exact values at anchors 2⁻²² rad apart plus a
 /// short Taylor step (no libm call, square root or division on most ticks);
 /// then three divisions, whose reciprocals are kept so the position update
 /// multiplies instead of dividing.
@@ -49,9 +49,18 @@ pub struct EarthAt {
 impl EarthAt {
     /// Evaluates the Earth model at latitude `lat_rad`, height `h_m` for
     /// ground velocity `v_eb_n` (ENU, m/s).
-    #[inline(always)]
+    #[inline]
     pub fn new(lat_rad: f64, h_m: f64, v_eb_n: &Vector3<f64>) -> Self {
-        let a = LatTerms::at(lat_rad);
+        Self::new_memo(lat_rad, h_m, v_eb_n, &mut LatMemo::default())
+    }
+
+    /// [`new`](Self::new) with the caller's latitude memo: the same numbers
+    /// bit for bit, and on most ticks no libm call, square root or division
+    /// for the latitude terms (a track moves less than an anchor spacing
+    /// between ticks).
+    #[inline(always)]
+    pub fn new_memo(lat_rad: f64, h_m: f64, v_eb_n: &Vector3<f64>, memo: &mut LatMemo) -> Self {
+        let a = LatTerms::at(lat_rad, memo);
         let (sin_lat, cos_lat) = (a.s, a.c);
         let s2 = sin_lat * sin_lat;
         let (r_m_m, r_n_m) = (a.r_m, a.r_n);
@@ -111,15 +120,26 @@ struct LatTerms {
 
 /// Anchor spacing of [`LatTerms::at`]: 2⁻²² rad (≈ 1.5 m of latitude), so k·h is exact.
 const LAT_ANCHOR_SCALE: f64 = 4_194_304.0;
-/// Entries of the per-thread memo of latitude anchors (a power of two).
-const LAT_MEMO: usize = 16;
+/// The exact latitude terms at the last anchor used: a memo of a pure
+/// function (the terms at an anchor), so results never depend on what it
+/// holds. Each navigation state (the INS, the internal truth) keeps its own.
+#[derive(Debug, Clone, Copy)]
+pub struct LatMemo(LatTerms);
 
-thread_local! {
-    /// Per-thread memo of the exact terms at the anchors k·2⁻²². A cache of a
-    /// pure function: results never depend on what it holds.
-    static LAT_ANCHORS: [std::cell::Cell<LatTerms>; LAT_MEMO] = const {
-        [const { std::cell::Cell::new(LatTerms { k: i64::MIN, s: 0.0, c: 1.0, r_m: 0.0, r_n: 0.0, g0: 0.0, dr_m: 0.0, dr_n: 0.0, dg0: 0.0 }) }; LAT_MEMO]
-    };
+impl Default for LatMemo {
+    fn default() -> Self {
+        LatMemo(LatTerms {
+            k: i64::MIN,
+            s: 0.0,
+            c: 1.0,
+            r_m: 0.0,
+            r_n: 0.0,
+            g0: 0.0,
+            dr_m: 0.0,
+            dr_n: 0.0,
+            dg0: 0.0,
+        })
+    }
 }
 
 impl LatTerms {
@@ -153,24 +173,17 @@ impl LatTerms {
     /// 2e-16 relative; checked against `radii`/`gravity` by a test). Non-finite
     /// or out-of-range latitudes are evaluated exactly.
     #[inline(always)]
-    fn at(lat_rad: f64) -> Self {
+    fn at(lat_rad: f64, memo: &mut LatMemo) -> Self {
         if !(lat_rad.abs() < 2.0) {
             return Self::exact(0, lat_rad);
         }
         // |lat·2²²| < 8.4e6: the saturating cast truncates exactly, as an unchecked one would.
         let k = (lat_rad * LAT_ANCHOR_SCALE) as i64;
         let d = lat_rad - k as f64 * (1.0 / LAT_ANCHOR_SCALE);
-        let a = LAT_ANCHORS.with(|m| {
-            let cell = &m[(k as usize) & (LAT_MEMO - 1)];
-            let e = cell.get();
-            if e.k == k {
-                e
-            } else {
-                let e = Self::exact(k, k as f64 * (1.0 / LAT_ANCHOR_SCALE));
-                cell.set(e);
-                e
-            }
-        });
+        if memo.0.k != k {
+            memo.0 = Self::exact(k, k as f64 * (1.0 / LAT_ANCHOR_SCALE));
+        }
+        let a = memo.0;
         LatTerms {
             k,
             s: a.s + d * (a.c - 0.5 * a.s * d),
@@ -245,6 +258,29 @@ mod tests {
         // Free-air gradient ≈ −3.086e-6 s⁻² near the surface.
         let grad = (gravity(0.5, 100.0) - gravity(0.5, 0.0)) / 100.0;
         assert!((grad + 3.086e-6).abs() < 0.01e-6, "gradient {grad}");
+    }
+
+    #[test]
+    fn a_kept_latitude_memo_gives_the_same_bits_as_a_fresh_one() {
+        // A slow track (hits), jumps (misses) and out-of-range latitudes.
+        let mut memo = LatMemo::default();
+        let v = Vector3::new(3.0, -2.0, 0.1);
+        let lats = (0..20_000)
+            .map(|i| 0.53 + i as f64 * 3.7e-9)
+            .chain((0..500).map(|i| ((i * 389) % 300) as f64 * 0.01 - 1.5))
+            .chain([2.5, -1e-300, 0.53]);
+        for lat in lats {
+            let (a, b) = (EarthAt::new_memo(lat, 20.0, &v, &mut memo), EarthAt::new(lat, 20.0, &v));
+            let bits = |e: &EarthAt| {
+                [e.sin_lat, e.cos_lat, e.r_m_m, e.r_n_m, e.g_mps2, e.inv_rm_h, e.inv_rn_h_cos]
+                    .into_iter()
+                    .chain(e.omega_ie_n.iter().copied())
+                    .chain(e.omega_en_n.iter().copied())
+                    .map(f64::to_bits)
+                    .collect::<Vec<_>>()
+            };
+            assert_eq!(bits(&a), bits(&b), "latitude {lat}");
+        }
     }
 
     #[test]

@@ -23,7 +23,7 @@
 //! (I + [a×])⁻¹ b = (b − a×b + a(a·b))/(1 + |a|²)), so an error-free IMU
 //! navigates on the truth up to rounding.
 
-use crate::earth::EarthAt;
+use crate::earth::{EarthAt, LatMemo};
 use nalgebra::{UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 
@@ -144,7 +144,11 @@ fn solve_i_plus_skew(a: &Vector3<f64>, b: &Vector3<f64>) -> Vector3<f64> {
 /// Earth terms of one tick: ω_in^n and the non-specific-force acceleration
 /// g^n − (2ω_ie^n + ω_en^n) × v.
 #[inline(always)]
-fn tick_terms(k: &Kinematics, prev: &mut Increments) -> (EarthAt, Vector3<f64>, Vector3<f64>) {
+fn tick_terms(
+    k: &Kinematics,
+    prev: &mut Increments,
+    memo: &mut LatMemo,
+) -> (EarthAt, Vector3<f64>, Vector3<f64>) {
     let (lat, h, v) = match prev.node {
         Some(n) => (
             1.5 * k.lat_rad - 0.5 * n.lat_rad,
@@ -158,7 +162,7 @@ fn tick_terms(k: &Kinematics, prev: &mut Increments) -> (EarthAt, Vector3<f64>, 
         h_m: k.h_m,
         v_eb_n: k.v_eb_n,
     });
-    let e = EarthAt::new(lat, h, &v);
+    let e = EarthAt::new_memo(lat, h, &v, memo);
     let w_in = e.omega_in_n();
     let w = 2.0 * e.omega_ie_n + e.omega_en_n;
     let a = Vector3::new(0.0, 0.0, -e.g_mps2) - w.cross(&v);
@@ -180,7 +184,9 @@ fn integrate_position(
     k.v_eb_n = *v_new;
 }
 
-/// Advances `k` by one tick with measured increments (the INS).
+/// Advances `k` by one tick with measured increments (the INS). `memo` is the
+/// latitude memo of this state (any memo gives the same numbers; one kept
+/// per state is fastest).
 #[inline]
 pub fn update(
     k: &mut Kinematics,
@@ -189,8 +195,9 @@ pub fn update(
     dv: &Vector3<f64>,
     corr: &Corrections,
     dt_s: f64,
+    memo: &mut LatMemo,
 ) {
-    let (e, w_in, a) = tick_terms(k, prev);
+    let (e, w_in, a) = tick_terms(k, prev, memo);
     let dv_sf_s = dv
         + 0.5 * dtheta.cross(dv)
         + (prev.dtheta_rad.cross(dv) + prev.dv_mps.cross(dtheta)) * TWELFTH;
@@ -215,8 +222,9 @@ pub fn invert(
     v_new: &Vector3<f64>,
     q_new: &UnitQuaternion<f64>,
     dt_s: f64,
+    memo: &mut LatMemo,
 ) -> (Vector3<f64>, Vector3<f64>) {
-    let (e, w_in, a) = tick_terms(k, prev);
+    let (e, w_in, a) = tick_terms(k, prev, memo);
     // q(φ) = q_s^n(k−1)⁻¹ ⊗ q(ω_in Δt) ⊗ q_s^n(k)
     let q_phi = k.q_s_n.inverse() * quat_exp(&(w_in * dt_s)) * q_new;
     let phi = quat_log(&q_phi);
@@ -296,6 +304,7 @@ mod tests {
         };
         let mut ins = truth;
         let (mut pt, mut pi) = (Increments::default(), Increments::default());
+        let (mut mt, mut mi) = (LatMemo::default(), LatMemo::default());
         for k in 1..=20_000 {
             let t = k as f64 * dt;
             let e = Euler {
@@ -304,8 +313,8 @@ mod tests {
                 heading_rad: 1.0 + 0.3 * t,
             };
             let v = Vector3::new(3.0 + (0.1 * t).sin(), 4.0, 0.1 * (0.5 * t).cos());
-            let (dth, dv) = invert(&mut truth, &mut pt, &v, &q_b_n_from_euler(&e), dt);
-            update(&mut ins, &mut pi, &dth, &dv, &Corrections::default(), dt);
+            let (dth, dv) = invert(&mut truth, &mut pt, &v, &q_b_n_from_euler(&e), dt, &mut mt);
+            update(&mut ins, &mut pi, &dth, &dv, &Corrections::default(), dt, &mut mi);
         }
         assert!((ins.v_eb_n - truth.v_eb_n).norm() < 1e-9);
         assert!(ins.q_s_n.angle_to(&truth.q_s_n) < 1e-11);

@@ -1,8 +1,9 @@
 //! The simulator: one struct holding everything that evolves, advanced one IMU
 //! tick at a time (SYSTEM.md §2; ARCHITECTURE.md "one IMU tick").
 
-use crate::attitude::{q_b_n_from_euler, q_s_b_from_gimbals, Euler};
+use crate::attitude::{q_b_n_from_euler_memo, q_s_b_from_gimbals, Euler, SinCosMemo};
 use crate::config::SimConfig;
+use crate::earth::LatMemo;
 use crate::error::{Error, Result};
 use crate::errors::{nav_errors, vehicle_euler, NavErrors};
 use crate::imu::ImuErrors;
@@ -111,6 +112,19 @@ pub struct Simulator {
     mean_accel: Vector3<f64>,
     /// Soft-bound plausibility episodes in progress.
     episodes: crate::truth::plausibility::Episodes,
+    /// Memos of pure functions for the hot loop (not state: never
+    /// serialized, and any contents give the same numbers).
+    #[serde(skip)]
+    memo: Memos,
+}
+
+/// The anchor memos of the tick: sin/cos of the truth's half Euler angles and
+/// the latitude terms of the truth and of the INS.
+#[derive(Debug, Clone, Copy, Default)]
+struct Memos {
+    euler: [SinCosMemo; 3],
+    truth_lat: LatMemo,
+    ins_lat: LatMemo,
 }
 
 impl Simulator {
@@ -182,6 +196,7 @@ impl Simulator {
             mean_gyro: Vector3::zeros(),
             mean_accel: Vector3::zeros(),
             episodes: Default::default(),
+            memo: Memos::default(),
         })
     }
 
@@ -397,7 +412,7 @@ impl Simulator {
             .as_ref()
             .expect("advance_to builds a segment before stepping");
         let (v, euler, rates) = seg.eval(self.t0_s + t_rel);
-        let q_b_n = q_b_n_from_euler(&euler);
+        let q_b_n = q_b_n_from_euler_memo(&euler, &mut self.memo.euler);
         let g = self.turntable.angles_near(t_rel, self.gimbals.position);
         if g.inner_rad != self.gimbals.inner_rad || g.outer_rad != self.gimbals.outer_rad {
             // Most ticks are in a dwell: C_s^b changes only while a gimbal turns.
@@ -406,7 +421,14 @@ impl Simulator {
         let q_s_n = q_b_n * self.q_s_b;
         // Damping references come from the truth at k−1, like the mechanization's terms.
         let corr = self.corrections();
-        let (dtheta, dv) = invert(&mut self.truth, &mut self.truth_prev, &v, &q_s_n, self.dt_s);
+        let (dtheta, dv) = invert(
+            &mut self.truth,
+            &mut self.truth_prev,
+            &v,
+            &q_s_n,
+            self.dt_s,
+            &mut self.memo.truth_lat,
+        );
         let (dtheta_m, dv_m) = self.imu.apply(&dtheta, &dv);
         self.sum_gyro += dtheta_m;
         self.sum_accel += dv_m;
@@ -418,6 +440,7 @@ impl Simulator {
             &dv_m,
             &corr,
             self.dt_s,
+            &mut self.memo.ins_lat,
         );
         self.truth_att.euler = euler;
         self.truth_att.euler_rate_rad_s = rates;
