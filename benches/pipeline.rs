@@ -304,7 +304,15 @@ fn replay() {
         rows.clear();
         let t0 = Instant::now();
         for (i, (dth, dv)) in inc.iter().enumerate() {
-            update(&mut k, &mut prev, dth, dv, &Corrections::default(), dt, &mut memo);
+            update(
+                &mut k,
+                &mut prev,
+                dth,
+                dv,
+                &Corrections::default(),
+                dt,
+                &mut memo,
+            );
             if (i + 1) % per_s == 0 {
                 rows.push(kin_row(&k));
             }

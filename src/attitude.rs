@@ -326,7 +326,9 @@ mod tests {
             let (s, c) = memo.sin_cos(a);
             let (s1, c1) = sin_cos(a);
             assert!(
-                s.to_bits() == s1.to_bits() && c.to_bits() == c1.to_bits() || a.is_nan() || a.is_infinite(),
+                s.to_bits() == s1.to_bits() && c.to_bits() == c1.to_bits()
+                    || a.is_nan()
+                    || a.is_infinite(),
                 "{a}"
             );
         }

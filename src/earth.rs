@@ -270,14 +270,25 @@ mod tests {
             .chain((0..500).map(|i| ((i * 389) % 300) as f64 * 0.01 - 1.5))
             .chain([2.5, -1e-300, 0.53]);
         for lat in lats {
-            let (a, b) = (EarthAt::new_memo(lat, 20.0, &v, &mut memo), EarthAt::new(lat, 20.0, &v));
+            let (a, b) = (
+                EarthAt::new_memo(lat, 20.0, &v, &mut memo),
+                EarthAt::new(lat, 20.0, &v),
+            );
             let bits = |e: &EarthAt| {
-                [e.sin_lat, e.cos_lat, e.r_m_m, e.r_n_m, e.g_mps2, e.inv_rm_h, e.inv_rn_h_cos]
-                    .into_iter()
-                    .chain(e.omega_ie_n.iter().copied())
-                    .chain(e.omega_en_n.iter().copied())
-                    .map(f64::to_bits)
-                    .collect::<Vec<_>>()
+                [
+                    e.sin_lat,
+                    e.cos_lat,
+                    e.r_m_m,
+                    e.r_n_m,
+                    e.g_mps2,
+                    e.inv_rm_h,
+                    e.inv_rn_h_cos,
+                ]
+                .into_iter()
+                .chain(e.omega_ie_n.iter().copied())
+                .chain(e.omega_en_n.iter().copied())
+                .map(f64::to_bits)
+                .collect::<Vec<_>>()
             };
             assert_eq!(bits(&a), bits(&b), "latitude {lat}");
         }

@@ -314,7 +314,15 @@ mod tests {
             };
             let v = Vector3::new(3.0 + (0.1 * t).sin(), 4.0, 0.1 * (0.5 * t).cos());
             let (dth, dv) = invert(&mut truth, &mut pt, &v, &q_b_n_from_euler(&e), dt, &mut mt);
-            update(&mut ins, &mut pi, &dth, &dv, &Corrections::default(), dt, &mut mi);
+            update(
+                &mut ins,
+                &mut pi,
+                &dth,
+                &dv,
+                &Corrections::default(),
+                dt,
+                &mut mi,
+            );
         }
         assert!((ins.v_eb_n - truth.v_eb_n).norm() < 1e-9);
         assert!(ins.q_s_n.angle_to(&truth.q_s_n) < 1e-11);

@@ -23,6 +23,33 @@ pub fn run_seeds<T: Send>(
     }
 }
 
+/// Most seeds advanced together in one batch of [`run_batches`]: enough to
+/// spread the shared truth half of a tick thin, few enough that a batch's
+/// simulators stay in the core's caches.
+pub const MAX_BATCH: usize = 8;
+
+/// Runs `f(batch)` for the seeds cut into batches of at most [`MAX_BATCH`]
+/// (smaller when there are too few seeds to keep every thread busy), the
+/// batches in parallel on `threads` threads as [`run_seeds`] does; `f`
+/// returns one result per seed of its batch. Results in seed order.
+pub fn run_batches<T: Send>(
+    seeds: &[u64],
+    threads: usize,
+    f: impl Fn(&[u64]) -> Vec<T> + Sync + Send,
+) -> Vec<T> {
+    let workers = match threads {
+        0 => std::thread::available_parallelism().map_or(1, |n| n.get()),
+        t => t.min(crate::limits::MAX_THREADS),
+    };
+    let batch = seeds.len().div_ceil(workers).clamp(1, MAX_BATCH);
+    let batches: Vec<&[u64]> = seeds.chunks(batch).collect();
+    let ranks: Vec<u64> = (0..batches.len() as u64).collect();
+    run_seeds(&ranks, threads, |i| f(batches[i as usize]))
+        .into_iter()
+        .flatten()
+        .collect()
+}
+
 /// Median and quantiles of a sample (linear interpolation between order statistics).
 pub fn quantile(values: &[f64], q: f64) -> f64 {
     let mut v: Vec<f64> = values.iter().copied().filter(|x| x.is_finite()).collect();

@@ -87,6 +87,78 @@ pub fn run(
     mut on_record: impl FnMut(&Simulator),
     mut on_progress: impl FnMut(f64),
 ) -> Result<(Simulator, Summary)> {
+    let (source, end_s) = truth_of(scenario)?;
+    let mut sim = Simulator::new(&scenario.sim, &source.try_sample(0.0)?)?;
+    let comm = scenario.run.comm_step_s;
+    let mut stepper = SourceStepper::new(comm, Some(end_s))?;
+    let steps = stepper.points().unwrap_or(1);
+    let every = record_every(scenario);
+    let mut s = Summary::default();
+    on_record(&sim);
+    while stepper.step_point(&mut sim, &source)? {
+        let i = stepper.reached().unwrap_or(steps);
+        if i % every == 0 || i == steps {
+            s.observe(&sim);
+            on_record(&sim);
+        }
+        s.max_tracking_error_m = s.max_tracking_error_m.max(sim.tracking_error_m());
+        on_progress(i as f64 / steps as f64);
+    }
+    s.finish(&sim);
+    Ok((sim, s))
+}
+
+/// [`run`] once per seed of `seeds` (`scenario.sim.seed` replaced), the
+/// simulators advanced together ([`Simulator::advance_together`]): the truth
+/// is sampled once per communication point and the internal truth and ideal
+/// IMU are computed once per tick for all of them. Each result is the one
+/// [`run`] gives for that seed, bit for bit; `on_record(k, sim)` is called
+/// for seed `seeds[k]` where [`run`] calls `on_record(sim)`. An error of any
+/// seed stops the whole batch (run the seeds one by one to learn which).
+pub fn run_together(
+    scenario: &Scenario,
+    seeds: &[u64],
+    mut on_record: impl FnMut(usize, &Simulator),
+) -> Result<Vec<(Simulator, Summary)>> {
+    let (source, end_s) = truth_of(scenario)?;
+    let s0 = source.try_sample(0.0)?;
+    let mut sims = seeds
+        .iter()
+        .map(|&seed| {
+            let mut cfg = scenario.sim.clone();
+            cfg.seed = seed;
+            Simulator::new(&cfg, &s0)
+        })
+        .collect::<Result<Vec<_>>>()?;
+    let stepper = SourceStepper::new(scenario.run.comm_step_s, Some(end_s))?;
+    let steps = stepper.points().unwrap_or(1);
+    let every = record_every(scenario);
+    let mut sums = vec![Summary::default(); sims.len()];
+    for (k, sim) in sims.iter().enumerate() {
+        on_record(k, sim);
+    }
+    for i in 1..=steps {
+        Simulator::advance_together(&mut sims, &source.try_sample(stepper.point_time_s(i))?)?;
+        for (k, (sim, s)) in sims.iter().zip(&mut sums).enumerate() {
+            if i % every == 0 || i == steps {
+                s.observe(sim);
+                on_record(k, sim);
+            }
+            s.max_tracking_error_m = s.max_tracking_error_m.max(sim.tracking_error_m());
+        }
+    }
+    Ok(sims
+        .into_iter()
+        .zip(sums)
+        .map(|(sim, mut s)| {
+            s.finish(&sim);
+            (sim, s)
+        })
+        .collect())
+}
+
+/// The scenario's truth source and the run's end (s), checked against each other.
+fn truth_of(scenario: &Scenario) -> Result<(TruthSource, f64)> {
     scenario.validate()?;
     let source = TruthSource::new(&scenario.truth)?;
     let end_s = scenario.run.duration_h * HOUR_S;
@@ -101,34 +173,35 @@ pub fn run(
             ),
         ));
     }
-    let mut sim = Simulator::new(&scenario.sim, &source.try_sample(0.0)?)?;
-    let comm = scenario.run.comm_step_s;
-    let mut stepper = SourceStepper::new(comm, Some(end_s))?;
-    let steps = stepper.points().unwrap_or(1);
-    let every = ((scenario.run.output_interval_s / comm).round() as u64).max(1);
-    let mut s = Summary::default();
-    on_record(&sim);
-    while stepper.step_point(&mut sim, &source)? {
-        let i = stepper.reached().unwrap_or(steps);
-        if i % every == 0 || i == steps {
-            let e = sim.errors();
-            s.max_radial_m = s.max_radial_m.max(e.radial_m);
-            s.max_abs_phi_up_arcmin = s.max_abs_phi_up_arcmin.max(e.phi_n.z.abs() / ARCMIN);
-            s.max_abs_level_arcmin = s
-                .max_abs_level_arcmin
-                .max(e.phi_n.x.abs().max(e.phi_n.y.abs()) / ARCMIN);
-            on_record(&sim);
-        }
-        s.max_tracking_error_m = s.max_tracking_error_m.max(sim.tracking_error_m());
-        on_progress(i as f64 / steps as f64);
+    Ok((source, end_s))
+}
+
+/// Communication steps per output record.
+fn record_every(scenario: &Scenario) -> u64 {
+    ((scenario.run.output_interval_s / scenario.run.comm_step_s).round() as u64).max(1)
+}
+
+impl Summary {
+    /// Takes the errors of a record point into the maxima.
+    fn observe(&mut self, sim: &Simulator) {
+        let e = sim.errors();
+        self.max_radial_m = self.max_radial_m.max(e.radial_m);
+        self.max_abs_phi_up_arcmin = self.max_abs_phi_up_arcmin.max(e.phi_n.z.abs() / ARCMIN);
+        self.max_abs_level_arcmin = self
+            .max_abs_level_arcmin
+            .max(e.phi_n.x.abs().max(e.phi_n.y.abs()) / ARCMIN);
     }
-    let e = sim.errors();
-    s.duration_h = sim.time_s() / HOUR_S;
-    s.ticks = sim.tick();
-    s.final_radial_m = e.radial_m;
-    s.final_phi_up_arcmin = e.phi_n.z / ARCMIN;
-    s.final_heading_error_arcmin = e.heading_rad / ARCMIN;
-    s.resets = sim.reset_state().count;
-    s.tpr_azimuth_estimate_arcmin = sim.reset_state().azimuth_estimate_rad.map(|x| x / ARCMIN);
-    Ok((sim, s))
+
+    /// The final figures of a finished run.
+    fn finish(&mut self, sim: &Simulator) {
+        let e = sim.errors();
+        self.duration_h = sim.time_s() / HOUR_S;
+        self.ticks = sim.tick();
+        self.final_radial_m = e.radial_m;
+        self.final_phi_up_arcmin = e.phi_n.z / ARCMIN;
+        self.final_heading_error_arcmin = e.heading_rad / ARCMIN;
+        self.resets = sim.reset_state().count;
+        self.tpr_azimuth_estimate_arcmin =
+            sim.reset_state().azimuth_estimate_rad.map(|x| x / ARCMIN);
+    }
 }

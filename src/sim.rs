@@ -26,6 +26,10 @@ const STATE_VERSION: u32 = 3;
 /// real tick.
 const TICK_SNAP: f64 = 1e-6;
 
+/// Ticks whose truth half is computed before the simulators in lockstep run
+/// their INS half on them (a few kB: stays in the first-level cache).
+const SHARED_CHUNK: u64 = 256;
+
 /// The navigation solution (SI, radians; heading in [0, 2π)).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct NavSolution {
@@ -116,6 +120,24 @@ pub struct Simulator {
     /// serialized, and any contents give the same numbers).
     #[serde(skip)]
     memo: Memos,
+}
+
+/// What the INS half of a tick needs from the truth at its start (k−1): the
+/// damping references' height and velocity.
+#[derive(Debug, Clone, Copy)]
+struct TruthAtStart {
+    h_m: f64,
+    v_eb_n: Vector3<f64>,
+}
+
+impl TruthAtStart {
+    #[inline]
+    fn of(k: &Kinematics) -> Self {
+        TruthAtStart {
+            h_m: k.h_m,
+            v_eb_n: k.v_eb_n,
+        }
+    }
 }
 
 /// The anchor memos of the tick: sin/cos of the truth's half Euler angles and
@@ -294,11 +316,17 @@ impl Simulator {
 
     /// Runs the ticks with t_k ≤ `t_s` (within a tick snap of 1e-6 tick).
     pub fn run_until(&mut self, t_s: f64) -> Result<()> {
+        let n = self.ticks_until(t_s)?;
+        self.run_ticks(n)
+    }
+
+    /// The number of ticks with t_k ≤ `t_s` still to run.
+    fn ticks_until(&self, t_s: f64) -> Result<u64> {
         crate::error::finite("time", t_s)?;
         let end_tick = (((t_s - self.t0_s) / self.dt_s) + TICK_SNAP)
             .floor()
             .max(self.tick as f64);
-        self.run_ticks((end_tick as u64).saturating_sub(self.tick))
+        Ok((end_tick as u64).saturating_sub(self.tick))
     }
 
     /// Runs `n` IMU ticks toward the current target; it is an error to run
@@ -307,6 +335,16 @@ impl Simulator {
     /// A scheduled fix that the reset logic rejects (e.g. a TPR pair too close
     /// in time) stops the run at its tick with the reset's error.
     pub fn run_ticks(&mut self, n: u64) -> Result<()> {
+        Self::run_ticks_together(std::slice::from_mut(self), n)
+    }
+
+    /// [`run_ticks`](Self::run_ticks) for simulators in lockstep (see
+    /// [`advance_together`](Self::advance_together)): the truth half of each
+    /// tick is computed by the first and handed to the others.
+    fn run_ticks_together(sims: &mut [Simulator], n: u64) -> Result<()> {
+        let Some((lead, rest)) = sims.split_first_mut() else {
+            return Ok(());
+        };
         if n == 0 {
             return Ok(());
         }
@@ -315,15 +353,15 @@ impl Simulator {
                 "ticks",
                 format!(
                     "{n} IMU ticks ({} s) in one call is more than the limit of {} ticks; split the step",
-                    n as f64 * self.dt_s,
+                    n as f64 * lead.dt_s,
                     crate::limits::MAX_TICKS_PER_CALL
                 ),
             ));
         }
-        let end = self.tick + n; // no overflow: tick is bounded by the checks above and in new/from_bytes
-        let t_end = self.t0_s + end as f64 * self.dt_s;
-        match &self.segment {
-            Some(seg) if t_end <= seg.t_end_s + TICK_SNAP * self.dt_s => {}
+        let end = lead.tick + n; // no overflow: tick is bounded by the checks above and in new/from_bytes
+        let t_end = lead.t0_s + end as f64 * lead.dt_s;
+        match &lead.segment {
+            Some(seg) if t_end <= seg.t_end_s + TICK_SNAP * lead.dt_s => {}
             Some(seg) => {
                 return Err(Error::Sequence {
                     reason: format!("cannot run to t = {t_end} s: the truth is known only up to {} s (feed a later sample)", seg.t_end_s),
@@ -331,29 +369,118 @@ impl Simulator {
             }
             None => return Err(Error::Sequence { reason: "no truth sample after the current time has been given".into() }),
         }
-        self.sum_gyro = Vector3::zeros();
-        self.sum_accel = Vector3::zeros();
-        self.sum_count = 0;
-        while self.tick < end {
+        for sim in std::iter::once(&mut *lead).chain(rest.iter_mut()) {
+            sim.sum_gyro = Vector3::zeros();
+            sim.sum_accel = Vector3::zeros();
+            sim.sum_count = 0;
+        }
+        let mut shared = Vec::new();
+        while lead.tick < end {
             // Run in chunks up to the next scheduled fix, so the hot loop has
             // no fix test and a fix's error can stop the run.
-            let stop = match self.fix_ticks.get(self.next_fix) {
-                Some(&f) if f > self.tick && f <= end => f,
+            let stop = match lead.fix_ticks.get(lead.next_fix) {
+                Some(&f) if f > lead.tick && f <= end => f,
                 _ => end,
             };
-            while self.tick < stop {
-                self.step();
-            }
-            if self.fix_ticks.get(self.next_fix) == Some(&self.tick) {
-                self.next_fix += 1;
-                if let Err(e) = self.scheduled_fix() {
-                    self.update_means();
-                    return Err(e);
+            if rest.is_empty() {
+                while lead.tick < stop {
+                    lead.step();
+                }
+            } else {
+                while lead.tick < stop {
+                    let len = (stop - lead.tick).min(SHARED_CHUNK);
+                    shared.clear();
+                    for _ in 0..len {
+                        let at_start = TruthAtStart::of(&lead.truth);
+                        let (dtheta, dv) = lead.truth_step();
+                        lead.ins_step(&at_start, &dtheta, &dv);
+                        lead.tick += 1;
+                        shared.push((at_start, dtheta, dv));
+                    }
+                    for sim in rest.iter_mut() {
+                        for (at_start, dtheta, dv) in &shared {
+                            sim.ins_step(at_start, dtheta, dv);
+                        }
+                        sim.copy_truth_from(lead);
+                    }
                 }
             }
+            let mut failed = None;
+            for sim in std::iter::once(&mut *lead).chain(rest.iter_mut()) {
+                if sim.fix_ticks.get(sim.next_fix) == Some(&sim.tick) {
+                    sim.next_fix += 1;
+                    if let Err(e) = sim.scheduled_fix() {
+                        failed.get_or_insert(e);
+                    }
+                }
+            }
+            if let Some(e) = failed {
+                for sim in std::iter::once(&mut *lead).chain(rest.iter_mut()) {
+                    sim.update_means();
+                }
+                return Err(e);
+            }
         }
-        self.update_means();
-        self.check_finite()
+        for sim in std::iter::once(&mut *lead).chain(rest.iter_mut()) {
+            sim.update_means();
+            sim.check_finite()?;
+        }
+        Ok(())
+    }
+
+    /// Takes the truth side (internal truth, its attitude, gimbals, tick)
+    /// from a simulator in lockstep with this one.
+    #[inline]
+    fn copy_truth_from(&mut self, lead: &Simulator) {
+        self.truth = lead.truth;
+        self.truth_prev = lead.truth_prev;
+        self.truth_att = lead.truth_att;
+        self.gimbals = lead.gimbals;
+        self.q_s_b = lead.q_s_b;
+        self.tick = lead.tick;
+    }
+
+    /// Advances several simulators of one system that differ only in their
+    /// seeds (a Monte Carlo batch) to `target`, together: the internal truth
+    /// and the ideal IMU — the seed-independent half of every tick, and most
+    /// of its cost — are computed once, by `sims[0]`, and each simulator runs
+    /// its own sensor errors, damping, mechanization and fixes on them. Every
+    /// simulator ends exactly as [`advance_to`](Self::advance_to) would leave
+    /// it, bit for bit. They must be in lockstep: built from the same
+    /// configuration up to the seed and the same initial sample, and advanced
+    /// only together since; anything else is an error.
+    pub fn advance_together(sims: &mut [Simulator], target: &TruthSample) -> Result<()> {
+        let Some((lead, rest)) = sims.split_first_mut() else {
+            return Ok(());
+        };
+        for sim in rest.iter() {
+            let lockstep = sim.tick == lead.tick
+                && sim.dt_s.to_bits() == lead.dt_s.to_bits()
+                && sim.t0_s.to_bits() == lead.t0_s.to_bits()
+                && sim.truth == lead.truth
+                && sim.truth_prev == lead.truth_prev
+                && sim.truth_att == lead.truth_att
+                && sim.gimbals == lead.gimbals
+                && sim.fix_ticks == lead.fix_ticks
+                && sim.next_fix == lead.next_fix
+                && sim.cfg.turntable == lead.cfg.turntable;
+            if !lockstep {
+                return Err(Error::Sequence {
+                    reason: "simulators advanced together must be in lockstep (one system up to the seed, advanced only together)".into(),
+                });
+            }
+        }
+        lead.set_target(target)?;
+        let n = lead.ticks_until(target.t_s)?;
+        for sim in rest.iter_mut() {
+            sim.segment = lead.segment;
+        }
+        Self::run_ticks_together(sims, n)?;
+        let e = sims[0].tracking_error_to(target);
+        for sim in sims.iter_mut() {
+            sim.tracking_error_m = e;
+        }
+        Ok(())
     }
 
     fn update_means(&mut self) {
@@ -405,8 +532,18 @@ impl Simulator {
     /// k−1) → ideal IMU → sensor errors → mechanization → scheduled fix.
     #[inline]
     fn step(&mut self) {
-        let k = self.tick + 1;
-        let t_rel = k as f64 * self.dt_s;
+        let truth_prev = TruthAtStart::of(&self.truth);
+        let (dtheta, dv) = self.truth_step();
+        self.ins_step(&truth_prev, &dtheta, &dv);
+        self.tick += 1;
+    }
+
+    /// The seed-independent half of tick k = tick + 1: the internal truth and
+    /// the gimbals move to t_k, and the ideal IMU gives the increments that
+    /// take the truth there (`tick` itself is not advanced).
+    #[inline]
+    fn truth_step(&mut self) -> (Vector3<f64>, Vector3<f64>) {
+        let t_rel = (self.tick + 1) as f64 * self.dt_s;
         let seg = self
             .segment
             .as_ref()
@@ -419,9 +556,7 @@ impl Simulator {
             self.q_s_b = q_s_b_from_gimbals(g.inner_rad, g.outer_rad);
         }
         let q_s_n = q_b_n * self.q_s_b;
-        // Damping references come from the truth at k−1, like the mechanization's terms.
-        let corr = self.corrections();
-        let (dtheta, dv) = invert(
+        let inc = invert(
             &mut self.truth,
             &mut self.truth_prev,
             &v,
@@ -429,7 +564,19 @@ impl Simulator {
             self.dt_s,
             &mut self.memo.truth_lat,
         );
-        let (dtheta_m, dv_m) = self.imu.apply(&dtheta, &dv);
+        self.truth_att.euler = euler;
+        self.truth_att.euler_rate_rad_s = rates;
+        self.truth_att.q_b_n = q_b_n;
+        self.gimbals = g;
+        inc
+    }
+
+    /// The seed-dependent half of a tick: sensor errors on the ideal
+    /// increments, damping references from the truth at k−1, mechanization.
+    #[inline]
+    fn ins_step(&mut self, truth_prev: &TruthAtStart, dtheta: &Vector3<f64>, dv: &Vector3<f64>) {
+        let corr = self.corrections(truth_prev);
+        let (dtheta_m, dv_m) = self.imu.apply(dtheta, dv);
         self.sum_gyro += dtheta_m;
         self.sum_accel += dv_m;
         self.sum_count += 1;
@@ -442,19 +589,15 @@ impl Simulator {
             self.dt_s,
             &mut self.memo.ins_lat,
         );
-        self.truth_att.euler = euler;
-        self.truth_att.euler_rate_rad_s = rates;
-        self.truth_att.q_b_n = q_b_n;
-        self.gimbals = g;
-        self.tick = k;
     }
 
+    /// Damping references come from the truth at k−1, like the mechanization's terms.
     #[inline]
-    fn corrections(&mut self) -> Corrections {
-        let dh = self.ins.h_m - self.height_reference();
+    fn corrections(&mut self, truth: &TruthAtStart) -> Corrections {
+        let dh = self.ins.h_m - self.height_reference(truth.h_m);
         let mut accel_n = Vector3::new(0.0, 0.0, -self.damping.k2 * dh);
         if self.damping.enabled {
-            let r = self.velocity_reference();
+            let r = self.velocity_reference(&truth.v_eb_n);
             accel_n.x = -self.damping.k_h * (self.ins.v_eb_n.x - r[0]);
             accel_n.y = -self.damping.k_h * (self.ins.v_eb_n.y - r[1]);
         }
@@ -465,25 +608,25 @@ impl Simulator {
     }
 
     #[inline]
-    fn height_reference(&mut self) -> f64 {
+    fn height_reference(&mut self, truth_h_m: f64) -> f64 {
         let sigma = self.cfg.damping.height_noise_m;
         if sigma > 0.0 {
-            self.truth.h_m + sigma * self.height_rng.normal()
+            truth_h_m + sigma * self.height_rng.normal()
         } else {
-            self.truth.h_m
+            truth_h_m
         }
     }
 
     #[inline]
-    fn velocity_reference(&mut self) -> [f64; 2] {
+    fn velocity_reference(&mut self, truth_v: &Vector3<f64>) -> [f64; 2] {
         if let Some(r) = self.external_ref {
             return r;
         }
         let log = &self.cfg.damping.log;
         let s = 1.0 + log.scale_factor_ppm * PPM;
         let mut r = [
-            self.truth.v_eb_n.x * s + log.bias_east_mps,
-            self.truth.v_eb_n.y * s + log.bias_north_mps,
+            truth_v.x * s + log.bias_east_mps,
+            truth_v.y * s + log.bias_north_mps,
         ];
         if log.noise_mps > 0.0 {
             r[0] += log.noise_mps * self.log_rng.normal();

@@ -86,3 +86,91 @@ fn statistics_do_not_depend_on_threads_or_shards() {
     assert_eq!(merged, one, "sharded and merged vs unsharded");
     assert_eq!(stats(&merged), stats(&one));
 }
+
+/// A moving system with every noise effect on: the Wuhan–Kaifeng route's
+/// first 1.5 h, Table 1 sensors with scale factors, misalignments and
+/// Gauss–Markov terms, damping with a noisy log and height reference,
+/// encoder noise, two TPR fixes with noise, 20 Hz.
+fn moving_scenario() -> Scenario {
+    Scenario::from_toml(
+        r#"
+[run]
+duration_h = 1.5
+comm_step_s = 1.0
+output_interval_s = 30.0
+[truth]
+kind = "wuhan_kaifeng"
+duration_h = 1.5
+seed = 3
+[sim]
+imu_rate_hz = 20.0
+[sim.gyro]
+gm_sigma_deg_per_h = 0.003
+gm_tau_s = 600.0
+[sim.accel]
+gm_sigma_ug = 30.0
+gm_tau_s = 900.0
+[sim.turntable]
+scheme = "dual_axis_16"
+encoder_noise_arcsec = 2.0
+[sim.damping]
+height_noise_m = 0.5
+[sim.damping.log]
+noise_mps = 0.02
+scale_factor_ppm = 300.0
+[sim.reset]
+method = "tpr"
+fix_times_h = [0.5, 1.2]
+fix_noise_m = 3.0
+"#,
+        "moving batch",
+    )
+    .unwrap()
+}
+
+#[test]
+fn seeds_advanced_together_end_as_they_do_one_by_one_bit_for_bit() {
+    use drins::runner::run_together;
+    let sc = moving_scenario();
+    let seeds = [5u64, 6, 7, 8];
+    let mut together_records: Vec<Vec<Vec<u8>>> = vec![Vec::new(); seeds.len()];
+    let done = run_together(&sc, &seeds, |k, sim| {
+        together_records[k].push(sim.to_bytes())
+    })
+    .unwrap();
+    assert_eq!(done.len(), seeds.len());
+    for (k, &seed) in seeds.iter().enumerate() {
+        let mut s = sc.clone();
+        s.sim.seed = seed;
+        let mut records = Vec::new();
+        let (sim, summary) =
+            run(&s, |sim: &Simulator| records.push(sim.to_bytes()), |_| {}).unwrap();
+        assert_eq!(sim.reset_state().count, 2, "both fixes taken");
+        // The whole serialized state at every record point and at the end.
+        assert_eq!(records.len(), together_records[k].len());
+        for (i, (a, b)) in records.iter().zip(&together_records[k]).enumerate() {
+            assert!(a == b, "seed {seed}: state differs at record {i}");
+        }
+        assert!(
+            sim.to_bytes() == done[k].0.to_bytes(),
+            "seed {seed}: final state"
+        );
+        assert_eq!(format!("{summary:?}"), format!("{:?}", done[k].1));
+    }
+    // Different seeds really are different runs.
+    assert_ne!(done[0].1.final_radial_m, done[1].1.final_radial_m);
+}
+
+#[test]
+fn simulators_out_of_lockstep_are_refused() {
+    let sc = moving_scenario();
+    let source = drins::truth::source::TruthSource::new(&sc.truth).unwrap();
+    let s0 = source.try_sample(0.0).unwrap();
+    let mut a = Simulator::new(&sc.sim, &s0).unwrap();
+    a.advance_to(&source.try_sample(1.0).unwrap()).unwrap();
+    let b = Simulator::new(&sc.sim, &s0).unwrap();
+    let err = Simulator::advance_together(&mut [a, b], &source.try_sample(2.0).unwrap())
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("lockstep"), "{err}");
+}
