@@ -6,6 +6,9 @@
 //! - default `[--hours H --repeat N]`: median IMU samples/s of N runs. The
 //!   truth is sampled in 1-h chunks outside the timed region, so memory stays
 //!   flat in the run length (`--hours 133 --repeat 1` is the Wuhan–Kaifeng length).
+//! - `--together K [--hours H --repeat N]`: K seeds (1..=K) of the same run
+//!   advanced together (`Simulator::advance_together`: the truth half of each
+//!   tick computed once); median IMU samples/s per core over all K runs.
 //! - `--mc [--seeds S --hours H --repeat N]`: Monte Carlo scaling, S seeds of an
 //!   H-h run through `drins::montecarlo::run_seeds` with 1 and 2 threads.
 //! - `--dump PATH [--minutes M]`: writes the ideal and the noisy increments and
@@ -121,6 +124,59 @@ fn run(source: &TruthSource, cfg: &SimConfig, hours: f64) -> (u64, f64, f64) {
         i += n;
     }
     (sim.tick(), timed, sim.errors().radial_m)
+}
+
+/// `k` seeds of a run of `hours` advanced together; returns (ticks of all
+/// runs, seconds inside the simulators, median final radial error).
+fn run_together(source: &TruthSource, k: u64, hours: f64) -> (u64, f64, f64) {
+    let steps = (hours * HOUR_S / COMM_S).round() as u64;
+    let s0 = source.sample(0.0);
+    let mut sims: Vec<Simulator> = (1..=k)
+        .map(|seed| {
+            let cfg = SimConfig {
+                seed,
+                ..SimConfig::default()
+            };
+            Simulator::new(&cfg, &s0).expect("sim")
+        })
+        .collect();
+    let mut timed = 0.0;
+    let mut buf: Vec<TruthSample> = Vec::with_capacity(CHUNK as usize);
+    let mut i = 1;
+    while i <= steps {
+        let n = CHUNK.min(steps - i + 1);
+        buf.clear();
+        buf.extend((i..i + n).map(|k| source.sample(k as f64 * COMM_S)));
+        let t0 = Instant::now();
+        for s in &buf {
+            Simulator::advance_together(&mut sims, s).expect("step");
+        }
+        timed += t0.elapsed().as_secs_f64();
+        i += n;
+    }
+    let ticks = sims.iter().map(|s| s.tick()).sum();
+    (ticks, timed, median(sims.iter().map(|s| s.errors().radial_m).collect()))
+}
+
+fn together() {
+    let k = arg("--together", 8.0) as u64;
+    let hours = arg("--hours", 1.0);
+    let repeat = arg("--repeat", 5.0) as usize;
+    let source = TruthSource::new(&route()).expect("route");
+    let mut rates = Vec::new();
+    for r in 0..repeat {
+        let (ticks, dt, radial) = run_together(&source, k, hours);
+        let rate = ticks as f64 / dt;
+        eprintln!(
+            "run {r}: {k} seeds, {ticks} ticks in {dt:.3} s = {:.3} M samples/s (median radial error {radial:.1} m)",
+            rate / 1e6
+        );
+        rates.push(rate);
+    }
+    println!(
+        "together: {k} seeds of a {hours} h moving run at 200 Hz advanced together, median of {repeat}: {:.3} M IMU samples/s per core",
+        median(rates) / 1e6
+    );
 }
 
 fn pipeline() {
@@ -340,6 +396,8 @@ fn replay() {
 fn main() {
     if flag("--mc") {
         monte_carlo()
+    } else if flag("--together") {
+        together()
     } else if flag("--dump") {
         dump()
     } else if flag("--replay") {
