@@ -155,7 +155,11 @@ fn run_together(source: &TruthSource, k: u64, hours: f64) -> (u64, f64, f64) {
         i += n;
     }
     let ticks = sims.iter().map(|s| s.tick()).sum();
-    (ticks, timed, median(sims.iter().map(|s| s.errors().radial_m).collect()))
+    (
+        ticks,
+        timed,
+        median(sims.iter().map(|s| s.errors().radial_m).collect()),
+    )
 }
 
 fn together() {

@@ -2,6 +2,10 @@
 //! in parallel (rayon). Results are collected in seed order, so statistics do
 //! not depend on the number of threads; `--shard i/N` runs a slice of seeds.
 
+use crate::error::Result;
+use crate::runner::{self, Summary};
+use crate::scenario::Scenario;
+use crate::sim::Simulator;
 use rayon::prelude::*;
 
 /// Runs `f(seed)` for `seeds` in parallel on `threads` threads (0 = all
@@ -48,6 +52,47 @@ pub fn run_batches<T: Send>(
         .into_iter()
         .flatten()
         .collect()
+}
+
+/// One seed's run of [`run_scenario`]: the final simulator, the summary and
+/// the run's observer.
+pub type SeedRun<O> = (Simulator, Summary, O);
+
+/// Runs `scenario` once per seed (its `sim.seed` replaced), as
+/// [`runner::run`] does, in batches whose simulators advance together
+/// ([`runner::run_together`]: the truth half of every tick computed once per
+/// batch), the batches on `threads` threads ([`run_batches`]). Each run gets
+/// its own observer `observer(seed)`, called as `observe(&mut o, sim)` where
+/// [`runner::run`] calls `on_record`. Results in seed order, each the one
+/// [`runner::run`] gives for that seed, bit for bit. If a batch fails, its
+/// seeds are run one by one, so each seed gets its own result or error.
+pub fn run_scenario<O: Send>(
+    scenario: &Scenario,
+    seeds: &[u64],
+    threads: usize,
+    observer: impl Fn(u64) -> O + Sync + Send,
+    observe: impl Fn(&mut O, &Simulator) + Sync + Send,
+) -> Vec<Result<SeedRun<O>>> {
+    run_batches(seeds, threads, |batch| {
+        let mut obs: Vec<O> = batch.iter().map(|&s| observer(s)).collect();
+        match runner::run_together(scenario, batch, |k, sim| observe(&mut obs[k], sim)) {
+            Ok(done) => done
+                .into_iter()
+                .zip(obs)
+                .map(|((sim, s), o)| Ok((sim, s, o)))
+                .collect(),
+            Err(_) => batch
+                .iter()
+                .map(|&seed| {
+                    let mut sc = scenario.clone();
+                    sc.sim.seed = seed;
+                    let mut o = observer(seed);
+                    let (sim, s) = runner::run(&sc, |sim| observe(&mut o, sim), |_| {})?;
+                    Ok((sim, s, o))
+                })
+                .collect(),
+        }
+    })
 }
 
 /// Median and quantiles of a sample (linear interpolation between order statistics).

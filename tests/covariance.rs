@@ -9,7 +9,7 @@ mod common;
 use common::*;
 use drins::covariance::{analyse, CovRow};
 use drins::earth::EarthAt;
-use drins::montecarlo::run_seeds;
+use drins::montecarlo::{run_scenario, run_seeds};
 use drins::psi_model::{Gains, Inputs, PsiModel};
 use drins::reset::ResetMethod;
 use drins::runner::run;
@@ -280,28 +280,21 @@ fn sigma_matches_a_short_seeded_monte_carlo() {
         sc.sim.reset.method = m;
         let cov = one(&sc, m);
         let seeds: Vec<u64> = (1..=SHORT_MC_SEEDS).collect();
-        let runs = run_seeds(&seeds, 0, |seed| {
-            let mut x = sc.clone();
-            x.sim.seed = seed;
-            let mut at = [0.0; 3];
-            run(
-                &x,
-                |sim: &Simulator| {
-                    let t = sim.time_s();
-                    let e = sim.errors();
-                    if (t - t2).abs() < 1e-6 {
-                        at[0] = e.phi_n.z / ARCMIN;
-                    }
-                    if (t - t2 - 6.0 * HOUR_S).abs() < 1e-6 {
-                        at[1] = e.north_m;
-                        at[2] = e.east_m;
-                    }
-                },
-                |_| {},
-            )
-            .unwrap();
-            at
-        });
+        let at_t2 = |at: &mut [f64; 3], sim: &Simulator| {
+            let t = sim.time_s();
+            let e = sim.errors();
+            if (t - t2).abs() < 1e-6 {
+                at[0] = e.phi_n.z / ARCMIN;
+            }
+            if (t - t2 - 6.0 * HOUR_S).abs() < 1e-6 {
+                at[1] = e.north_m;
+                at[2] = e.east_m;
+            }
+        };
+        let runs: Vec<[f64; 3]> = run_scenario(&sc, &seeds, 0, |_| [0.0; 3], at_t2)
+            .into_iter()
+            .map(|r| r.unwrap().2)
+            .collect();
         let c2 = cov.iter().find(|r| (r.time_h - 5.0).abs() < 1e-9).unwrap();
         let c8 = cov.iter().find(|r| (r.time_h - 11.0).abs() < 1e-9).unwrap();
         for (i, (name, c)) in [

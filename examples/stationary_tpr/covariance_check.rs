@@ -23,13 +23,11 @@
 //! `plot_covariance.py` draws the σ envelopes over the Monte Carlo spread.
 
 use drins::covariance::{self, CovRow};
-use drins::montecarlo::run_seeds;
+use drins::montecarlo::run_scenario;
 use drins::reset::ResetMethod;
-use drins::runner::run;
 use drins::units::{ARCMIN, HOUR_S};
 use drins::{Scenario, Simulator};
 use std::fmt::Write as _;
-use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
 const SCENARIO: &str = concat!(
@@ -59,28 +57,20 @@ fn flag(args: &[String], name: &str) -> Option<String> {
 }
 
 /// One Monte Carlo run: the channels at every SAMPLE_EVERY_S.
-fn mc_run(s: &Scenario) -> Result<Vec<[f64; 5]>, String> {
-    let mut rows = Vec::new();
-    run(
-        s,
-        |sim: &Simulator| {
-            let t = sim.time_s();
-            let k = (t / SAMPLE_EVERY_S).round();
-            if (t - k * SAMPLE_EVERY_S).abs() < 1e-6 {
-                let e = sim.errors();
-                rows.push([
-                    e.phi_n.x / ARCMIN,
-                    e.phi_n.y / ARCMIN,
-                    e.phi_n.z / ARCMIN,
-                    e.north_m,
-                    e.east_m,
-                ]);
-            }
-        },
-        |_| {},
-    )
-    .map_err(|e| e.to_string())?;
-    Ok(rows)
+/// The errors at every SAMPLE_EVERY_S of one run, from its record points.
+fn observe(rows: &mut Vec<[f64; 5]>, sim: &Simulator) {
+    let t = sim.time_s();
+    let k = (t / SAMPLE_EVERY_S).round();
+    if (t - k * SAMPLE_EVERY_S).abs() < 1e-6 {
+        let e = sim.errors();
+        rows.push([
+            e.phi_n.x / ARCMIN,
+            e.phi_n.y / ARCMIN,
+            e.phi_n.z / ARCMIN,
+            e.north_m,
+            e.east_m,
+        ]);
+    }
 }
 
 /// Sample statistics of one channel at one time.
@@ -121,23 +111,15 @@ fn monte_carlo(
         let seeds: Vec<u64> = (first..first + runs).collect();
         for method in METHODS {
             let t = Instant::now();
-            let done = AtomicUsize::new(0);
-            let res = run_seeds(&seeds, threads, |seed| {
-                let mut s = base.clone();
-                s.sim.gyro.arw_deg_per_sqrt_h = arw;
-                s.sim.reset.method = method;
-                s.sim.seed = seed;
-                let r = mc_run(&s);
-                let n = done.fetch_add(1, Ordering::Relaxed) + 1;
-                if n % 50 == 0 {
-                    eprintln!(
-                        "[MC ARW {arw} {}] {n}/{runs}, {:.0} s",
-                        method.name(),
-                        t.elapsed().as_secs_f64()
-                    );
-                }
-                r
-            });
+            let mut sc = base.clone();
+            sc.sim.gyro.arw_deg_per_sqrt_h = arw;
+            sc.sim.reset.method = method;
+            // Seeds in batches advancing together (drins::montecarlo::run_scenario).
+            let res: Vec<Result<Vec<[f64; 5]>, String>> =
+                run_scenario(&sc, &seeds, threads, |_| Vec::new(), observe)
+                    .into_iter()
+                    .map(|r| r.map(|(_, _, rows)| rows).map_err(|e| e.to_string()))
+                    .collect();
             let res = res.into_iter().collect::<Result<Vec<_>, _>>()?;
             eprintln!(
                 "[MC ARW {arw} {}] {runs} runs in {:.1} s",

@@ -16,9 +16,9 @@ use clap::{Args, Parser, Subcommand};
 use drins::covariance;
 use drins::limits::{MAX_RUNS, MAX_THREADS};
 use drins::metrics::{TprMetricsBuilder, PAPER_WINDOW_H};
-use drins::montecarlo::{quantile, run_batches, shard_seeds};
+use drins::montecarlo::{quantile, run_scenario, shard_seeds};
 use drins::reset::ResetMethod;
-use drins::runner::{run, run_together, Record};
+use drins::runner::{run, Record};
 use drins::units::ARCMIN;
 use drins::Scenario;
 use std::io::Write;
@@ -303,44 +303,25 @@ fn cmd_montecarlo(args: &McArgs) -> Result<(), String> {
     let (shard, shards) = args.shard.unwrap_or((0, 1));
     let seeds = shard_seeds(base, runs, shard, shards);
     let fix_times_h = &scenario.sim.reset.fix_times_h;
-    // The seeds of a batch run together (the truth half of each tick computed
-    // once); if any of them fails, the batch is rerun seed by seed so each
-    // seed gets its own result or error.
-    let one = |seed: u64| {
-        let mut sc = scenario.clone();
-        sc.sim.seed = seed;
-        // The two-fix figures over the same record points (drins::metrics).
-        let mut m = TprMetricsBuilder::for_fix_times(fix_times_h, &[PAPER_WINDOW_H]);
-        run(
-            &sc,
-            |sim| {
-                if let Some(m) = m.as_mut() {
-                    m.observe(sim)
-                }
-            },
-            |_| {},
-        )
-        .map(|(sim, s)| (s, m.map(|m| m.finish(&sim))))
-        .map_err(|e| e.to_string())
-    };
-    let results = run_batches(&seeds, args.threads as usize, |batch| {
-        let mut ms: Vec<_> = batch
-            .iter()
-            .map(|_| TprMetricsBuilder::for_fix_times(fix_times_h, &[PAPER_WINDOW_H]))
-            .collect();
-        match run_together(&scenario, batch, |k, sim| {
-            if let Some(m) = ms[k].as_mut() {
+    // The seeds run in batches advancing together (drins::montecarlo::run_scenario);
+    // the two-fix figures over the same record points (drins::metrics).
+    let results: Vec<_> = run_scenario(
+        &scenario,
+        &seeds,
+        args.threads as usize,
+        |_| TprMetricsBuilder::for_fix_times(fix_times_h, &[PAPER_WINDOW_H]),
+        |m, sim| {
+            if let Some(m) = m.as_mut() {
                 m.observe(sim)
             }
-        }) {
-            Ok(done) => done
-                .into_iter()
-                .zip(ms)
-                .map(|((sim, s), m)| Ok((s, m.map(|m| m.finish(&sim)))))
-                .collect(),
-            Err(_) => batch.iter().map(|&seed| one(seed)).collect(),
-        }
-    });
+        },
+    )
+    .into_iter()
+    .map(|r| {
+        r.map(|(sim, s, m)| (s, m.map(|m| m.finish(&sim))))
+            .map_err(|e| e.to_string())
+    })
+    .collect();
     let (atomic, mut w) = csv_out(&args.out)?;
     let out = args.out.display().to_string();
     w.write_record(MC_HEADER).map_err(|e| e.to_string())?;
