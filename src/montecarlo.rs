@@ -27,26 +27,26 @@ pub fn run_seeds<T: Send>(
     }
 }
 
-/// Most seeds advanced together in one batch of [`run_batches`]: enough to
+/// Most runs advanced together in one batch of [`run_batches`]: enough to
 /// spread the shared truth half of a tick thin, few enough that a batch's
 /// simulators stay in the core's caches.
 pub const MAX_BATCH: usize = 8;
 
-/// Runs `f(batch)` for the seeds cut into batches of at most [`MAX_BATCH`]
-/// (smaller when there are too few seeds to keep every thread busy), the
-/// batches in parallel on `threads` threads as [`run_seeds`] does; `f`
-/// returns one result per seed of its batch. Results in seed order.
-pub fn run_batches<T: Send>(
-    seeds: &[u64],
+/// Runs `f(batch)` for `items` cut into consecutive batches of at most
+/// [`MAX_BATCH`] (smaller when there are too few to keep every thread busy),
+/// the batches in parallel on `threads` threads as [`run_seeds`] does; `f`
+/// returns one result per item of its batch. Results in item order.
+pub fn run_batches<I: Sync, T: Send>(
+    items: &[I],
     threads: usize,
-    f: impl Fn(&[u64]) -> Vec<T> + Sync + Send,
+    f: impl Fn(&[I]) -> Vec<T> + Sync + Send,
 ) -> Vec<T> {
     let workers = match threads {
         0 => std::thread::available_parallelism().map_or(1, |n| n.get()),
         t => t.min(crate::limits::MAX_THREADS),
     };
-    let batch = seeds.len().div_ceil(workers).clamp(1, MAX_BATCH);
-    let batches: Vec<&[u64]> = seeds.chunks(batch).collect();
+    let batch = items.len().div_ceil(workers).clamp(1, MAX_BATCH);
+    let batches: Vec<&[I]> = items.chunks(batch).collect();
     let ranks: Vec<u64> = (0..batches.len() as u64).collect();
     run_seeds(&ranks, threads, |i| f(batches[i as usize]))
         .into_iter()
@@ -54,28 +54,32 @@ pub fn run_batches<T: Send>(
         .collect()
 }
 
-/// One seed's run of [`run_scenario`]: the final simulator, the summary and
-/// the run's observer.
-pub type SeedRun<O> = (Simulator, Summary, O);
+/// One run of [`run_scenarios`]: the final simulator, the summary and the
+/// run's observer.
+pub type ScenarioRun<O> = (Simulator, Summary, O);
 
-/// Runs `scenario` once per seed (its `sim.seed` replaced), as
-/// [`runner::run`] does, in batches whose simulators advance together
-/// ([`runner::run_together`]: the truth half of every tick computed once per
-/// batch), the batches on `threads` threads ([`run_batches`]). Each run gets
-/// its own observer `observer(seed)`, called as `observe(&mut o, sim)` where
-/// [`runner::run`] calls `on_record`. Results in seed order, each the one
-/// [`runner::run`] gives for that seed, bit for bit. If a batch fails, its
-/// seeds are run one by one, so each seed gets its own result or error.
-pub fn run_scenario<O: Send>(
-    scenario: &Scenario,
-    seeds: &[u64],
+/// Runs every scenario as [`runner::run`] does, consecutive ones in batches
+/// whose simulators advance together ([`runner::run_together`]: the truth
+/// half of every tick computed once per batch, so scenarios that share the
+/// truth — seeds and methods of one campaign — should be neighbours), the
+/// batches on `threads` threads ([`run_batches`]). Each run gets its own
+/// observer `observer(k)` (k: index into `scenarios`), called as
+/// `observe(&mut o, sim)` where [`runner::run`] calls `on_record`. Results
+/// in order, each the one [`runner::run`] gives for that scenario, bit for
+/// bit. A batch that cannot run together (scenarios that do not share the
+/// truth, or an error in one run) is run one by one, so each scenario gets
+/// its own result or error.
+pub fn run_scenarios<O: Send>(
+    scenarios: &[Scenario],
     threads: usize,
-    observer: impl Fn(u64) -> O + Sync + Send,
+    observer: impl Fn(usize) -> O + Sync + Send,
     observe: impl Fn(&mut O, &Simulator) + Sync + Send,
-) -> Vec<Result<SeedRun<O>>> {
-    run_batches(seeds, threads, |batch| {
-        let mut obs: Vec<O> = batch.iter().map(|&s| observer(s)).collect();
-        match runner::run_together(scenario, batch, |k, sim| observe(&mut obs[k], sim)) {
+) -> Vec<Result<ScenarioRun<O>>> {
+    let index: Vec<usize> = (0..scenarios.len()).collect();
+    run_batches(&index, threads, |batch| {
+        let group: Vec<Scenario> = batch.iter().map(|&k| scenarios[k].clone()).collect();
+        let mut obs: Vec<O> = batch.iter().map(|&k| observer(k)).collect();
+        match runner::run_together(&group, |j, sim| observe(&mut obs[j], sim)) {
             Ok(done) => done
                 .into_iter()
                 .zip(obs)
@@ -83,16 +87,34 @@ pub fn run_scenario<O: Send>(
                 .collect(),
             Err(_) => batch
                 .iter()
-                .map(|&seed| {
-                    let mut sc = scenario.clone();
-                    sc.sim.seed = seed;
-                    let mut o = observer(seed);
-                    let (sim, s) = runner::run(&sc, |sim| observe(&mut o, sim), |_| {})?;
+                .map(|&k| {
+                    let mut o = observer(k);
+                    let (sim, s) = runner::run(&scenarios[k], |sim| observe(&mut o, sim), |_| {})?;
                     Ok((sim, s, o))
                 })
                 .collect(),
         }
     })
+}
+
+/// [`run_scenarios`] for one scenario and many seeds (its `sim.seed`
+/// replaced); `observer(seed)` makes each run's observer.
+pub fn run_scenario<O: Send>(
+    scenario: &Scenario,
+    seeds: &[u64],
+    threads: usize,
+    observer: impl Fn(u64) -> O + Sync + Send,
+    observe: impl Fn(&mut O, &Simulator) + Sync + Send,
+) -> Vec<Result<ScenarioRun<O>>> {
+    let scenarios: Vec<Scenario> = seeds
+        .iter()
+        .map(|&seed| {
+            let mut s = scenario.clone();
+            s.sim.seed = seed;
+            s
+        })
+        .collect();
+    run_scenarios(&scenarios, threads, |k| observer(seeds[k]), observe)
 }
 
 /// Median and quantiles of a sample (linear interpolation between order statistics).

@@ -108,31 +108,46 @@ pub fn run(
     Ok((sim, s))
 }
 
-/// [`run`] once per seed of `seeds` (`scenario.sim.seed` replaced), the
-/// simulators advanced together ([`Simulator::advance_together`]): the truth
-/// is sampled once per communication point and the internal truth and ideal
-/// IMU are computed once per tick for all of them. Each result is the one
-/// [`run`] gives for that seed, bit for bit; `on_record(k, sim)` is called
-/// for seed `seeds[k]` where [`run`] calls `on_record(sim)`. An error of any
-/// seed stops the whole batch (run the seeds one by one to learn which).
+/// [`run`] for several scenarios that share their truth and their run
+/// settings and differ only in what the INS side of a tick sees (seed,
+/// sensor errors, reset method, damping, alignment …), the simulators
+/// advanced together ([`Simulator::advance_together`]): the truth is sampled
+/// once per communication point and the internal truth and ideal IMU are
+/// computed once per tick for all of them. Each result is the one [`run`]
+/// gives for that scenario, bit for bit; `on_record(k, sim)` is called for
+/// `scenarios[k]` where [`run`] calls `on_record(sim)`. Scenarios that do not
+/// share the truth side (another truth, run section, IMU rate, turntable or
+/// fix times) are an error, and so is an error of any run: run the scenarios
+/// one by one to learn which.
 pub fn run_together(
-    scenario: &Scenario,
-    seeds: &[u64],
+    scenarios: &[Scenario],
     mut on_record: impl FnMut(usize, &Simulator),
 ) -> Result<Vec<(Simulator, Summary)>> {
-    let (source, end_s) = truth_of(scenario)?;
+    let Some(first) = scenarios.first() else {
+        return Ok(Vec::new());
+    };
+    let truth_key = |s: &Scenario| serde_json::to_string(&s.truth).unwrap_or_default();
+    let key = truth_key(first);
+    for s in &scenarios[1..] {
+        if s.run != first.run || truth_key(s) != key {
+            return Err(crate::Error::config(
+                "truth",
+                "scenarios run together must have the same [truth] and [run] sections".to_string(),
+            ));
+        }
+    }
+    let (source, end_s) = truth_of(first)?;
     let s0 = source.try_sample(0.0)?;
-    let mut sims = seeds
+    let mut sims = scenarios
         .iter()
-        .map(|&seed| {
-            let mut cfg = scenario.sim.clone();
-            cfg.seed = seed;
-            Simulator::new(&cfg, &s0)
+        .map(|s| {
+            s.validate()?;
+            Simulator::new(&s.sim, &s0)
         })
         .collect::<Result<Vec<_>>>()?;
-    let stepper = SourceStepper::new(scenario.run.comm_step_s, Some(end_s))?;
+    let stepper = SourceStepper::new(first.run.comm_step_s, Some(end_s))?;
     let steps = stepper.points().unwrap_or(1);
-    let every = record_every(scenario);
+    let every = record_every(first);
     let mut sums = vec![Summary::default(); sims.len()];
     for (k, sim) in sims.iter().enumerate() {
         on_record(k, sim);

@@ -129,36 +129,58 @@ fix_noise_m = 3.0
 }
 
 #[test]
-fn seeds_advanced_together_end_as_they_do_one_by_one_bit_for_bit() {
+fn runs_advanced_together_end_as_they_do_one_by_one_bit_for_bit() {
     use drins::runner::run_together;
     let sc = moving_scenario();
-    let seeds = [5u64, 6, 7, 8];
-    let mut together_records: Vec<Vec<Vec<u8>>> = vec![Vec::new(); seeds.len()];
-    let done = run_together(&sc, &seeds, |k, sim| {
+    // Seeds, reset methods and sensor grades that share the truth side.
+    let mut scenarios = Vec::new();
+    for (seed, method, arw) in [
+        (5u64, ResetMethod::Tpr, 7e-4),
+        (6, ResetMethod::Tpr, 7e-4),
+        (5, ResetMethod::Conventional, 7e-4),
+        (7, ResetMethod::Kalman, 3e-3),
+        (8, ResetMethod::TprLs, 7e-4),
+    ] {
+        let mut s = sc.clone();
+        s.sim.seed = seed;
+        s.sim.reset.method = method;
+        s.sim.gyro.arw_deg_per_sqrt_h = arw;
+        scenarios.push(s);
+    }
+    let mut together_records: Vec<Vec<Vec<u8>>> = vec![Vec::new(); scenarios.len()];
+    let done = run_together(&scenarios, |k, sim| {
         together_records[k].push(sim.to_bytes())
     })
     .unwrap();
-    assert_eq!(done.len(), seeds.len());
-    for (k, &seed) in seeds.iter().enumerate() {
-        let mut s = sc.clone();
-        s.sim.seed = seed;
+    assert_eq!(done.len(), scenarios.len());
+    for (k, s) in scenarios.iter().enumerate() {
         let mut records = Vec::new();
         let (sim, summary) =
-            run(&s, |sim: &Simulator| records.push(sim.to_bytes()), |_| {}).unwrap();
+            run(s, |sim: &Simulator| records.push(sim.to_bytes()), |_| {}).unwrap();
         assert_eq!(sim.reset_state().count, 2, "both fixes taken");
         // The whole serialized state at every record point and at the end.
         assert_eq!(records.len(), together_records[k].len());
         for (i, (a, b)) in records.iter().zip(&together_records[k]).enumerate() {
-            assert!(a == b, "seed {seed}: state differs at record {i}");
+            assert!(a == b, "run {k}: state differs at record {i}");
         }
         assert!(
             sim.to_bytes() == done[k].0.to_bytes(),
-            "seed {seed}: final state"
+            "run {k}: final state"
         );
         assert_eq!(format!("{summary:?}"), format!("{:?}", done[k].1));
     }
-    // Different seeds really are different runs.
+    // Different seeds and methods really are different runs.
     assert_ne!(done[0].1.final_radial_m, done[1].1.final_radial_m);
+    assert_ne!(done[0].1.final_radial_m, done[2].1.final_radial_m);
+    // A scenario with another truth cannot join; run_scenarios then runs the
+    // batch one by one with the same results.
+    let mut other = scenarios[1].clone();
+    other.run.output_interval_s = 60.0;
+    let err = run_together(&[scenarios[0].clone(), other.clone()], |_, _| {}).unwrap_err();
+    assert!(err.to_string().contains("same [truth] and [run]"), "{err}");
+    let mixed =
+        drins::montecarlo::run_scenarios(&[scenarios[0].clone(), other], 1, |_| (), |_, _| {});
+    assert!(mixed[0].as_ref().unwrap().0.to_bytes() == done[0].0.to_bytes());
 }
 
 #[test]

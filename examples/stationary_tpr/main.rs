@@ -17,14 +17,14 @@
 //! Progress goes to stderr, the tables to stdout. `plot.py` makes the figures.
 
 use drins::metrics::TprMetricsBuilder;
-use drins::montecarlo::{quantile, run_seeds};
+use drins::montecarlo::{quantile, run_scenarios, run_seeds};
 use drins::reset::ResetMethod;
 use drins::runner::run;
 use drins::units::{ARCMIN, ARCSEC, HOUR_S};
 use drins::{Scenario, Simulator};
 use std::fmt::Write as _;
 use std::io::Write as _;
-use std::sync::atomic::{AtomicUsize, Ordering};
+
 use std::time::Instant;
 
 const SCENARIO: &str = concat!(
@@ -112,13 +112,18 @@ fn run_metrics(s: &Scenario, mut series: Option<&mut Vec<[f64; 7]>>) -> Result<M
         |_| {},
     )
     .map_err(|e| e.to_string())?;
-    let m = acc.finish(&sim);
-    Ok(Metrics {
+    Ok(metrics_of(acc, &sim))
+}
+
+/// The figures of a finished run from its metrics builder.
+fn metrics_of(acc: TprMetricsBuilder, sim: &Simulator) -> Metrics {
+    let m = acc.finish(sim);
+    Metrics {
         phi_up_after_t2: m.phi_up_after_t2_rad.abs() / ARCMIN,
         phi_up_before_t2: m.phi_up_before_t2_rad / ARCMIN,
         max_radial: [m.max_radial_m[0], m.max_radial_m[1], m.max_radial_m[2]],
         estimate: m.estimate_rad.map_or(f64::NAN, |x| x / ARCMIN),
-    })
+    }
 }
 
 /// Runs conventional and TPR with the same seed, in two threads, and writes
@@ -185,36 +190,38 @@ fn campaign(
     label: &str,
     seeds: &[u64],
 ) -> Result<(Vec<Metrics>, Vec<Metrics>, f64), String> {
-    let jobs: Vec<u64> = (0..2 * seeds.len() as u64).collect();
-    let total = jobs.len();
-    let done = AtomicUsize::new(0);
+    let scenarios: Vec<Scenario> = seeds
+        .iter()
+        .flat_map(|&seed| {
+            [ResetMethod::Conventional, ResetMethod::Tpr].map(|m| scenario_for(base, m, seed))
+        })
+        .collect();
+    let total = scenarios.len();
     let t = Instant::now();
     eprintln!(
-        "[{label}] {} seeds × 2 methods at {MC_RATE_HZ} Hz on all cores ...",
+        "[{label}] {} seeds × 2 methods at {MC_RATE_HZ} Hz on all cores, in batches advancing together ...",
         seeds.len()
     );
-    let res = run_seeds(&jobs, 0, |j| {
-        let seed = seeds[(j / 2) as usize];
-        let method = if j % 2 == 0 {
-            ResetMethod::Conventional
-        } else {
-            ResetMethod::Tpr
-        };
-        let r = run_metrics(&scenario_for(base, method, seed), None);
-        let n = done.fetch_add(1, Ordering::Relaxed) + 1;
-        if n % (total / 20).max(1) == 0 || n == total {
-            let el = t.elapsed().as_secs_f64();
-            eprintln!(
-                "[{label}] {n}/{total} runs, {el:.0} s elapsed, eta {:.0} s",
-                el / n as f64 * (total - n) as f64
-            );
-        }
-        r
+    let res = run_scenarios(
+        &scenarios,
+        0,
+        |k| TprMetricsBuilder::for_fix_times(&scenarios[k].sim.reset.fix_times_h, &WINDOWS_H),
+        |acc, sim| {
+            if let Some(a) = acc.as_mut() {
+                a.observe(sim)
+            }
+        },
+    )
+    .into_iter()
+    .map(|r| {
+        let (sim, _, acc) = r.map_err(|e| e.to_string())?;
+        Ok(metrics_of(acc.ok_or("the scenario needs two fixes")?, &sim))
     });
+    let jobs = 0..total;
     let secs = t.elapsed().as_secs_f64();
     let (mut conv, mut tpr) = (Vec::new(), Vec::new());
-    for (j, r) in jobs.iter().zip(res) {
-        let m = r.map_err(|e| format!("{label}, job {j}: {e}"))?;
+    for (j, r) in jobs.zip(res) {
+        let m = r.map_err(|e: String| format!("{label}, job {j}: {e}"))?;
         if j % 2 == 0 {
             conv.push(m)
         } else {
