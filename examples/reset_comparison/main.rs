@@ -23,15 +23,13 @@
 //! sections present in DIR. `plot.py` makes the figures.
 
 use drins::metrics::TprMetricsBuilder;
-use drins::montecarlo::{quantile, run_seeds};
+use drins::montecarlo::{quantile, run_scenarios};
 use drins::reset::ResetMethod;
-use drins::runner::run;
 use drins::units::{ARCMIN, HOUR_S};
 use drins::{Scenario, Simulator};
 use std::fmt::Write as _;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
 const HERE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/reset_comparison");
@@ -86,34 +84,47 @@ struct Metrics {
     series: Vec<(f64, f64, f64)>,
 }
 
-fn measure(s: &Scenario, keep_series: bool) -> Metrics {
-    let mut acc = TprMetricsBuilder::for_fix_times(&s.sim.reset.fix_times_h, &WINDOWS_H)
-        .expect("the scenario needs two fixes");
-    let mut series = Vec::new();
-    let (sim, _) = run(
-        s,
-        |sim: &Simulator| {
-            acc.observe(sim);
-            if keep_series {
-                let e = sim.errors();
-                series.push((sim.time_s() / HOUR_S, e.phi_n.z / ARCMIN, e.radial_m));
-            }
-        },
-        |_| {},
-    )
-    .unwrap_or_else(|e| panic!("run failed: {e}"));
-    let m = acc.finish(&sim);
-    let mut max_radial = m.max_radial_m;
-    max_radial.push(m.max_radial_to_end_m);
-    Metrics {
-        phi_before: m.phi_up_before_t2_rad / ARCMIN,
-        phi_after: m.phi_up_after_t2_rad / ARCMIN,
-        estimate: m.estimate_rad.map_or(f64::NAN, |x| x / ARCMIN),
-        sigma: m.sigma_rad.map_or(f64::NAN, |x| x / ARCMIN),
-        max_radial,
-        rms_radial: m.rms_radial_m,
-        resets: m.resets,
-        series,
+/// What one run collects at its record points: the metrics builder and, if
+/// kept, the (t [h], φ_U [′], radial [m]) series.
+struct Observer {
+    acc: TprMetricsBuilder,
+    keep_series: bool,
+    series: Vec<(f64, f64, f64)>,
+}
+
+impl Observer {
+    fn new(s: &Scenario, keep_series: bool) -> Self {
+        Observer {
+            acc: TprMetricsBuilder::for_fix_times(&s.sim.reset.fix_times_h, &WINDOWS_H)
+                .expect("the scenario needs two fixes"),
+            keep_series,
+            series: Vec::new(),
+        }
+    }
+
+    fn observe(&mut self, sim: &Simulator) {
+        self.acc.observe(sim);
+        if self.keep_series {
+            let e = sim.errors();
+            self.series
+                .push((sim.time_s() / HOUR_S, e.phi_n.z / ARCMIN, e.radial_m));
+        }
+    }
+
+    fn finish(self, sim: &Simulator) -> Metrics {
+        let m = self.acc.finish(sim);
+        let mut max_radial = m.max_radial_m;
+        max_radial.push(m.max_radial_to_end_m);
+        Metrics {
+            phi_before: m.phi_up_before_t2_rad / ARCMIN,
+            phi_after: m.phi_up_after_t2_rad / ARCMIN,
+            estimate: m.estimate_rad.map_or(f64::NAN, |x| x / ARCMIN),
+            sigma: m.sigma_rad.map_or(f64::NAN, |x| x / ARCMIN),
+            max_radial,
+            rms_radial: m.rms_radial_m,
+            resets: m.resets,
+            series: self.series,
+        }
     }
 }
 
@@ -125,25 +136,35 @@ fn campaign(
     label: &str,
     keep_series: bool,
 ) -> (Vec<Vec<Metrics>>, f64) {
-    let jobs: Vec<u64> = (0..(seeds.len() * METHODS.len()) as u64).collect();
-    let done = AtomicUsize::new(0);
+    let scenarios: Vec<Scenario> = seeds
+        .iter()
+        .flat_map(|&seed| {
+            METHODS.map(|m| {
+                let mut s = base.clone();
+                s.sim.reset.method = m;
+                s.sim.seed = seed;
+                s
+            })
+        })
+        .collect();
     let t0 = Instant::now();
-    let n = jobs.len();
-    let flat = run_seeds(&jobs, threads, |k| {
-        let (si, mi) = (k as usize / METHODS.len(), k as usize % METHODS.len());
-        let mut s = base.clone();
-        s.sim.reset.method = METHODS[mi];
-        s.sim.seed = seeds[si];
-        let r = measure(&s, keep_series);
-        let d = done.fetch_add(1, Ordering::Relaxed) + 1;
-        if d % 25 == 0 || d == n {
-            eprintln!(
-                "  {label}: {d}/{n} runs, {:.0} s",
-                t0.elapsed().as_secs_f64()
-            );
-        }
-        r
-    });
+    eprintln!(
+        "  {label}: {} runs in batches advancing together ...",
+        scenarios.len()
+    );
+    // The methods and seeds share the truth: batches advance together.
+    let flat: Vec<Metrics> = run_scenarios(
+        &scenarios,
+        threads,
+        |k| Observer::new(&scenarios[k], keep_series),
+        Observer::observe,
+    )
+    .into_iter()
+    .map(|r| {
+        let (sim, _, o) = r.unwrap_or_else(|e| panic!("run failed: {e}"));
+        o.finish(&sim)
+    })
+    .collect();
     let wall = t0.elapsed().as_secs_f64();
     let mut per_method: Vec<Vec<Metrics>> = vec![Vec::new(); METHODS.len()];
     for (k, r) in flat.into_iter().enumerate() {
