@@ -147,6 +147,33 @@ pub fn check_latitude(field: &str, lat_rad: f64) -> Result<()> {
     Ok(())
 }
 
+/// `x.rem_euclid(2π)`, the same bits, without the `fmod` call when
+/// |x| < 2π: there `fmod(x, 2π)` is `x` exactly.
+#[inline]
+pub(crate) fn rem_euclid_tau(x: f64) -> f64 {
+    use std::f64::consts::TAU;
+    if x.abs() < TAU {
+        if x < 0.0 {
+            x + TAU
+        } else {
+            x
+        }
+    } else {
+        x.rem_euclid(TAU)
+    }
+}
+
+/// [`wrap_pi`](crate::attitude::wrap_pi), the same bits, through [`rem_euclid_tau`].
+#[inline]
+pub(crate) fn wrap_pi_fast(a: f64) -> f64 {
+    use std::f64::consts::{PI, TAU};
+    let mut x = rem_euclid_tau(a + PI) - PI;
+    if x <= -PI {
+        x += TAU;
+    }
+    x
+}
+
 /// The internal truth at one IMU tick.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct TruthState {

@@ -462,8 +462,153 @@ impl Route {
         (v, dv)
     }
 
-    /// Position, velocity and attitude (without rates) at `t_s`.
-    fn state(&self, t_s: f64) -> TruthSample {
+    /// The value of [`swing`](Self::swing) alone (the same sum, no cosines).
+    fn swing_value(&self, axis: SwingAxis, t_s: f64) -> f64 {
+        let mut v = 0.0;
+        for sw in self.cfg.swings.iter().filter(|s| s.axis == axis) {
+            let w = 2.0 * PI / sw.period_s;
+            let arg = w * t_s + sw.phase_deg * DEG;
+            v += sw.amplitude * arg.sin();
+        }
+        v
+    }
+
+    /// True if every sum of `axis` swings is finite whatever the phases:
+    /// then `0 · sum` is a zero and adding it to a non-zero value is exact.
+    fn swing_bounded(&self, axis: SwingAxis) -> bool {
+        let mut bound = 0.0;
+        for sw in self.cfg.swings.iter().filter(|s| s.axis == axis) {
+            bound += sw.amplitude.abs();
+        }
+        bound < 1e300
+    }
+
+    /// Swing gate: speed / cruise speed, or 1.
+    #[inline]
+    fn gate(&self, sdot: f64) -> f64 {
+        if self.cfg.swings_scale_with_speed {
+            sdot / self.cfg.cruise_speed_mps
+        } else {
+            1.0
+        }
+    }
+
+    /// The part of the state that depends on the along-track distance alone.
+    #[inline]
+    fn on_path(&self, s: f64) -> OnPath {
+        let (p, tan, _kappa) = self.path(s);
+        let k = 2.0 * PI / self.cfg.grade_wavelength_m;
+        let grade_h = self.cfg.grade_amplitude_m * (k * s).sin();
+        let dh_ds = self.cfg.grade_amplitude_m * k * (k * s).cos();
+        let lat = self.lat0 + p[1] / self.rm0;
+        let (sl, cl) = lat.sin_cos();
+        let Radii { r_m: rm, r_n: rn } = Radii::from_sin_lat(sl);
+        OnPath {
+            p,
+            tan,
+            grade_h,
+            dh_ds,
+            grade_pitch: dh_ds.atan(),
+            lat,
+            cl,
+            rm,
+            rn,
+        }
+    }
+
+    /// East and north scale factors and the heading in [0, 2π) at height `h`.
+    #[inline]
+    fn scales_heading(&self, g: &OnPath, h: f64) -> (f64, f64, f64) {
+        let f_e = (g.rn + h) * g.cl / self.rn0_cos;
+        let f_n = (g.rm + h) / self.rm0;
+        let heading = super::rem_euclid_tau((g.tan[0] * f_e).atan2(g.tan[1] * f_n));
+        (f_e, f_n, heading)
+    }
+
+    /// Roll and pitch at `t_s` with swing gate `gate` on `g`. A zero gate
+    /// makes the pitch swing term a zero, which leaves a non-zero grade
+    /// pitch unchanged: its sines are skipped then.
+    #[inline]
+    fn euler(&self, t_s: f64, gate: f64, g: &OnPath, heading: f64) -> Euler {
+        let roll_sw = self.swing_value(SwingAxis::Roll, t_s);
+        let pitch_rad =
+            if gate == 0.0 && g.grade_pitch != 0.0 && self.swing_bounded(SwingAxis::Pitch) {
+                g.grade_pitch
+            } else {
+                g.grade_pitch + gate * self.swing_value(SwingAxis::Pitch, t_s) * DEG
+            };
+        Euler {
+            roll_rad: gate * roll_sw * DEG,
+            pitch_rad,
+            heading_rad: heading,
+        }
+    }
+
+    /// The attitude at `t_s`, near the time of the full state `c`: what
+    /// depends on the along-track distance (and the height) only is taken
+    /// from `c` when it is the same distance (and height).
+    #[inline]
+    fn euler_near(&self, t_s: f64, c: &Centre) -> Euler {
+        let (s, sdot) = self.along_track(t_s);
+        let same_s = s.to_bits() == c.s.to_bits();
+        let own;
+        let g = if same_s {
+            &c.g
+        } else {
+            own = self.on_path(s);
+            &own
+        };
+        let gate = self.gate(sdot);
+        let h = self.cfg.height_m + g.grade_h + gate * self.swing_value(SwingAxis::Heave, t_s);
+        let heading = if same_s && h.to_bits() == c.h.to_bits() {
+            c.heading
+        } else {
+            self.scales_heading(g, h).2
+        };
+        self.euler(t_s, gate, g, heading)
+    }
+
+    /// Full sample with attitude rates (central differences of the smooth
+    /// attitude at t ± [`RATE_DIFF_HALF_S`]). The three attitudes share the
+    /// path, grade and heading whenever the along-track distance is the same
+    /// (a vehicle at rest); every value is computed by the same operations
+    /// as the state at each time on its own.
+    pub fn sample(&self, t_s: f64) -> TruthSample {
+        let (s, sdot) = self.along_track(t_s);
+        let g = self.on_path(s);
+        let gate = self.gate(sdot);
+        let (heave, dheave) = self.swing(SwingAxis::Heave, t_s);
+        let h = self.cfg.height_m + g.grade_h + gate * heave;
+        let v_up = g.dh_ds * sdot + gate * dheave;
+        let lon = self.lon0 + g.p[0] / self.rn0_cos;
+        let (f_e, f_n, heading) = self.scales_heading(&g, h);
+        let v_e = sdot * g.tan[0] * f_e;
+        let v_n = sdot * g.tan[1] * f_n;
+        let euler = self.euler(t_s, gate, &g, heading);
+        let c = Centre { s, g, h, heading };
+        let a = self.euler_near(t_s + RATE_DIFF_HALF_S, &c);
+        let b = self.euler_near(t_s - RATE_DIFF_HALF_S, &c);
+        let d = 2.0 * RATE_DIFF_HALF_S;
+        TruthSample {
+            t_s,
+            lat_rad: c.g.lat,
+            lon_rad: super::wrap_pi_fast(lon),
+            h_m: h,
+            v_eb_n: [v_e, v_n, v_up],
+            euler,
+            euler_rate_rad_s: Some([
+                (a.roll_rad - b.roll_rad) / d,
+                (a.pitch_rad - b.pitch_rad) / d,
+                super::wrap_pi_fast(a.heading_rad - b.heading_rad) / d,
+            ]),
+        }
+    }
+
+    /// Position, velocity and attitude (without rates) at `t_s`: the
+    /// straightforward evaluation [`sample`](Self::sample) must reproduce
+    /// bit for bit.
+    #[cfg(test)]
+    fn state_reference(&self, t_s: f64) -> TruthSample {
         let (s, sdot) = self.along_track(t_s);
         let (p, tan, _kappa) = self.path(s);
         let gate = if self.cfg.swings_scale_with_speed {
@@ -503,11 +648,12 @@ impl Route {
         }
     }
 
-    /// Full sample with attitude rates (central differences of the smooth attitude).
-    pub fn sample(&self, t_s: f64) -> TruthSample {
-        let mut s = self.state(t_s);
-        let a = self.state(t_s + RATE_DIFF_HALF_S).euler;
-        let b = self.state(t_s - RATE_DIFF_HALF_S).euler;
+    /// The sample as three independent [`state_reference`](Self::state_reference)s.
+    #[cfg(test)]
+    fn sample_reference(&self, t_s: f64) -> TruthSample {
+        let mut s = self.state_reference(t_s);
+        let a = self.state_reference(t_s + RATE_DIFF_HALF_S).euler;
+        let b = self.state_reference(t_s - RATE_DIFF_HALF_S).euler;
         let d = 2.0 * RATE_DIFF_HALF_S;
         s.euler_rate_rad_s = Some([
             (a.roll_rad - b.roll_rad) / d,
@@ -516,6 +662,31 @@ impl Route {
         ]);
         s
     }
+}
+
+/// What a route state depends on through the along-track distance alone.
+#[derive(Debug, Clone, Copy)]
+struct OnPath {
+    /// Planar position (m) and unit tangent.
+    p: [f64; 2],
+    tan: [f64; 2],
+    grade_h: f64,
+    dh_ds: f64,
+    /// atan(dh/ds).
+    grade_pitch: f64,
+    lat: f64,
+    /// cos(lat) and the radii at lat.
+    cl: f64,
+    rm: f64,
+    rn: f64,
+}
+
+/// The full state at the centre time of a sample, for its neighbours.
+struct Centre {
+    s: f64,
+    g: OnPath,
+    h: f64,
+    heading: f64,
 }
 
 /// CSV playback table.
@@ -799,6 +970,112 @@ mod tests {
                 && (end.lon_rad.to_degrees() - 114.02).abs() < 1e-6
         );
         assert!(end.v_eb_n.iter().all(|v| v.abs() < 1e-9));
+    }
+
+    fn bits(s: &TruthSample) -> Vec<u64> {
+        let r = s.euler_rate_rad_s.expect("route samples have rates");
+        [
+            s.t_s,
+            s.lat_rad,
+            s.lon_rad,
+            s.h_m,
+            s.v_eb_n[0],
+            s.v_eb_n[1],
+            s.v_eb_n[2],
+            s.euler.roll_rad,
+            s.euler.pitch_rad,
+            s.euler.heading_rad,
+            r[0],
+            r[1],
+            r[2],
+        ]
+        .iter()
+        .map(|x| x.to_bits())
+        .collect()
+    }
+
+    /// Times over the whole route, and around every drive's phase changes.
+    fn times(r: &Route, n: usize) -> Vec<f64> {
+        let end = r.duration_s() + 50.0;
+        let mut t: Vec<f64> = (0..n)
+            .map(|i| -20.0 + (end + 20.0) * i as f64 / n as f64)
+            .collect();
+        for d in &r.drives {
+            for edge in [
+                d.t0_s,
+                d.t0_s + d.ramp_s,
+                d.t0_s + d.ramp_s + d.cruise_s,
+                d.t0_s + 2.0 * d.ramp_s + d.cruise_s,
+            ] {
+                for off in [-2e-3, -1e-3, -5e-4, -1e-9, 0.0, 1e-9, 5e-4, 1e-3, 2e-3, 0.7] {
+                    t.push(edge + off);
+                }
+            }
+        }
+        t
+    }
+
+    #[test]
+    fn sample_is_bit_identical_to_three_independent_states() {
+        use super::super::routes::{ship, wuhan_kaifeng};
+        let mut cfgs = vec![route_cfg()];
+        // No grade (zero grade pitch), gated roll, pitch and heave swings.
+        let mut flat = route_cfg();
+        flat.grade_amplitude_m = 0.0;
+        flat.swings.push(Swing {
+            axis: SwingAxis::Pitch,
+            amplitude: 0.5,
+            period_s: 3.3,
+            phase_deg: 10.0,
+        });
+        flat.swings.push(Swing {
+            axis: SwingAxis::Heave,
+            amplitude: 0.2,
+            period_s: 4.1,
+            phase_deg: 0.0,
+        });
+        cfgs.push(flat.clone());
+        flat.swings_scale_with_speed = false;
+        cfgs.push(flat);
+        for seed in 1..=3 {
+            cfgs.push(wuhan_kaifeng(5.0, seed).unwrap());
+        }
+        cfgs.push(wuhan_kaifeng(133.0, 1).unwrap());
+        cfgs.push(ship(3.0, 1).unwrap());
+        for cfg in &cfgs {
+            let r = Route::new(cfg).unwrap();
+            for t in times(&r, 20_000) {
+                assert_eq!(bits(&r.sample(t)), bits(&r.sample_reference(t)), "t = {t}");
+            }
+        }
+    }
+
+    #[test]
+    fn fast_wraps_are_the_same_bits() {
+        use super::super::{rem_euclid_tau, wrap_pi_fast};
+        use std::f64::consts::TAU;
+        let mut xs = vec![
+            0.0, -0.0, PI, -PI, TAU, -TAU, 1e-300, -1e-300, 1e300, -1e300,
+        ];
+        xs.extend([f64::NAN, f64::INFINITY, f64::NEG_INFINITY]);
+        for k in -4000..4000 {
+            let x = k as f64 * 0.0137;
+            xs.extend([
+                x,
+                PI + x * 1e-12,
+                -PI + x * 1e-12,
+                TAU + x * 1e-12,
+                -TAU + x * 1e-12,
+            ]);
+        }
+        for x in xs {
+            assert_eq!(
+                rem_euclid_tau(x).to_bits(),
+                x.rem_euclid(TAU).to_bits(),
+                "{x}"
+            );
+            assert_eq!(wrap_pi_fast(x).to_bits(), wrap_pi(x).to_bits(), "{x}");
+        }
     }
 
     #[test]
