@@ -9,7 +9,9 @@ use crate::imu::ImuErrors;
 use crate::mechanization::{invert, update, Corrections, Increments, Kinematics};
 use crate::reset::{Fix, ResetContext, ResetState};
 use crate::rng::{Rng, Stream};
-use crate::truth::{tracking_error_m, Segment, TruthSample, TruthState};
+use crate::truth::{
+    target_rates, tracking_error_m, tracking_error_with_rates, Segment, TruthSample, TruthState,
+};
 use crate::turntable::{GimbalAngles, Turntable};
 use crate::units::{ARCMIN, HOUR_S, PPM};
 use nalgebra::{UnitQuaternion, Vector3};
@@ -209,9 +211,12 @@ impl Simulator {
     /// `target` from its own current state. Equivalent to
     /// [`set_target`](Self::set_target) + [`run_until`](Self::run_until)`(target.t_s)`.
     pub fn advance_to(&mut self, target: &TruthSample) -> Result<()> {
-        self.set_target(target)?;
+        // The target's geodetic rates serve both the segment and the tracking error.
+        let rates = target_rates(target);
+        self.set_target_with_rates(target, rates)?;
         self.run_until(target.t_s)?;
-        self.tracking_error_m = self.tracking_error_to(target);
+        self.tracking_error_m =
+            tracking_error_with_rates(&self.truth_state(), self.time_s(), target, rates);
         Ok(())
     }
 
@@ -256,6 +261,12 @@ impl Simulator {
     /// Sets the next truth sample: the internal truth will run from its
     /// current state toward it (a new C¹ segment starting now).
     pub fn set_target(&mut self, target: &TruthSample) -> Result<()> {
+        self.set_target_with_rates(target, target_rates(target))
+    }
+
+    /// [`set_target`](Self::set_target) with the target's geodetic rates at hand.
+    #[inline]
+    fn set_target_with_rates(&mut self, target: &TruthSample, rates: (f64, f64)) -> Result<()> {
         target.validate()?;
         let t_now = self.time_s();
         if !(target.t_s > t_now - TICK_SNAP * self.dt_s) {
@@ -267,7 +278,12 @@ impl Simulator {
             });
         }
         if target.t_s > t_now {
-            self.segment = Some(Segment::new(t_now, &self.truth_att_state(), target)?);
+            let state = self.truth_att_state();
+            self.segment = Some(if target.t_s - t_now > 0.0 {
+                Segment::build(t_now, &state, target, rates)
+            } else {
+                Segment::with_target_rates(t_now, &state, target, rates)?
+            });
         }
         Ok(())
     }

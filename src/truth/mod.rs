@@ -18,7 +18,7 @@ pub mod plausibility;
 pub mod routes;
 pub mod source;
 
-use crate::attitude::{q_b_n_from_euler, wrap_pi, Euler};
+use crate::attitude::{q_b_n_from_euler, Euler};
 use crate::earth::{radii, Radii};
 use crate::error::{finite, Error, Result};
 use nalgebra::{UnitQuaternion, Vector3};
@@ -73,7 +73,38 @@ impl TruthSample {
     }
 
     /// Checks every field; the error names the field and the value.
+    #[inline]
     pub fn validate(&self) -> Result<()> {
+        // The checks of `validate_each` at once (a bound `|x| <= max` also
+        // fails on a NaN or an infinity); it runs only to name the failing field.
+        use crate::units::DEG;
+        let e = &self.euler;
+        let [ve, vn, vu] = self.v_eb_n;
+        let rates_finite = match self.euler_rate_rad_s {
+            Some([a, b, c]) => a.is_finite() & b.is_finite() & c.is_finite(),
+            None => true,
+        };
+        if rates_finite
+            & self.t_s.is_finite()
+            & ve.is_finite()
+            & vn.is_finite()
+            & vu.is_finite()
+            & (self.lat_rad.abs() <= MAX_ABS_LAT_RAD)
+            & (self.h_m.abs() <= MAX_ABS_HEIGHT_M)
+            & (e.pitch_rad.abs() <= MAX_ABS_PITCH_DEG * DEG)
+            & (self.lon_rad.abs() <= MAX_ABS_LON_DEG * DEG)
+            & (e.roll_rad.abs() <= MAX_ABS_ROLL_DEG * DEG)
+            & (e.heading_rad.abs() <= MAX_ABS_HEADING_DEG * DEG)
+        {
+            Ok(())
+        } else {
+            self.validate_each()
+        }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn validate_each(&self) -> Result<()> {
         finite("truth.time", self.t_s)?;
         finite("truth.latitude", self.lat_rad)?;
         finite("truth.longitude", self.lon_rad)?;
@@ -261,8 +292,19 @@ pub fn geodetic_rates(lat_rad: f64, h_m: f64, v: &[f64; 3]) -> (f64, f64) {
 impl Segment {
     /// Builds the segment from the internal `state` at `t_start_s` to `target`.
     pub fn new(t_start_s: f64, state: &TruthState, target: &TruthSample) -> Result<Self> {
-        let t_span = target.t_s - t_start_s;
-        if !(t_span > 0.0) {
+        Self::with_target_rates(t_start_s, state, target, target_rates(target))
+    }
+
+    /// [`new`](Self::new) with the target's [`geodetic_rates`] already at
+    /// hand (`rates1`, as [`target_rates`] gives them).
+    #[inline]
+    pub(crate) fn with_target_rates(
+        t_start_s: f64,
+        state: &TruthState,
+        target: &TruthSample,
+        rates1: (f64, f64),
+    ) -> Result<Self> {
+        if !(target.t_s - t_start_s > 0.0) {
             return Err(Error::Sequence {
                 reason: format!(
                     "truth sample at t = {} s is not after the internal time {} s",
@@ -270,13 +312,31 @@ impl Segment {
                 ),
             });
         }
+        Ok(Self::build(t_start_s, state, target, rates1))
+    }
+
+    /// The segment of [`with_target_rates`](Self::with_target_rates) once
+    /// its check passed (`target.t_s - t_start_s > 0`): a plain value, built
+    /// where the caller stores it.
+    #[inline(always)]
+    pub(crate) fn build(
+        t_start_s: f64,
+        state: &TruthState,
+        target: &TruthSample,
+        rates1: (f64, f64),
+    ) -> Self {
+        let t_span = target.t_s - t_start_s;
         let v0 = [state.v_eb_n.x, state.v_eb_n.y, state.v_eb_n.z];
-        let (dlat0, dlon0) = geodetic_rates(state.lat_rad, state.h_m, &v0);
-        let (dlat1, dlon1) = geodetic_rates(target.lat_rad, target.h_m, &target.v_eb_n);
+        // geodetic_rates(state.lat_rad, state.h_m, &v0), sharing sin, cos
+        // and the radii with `lat0`.
+        let (s0, c0) = state.lat_rad.sin_cos();
+        let Radii { r_m: rm0, r_n: rn0 } = Radii::from_sin_lat(s0);
+        let (dlat0, dlon0) = (v0[1] / (rm0 + state.h_m), v0[0] / ((rn0 + state.h_m) * c0));
+        let (dlat1, dlon1) = rates1;
         // Longitude continuous across ±180°.
-        let lon1 = state.lon_rad + wrap_pi(target.lon_rad - state.lon_rad);
-        let heading1 =
-            state.euler.heading_rad + wrap_pi(target.euler.heading_rad - state.euler.heading_rad);
+        let lon1 = state.lon_rad + wrap_pi_fast(target.lon_rad - state.lon_rad);
+        let heading1 = state.euler.heading_rad
+            + wrap_pi_fast(target.euler.heading_rad - state.euler.heading_rad);
         let ends = [
             (state.euler.roll_rad, target.euler.roll_rad),
             (state.euler.pitch_rad, target.euler.pitch_rad),
@@ -287,7 +347,7 @@ impl Segment {
             None => [0, 1, 2].map(|i| (ends[i].1 - ends[i].0) / t_span),
         };
         let r0 = state.euler_rate_rad_s;
-        Ok(Segment {
+        Segment {
             t_start_s,
             t_end_s: target.t_s,
             lat: Hermite::new(state.lat_rad, dlat0, target.lat_rad, dlat1, t_span),
@@ -297,12 +357,8 @@ impl Segment {
             pitch: Hermite::new(ends[1].0, r0[1], ends[1].1, rate1[1], t_span),
             heading: Hermite::new(ends[2].0, r0[2], ends[2].1, rate1[2], t_span),
             target: *target,
-            lat0: {
-                let (s, c) = state.lat_rad.sin_cos();
-                let Radii { r_m: rm, r_n: rn } = radii(state.lat_rad);
-                [state.lat_rad, s, c, rm, rn]
-            },
-        })
+            lat0: [state.lat_rad, s0, c0, rm0, rn0],
+        }
     }
 
     /// Velocity and attitude of the segment at time `t_s` (the position is
@@ -331,18 +387,34 @@ impl Segment {
     }
 }
 
+/// [`geodetic_rates`] of a sample at its own position and velocity.
+#[inline]
+pub(crate) fn target_rates(target: &TruthSample) -> (f64, f64) {
+    geodetic_rates(target.lat_rad, target.h_m, &target.v_eb_n)
+}
+
 /// Distance (m) between the internal truth position and the input sample,
 /// the input being moved along its velocity to the internal truth's time.
 pub fn tracking_error_m(state: &TruthState, state_t_s: f64, target: &TruthSample) -> f64 {
+    tracking_error_with_rates(state, state_t_s, target, target_rates(target))
+}
+
+/// [`tracking_error_m`] with [`target_rates`] already at hand.
+#[inline]
+pub(crate) fn tracking_error_with_rates(
+    state: &TruthState,
+    state_t_s: f64,
+    target: &TruthSample,
+    (dlat, dlon): (f64, f64),
+) -> f64 {
     let dt = state_t_s - target.t_s;
-    let (dlat, dlon) = geodetic_rates(target.lat_rad, target.h_m, &target.v_eb_n);
     let lat_in = target.lat_rad + dlat * dt;
     let lon_in = target.lon_rad + dlon * dt;
     let h_in = target.h_m + target.v_eb_n[2] * dt;
     let c = state.lat_rad.cos();
     let Radii { r_m: rm, r_n: rn } = radii(state.lat_rad);
     let d_n = (state.lat_rad - lat_in) * (rm + state.h_m);
-    let d_e = wrap_pi(state.lon_rad - lon_in) * (rn + state.h_m) * c;
+    let d_e = wrap_pi_fast(state.lon_rad - lon_in) * (rn + state.h_m) * c;
     let d_u = state.h_m - h_in;
     (d_n * d_n + d_e * d_e + d_u * d_u).sqrt()
 }
@@ -358,6 +430,80 @@ mod tests {
         let (v1, s1) = h.value_slope(2.0);
         assert!((v0 - 1.0).abs() < 1e-15 && (s0 - 0.5).abs() < 1e-15);
         assert!((v1 - 3.0).abs() < 1e-14 && (s1 + 0.25).abs() < 1e-14);
+    }
+
+    #[test]
+    fn validate_fast_path_agrees_with_the_field_by_field_checks() {
+        let e = Euler {
+            roll_rad: 0.1,
+            pitch_rad: -0.2,
+            heading_rad: 3.0,
+        };
+        let base = TruthSample::stationary(10.0, 0.5, 2.0, 30.0, e);
+        let deg = crate::units::DEG;
+        let specials = [
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            0.0,
+            -0.0,
+            1e300,
+            -1e300,
+        ];
+        let edges = |max: f64| {
+            let mut v = specials.to_vec();
+            for m in [max, -max] {
+                v.extend([
+                    m,
+                    f64::from_bits(m.to_bits() + 1),
+                    f64::from_bits(m.to_bits() - 1),
+                ]);
+            }
+            v
+        };
+        let mut cases = Vec::new();
+        for field in 0..13 {
+            let values = match field {
+                1 => edges(MAX_ABS_LAT_RAD)
+                    .into_iter()
+                    .chain(edges(std::f64::consts::FRAC_PI_2))
+                    .collect(),
+                2 => edges(MAX_ABS_LON_DEG * deg),
+                3 => edges(MAX_ABS_HEIGHT_M),
+                7 => edges(MAX_ABS_ROLL_DEG * deg),
+                8 => edges(MAX_ABS_PITCH_DEG * deg),
+                9 => edges(MAX_ABS_HEADING_DEG * deg),
+                _ => specials.to_vec(),
+            };
+            for v in values {
+                let mut s = base;
+                match field {
+                    0 => s.t_s = v,
+                    1 => s.lat_rad = v,
+                    2 => s.lon_rad = v,
+                    3 => s.h_m = v,
+                    4..=6 => s.v_eb_n[field - 4] = v,
+                    7 => s.euler.roll_rad = v,
+                    8 => s.euler.pitch_rad = v,
+                    9 => s.euler.heading_rad = v,
+                    _ => {
+                        let mut r = [0.0; 3];
+                        r[field - 10] = v;
+                        s.euler_rate_rad_s = Some(r);
+                    }
+                }
+                cases.push(s);
+                cases.push(TruthSample {
+                    euler_rate_rad_s: None,
+                    ..s
+                });
+            }
+        }
+        for s in cases {
+            let fast = s.validate().map_err(|e| e.to_string());
+            let each = s.validate_each().map_err(|e| e.to_string());
+            assert_eq!(fast, each, "{s:?}");
+        }
     }
 
     #[test]
