@@ -206,6 +206,42 @@ pub struct Route {
     pieces: Vec<(f64, f64, Piece)>, // (s_start, length, piece)
     drives: Vec<Drive>,
     total_len_m: f64,
+    /// True if a drive that has ended at some time implies every earlier
+    /// drive has ended too, so the current drive can be found by bisection
+    /// (checked at construction; false after deserializing: linear search).
+    #[serde(skip)]
+    drives_ordered: bool,
+    /// The path state of the last sample, reused while the along-track
+    /// distance stays the same (a vehicle at rest).
+    #[serde(skip)]
+    memo: PathMemo,
+}
+
+/// [`Route`]'s memo of its last [`OnPath`] and heading. Everything in it is
+/// a function of the bits of the along-track distance (and of the height),
+/// so a hit gives the same bits as a computation. A clone starts empty; a
+/// contended or poisoned lock just computes.
+#[derive(Default)]
+struct PathMemo(Box<std::sync::Mutex<Option<Memo>>>);
+
+#[derive(Debug, Clone, Copy)]
+struct Memo {
+    s_bits: u64,
+    g: OnPath,
+    h_bits: u64,
+    heading: f64,
+}
+
+impl Clone for PathMemo {
+    fn clone(&self) -> Self {
+        PathMemo::default()
+    }
+}
+
+impl std::fmt::Debug for PathMemo {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("PathMemo")
+    }
 }
 
 impl Route {
@@ -375,8 +411,10 @@ impl Route {
             rm0,
             rn0_cos,
             pieces,
+            drives_ordered: drives_ordered(&drives),
             drives,
             total_len_m,
+            memo: PathMemo::default(),
         })
     }
 
@@ -394,9 +432,24 @@ impl Route {
     }
 
     /// Along-track distance and speed at `t_s`.
+    #[inline]
     fn along_track(&self, t_s: f64) -> (f64, f64) {
-        let mut s_done = 0.0;
-        for d in &self.drives {
+        let start = if self.drives_ordered {
+            self.drives.partition_point(|d| drive_ended(d, t_s))
+        } else {
+            0
+        };
+        self.along_track_from(t_s, start)
+    }
+
+    /// [`along_track`](Self::along_track) with the drives before `start`
+    /// known to have ended at `t_s`.
+    fn along_track_from(&self, t_s: f64, start: usize) -> (f64, f64) {
+        let mut s_done = match start.checked_sub(1) {
+            Some(i) => self.drives[i].s0_m + self.drives[i].len_m,
+            None => 0.0,
+        };
+        for d in &self.drives[start..] {
             if t_s < d.t0_s {
                 return (d.s0_m, 0.0);
             }
@@ -516,13 +569,12 @@ impl Route {
         }
     }
 
-    /// East and north scale factors and the heading in [0, 2π) at height `h`.
+    /// East and north scale factors at height `h`.
     #[inline]
-    fn scales_heading(&self, g: &OnPath, h: f64) -> (f64, f64, f64) {
+    fn scales(&self, g: &OnPath, h: f64) -> (f64, f64) {
         let f_e = (g.rn + h) * g.cl / self.rn0_cos;
         let f_n = (g.rm + h) / self.rm0;
-        let heading = super::rem_euclid_tau((g.tan[0] * f_e).atan2(g.tan[1] * f_n));
-        (f_e, f_n, heading)
+        (f_e, f_n)
     }
 
     /// Roll and pitch at `t_s` with swing gate `gate` on `g`. A zero gate
@@ -563,7 +615,8 @@ impl Route {
         let heading = if same_s && h.to_bits() == c.h.to_bits() {
             c.heading
         } else {
-            self.scales_heading(g, h).2
+            let (f_e, f_n) = self.scales(g, h);
+            heading_of(g, f_e, f_n)
         };
         self.euler(t_s, gate, g, heading)
     }
@@ -574,14 +627,33 @@ impl Route {
     /// (a vehicle at rest); every value is computed by the same operations
     /// as the state at each time on its own.
     pub fn sample(&self, t_s: f64) -> TruthSample {
+        let mut memo = self.memo.0.try_lock().ok();
+        let last = memo.as_deref().copied().flatten();
         let (s, sdot) = self.along_track(t_s);
-        let g = self.on_path(s);
+        let last = last.filter(|m| m.s_bits == s.to_bits());
+        let g = match &last {
+            Some(m) => m.g,
+            None => self.on_path(s),
+        };
         let gate = self.gate(sdot);
         let (heave, dheave) = self.swing(SwingAxis::Heave, t_s);
         let h = self.cfg.height_m + g.grade_h + gate * heave;
         let v_up = g.dh_ds * sdot + gate * dheave;
         let lon = self.lon0 + g.p[0] / self.rn0_cos;
-        let (f_e, f_n, heading) = self.scales_heading(&g, h);
+        let (f_e, f_n) = self.scales(&g, h);
+        let heading = match last {
+            Some(m) if m.h_bits == h.to_bits() => m.heading,
+            _ => heading_of(&g, f_e, f_n),
+        };
+        if let Some(m) = memo.as_deref_mut() {
+            *m = Some(Memo {
+                s_bits: s.to_bits(),
+                g,
+                h_bits: h.to_bits(),
+                heading,
+            });
+        }
+        drop(memo);
         let v_e = sdot * g.tan[0] * f_e;
         let v_n = sdot * g.tan[1] * f_n;
         let euler = self.euler(t_s, gate, &g, heading);
@@ -609,7 +681,7 @@ impl Route {
     /// bit for bit.
     #[cfg(test)]
     fn state_reference(&self, t_s: f64) -> TruthSample {
-        let (s, sdot) = self.along_track(t_s);
+        let (s, sdot) = self.along_track_from(t_s, 0);
         let (p, tan, _kappa) = self.path(s);
         let gate = if self.cfg.swings_scale_with_speed {
             sdot / self.cfg.cruise_speed_mps
@@ -679,6 +751,28 @@ struct OnPath {
     cl: f64,
     rm: f64,
     rn: f64,
+}
+
+/// The heading in [0, 2π) of the tangent with scale factors `f_e`, `f_n`.
+#[inline]
+fn heading_of(g: &OnPath, f_e: f64, f_n: f64) -> f64 {
+    super::rem_euclid_tau((g.tan[0] * f_e).atan2(g.tan[1] * f_n))
+}
+
+/// True if the search of [`Route::along_track_from`] passes over `d` at
+/// `t_s` (the drive has ended).
+#[inline]
+fn drive_ended(d: &Drive, t_s: f64) -> bool {
+    !(t_s < d.t0_s) && t_s - d.t0_s >= 2.0 * d.ramp_s + d.cruise_s
+}
+
+/// True if [`drive_ended`] is monotone along `drives` at every time: each
+/// drive has ended at the start of the next. [`drive_ended`] is monotone in
+/// time for each drive (a rounded `t - t0` never decreases as `t` grows), so
+/// a time at which drive k+1 has ended, being at or after its start, is one
+/// at which drive k has ended.
+fn drives_ordered(drives: &[Drive]) -> bool {
+    drives.windows(2).all(|w| drive_ended(&w[0], w[1].t0_s))
 }
 
 /// The full state at the centre time of a sample, for its neighbours.
@@ -1044,8 +1138,29 @@ mod tests {
         cfgs.push(ship(3.0, 1).unwrap());
         for cfg in &cfgs {
             let r = Route::new(cfg).unwrap();
-            for t in times(&r, 20_000) {
+            assert!(r.drives_ordered);
+            let ts = times(&r, 20_000);
+            for &t in &ts {
+                let at = r.along_track(t);
+                let linear = r.along_track_from(t, 0);
+                assert_eq!(
+                    (at.0.to_bits(), at.1.to_bits()),
+                    (linear.0.to_bits(), linear.1.to_bits()),
+                    "t = {t}"
+                );
+                // In time order (the memo hits at rest), then each time
+                // again right after a distant one (it misses).
                 assert_eq!(bits(&r.sample(t)), bits(&r.sample_reference(t)), "t = {t}");
+            }
+            let fresh = r.clone();
+            for (i, &t) in ts.iter().enumerate().rev().step_by(7) {
+                let far = ts[(i * 7919) % ts.len()];
+                assert_eq!(bits(&fresh.sample(far)), bits(&r.sample_reference(far)));
+                assert_eq!(
+                    bits(&fresh.sample(t)),
+                    bits(&r.sample_reference(t)),
+                    "t = {t}"
+                );
             }
         }
     }
