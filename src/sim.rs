@@ -399,27 +399,9 @@ impl Simulator {
                 _ => end,
             };
             if rest.is_empty() {
-                while lead.tick < stop {
-                    lead.step();
-                }
+                lead.run_alone(stop);
             } else {
-                while lead.tick < stop {
-                    let len = (stop - lead.tick).min(SHARED_CHUNK);
-                    shared.clear();
-                    for _ in 0..len {
-                        let at_start = TruthAtStart::of(&lead.truth);
-                        let (dtheta, dv) = lead.truth_step();
-                        lead.ins_step(&at_start, &dtheta, &dv);
-                        lead.tick += 1;
-                        shared.push((at_start, dtheta, dv));
-                    }
-                    for sim in rest.iter_mut() {
-                        for (at_start, dtheta, dv) in &shared {
-                            sim.ins_step(at_start, dtheta, dv);
-                        }
-                        sim.copy_truth_from(lead);
-                    }
-                }
+                Self::run_shared(lead, rest, stop, &mut shared);
             }
             let mut failed = None;
             for sim in std::iter::once(&mut *lead).chain(rest.iter_mut()) {
@@ -442,6 +424,44 @@ impl Simulator {
             sim.check_finite()?;
         }
         Ok(())
+    }
+
+    /// The hot loop of one simulator: ticks up to `stop`.
+    #[inline(never)]
+    fn run_alone(&mut self, stop: u64) {
+        while self.tick < stop {
+            self.step();
+        }
+    }
+
+    /// The hot loop of simulators in lockstep, up to `stop`: in chunks, the
+    /// first computes the truth half of each tick (and its own INS half) and
+    /// keeps the increments in `shared`; the others run their INS half on
+    /// them and take the truth side from the first.
+    #[inline(never)]
+    fn run_shared(
+        lead: &mut Simulator,
+        rest: &mut [Simulator],
+        stop: u64,
+        shared: &mut Vec<(TruthAtStart, Vector3<f64>, Vector3<f64>)>,
+    ) {
+        while lead.tick < stop {
+            let len = (stop - lead.tick).min(SHARED_CHUNK);
+            shared.clear();
+            for _ in 0..len {
+                let at_start = TruthAtStart::of(&lead.truth);
+                let (dtheta, dv) = lead.truth_step();
+                lead.ins_step(&at_start, &dtheta, &dv);
+                lead.tick += 1;
+                shared.push((at_start, dtheta, dv));
+            }
+            for sim in rest.iter_mut() {
+                for (at_start, dtheta, dv) in shared.iter() {
+                    sim.ins_step(at_start, dtheta, dv);
+                }
+                sim.copy_truth_from(lead);
+            }
+        }
     }
 
     /// Takes the truth side (internal truth, its attitude, gimbals, tick)
@@ -557,7 +577,7 @@ impl Simulator {
     /// The seed-independent half of tick k = tick + 1: the internal truth and
     /// the gimbals move to t_k, and the ideal IMU gives the increments that
     /// take the truth there (`tick` itself is not advanced).
-    #[inline]
+    #[inline(always)]
     fn truth_step(&mut self) -> (Vector3<f64>, Vector3<f64>) {
         let t_rel = (self.tick + 1) as f64 * self.dt_s;
         let seg = self
