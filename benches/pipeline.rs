@@ -105,10 +105,10 @@ const COMM_S: f64 = 1.0;
 /// Truth samples per chunk (pre-sampled outside the timed region).
 const CHUNK: u64 = 3600;
 
-/// One run of `hours` with `cfg`; returns (ticks, seconds inside the simulator, final radial error).
-fn run(source: &TruthSource, cfg: &SimConfig, hours: f64) -> (u64, f64, f64) {
+/// Feeds the truth samples of `hours` at COMM_S to `advance`, sampled in
+/// chunks outside the timed region; returns the seconds inside `advance`.
+fn timed_steps(source: &TruthSource, hours: f64, mut advance: impl FnMut(&TruthSample)) -> f64 {
     let steps = (hours * HOUR_S / COMM_S).round() as u64;
-    let mut sim = Simulator::new(cfg, &source.sample(0.0)).expect("sim");
     let mut timed = 0.0;
     let mut buf: Vec<TruthSample> = Vec::with_capacity(CHUNK as usize);
     let mut i = 1;
@@ -118,18 +118,24 @@ fn run(source: &TruthSource, cfg: &SimConfig, hours: f64) -> (u64, f64, f64) {
         buf.extend((i..i + n).map(|k| source.sample(k as f64 * COMM_S)));
         let t0 = Instant::now();
         for s in &buf {
-            sim.advance_to(s).expect("step");
+            advance(s);
         }
         timed += t0.elapsed().as_secs_f64();
         i += n;
     }
+    timed
+}
+
+/// One run of `hours` with `cfg`; returns (ticks, seconds inside the simulator, final radial error).
+fn run(source: &TruthSource, cfg: &SimConfig, hours: f64) -> (u64, f64, f64) {
+    let mut sim = Simulator::new(cfg, &source.sample(0.0)).expect("sim");
+    let timed = timed_steps(source, hours, |s| sim.advance_to(s).expect("step"));
     (sim.tick(), timed, sim.errors().radial_m)
 }
 
 /// `k` seeds of a run of `hours` advanced together; returns (ticks of all
 /// runs, seconds inside the simulators, median final radial error).
 fn run_together(source: &TruthSource, k: u64, hours: f64) -> (u64, f64, f64) {
-    let steps = (hours * HOUR_S / COMM_S).round() as u64;
     let s0 = source.sample(0.0);
     let mut sims: Vec<Simulator> = (1..=k)
         .map(|seed| {
@@ -140,20 +146,9 @@ fn run_together(source: &TruthSource, k: u64, hours: f64) -> (u64, f64, f64) {
             Simulator::new(&cfg, &s0).expect("sim")
         })
         .collect();
-    let mut timed = 0.0;
-    let mut buf: Vec<TruthSample> = Vec::with_capacity(CHUNK as usize);
-    let mut i = 1;
-    while i <= steps {
-        let n = CHUNK.min(steps - i + 1);
-        buf.clear();
-        buf.extend((i..i + n).map(|k| source.sample(k as f64 * COMM_S)));
-        let t0 = Instant::now();
-        for s in &buf {
-            Simulator::advance_together(&mut sims, s).expect("step");
-        }
-        timed += t0.elapsed().as_secs_f64();
-        i += n;
-    }
+    let timed = timed_steps(source, hours, |s| {
+        Simulator::advance_together(&mut sims, s).expect("step")
+    });
     let ticks = sims.iter().map(|s| s.tick()).sum();
     (
         ticks,
