@@ -142,14 +142,24 @@ impl TruthAtStart {
     }
 }
 
-/// The anchor memos of the tick: sin/cos of the truth's half Euler angles and
-/// the latitude terms of the truth and of the INS.
+/// The memos of the tick: sin/cos of the truth's half Euler angles, the
+/// latitude terms of the truth and of the INS, and the dwell in progress.
 #[derive(Debug, Clone, Copy, Default)]
 struct Memos {
     euler: [SinCosMemo; 3],
     truth_lat: LatMemo,
     ins_lat: LatMemo,
+    /// Time (since the start) up to which the gimbals stand still at their
+    /// last angles: a margin before the end of the dwell in progress, 0 while
+    /// they turn (ticks are at t > 0, so 0 means "evaluate").
+    dwell_end_s: f64,
 }
+
+/// How long before the end of a dwell the gimbal angles are evaluated again
+/// (s): far more than the rounding of the schedule's times (≈ 1e-10 s at
+/// 133 h), far less than a tick, so every tick that could see another step
+/// of the schedule takes the full evaluation.
+const DWELL_MARGIN_S: f64 = 1e-6;
 
 impl Simulator {
     /// Builds the simulator with the internal truth at `initial`.
@@ -586,11 +596,21 @@ impl Simulator {
             .expect("advance_to builds a segment before stepping");
         let (v, euler, rates) = seg.eval(self.t0_s + t_rel);
         let q_b_n = q_b_n_from_euler_memo(&euler, &mut self.memo.euler);
-        let g = self.turntable.angles_near(t_rel, self.gimbals.position);
-        if g.inner_rad != self.gimbals.inner_rad || g.outer_rad != self.gimbals.outer_rad {
-            // Most ticks are in a dwell: C_s^b changes only while a gimbal turns.
-            self.q_s_b = q_s_b_from_gimbals(g.inner_rad, g.outer_rad);
-        }
+        // Most ticks are in a dwell, where the gimbal angles (and C_s^b) stand
+        // still: until a margin before the dwell ends they are the last ones.
+        let g = if t_rel < self.memo.dwell_end_s {
+            self.gimbals
+        } else {
+            let g = self.turntable.angles_near(t_rel, self.gimbals.position);
+            self.memo.dwell_end_s = self
+                .turntable
+                .dwell_until(t_rel)
+                .map_or(0.0, |end| end - DWELL_MARGIN_S);
+            if g.inner_rad != self.gimbals.inner_rad || g.outer_rad != self.gimbals.outer_rad {
+                self.q_s_b = q_s_b_from_gimbals(g.inner_rad, g.outer_rad);
+            }
+            g
+        };
         let q_s_n = q_b_n * self.q_s_b;
         let inc = invert(
             &mut self.truth,

@@ -581,6 +581,41 @@ mod tests {
     }
 
     #[test]
+    fn angles_stand_still_bit_for_bit_until_just_before_the_dwell_ends() {
+        // What the simulator's dwell fast path relies on: for t inside a dwell,
+        // every t' in [t, dwell_until(t) − 1e-6 s) has the same angles, bit for
+        // bit — at 200 Hz ticks (as the simulator forms them) over many cycles
+        // of every built-in scheme, late in a long run where the rounding is largest.
+        for scheme in [Scheme::None, Scheme::SingleAxis4, Scheme::DualAxis16] {
+            let tt = Turntable::new(
+                &TurntableConfig {
+                    scheme,
+                    ..Default::default()
+                },
+                1,
+            )
+            .unwrap();
+            let dt = 1.0 / 200.0;
+            let mut checked = 0u64;
+            for start in [0u64, 95_000_000] {
+                let mut held: Option<(f64, GimbalAngles)> = None;
+                for k in start..start + 400_000 {
+                    let t = (k + 1) as f64 * dt;
+                    let a = tt.angles(t);
+                    match held {
+                        Some((end, g)) if t < end => {
+                            assert_eq!(a, g, "{scheme:?} t = {t}");
+                            checked += 1;
+                        }
+                        _ => held = tt.dwell_until(t).map(|end| (end - 1e-6, a)),
+                    }
+                }
+            }
+            assert!(checked > 100_000, "{scheme:?}: {checked} ticks in dwells");
+        }
+    }
+
+    #[test]
     fn scheme_names_parse() {
         for s in Scheme::ALL {
             let parsed: Scheme = serde_json::from_str(&format!("\"{}\"", s.name())).unwrap();
