@@ -486,15 +486,16 @@ impl Simulator {
         self.tick = lead.tick;
     }
 
-    /// Advances several simulators of one system that differ only in their
-    /// seeds (a Monte Carlo batch) to `target`, together: the internal truth
-    /// and the ideal IMU — the seed-independent half of every tick, and most
-    /// of its cost — are computed once, by `sims[0]`, and each simulator runs
-    /// its own sensor errors, damping, mechanization and fixes on them. Every
-    /// simulator ends exactly as [`advance_to`](Self::advance_to) would leave
-    /// it, bit for bit. They must be in lockstep: built from the same
-    /// configuration up to the seed and the same initial sample, and advanced
-    /// only together since; anything else is an error.
+    /// Advances several simulators that share their truth side (a Monte Carlo
+    /// batch: seeds, reset methods, sensor grades of one campaign) to
+    /// `target`, together: the internal truth and the ideal IMU — the
+    /// seed-independent half of every tick, and most of its cost — are
+    /// computed once, by `sims[0]`, and each simulator runs its own sensor
+    /// errors, damping, mechanization and fixes on them. Every simulator ends
+    /// exactly as [`advance_to`](Self::advance_to) would leave it, bit for
+    /// bit. They must be in lockstep: built from the same initial sample with
+    /// the same IMU rate, turntable and fix times, and advanced only together
+    /// since; anything else is an error.
     pub fn advance_together(sims: &mut [Simulator], target: &TruthSample) -> Result<()> {
         let Some((lead, rest)) = sims.split_first_mut() else {
             return Ok(());
@@ -512,17 +513,20 @@ impl Simulator {
                 && sim.cfg.turntable == lead.cfg.turntable;
             if !lockstep {
                 return Err(Error::Sequence {
-                    reason: "simulators advanced together must be in lockstep (one system up to the seed, advanced only together)".into(),
+                    reason: "simulators advanced together must be in lockstep (the same truth, IMU rate, turntable and fix times, advanced only together)".into(),
                 });
             }
         }
-        lead.set_target(target)?;
+        // As in advance_to: the target's geodetic rates serve the segment and the tracking error.
+        let rates = target_rates(target);
+        lead.set_target_with_rates(target, rates)?;
         let n = lead.ticks_until(target.t_s)?;
         for sim in rest.iter_mut() {
             sim.segment = lead.segment;
         }
         Self::run_ticks_together(sims, n)?;
-        let e = sims[0].tracking_error_to(target);
+        let lead = &sims[0];
+        let e = tracking_error_with_rates(&lead.truth_state(), lead.time_s(), target, rates);
         for sim in sims.iter_mut() {
             sim.tracking_error_m = e;
         }
