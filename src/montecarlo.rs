@@ -27,15 +27,18 @@ pub fn run_seeds<T: Send>(
     }
 }
 
-/// Most runs advanced together in one batch of [`run_batches`]: enough to
-/// spread the shared truth half of a tick thin, few enough that a batch's
-/// simulators stay in the core's caches.
-pub const MAX_BATCH: usize = 8;
+/// Most runs advanced together in one batch of [`run_batches`]: the shared
+/// truth half of a tick (≈ 1200 instructions) spread thin over the INS halves
+/// (≈ 950 each), while a batch's simulators (a few kB each) stay in the
+/// core's second-level cache. On the pipeline bench 8 seeds gave 12.1–12.3 M
+/// samples/s per core and 32 gave 13.4–14.0 M (BENCHMARKS.md).
+pub const MAX_BATCH: usize = 32;
 
 /// Runs `f(batch)` for `items` cut into consecutive batches of at most
-/// [`MAX_BATCH`] (smaller when there are too few to keep every thread busy),
-/// the batches in parallel on `threads` threads as [`run_seeds`] does; `f`
-/// returns one result per item of its batch. Results in item order.
+/// [`MAX_BATCH`], as many batches as it takes rounded up to a multiple of the
+/// number of threads and all of nearly the same size (so the threads finish
+/// together), the batches in parallel on `threads` threads as [`run_seeds`]
+/// does; `f` returns one result per item of its batch. Results in item order.
 pub fn run_batches<I: Sync, T: Send>(
     items: &[I],
     threads: usize,
@@ -45,8 +48,9 @@ pub fn run_batches<I: Sync, T: Send>(
         0 => std::thread::available_parallelism().map_or(1, |n| n.get()),
         t => t.min(crate::limits::MAX_THREADS),
     };
-    let batch = items.len().div_ceil(workers).clamp(1, MAX_BATCH);
-    let batches: Vec<&[I]> = items.chunks(batch).collect();
+    let batches = items.len().div_ceil(MAX_BATCH).div_ceil(workers) * workers;
+    let size = items.len().div_ceil(batches.max(1)).max(1);
+    let batches: Vec<&[I]> = items.chunks(size).collect();
     let ranks: Vec<u64> = (0..batches.len() as u64).collect();
     run_seeds(&ranks, threads, |i| f(batches[i as usize]))
         .into_iter()
