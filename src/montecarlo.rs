@@ -81,9 +81,10 @@ pub fn run_scenarios<O: Send>(
 ) -> Vec<Result<ScenarioRun<O>>> {
     let index: Vec<usize> = (0..scenarios.len()).collect();
     run_batches(&index, threads, |batch| {
-        let group: Vec<Scenario> = batch.iter().map(|&k| scenarios[k].clone()).collect();
+        // Batches are consecutive indices: the batch's scenarios are a slice.
+        let group = &scenarios[batch[0]..batch[0] + batch.len()];
         let mut obs: Vec<O> = batch.iter().map(|&k| observer(k)).collect();
-        match runner::run_together(&group, |j, sim| observe(&mut obs[j], sim)) {
+        match runner::run_together(group, |j, sim| observe(&mut obs[j], sim)) {
             Ok(done) => done
                 .into_iter()
                 .zip(obs)

@@ -97,11 +97,9 @@ pub fn run(
     on_record(&sim);
     while stepper.step_point(&mut sim, &source)? {
         let i = stepper.reached().unwrap_or(steps);
-        if i % every == 0 || i == steps {
-            s.observe(&sim);
+        if s.point(&sim, i % every == 0 || i == steps) {
             on_record(&sim);
         }
-        s.max_tracking_error_m = s.max_tracking_error_m.max(sim.tracking_error_m());
         on_progress(i as f64 / steps as f64);
     }
     s.finish(&sim);
@@ -126,10 +124,8 @@ pub fn run_together(
     let Some(first) = scenarios.first() else {
         return Ok(Vec::new());
     };
-    let truth_key = |s: &Scenario| serde_json::to_string(&s.truth).unwrap_or_default();
-    let key = truth_key(first);
     for s in &scenarios[1..] {
-        if s.run != first.run || truth_key(s) != key {
+        if s.run != first.run || s.truth != first.truth {
             return Err(crate::Error::config(
                 "truth",
                 "scenarios run together must have the same [truth] and [run] sections".to_string(),
@@ -155,11 +151,9 @@ pub fn run_together(
     for i in 1..=steps {
         Simulator::advance_together(&mut sims, &source.try_sample(stepper.point_time_s(i))?)?;
         for (k, (sim, s)) in sims.iter().zip(&mut sums).enumerate() {
-            if i % every == 0 || i == steps {
-                s.observe(sim);
+            if s.point(sim, i % every == 0 || i == steps) {
                 on_record(k, sim);
             }
-            s.max_tracking_error_m = s.max_tracking_error_m.max(sim.tracking_error_m());
         }
     }
     Ok(sims
@@ -197,6 +191,17 @@ fn record_every(scenario: &Scenario) -> u64 {
 }
 
 impl Summary {
+    /// After communication point reached: the tracking error into its
+    /// maximum and, at a record point (`record`), the errors into theirs.
+    /// Returns `record`.
+    fn point(&mut self, sim: &Simulator, record: bool) -> bool {
+        if record {
+            self.observe(sim);
+        }
+        self.max_tracking_error_m = self.max_tracking_error_m.max(sim.tracking_error_m());
+        record
+    }
+
     /// Takes the errors of a record point into the maxima.
     fn observe(&mut self, sim: &Simulator) {
         let e = sim.errors();

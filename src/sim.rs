@@ -325,12 +325,11 @@ impl Simulator {
             });
         }
         if target.t_s > t_now {
+            // target.t_s > t_now, so the span target.t_s − t_now is positive (IEEE
+            // subtraction of two different numbers is never zero): the check
+            // of Segment::with_target_rates holds, and the segment is built in place.
             let state = self.truth_att_state();
-            self.segment = Some(if target.t_s - t_now > 0.0 {
-                Segment::build(t_now, &state, target, rates)
-            } else {
-                Segment::with_target_rates(t_now, &state, target, rates)?
-            });
+            self.segment = Some(Segment::build(t_now, &state, target, rates));
         }
         Ok(())
     }
@@ -605,11 +604,10 @@ impl Simulator {
         let g = if t_rel < self.memo.dwell_end_s {
             self.gimbals
         } else {
-            let g = self.turntable.angles_near(t_rel, self.gimbals.position);
-            self.memo.dwell_end_s = self
+            let (g, dwell_end) = self
                 .turntable
-                .dwell_until(t_rel)
-                .map_or(0.0, |end| end - DWELL_MARGIN_S);
+                .angles_and_dwell_end(t_rel, self.gimbals.position);
+            self.memo.dwell_end_s = dwell_end.map_or(0.0, |end| end - DWELL_MARGIN_S);
             if g.inner_rad != self.gimbals.inner_rad || g.outer_rad != self.gimbals.outer_rad {
                 self.q_s_b = q_s_b_from_gimbals(g.inner_rad, g.outer_rad);
             }

@@ -311,12 +311,21 @@ impl Turntable {
     /// schedule is skipped. The result is identical to `angles(t_s)` for any hint.
     #[inline(always)]
     pub fn angles_near(&self, t_s: f64, hint: u32) -> GimbalAngles {
+        self.angles_and_dwell_end(t_s, hint).0
+    }
+
+    /// [`angles_near`](Self::angles_near) and, from the same lookup of the
+    /// schedule, [`dwell_until`](Self::dwell_until)`(t_s)`: the end of the
+    /// dwell in progress (+∞ for a locked table), `None` while a gimbal turns.
+    #[inline(always)]
+    pub fn angles_and_dwell_end(&self, t_s: f64, hint: u32) -> (GimbalAngles, Option<f64>) {
         if self.steps.is_empty() {
-            return GimbalAngles {
+            let locked = GimbalAngles {
                 inner_rad: 0.0,
                 outer_rad: 0.0,
                 position: 0,
             };
+            return (locked, Some(f64::INFINITY));
         }
         let q = t_s / self.period_s;
         // floor(q) without a libm call (exact for |q| < 2⁶³; NaN stays NaN below).
@@ -360,35 +369,26 @@ impl Turntable {
             s.before[1] + cycles * self.net[1],
         ];
         ang[s.gimbal as usize] += moved * s.angle_rad.signum();
-        GimbalAngles {
+        let dwell_end = (tau >= s.move_s).then(|| {
+            let next = self
+                .steps
+                .get(idx + 1)
+                .map_or(self.period_s, |n| n.t_start_s);
+            cycles * self.period_s + next
+        });
+        let g = GimbalAngles {
             inner_rad: ang[0],
             outer_rad: ang[1],
             position: idx as u32,
-        }
+        };
+        (g, dwell_end)
     }
 
     /// When both gimbals stand still at `t_s` (a dwell), the time the dwell
     /// ends (the start of the next step; +∞ for a locked table); `None` while
     /// a gimbal turns.
     pub fn dwell_until(&self, t_s: f64) -> Option<f64> {
-        if self.steps.is_empty() {
-            return Some(f64::INFINITY);
-        }
-        let cycles = (t_s / self.period_s).floor();
-        let tc = t_s - cycles * self.period_s;
-        let idx = self
-            .steps
-            .partition_point(|s| s.t_start_s <= tc)
-            .saturating_sub(1);
-        let s = &self.steps[idx];
-        if tc - s.t_start_s < s.move_s {
-            return None;
-        }
-        let next = self
-            .steps
-            .get(idx + 1)
-            .map_or(self.period_s, |n| n.t_start_s);
-        Some(cycles * self.period_s + next)
+        self.angles_and_dwell_end(t_s, u32::MAX).1
     }
 
     /// Encoder readings at tick `tick`: true angles plus white encoder noise.

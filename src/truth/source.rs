@@ -16,7 +16,7 @@ use std::f64::consts::PI;
 const RATE_DIFF_HALF_S: f64 = 1e-3;
 
 /// Where the trajectory truth comes from.
-#[derive(Debug, Clone, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum TruthSourceConfig {
     /// A vehicle at rest.
@@ -79,7 +79,7 @@ impl Default for TruthSourceConfig {
 }
 
 /// A sinusoidal swing: roll or pitch (deg) or heave (m).
-#[derive(Debug, Clone, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Swing {
     /// `roll`, `pitch` or `heave`.
@@ -102,7 +102,7 @@ pub enum SwingAxis {
 }
 
 /// A stop at a waypoint.
-#[derive(Debug, Clone, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Stop {
     /// Index into `waypoints_deg` (0-based) where the vehicle halts.
@@ -129,7 +129,7 @@ fn default_true() -> bool {
 
 /// Route generator: waypoints joined by straight legs and circular arcs, a
 /// raised-cosine speed profile between stops, road grade and swings.
-#[derive(Debug, Clone, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RouteConfig {
     /// Start, `[latitude, longitude]` in deg.
@@ -170,7 +170,7 @@ pub struct RouteConfig {
 }
 
 /// A piece of the planar path (local east/north metres from the start).
-#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 enum Piece {
     Line {
         p0: [f64; 2],
@@ -185,7 +185,7 @@ enum Piece {
 }
 
 /// One drive between two stops, in time.
-#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 struct Drive {
     t0_s: f64,
     s0_m: f64,
@@ -784,7 +784,7 @@ struct Centre {
 }
 
 /// CSV playback table.
-#[derive(Debug, Clone, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CsvTable {
     rows: Vec<TruthSample>,
 }
