@@ -269,7 +269,7 @@ fn dump() {
         v_eb_n: Vector3::from(s0.v_eb_n),
         q_s_n: att.q_b_n * q_s_b_from_gimbals(g0.inner_rad, g0.outer_rad),
     };
-    let mut prev = Increments::default();
+    let mut prev = Increments::new(dt);
     let mut memo = drins::earth::LatMemo::default();
     let per_step = (COMM_S / dt).round() as u64;
     let steps = (minutes * 60.0 / COMM_S).round() as u64;
@@ -354,7 +354,7 @@ fn replay() {
     let mut rows = Vec::new();
     for rep in 0..5 {
         let mut k = k0;
-        let mut prev = Increments::default();
+        let mut prev = Increments::new(dt);
         let mut memo = drins::earth::LatMemo::default();
         rows.clear();
         let t0 = Instant::now();

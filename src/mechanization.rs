@@ -4,16 +4,27 @@
 //! One tick k−1 → k with gyro increment Δθ_k and velocity increment Δv_k in s
 //! (Savage 1998; Titterton & Weston ch. 11; PSINS `insupdate`):
 //!
-//! - Earth terms at the middle of the interval: ω_ie^n, ω_en^n, ω_in^n, g^n and
-//!   the velocity in the Coriolis term from L, h, v extrapolated to k−½ from
-//!   the states at k−1 and k−2 (x_{k−½} = 3/2·x_{k−1} − 1/2·x_{k−2}; at the first
-//!   tick and after a reset, the state at k−1). Evaluating them at k−1 instead
-//!   delays the Schuler feedback by Δt/2, which at 10 Hz changed a 24-h run by
-//!   0.1 % RMS against 200 Hz (tests/low_rate.rs).
+//! - Earth terms at the lower rate of [`EARTH_INTERVAL_S`] (Savage's
+//!   multi-rate structure: coning and sculling at the IMU rate, the
+//!   navigation-frame terms slower): ω_ie^n, ω_en^n, ω_in^n = ω_ie^n + ω_en^n,
+//!   g^n − (2ω_ie^n + ω_en^n)×v and the inverse radii are evaluated once per
+//!   Earth interval of N = ⌊0.05 s/Δt⌋ ≥ 1 ticks and held for its ticks
+//!   (q(ω_in^n Δt) is formed each tick from the held ω_in^n), at the
+//!   interval's middle: L, h, v extrapolated from the
+//!   states at the start of this interval and of the previous one
+//!   (x_mid = 3/2·x_j − 1/2·x_{j−1}; at the first tick and after a reset, x_j).
+//!   Up to 20 Hz, N = 1 and this is the per-tick scheme with the terms at k−½.
+//!   Evaluating them at k−1 instead delays the Schuler feedback by Δt/2, which
+//!   at 10 Hz changed a 24-h run by 0.1 % RMS against 200 Hz
+//!   (tests/low_rate.rs); the held terms keep the 200-Hz run within
+//!   about 1e-8 (RMS, relative) of the per-tick one on a rotating stationary
+//!   body with biases over 12 h, where dropping the extrapolation to the
+//!   interval's middle makes it 4e-2 (test
+//!   `held_earth_terms_navigate_as_per_tick_ones`).
 //! - Velocity: Δv_sf^s = Δv + ½ Δθ×Δv + (Δθ_{k−1}×Δv + Δv_{k−1}×Δθ)/12
 //!   (rotation + two-sample sculling); Δv_sf^n = (I − ½[ω_in^n×]Δt) C_s^n Δv_sf^s;
 //!   v_k = v + Δv_sf^n + (g^n − (2ω_ie^n + ω_en^n)×v + a_damp)Δt.
-//! - Position: trapezoidal in v, radii at k−½: L += v̄_N/(R_M+h)Δt,
+//! - Position: trapezoidal in v, radii of the Earth interval: L += v̄_N/(R_M+h)Δt,
 //!   λ += v̄_E/((R_N+h)cos L)Δt, h += (v̄_U + ḣ_damp)Δt.
 //! - Attitude: φ = Δθ + Δθ_{k−1}×Δθ/12 (two-sample coning);
 //!   q_s^n(k) = q(−ω_in^n Δt) ⊗ q_s^n(k−1) ⊗ q(φ).
@@ -49,20 +60,90 @@ pub struct EarthNode {
     pub v_eb_n: Vector3<f64>,
 }
 
-/// The previous tick's increments (for coning and sculling) and state (for
-/// the mid-interval Earth terms; `None` at the start and after a reset).
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+/// Length of the Earth interval (s): the navigation-frame terms are updated
+/// at 20 Hz (every tick at IMU rates up to 20 Hz). The terms change by parts
+/// in 10⁹ over 0.05 s on a land vehicle or ship; the round trip stays exact
+/// because the ideal IMU ([`invert`]) holds them the same way.
+pub const EARTH_INTERVAL_S: f64 = 0.05;
+
+/// The ticks of one Earth interval at tick length `dt_s`: ⌊[`EARTH_INTERVAL_S`]/Δt⌋, at least 1.
+pub fn earth_interval_ticks(dt_s: f64) -> u32 {
+    (EARTH_INTERVAL_S / dt_s + 1e-9).floor().clamp(1.0, 1.0e6) as u32
+}
+
+/// The navigation-frame terms of one Earth interval, held for its ticks.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct EarthTerms {
+    /// ω_in^n = ω_ie^n + ω_en^n (rad/s).
+    pub omega_in_n: Vector3<f64>,
+    /// g^n − (2ω_ie^n + ω_en^n) × v (m/s²).
+    pub accel_n: Vector3<f64>,
+    /// 1/(R_M + h) (1/m).
+    pub inv_rm_h: f64,
+    /// 1/((R_N + h) cos L) (1/m).
+    pub inv_rn_h_cos: f64,
+}
+
+/// The previous tick's increments (for coning and sculling) and the Earth
+/// terms in force with the state they were extrapolated from.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Increments {
     pub dtheta_rad: Vector3<f64>,
     pub dv_mps: Vector3<f64>,
-    /// The state at the start of the previous interval (k−2 for tick k).
+    /// The state at the start of the current Earth interval (`None` at the
+    /// start and after a reset).
     pub node: Option<EarthNode>,
+    /// The Earth terms of the current interval (zero before the first tick;
+    /// not kept when every tick starts an interval).
+    pub earth: EarthTerms,
+    /// Ticks of the current interval still to run (0: the next tick starts a new one).
+    pub earth_ticks_left: u32,
+    /// Ticks per Earth interval ([`earth_interval_ticks`] of the tick length).
+    pub earth_interval_ticks: u32,
 }
 
 impl Increments {
-    /// The six numbers (for finiteness checks of restored state).
+    /// Zero increments, no Earth terms yet, Earth intervals for tick length `dt_s`.
+    pub fn new(dt_s: f64) -> Self {
+        Increments {
+            dtheta_rad: Vector3::zeros(),
+            dv_mps: Vector3::zeros(),
+            node: None,
+            earth: EarthTerms {
+                omega_in_n: Vector3::zeros(),
+                accel_n: Vector3::zeros(),
+                inv_rm_h: 0.0,
+                inv_rn_h_cos: 0.0,
+            },
+            earth_ticks_left: 0,
+            earth_interval_ticks: earth_interval_ticks(dt_s),
+        }
+    }
+
+    /// After a jump of the state (a reset): the next tick starts a new Earth
+    /// interval from the new state instead of extrapolating across the jump.
+    pub fn restart_earth(&mut self) {
+        self.node = None;
+        self.earth_ticks_left = 0;
+    }
+
+    /// Every number it holds (for finiteness checks of restored state).
     pub fn values(&self) -> impl Iterator<Item = &f64> {
-        self.dtheta_rad.iter().chain(self.dv_mps.iter())
+        let node = self
+            .node
+            .iter()
+            .flat_map(|n| [&n.lat_rad, &n.h_m].into_iter().chain(n.v_eb_n.iter()));
+        let e = &self.earth;
+        let earth = e
+            .omega_in_n
+            .iter()
+            .chain(e.accel_n.iter())
+            .chain([&e.inv_rm_h, &e.inv_rn_h_cos]);
+        self.dtheta_rad
+            .iter()
+            .chain(self.dv_mps.iter())
+            .chain(node)
+            .chain(earth)
     }
 }
 
@@ -141,14 +222,33 @@ fn solve_i_plus_skew(a: &Vector3<f64>, b: &Vector3<f64>) -> Vector3<f64> {
     (b - a.cross(b) + a * a.dot(b)) * (1.0 / (1.0 + a.norm_squared()))
 }
 
-/// Earth terms of one tick: ω_in^n and the non-specific-force acceleration
-/// g^n − (2ω_ie^n + ω_en^n) × v.
+/// The Earth terms for the tick that starts at state `k`: those of the
+/// current Earth interval, or, at its start, evaluated at the middle of a new
+/// one (see the module documentation).
 #[inline(always)]
-fn tick_terms(
-    k: &Kinematics,
-    prev: &mut Increments,
-    memo: &mut LatMemo,
-) -> (EarthAt, Vector3<f64>, Vector3<f64>) {
+fn earth_terms(k: &Kinematics, prev: &mut Increments, memo: &mut LatMemo) -> EarthTerms {
+    if prev.earth_interval_ticks == 1 {
+        // Every tick starts an interval (IMU rates up to 20 Hz): nothing to hold.
+        return evaluate_earth(k, prev, memo);
+    }
+    if prev.earth_ticks_left == 0 {
+        prev.earth = evaluate_earth_held(k, prev, memo);
+        prev.earth_ticks_left = prev.earth_interval_ticks;
+    }
+    prev.earth_ticks_left -= 1;
+    prev.earth
+}
+
+/// [`evaluate_earth`] out of line, for the first tick of a held interval.
+#[cold]
+#[inline(never)]
+fn evaluate_earth_held(k: &Kinematics, prev: &mut Increments, memo: &mut LatMemo) -> EarthTerms {
+    evaluate_earth(k, prev, memo)
+}
+
+/// The Earth terms at the middle of an interval that starts at state `k`.
+#[inline(always)]
+fn evaluate_earth(k: &Kinematics, prev: &mut Increments, memo: &mut LatMemo) -> EarthTerms {
     let (lat, h, v) = match prev.node {
         Some(n) => (
             1.5 * k.lat_rad - 0.5 * n.lat_rad,
@@ -165,14 +265,18 @@ fn tick_terms(
     let e = EarthAt::new_memo(lat, h, &v, memo);
     let w_in = e.omega_in_n();
     let w = 2.0 * e.omega_ie_n + e.omega_en_n;
-    let a = Vector3::new(0.0, 0.0, -e.g_mps2) - w.cross(&v);
-    (e, w_in, a)
+    EarthTerms {
+        omega_in_n: w_in,
+        accel_n: Vector3::new(0.0, 0.0, -e.g_mps2) - w.cross(&v),
+        inv_rm_h: e.inv_rm_h,
+        inv_rn_h_cos: e.inv_rn_h_cos,
+    }
 }
 
 #[inline]
 fn integrate_position(
     k: &mut Kinematics,
-    e: &EarthAt,
+    e: &EarthTerms,
     v_new: &Vector3<f64>,
     h_rate_extra: f64,
     dt_s: f64,
@@ -197,7 +301,8 @@ pub fn update(
     dt_s: f64,
     memo: &mut LatMemo,
 ) {
-    let (e, w_in, a) = tick_terms(k, prev, memo);
+    let e = earth_terms(k, prev, memo);
+    let (w_in, a) = (e.omega_in_n, e.accel_n);
     let dv_sf_s = dv
         + 0.5 * dtheta.cross(dv)
         + (prev.dtheta_rad.cross(dv) + prev.dv_mps.cross(dtheta)) * TWELFTH;
@@ -224,7 +329,8 @@ pub fn invert(
     dt_s: f64,
     memo: &mut LatMemo,
 ) -> (Vector3<f64>, Vector3<f64>) {
-    let (e, w_in, a) = tick_terms(k, prev, memo);
+    let e = earth_terms(k, prev, memo);
+    let (w_in, a) = (e.omega_in_n, e.accel_n);
     // q(φ) = q_s^n(k−1)⁻¹ ⊗ q(ω_in Δt) ⊗ q_s^n(k)
     let q_phi = k.q_s_n.inverse() * quat_exp(&(w_in * dt_s)) * q_new;
     let phi = quat_log(&q_phi);
@@ -303,7 +409,7 @@ mod tests {
             }),
         };
         let mut ins = truth;
-        let (mut pt, mut pi) = (Increments::default(), Increments::default());
+        let (mut pt, mut pi) = (Increments::new(dt), Increments::new(dt));
         let (mut mt, mut mi) = (LatMemo::default(), LatMemo::default());
         for k in 1..=20_000 {
             let t = k as f64 * dt;
@@ -327,5 +433,85 @@ mod tests {
         assert!((ins.v_eb_n - truth.v_eb_n).norm() < 1e-9);
         assert!(ins.q_s_n.angle_to(&truth.q_s_n) < 1e-11);
         assert!((ins.lat_rad - truth.lat_rad).abs() < 1e-13);
+    }
+
+    /// A stationary body turning about a tilted axis at 6°/s, 200 Hz, gyro
+    /// bias 0.01°/h and accelerometer bias 100 µg on every axis, free
+    /// inertial for 12 h: the truth and the INS both with the Earth terms held
+    /// over the 0.05-s Earth interval (10 ticks), against both evaluating them
+    /// every tick. The attitude and north/east position errors, every 60 s,
+    /// agree to 1e-6 of their RMS (measured: 1.0e-8; without the extrapolation
+    /// to the interval's middle, 3.8e-2).
+    #[test]
+    fn held_earth_terms_navigate_as_per_tick_ones() {
+        let dt = 0.005;
+        let axis = nalgebra::Unit::new_normalize(Vector3::new(0.2, -0.3, 0.93));
+        let rate = 6f64.to_radians();
+        let q0 = q_b_n_from_euler(&Euler {
+            roll_rad: 0.01,
+            pitch_rad: -0.02,
+            heading_rad: 0.3,
+        });
+        let gyro_bias = Vector3::repeat(0.01f64.to_radians() / 3600.0 * dt);
+        let accel_bias = Vector3::repeat(100e-6 * 9.8 * dt);
+        let run = |ticks_per_interval: u32| {
+            let start = Kinematics {
+                lat_rad: 30.5f64.to_radians(),
+                lon_rad: 114.3f64.to_radians(),
+                h_m: 20.0,
+                v_eb_n: Vector3::zeros(),
+                q_s_n: q0,
+            };
+            let (mut truth, mut ins) = (start, start);
+            let (mut pt, mut pi) = (Increments::new(dt), Increments::new(dt));
+            assert_eq!(pt.earth_interval_ticks, 10);
+            pt.earth_interval_ticks = ticks_per_interval;
+            pi.earth_interval_ticks = ticks_per_interval;
+            let (mut mt, mut mi) = (LatMemo::default(), LatMemo::default());
+            let mut out = Vec::new();
+            for k in 1..=(12 * 3600 * 200) {
+                let turn = UnitQuaternion::from_axis_angle(&axis, rate * k as f64 * dt);
+                let (dth, dv) = invert(
+                    &mut truth,
+                    &mut pt,
+                    &Vector3::zeros(),
+                    &(q0 * turn),
+                    dt,
+                    &mut mt,
+                );
+                update(
+                    &mut ins,
+                    &mut pi,
+                    &(dth + gyro_bias),
+                    &(dv + accel_bias),
+                    &Corrections::default(),
+                    dt,
+                    &mut mi,
+                );
+                if k % 12_000 == 0 {
+                    let phi = quat_log(&(truth.q_s_n * ins.q_s_n.inverse()));
+                    let north = (ins.lat_rad - truth.lat_rad) * 6.37e6;
+                    let east = (ins.lon_rad - truth.lon_rad) * 6.37e6 * truth.lat_rad.cos();
+                    out.push([phi.x, phi.y, phi.z, north, east]);
+                }
+            }
+            out
+        };
+        let (held, per_tick) = (run(10), run(1));
+        for (j, name) in ["phi_E", "phi_N", "phi_U", "north", "east"]
+            .iter()
+            .enumerate()
+        {
+            let rms = |f: &dyn Fn(usize) -> f64| {
+                ((0..held.len()).map(|i| f(i).powi(2)).sum::<f64>() / held.len() as f64).sqrt()
+            };
+            let rel = rms(&|i| held[i][j] - per_tick[i][j]) / rms(&|i| per_tick[i][j]);
+            eprintln!(
+                "{name}: RMS difference held vs per tick {:.2e} %",
+                100.0 * rel
+            );
+            assert!(rel < 1e-6, "{name}: {rel:e}");
+            assert!(rms(&|i| per_tick[i][j]) > 0.0);
+        }
     }
 }

@@ -20,7 +20,7 @@ use serde::{Deserialize, Serialize};
 
 /// Magic and version of the state bytes (`to_bytes`/`from_bytes`).
 const STATE_MAGIC: &[u8; 8] = b"DRINSST\0";
-const STATE_VERSION: u32 = 3;
+const STATE_VERSION: u32 = 4;
 
 /// Tolerance when mapping a communication time onto IMU ticks, as a fraction
 /// of a tick: a master that sums 0.1 s steps lands within ~1e-12 s of the tick
@@ -206,7 +206,7 @@ impl Simulator {
             t0_s: initial.t_s,
             tick: 0,
             truth,
-            truth_prev: Increments::default(),
+            truth_prev: Increments::new(dt_s),
             truth_att,
             segment: None,
             tracking_error_m: 0.0,
@@ -215,7 +215,7 @@ impl Simulator {
             q_s_b,
             imu,
             ins,
-            ins_prev: Increments::default(),
+            ins_prev: Increments::new(dt_s),
             damping,
             external_ref: None,
             height_rng: Rng::new(cfg.seed, Stream::HeightNoise),
@@ -729,7 +729,7 @@ impl Simulator {
     /// the new state instead of extrapolating across the jump.
     fn apply_reset(&mut self, fix: &Fix, t_s: f64) -> Result<()> {
         let r = self.reset.apply(&mut self.ins, fix, t_s);
-        self.ins_prev.node = None;
+        self.ins_prev.restart_earth();
         r
     }
 
@@ -951,6 +951,15 @@ impl Simulator {
             .all(|x| x.is_finite())
         {
             return bad("internal truth attitude, increments or means are not finite".into());
+        }
+        let n = crate::mechanization::earth_interval_ticks(dt);
+        for (what, p) in [("truth", &self.truth_prev), ("INS", &self.ins_prev)] {
+            if p.earth_interval_ticks != n || p.earth_ticks_left >= n {
+                return bad(format!(
+                    "{what} Earth interval: {} ticks with {} left, expected {n} ticks at {} Hz and fewer left",
+                    p.earth_interval_ticks, p.earth_ticks_left, self.cfg.imu_rate_hz
+                ));
+            }
         }
         if let Some(r) = self.external_ref {
             if !(r[0].is_finite() && r[1].is_finite()) {
