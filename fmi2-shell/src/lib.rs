@@ -95,6 +95,11 @@ pub trait Model: Default + 'static {
     fn reset(&mut self);
     /// Reads one Real/Integer/Boolean variable as f64 (`family` = "Real" | "Integer" | "Boolean").
     fn get(&self, vr: u32, family: &'static str) -> R<f64>;
+    /// Reads several variables of one family (one fmi2Get* call); a model
+    /// whose reads share work (one view of its state) overrides it.
+    fn get_many(&self, vrs: &[u32], family: &'static str) -> R<Vec<f64>> {
+        vrs.iter().map(|v| self.get(*v, family)).collect()
+    }
     fn set(&mut self, vr: u32, family: &'static str, value: f64) -> R;
     /// Reads one String variable.
     fn get_string(&self, vr: u32) -> R<String> {
@@ -548,10 +553,7 @@ pub mod fns {
             let vrs = slice(vr, n, "vr")?;
             let out = slice_mut(out, n, "value")?;
             // Outputs are written only on success.
-            let vals = vrs
-                .iter()
-                .map(|v| comp.model.get(*v, family))
-                .collect::<Result<Vec<f64>, String>>()?;
+            let vals = comp.model.get_many(vrs, family)?;
             for (o, v) in out.iter_mut().zip(vals) {
                 *o = conv(v);
             }

@@ -8,6 +8,7 @@ use drins::truth::InputDerivatives;
 use drins::units::{DEG, HOUR_S};
 use drins::Simulator;
 use serde::{Deserialize, Serialize};
+use std::cell::OnceCell;
 
 /// Tolerance on the communication point and on the stop time (s): masters
 /// that sum 0.1 s steps drift by ~1e-12 s per hour, 1e-6 s absorbs that and
@@ -247,33 +248,47 @@ impl Instance {
 
     /// Reads one variable as f64 (`family` = "Real" | "Integer" | "Boolean").
     pub fn get(&self, vr: u32, family: &str) -> R<f64> {
-        let v = self.var(vr, family)?;
-        Ok(match v.access {
-            Access::Param { get, .. } => get(&self.core.params),
-            Access::Input { get, .. } => get(&self.core.inputs),
-            Access::Output(get) => match &self.core.sim {
-                Some(sim) => get.eval(&OutputCtx {
-                    view: drins::outputs::View::new(sim),
-                    tracking_error_m: self.core.tracking_error_m,
-                    metrics: self
-                        .core
+        Ok(self.get_many(&[vr], family)?[0])
+    }
+
+    /// Reads several variables (one fmi2Get* call). The outputs of one call
+    /// share one view of the simulator, so its navigation solution, errors
+    /// and reset metrics are computed once per call, not once per variable.
+    pub fn get_many(&self, vrs: &[u32], family: &str) -> R<Vec<f64>> {
+        // InitializationMode: outputs of the simulator as it would be built now (built once).
+        let built: OnceCell<Result<Simulator, String>> = OnceCell::new();
+        let ctx: OnceCell<R<OutputCtx>> = OnceCell::new();
+        let ctx = || {
+            ctx.get_or_init(|| match &self.core.sim {
+                Some(sim) => Ok(OutputCtx::new(
+                    sim,
+                    self.core.tracking_error_m,
+                    self.core
                         .metrics
                         .as_ref()
                         .map(|m| (m, self.core.metrics_pending)),
-                }),
-                None => {
-                    // InitializationMode: outputs of the simulator as it would be built now.
-                    let sim = self
-                        .build()
-                        .map_err(|e| format!("{} (vr {vr}) cannot be computed yet: {e}", v.name))?;
-                    get.eval(&OutputCtx {
-                        view: drins::outputs::View::new(&sim),
-                        tracking_error_m: 0.0,
-                        metrics: None,
-                    })
-                }
-            },
-        })
+                )),
+                None => match built.get_or_init(|| self.build()) {
+                    Ok(sim) => Ok(OutputCtx::new(sim, 0.0, None)),
+                    Err(e) => Err(e.clone()),
+                },
+            })
+        };
+        vrs.iter()
+            .map(|&vr| {
+                let v = self.var(vr, family)?;
+                Ok(match v.access {
+                    Access::Param { get, .. } => get(&self.core.params),
+                    Access::Input { get, .. } => get(&self.core.inputs),
+                    Access::Output(get) => match ctx() {
+                        Ok(c) => get.eval(c),
+                        Err(e) => {
+                            return Err(format!("{} (vr {vr}) cannot be computed yet: {e}", v.name))
+                        }
+                    },
+                })
+            })
+            .collect()
     }
 
     /// Writes one variable; the value is checked against the table first.

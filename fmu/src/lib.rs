@@ -50,6 +50,9 @@ impl Model for Instance {
     fn get(&self, vr: u32, family: &'static str) -> R<f64> {
         Instance::get(self, vr, family)
     }
+    fn get_many(&self, vrs: &[u32], family: &'static str) -> R<Vec<f64>> {
+        Instance::get_many(self, vrs, family)
+    }
     fn set(&mut self, vr: u32, family: &'static str, value: f64) -> R {
         Instance::set(self, vr, family, value)
     }

@@ -36,6 +36,7 @@ use drins::turntable::Scheme;
 use drins::units::{ARCMIN, DEG, DEG_PER_H};
 use drins::SimConfig;
 use serde::{Deserialize, Serialize};
+use std::cell::OnceCell;
 use std::sync::LazyLock;
 
 /// FMI base type of a variable.
@@ -389,30 +390,45 @@ pub struct OutputCtx<'a> {
     pub tracking_error_m: f64,
     /// The reset metrics builder (None: no t₂) and whether the current point
     /// is still to be observed; finished only by a `metrics.*` getter.
-    pub metrics: Option<(&'a TprMetricsBuilder, bool)>,
+    metrics: Option<(&'a TprMetricsBuilder, bool)>,
+    /// The finished metrics, computed on first use.
+    finished: OnceCell<Option<TprMetrics>>,
 }
 
-impl OutputCtx<'_> {
-    /// The reset metrics so far, the current point included.
-    fn metrics(&self) -> Option<TprMetrics> {
-        let sim = self.view.sim();
-        self.metrics.map(|(m, pending)| {
-            let mut m = m.clone();
-            if pending {
-                m.observe(sim);
-            }
-            m.finish(sim)
-        })
+impl<'a> OutputCtx<'a> {
+    pub fn new(
+        sim: &'a drins::Simulator,
+        tracking_error_m: f64,
+        metrics: Option<(&'a TprMetricsBuilder, bool)>,
+    ) -> Self {
+        OutputCtx {
+            view: outputs::View::new(sim),
+            tracking_error_m,
+            metrics,
+            finished: OnceCell::new(),
+        }
+    }
+
+    /// The reset metrics so far, the current point included (computed once per context).
+    fn metrics(&self) -> Option<&TprMetrics> {
+        self.finished
+            .get_or_init(|| {
+                let sim = self.view.sim();
+                self.metrics.map(|(m, pending)| {
+                    let mut m = m.clone();
+                    if pending {
+                        m.observe(sim);
+                    }
+                    m.finish(sim)
+                })
+            })
+            .as_ref()
     }
 }
 
 /// A metrics output: 0 while undefined (no t₂, or no point after t₂ yet).
 fn metric(c: &OutputCtx, f: fn(&TprMetrics) -> f64) -> f64 {
-    c.metrics()
-        .as_ref()
-        .map(f)
-        .filter(|x| x.is_finite())
-        .unwrap_or(0.0)
+    c.metrics().map(f).filter(|x| x.is_finite()).unwrap_or(0.0)
 }
 
 /// The FMU's own outputs, after the core's: the figures of merit of a

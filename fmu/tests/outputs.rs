@@ -83,14 +83,34 @@ fn fmu_rows(r: &Run, extra: &[(&str, f64)]) -> Vec<Vec<(&'static str, f64)>> {
     ] {
         i.set(vr(n), "Real", x).unwrap();
     }
-    i.exit_initialization_mode().unwrap();
+    // Every read below also checks that one call for all outputs of a type
+    // (one shared view: nav, errors and metrics computed once) gives what
+    // reading them one by one gives, bit for bit.
     let read = |i: &Instance| {
-        vars::VARS
+        let outs: Vec<_> = vars::VARS
             .iter()
             .filter(|v| v.causality() == Causality::Output)
+            .collect();
+        for family in ["Real", "Integer", "Boolean"] {
+            let of: Vec<_> = outs.iter().filter(|v| v.ty.family() == family).collect();
+            let vrs: Vec<u32> = of.iter().map(|v| v.vr).collect();
+            let many = i.get_many(&vrs, family).unwrap();
+            for (v, x) in of.iter().zip(&many) {
+                let one = i.get(v.vr, family).unwrap();
+                assert_eq!(
+                    x.to_bits(),
+                    one.to_bits(),
+                    "{}: get_many {x} vs get {one}",
+                    v.name
+                );
+            }
+        }
+        outs.iter()
             .map(|v| (v.name, i.get(v.vr, v.ty.family()).unwrap()))
             .collect::<Vec<_>>()
     };
+    read(&i); // InitializationMode: the simulator as it would be built now
+    i.exit_initialization_mode().unwrap();
     let mut rows = vec![read(&i)];
     let steps = (r.duration_h * 3600.0) as u32;
     for k in 0..steps {
