@@ -2,10 +2,10 @@
 //! advances the simulator, hands decimated records to a callback, and
 //! summarises. The CLI, the examples and the Monte Carlo runner all use it.
 
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::outputs::{self, Kind, OUTPUTS};
 use crate::scenario::Scenario;
-use crate::sim::Simulator;
+use crate::sim::{Simulator, TruthStep};
 use crate::stepper::SourceStepper;
 use crate::truth::source::TruthSource;
 use crate::units::{ARCMIN, HOUR_S};
@@ -84,26 +84,109 @@ pub struct Summary {
 /// `on_progress(done_fraction)` is called once per communication step.
 pub fn run(
     scenario: &Scenario,
+    on_record: impl FnMut(&Simulator),
+    on_progress: impl FnMut(f64),
+) -> Result<(Simulator, Summary)> {
+    run_threads(scenario, 1, on_record, on_progress)
+}
+
+/// [`run`] on `threads` threads: with 2 or more, the truth halves of the
+/// ticks (internal truth, gimbals, ideal IMU) run ahead on a second thread,
+/// on a copy of the simulator ([`Simulator::truth_ahead`]), while this one
+/// runs the INS halves ([`Simulator::follow`]) and the records. The results
+/// are those of [`run`], bit for bit; the wall time is about that of the
+/// truth halves alone when two cores are free.
+pub fn run_threads(
+    scenario: &Scenario,
+    threads: usize,
     mut on_record: impl FnMut(&Simulator),
     mut on_progress: impl FnMut(f64),
 ) -> Result<(Simulator, Summary)> {
     let (source, end_s) = truth_of(scenario)?;
     let mut sim = Simulator::new(&scenario.sim, &source.try_sample(0.0)?)?;
-    let comm = scenario.run.comm_step_s;
-    let mut stepper = SourceStepper::new(comm, Some(end_s))?;
+    let stepper = SourceStepper::new(scenario.run.comm_step_s, Some(end_s))?;
     let steps = stepper.points().unwrap_or(1);
     let every = record_every(scenario);
     let mut s = Summary::default();
     on_record(&sim);
-    while stepper.step_point(&mut sim, &source)? {
-        let i = stepper.reached().unwrap_or(steps);
-        if s.point(&sim, i % every == 0 || i == steps) {
-            on_record(&sim);
+    let mut after_step = |i: u64, sim: &Simulator| {
+        if s.point(sim, i % every == 0 || i == steps) {
+            on_record(sim);
         }
         on_progress(i as f64 / steps as f64);
+    };
+    if threads < 2 {
+        for i in 1..=steps {
+            sim.advance_to(&source.try_sample(stepper.point_time_s(i))?)?;
+            after_step(i, &sim);
+        }
+    } else {
+        run_pipelined(&mut sim, &source, &stepper, steps, &mut after_step)?;
     }
     s.finish(&sim);
     Ok((sim, s))
+}
+
+/// Steps of truth handed over at once: enough ticks that the hand-over
+/// (a channel message) costs little next to them.
+const TICKS_PER_HANDOVER: u64 = 4096;
+
+/// The communication points 1..=`steps` with the truth halves on a scoped
+/// second thread, `after_step(i, sim)` after each point on this one.
+fn run_pipelined(
+    sim: &mut Simulator,
+    source: &TruthSource,
+    stepper: &SourceStepper,
+    steps: u64,
+    after_step: &mut dyn FnMut(u64, &Simulator),
+) -> Result<()> {
+    let ticks_per_step = (stepper.comm_step_s() / sim.dt_s()).max(1.0);
+    let per_message = ((TICKS_PER_HANDOVER as f64 / ticks_per_step).ceil() as u64).clamp(1, steps);
+    // A few messages in flight; the consumer returns emptied buffers.
+    let (tx, rx) = std::sync::mpsc::sync_channel::<Result<Vec<TruthStep>>>(4);
+    let (back_tx, back_rx) = std::sync::mpsc::channel::<Vec<TruthStep>>();
+    let mut lead = sim.clone();
+    std::thread::scope(|scope| {
+        scope.spawn(move || {
+            let mut i = 1;
+            while i <= steps {
+                let mut batch = back_rx.try_recv().unwrap_or_default();
+                let n = per_message.min(steps - i + 1) as usize;
+                batch.resize_with(n, TruthStep::default);
+                let r = batch
+                    .iter_mut()
+                    .enumerate()
+                    .try_for_each(|(j, step)| {
+                        let target = source.try_sample(stepper.point_time_s(i + j as u64))?;
+                        lead.truth_ahead(&target, step)
+                    })
+                    .map(|()| batch);
+                let failed = r.is_err();
+                // A closed channel: the consumer stopped on an error of its own.
+                if tx.send(r).is_err() || failed {
+                    return;
+                }
+                i += n as u64;
+            }
+        });
+        // Owned here, so an error below drops it before the scope joins the
+        // truth thread, whose next send then fails instead of blocking.
+        let rx = rx;
+        let mut i = 1;
+        while i <= steps {
+            let batch = rx.recv().map_err(|_| Error::Sequence {
+                reason: "the truth thread stopped before the end of the run".into(),
+            })??;
+            for step in &batch {
+                sim.follow(step)?;
+                after_step(i, sim);
+                i += 1;
+            }
+            // The truth thread may have finished; a buffer it will not reuse is dropped.
+            let _ = back_tx.send(batch);
+        }
+        Ok(())
+    })
 }
 
 /// [`run`] for several scenarios that share their truth and their run
@@ -223,5 +306,59 @@ impl Summary {
         self.resets = sim.reset_state().count;
         self.tpr_azimuth_estimate_arcmin =
             sim.reset_state().azimuth_estimate_rad.map(|x| x / ARCMIN);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::truth::source::TruthSourceConfig;
+
+    /// A truth that fails part way (communication points past the end of a
+    /// 60-s CSV): the truth thread's error comes back as the run's, and a
+    /// truth step given to a simulator at another tick is refused — neither
+    /// hangs.
+    #[test]
+    fn pipelined_errors_come_back_instead_of_hanging() {
+        let dir = std::env::temp_dir().join(format!("drins-pipe-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let csv = dir.join("t.csv");
+        std::fs::write(
+            &csv,
+            "time_s,latitude_deg,longitude_deg,height_m,v_east_mps,v_north_mps,v_up_mps,roll_deg,pitch_deg,heading_deg\n\
+             0,30,114,0,10,0,0,0,0,90\n60,30,114.00623,0,10,0,0,0,0,90\n",
+        )
+        .unwrap();
+        let source = TruthSource::new(&TruthSourceConfig::Csv {
+            path: csv.display().to_string(),
+        })
+        .unwrap();
+        let sim0 = Simulator::new(
+            &crate::SimConfig::default(),
+            &source.try_sample(0.0).unwrap(),
+        )
+        .unwrap();
+        // 1-s points to 600 s: the samples after 60 s do not exist.
+        let stepper = SourceStepper::new(1.0, Some(600.0)).unwrap();
+        let mut sim = sim0.clone();
+        let mut reached = 0;
+        let e = run_pipelined(&mut sim, &source, &stepper, 600, &mut |i, _| reached = i)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("truth.path") && e.contains("61"), "{e}");
+        assert!(reached <= 60, "reached point {reached}");
+
+        let mut ahead = sim0.clone();
+        let mut step = TruthStep::default();
+        ahead
+            .truth_ahead(&source.try_sample(1.0).unwrap(), &mut step)
+            .unwrap();
+        ahead
+            .truth_ahead(&source.try_sample(2.0).unwrap(), &mut step)
+            .unwrap();
+        let mut behind = sim0.clone();
+        let e = behind.follow(&step).unwrap_err().to_string();
+        assert!(e.contains("tick 0"), "{e}");
+        std::fs::remove_dir_all(&dir).ok();
     }
 }

@@ -142,6 +142,36 @@ impl TruthAtStart {
     }
 }
 
+/// The truth side of a simulator at a tick: what a simulator that runs only
+/// the INS halves takes from the one that ran the truth halves.
+#[derive(Debug, Clone, Copy)]
+struct TruthSide {
+    truth: Kinematics,
+    truth_prev: Increments,
+    truth_att: TruthState,
+    gimbals: GimbalAngles,
+    q_s_b: UnitQuaternion<f64>,
+    tick: u64,
+}
+
+/// The ticks of one run of truth halves up to a scheduled fix or the end of
+/// a step: their increments, and the truth side after the last.
+#[derive(Debug, Clone, Default)]
+struct TruthPart {
+    incs: Vec<(TruthAtStart, Vector3<f64>, Vector3<f64>)>,
+    end: Option<TruthSide>,
+}
+
+/// One communication step's truth computed ahead, by a copy of a simulator
+/// that runs only the truth halves ([`Simulator::truth_ahead`]), for the
+/// simulator that runs the INS halves ([`Simulator::follow`]).
+#[derive(Debug, Clone, Default)]
+pub struct TruthStep {
+    segment: Option<Segment>,
+    parts: Vec<TruthPart>,
+    tracking_error_m: f64,
+}
+
 /// The memos of the tick: sin/cos of the truth's half Euler angles, the
 /// latitude terms of the truth and of the INS, and the dwell in progress.
 #[derive(Debug, Clone, Copy, Default)]
@@ -363,6 +393,31 @@ impl Simulator {
         Self::run_ticks_together(std::slice::from_mut(self), n)
     }
 
+    /// The tick `n` ticks on, checked: at most
+    /// [`MAX_TICKS_PER_CALL`](crate::limits::MAX_TICKS_PER_CALL) ticks, and
+    /// not past the current segment (the truth beyond it is unknown).
+    fn end_of_run(&self, n: u64) -> Result<u64> {
+        if n > crate::limits::MAX_TICKS_PER_CALL {
+            return Err(Error::input(
+                "ticks",
+                format!(
+                    "{n} IMU ticks ({} s) in one call is more than the limit of {} ticks; split the step",
+                    n as f64 * self.dt_s,
+                    crate::limits::MAX_TICKS_PER_CALL
+                ),
+            ));
+        }
+        let end = self.tick + n; // no overflow: tick is bounded by the check above and in new/from_bytes
+        let t_end = self.t0_s + end as f64 * self.dt_s;
+        match &self.segment {
+            Some(seg) if t_end <= seg.t_end_s + TICK_SNAP * self.dt_s => Ok(end),
+            Some(seg) => Err(Error::Sequence {
+                reason: format!("cannot run to t = {t_end} s: the truth is known only up to {} s (feed a later sample)", seg.t_end_s),
+            }),
+            None => Err(Error::Sequence { reason: "no truth sample after the current time has been given".into() }),
+        }
+    }
+
     /// [`run_ticks`](Self::run_ticks) for simulators in lockstep (see
     /// [`advance_together`](Self::advance_together)): the truth half of each
     /// tick is computed by the first and handed to the others.
@@ -373,27 +428,7 @@ impl Simulator {
         if n == 0 {
             return Ok(());
         }
-        if n > crate::limits::MAX_TICKS_PER_CALL {
-            return Err(Error::input(
-                "ticks",
-                format!(
-                    "{n} IMU ticks ({} s) in one call is more than the limit of {} ticks; split the step",
-                    n as f64 * lead.dt_s,
-                    crate::limits::MAX_TICKS_PER_CALL
-                ),
-            ));
-        }
-        let end = lead.tick + n; // no overflow: tick is bounded by the checks above and in new/from_bytes
-        let t_end = lead.t0_s + end as f64 * lead.dt_s;
-        match &lead.segment {
-            Some(seg) if t_end <= seg.t_end_s + TICK_SNAP * lead.dt_s => {}
-            Some(seg) => {
-                return Err(Error::Sequence {
-                    reason: format!("cannot run to t = {t_end} s: the truth is known only up to {} s (feed a later sample)", seg.t_end_s),
-                })
-            }
-            None => return Err(Error::Sequence { reason: "no truth sample after the current time has been given".into() }),
-        }
+        let end = lead.end_of_run(n)?;
         for sim in std::iter::once(&mut *lead).chain(rest.iter_mut()) {
             sim.sum_gyro = Vector3::zeros();
             sim.sum_accel = Vector3::zeros();
@@ -477,12 +512,119 @@ impl Simulator {
     /// from a simulator in lockstep with this one.
     #[inline]
     fn copy_truth_from(&mut self, lead: &Simulator) {
-        self.truth = lead.truth;
-        self.truth_prev = lead.truth_prev;
-        self.truth_att = lead.truth_att;
-        self.gimbals = lead.gimbals;
-        self.q_s_b = lead.q_s_b;
-        self.tick = lead.tick;
+        self.set_truth_side(&lead.truth_side());
+    }
+
+    fn truth_side(&self) -> TruthSide {
+        TruthSide {
+            truth: self.truth,
+            truth_prev: self.truth_prev,
+            truth_att: self.truth_att,
+            gimbals: self.gimbals,
+            q_s_b: self.q_s_b,
+            tick: self.tick,
+        }
+    }
+
+    fn set_truth_side(&mut self, t: &TruthSide) {
+        self.truth = t.truth;
+        self.truth_prev = t.truth_prev;
+        self.truth_att = t.truth_att;
+        self.gimbals = t.gimbals;
+        self.q_s_b = t.q_s_b;
+        self.tick = t.tick;
+    }
+
+    /// The truth half of [`advance_to`](Self::advance_to), ahead of the INS:
+    /// this simulator (a copy of the one that will [`follow`](Self::follow))
+    /// runs only the truth halves of the ticks up to `target` and writes
+    /// their increments, split at the scheduled fixes, into `step` (its
+    /// buffers are reused). Its own INS side does not move and means nothing
+    /// afterwards.
+    pub fn truth_ahead(&mut self, target: &TruthSample, step: &mut TruthStep) -> Result<()> {
+        let rates = target_rates(target);
+        self.set_target_with_rates(target, rates)?;
+        let n = self.ticks_until(target.t_s)?;
+        let end = if n == 0 {
+            self.tick
+        } else {
+            self.end_of_run(n)?
+        };
+        step.segment = self.segment;
+        let mut used = 0;
+        while self.tick < end {
+            let stop = match self.fix_ticks.get(self.next_fix) {
+                Some(&f) if f > self.tick && f <= end => f,
+                _ => end,
+            };
+            if step.parts.len() == used {
+                step.parts.push(TruthPart::default());
+            }
+            let part = &mut step.parts[used];
+            part.incs.clear();
+            while self.tick < stop {
+                let at_start = TruthAtStart::of(&self.truth);
+                let (dtheta, dv) = self.truth_step();
+                self.tick += 1;
+                part.incs.push((at_start, dtheta, dv));
+            }
+            part.end = Some(self.truth_side());
+            if self.fix_ticks.get(self.next_fix) == Some(&self.tick) {
+                self.next_fix += 1;
+            }
+            used += 1;
+        }
+        step.parts.truncate(used);
+        self.tracking_error_m =
+            tracking_error_with_rates(&self.truth_state(), self.time_s(), target, rates);
+        step.tracking_error_m = self.tracking_error_m;
+        Ok(())
+    }
+
+    /// The INS half of [`advance_to`](Self::advance_to) on a step of truth
+    /// computed ahead by [`truth_ahead`](Self::truth_ahead) on a copy of this
+    /// simulator taken when both stood at the same tick, with every step in
+    /// order: this simulator ends as `advance_to` would leave it, bit for bit.
+    pub fn follow(&mut self, step: &TruthStep) -> Result<()> {
+        self.segment = step.segment;
+        if step.parts.is_empty() {
+            // No tick to run (as run_ticks with n = 0: sums and means untouched).
+            self.tracking_error_m = step.tracking_error_m;
+            return Ok(());
+        }
+        self.sum_gyro = Vector3::zeros();
+        self.sum_accel = Vector3::zeros();
+        self.sum_count = 0;
+        for part in &step.parts {
+            let end = part.end.as_ref().ok_or_else(|| Error::Sequence {
+                reason: "a truth step without its end state".into(),
+            })?;
+            if end.tick != self.tick + part.incs.len() as u64 {
+                return Err(Error::Sequence {
+                    reason: format!(
+                        "a truth step for ticks {}..{} given to a simulator at tick {}",
+                        end.tick - part.incs.len() as u64,
+                        end.tick,
+                        self.tick
+                    ),
+                });
+            }
+            for (at_start, dtheta, dv) in &part.incs {
+                self.ins_step(at_start, dtheta, dv);
+            }
+            self.set_truth_side(end);
+            if self.fix_ticks.get(self.next_fix) == Some(&self.tick) {
+                self.next_fix += 1;
+                if let Err(e) = self.scheduled_fix() {
+                    self.update_means();
+                    return Err(e);
+                }
+            }
+        }
+        self.update_means();
+        self.check_finite()?;
+        self.tracking_error_m = step.tracking_error_m;
+        Ok(())
     }
 
     /// Advances several simulators that share their truth side (a Monte Carlo

@@ -73,3 +73,66 @@ fn corrupt_state_bytes_are_rejected() {
         .to_string()
         .contains("magic"));
 }
+
+/// `drins run --threads 2`: the truth halves of the ticks run ahead on a
+/// second thread, on a copy of the simulator. On a moving route with every
+/// noise effect and two TPR fixes, at 200 Hz (Earth terms held over 10 ticks)
+/// and 20 Hz (every tick), the whole simulator state at every record point
+/// and at the end, and the summary, are those of the one-thread run.
+#[test]
+fn truth_ahead_on_a_second_thread_replays_the_run_bit_for_bit() {
+    for rate in [200.0, 20.0] {
+        let sc = drins::Scenario::from_toml(
+            &format!(
+                r#"
+[run]
+duration_h = 1.5
+comm_step_s = 1.0
+output_interval_s = 30.0
+[truth]
+kind = "wuhan_kaifeng"
+duration_h = 1.5
+seed = 3
+[sim]
+imu_rate_hz = {rate}
+[sim.gyro]
+gm_sigma_deg_per_h = 0.003
+gm_tau_s = 600.0
+[sim.accel]
+gm_sigma_ug = 30.0
+gm_tau_s = 900.0
+[sim.turntable]
+scheme = "dual_axis_16"
+encoder_noise_arcsec = 2.0
+[sim.damping]
+height_noise_m = 0.5
+[sim.damping.log]
+noise_mps = 0.02
+[sim.reset]
+method = "tpr"
+fix_times_h = [0.5, 1.2]
+fix_noise_m = 3.0
+"#
+            ),
+            "pipelined",
+        )
+        .unwrap();
+        let states = |threads: usize| {
+            let mut records = Vec::new();
+            let (sim, summary) =
+                drins::runner::run_threads(&sc, threads, |s| records.push(s.to_bytes()), |_| {})
+                    .unwrap();
+            (
+                records,
+                sim.to_bytes(),
+                serde_json::to_string(&summary).unwrap(),
+            )
+        };
+        let (one, two) = (states(1), states(2));
+        assert_eq!(one.0.len(), 181, "{rate} Hz: records");
+        assert!(one.0 == two.0, "{rate} Hz: a record differs");
+        assert!(one.1 == two.1, "{rate} Hz: the final state differs");
+        assert_eq!(one.2, two.2, "{rate} Hz: summary");
+        assert!(one.2.contains("\"resets\":2"), "{}", one.2);
+    }
+}

@@ -18,7 +18,7 @@ use drins::limits::{MAX_RUNS, MAX_THREADS};
 use drins::metrics::{TprMetricsBuilder, PAPER_WINDOW_H};
 use drins::montecarlo::{quantile, run_scenario, shard_seeds};
 use drins::reset::ResetMethod;
-use drins::runner::{run, Record};
+use drins::runner::{run_threads, Record};
 use drins::units::ARCMIN;
 use drins::Scenario;
 use std::io::Write;
@@ -61,6 +61,10 @@ struct RunArgs {
     /// No progress bar.
     #[arg(long)]
     quiet: bool,
+    /// Threads: 2 runs the truth halves of the ticks (internal truth, ideal
+    /// IMU) on a second thread, ahead of the INS; the results are the same.
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..=2))]
+    threads: u64,
 }
 
 #[derive(Args, Debug)]
@@ -235,8 +239,9 @@ fn cmd_run(args: &RunArgs) -> Result<(), String> {
     if let Err(e) = writer.write_record(Record::header()) {
         write_err.get_or_insert(e.to_string());
     }
-    let (_sim, summary) = run(
+    let (_sim, summary) = run_threads(
         &scenario,
+        args.threads as usize,
         |sim| {
             if let Err(e) = writer.serialize(Record::from_sim(sim)) {
                 write_err.get_or_insert(e.to_string());
