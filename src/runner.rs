@@ -312,7 +312,6 @@ impl Summary {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::truth::source::TruthSourceConfig;
 
     /// A truth that fails part way (communication points past the end of a
     /// 60-s CSV): the truth thread's error comes back as the run's, and a
@@ -320,19 +319,13 @@ mod tests {
     /// hangs.
     #[test]
     fn pipelined_errors_come_back_instead_of_hanging() {
-        let dir = std::env::temp_dir().join(format!("drins-pipe-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        let csv = dir.join("t.csv");
-        std::fs::write(
-            &csv,
-            "time_s,latitude_deg,longitude_deg,height_m,v_east_mps,v_north_mps,v_up_mps,roll_deg,pitch_deg,heading_deg\n\
-             0,30,114,0,10,0,0,0,0,90\n60,30,114.00623,0,10,0,0,0,0,90\n",
-        )
-        .unwrap();
-        let source = TruthSource::new(&TruthSourceConfig::Csv {
-            path: csv.display().to_string(),
-        })
-        .unwrap();
+        // A straight 60-s drive east at 10 m/s.
+        let rows = "time_s,latitude_deg,longitude_deg,height_m,v_east_mps,v_north_mps,v_up_mps,\
+                    roll_deg,pitch_deg,heading_deg\n0,30,114,0,10,0,0,0,0,90\n\
+                    60,30,114.00623,0,10,0,0,0,0,90\n";
+        let source = TruthSource::Csv(
+            crate::truth::source::CsvTable::from_reader(rows.as_bytes(), "60-s drive").unwrap(),
+        );
         let sim0 = Simulator::new(
             &crate::SimConfig::default(),
             &source.try_sample(0.0).unwrap(),
@@ -359,6 +352,5 @@ mod tests {
         let mut behind = sim0.clone();
         let e = behind.follow(&step).unwrap_err().to_string();
         assert!(e.contains("tick 0"), "{e}");
-        std::fs::remove_dir_all(&dir).ok();
     }
 }

@@ -76,47 +76,13 @@ fn corrupt_state_bytes_are_rejected() {
 
 /// `drins run --threads 2`: the truth halves of the ticks run ahead on a
 /// second thread, on a copy of the simulator. On a moving route with every
-/// noise effect and two TPR fixes, at 200 Hz (Earth terms held over 10 ticks)
+/// noise effect and two TPR fixes (`moving_noisy_scenario`), at 200 Hz (Earth terms held over 10 ticks)
 /// and 20 Hz (every tick), the whole simulator state at every record point
 /// and at the end, and the summary, are those of the one-thread run.
 #[test]
 fn truth_ahead_on_a_second_thread_replays_the_run_bit_for_bit() {
     for rate in [200.0, 20.0] {
-        let sc = drins::Scenario::from_toml(
-            &format!(
-                r#"
-[run]
-duration_h = 1.5
-comm_step_s = 1.0
-output_interval_s = 30.0
-[truth]
-kind = "wuhan_kaifeng"
-duration_h = 1.5
-seed = 3
-[sim]
-imu_rate_hz = {rate}
-[sim.gyro]
-gm_sigma_deg_per_h = 0.003
-gm_tau_s = 600.0
-[sim.accel]
-gm_sigma_ug = 30.0
-gm_tau_s = 900.0
-[sim.turntable]
-scheme = "dual_axis_16"
-encoder_noise_arcsec = 2.0
-[sim.damping]
-height_noise_m = 0.5
-[sim.damping.log]
-noise_mps = 0.02
-[sim.reset]
-method = "tpr"
-fix_times_h = [0.5, 1.2]
-fix_noise_m = 3.0
-"#
-            ),
-            "pipelined",
-        )
-        .unwrap();
+        let sc = moving_noisy_scenario(rate);
         let states = |threads: usize| {
             let mut records = Vec::new();
             let (sim, summary) =

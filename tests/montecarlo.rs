@@ -3,6 +3,8 @@
 //! §4.3 stationary TPR scenario at 20 Hz with fixes at 0.5 h and 1.5 h
 //! (Δ = 1 h, sin ΩΔ ≈ 0.26 ≥ 0.1).
 
+mod common;
+use common::moving_noisy_scenario;
 use drins::metrics::TprMetricsBuilder;
 use drins::montecarlo::{quantile, run_seeds, shard_seeds};
 use drins::reset::ResetMethod;
@@ -87,51 +89,10 @@ fn statistics_do_not_depend_on_threads_or_shards() {
     assert_eq!(stats(&merged), stats(&one));
 }
 
-/// A moving system with every noise effect on: the Wuhan–Kaifeng route's
-/// first 1.5 h, Table 1 sensors with scale factors, misalignments and
-/// Gauss–Markov terms, damping with a noisy log and height reference,
-/// encoder noise, two TPR fixes with noise, 20 Hz.
-fn moving_scenario() -> Scenario {
-    Scenario::from_toml(
-        r#"
-[run]
-duration_h = 1.5
-comm_step_s = 1.0
-output_interval_s = 30.0
-[truth]
-kind = "wuhan_kaifeng"
-duration_h = 1.5
-seed = 3
-[sim]
-imu_rate_hz = 20.0
-[sim.gyro]
-gm_sigma_deg_per_h = 0.003
-gm_tau_s = 600.0
-[sim.accel]
-gm_sigma_ug = 30.0
-gm_tau_s = 900.0
-[sim.turntable]
-scheme = "dual_axis_16"
-encoder_noise_arcsec = 2.0
-[sim.damping]
-height_noise_m = 0.5
-[sim.damping.log]
-noise_mps = 0.02
-scale_factor_ppm = 300.0
-[sim.reset]
-method = "tpr"
-fix_times_h = [0.5, 1.2]
-fix_noise_m = 3.0
-"#,
-        "moving batch",
-    )
-    .unwrap()
-}
-
 #[test]
 fn runs_advanced_together_end_as_they_do_one_by_one_bit_for_bit() {
     use drins::runner::run_together;
-    let sc = moving_scenario();
+    let sc = moving_noisy_scenario(20.0);
     // Seeds, reset methods and sensor grades that share the truth side.
     let mut scenarios = Vec::new();
     for (seed, method, arw) in [
@@ -185,7 +146,7 @@ fn runs_advanced_together_end_as_they_do_one_by_one_bit_for_bit() {
 
 #[test]
 fn simulators_out_of_lockstep_are_refused() {
-    let sc = moving_scenario();
+    let sc = moving_noisy_scenario(20.0);
     let source = drins::truth::source::TruthSource::new(&sc.truth).unwrap();
     let s0 = source.try_sample(0.0).unwrap();
     let mut a = Simulator::new(&sc.sim, &s0).unwrap();

@@ -123,3 +123,45 @@ pub fn drive(
         probe(sim);
     }
 }
+/// A moving system with every noise effect on: the Wuhan–Kaifeng route's
+/// first 1.5 h, Table 1 sensors with scale factors, misalignments and
+/// Gauss–Markov terms, damping with a noisy log and height reference,
+/// encoder noise, two TPR fixes with noise, at `rate_hz`.
+pub fn moving_noisy_scenario(rate_hz: f64) -> drins::Scenario {
+    drins::Scenario::from_toml(
+        &format!(
+            r#"
+[run]
+duration_h = 1.5
+comm_step_s = 1.0
+output_interval_s = 30.0
+[truth]
+kind = "wuhan_kaifeng"
+duration_h = 1.5
+seed = 3
+[sim]
+imu_rate_hz = {rate_hz}
+[sim.gyro]
+gm_sigma_deg_per_h = 0.003
+gm_tau_s = 600.0
+[sim.accel]
+gm_sigma_ug = 30.0
+gm_tau_s = 900.0
+[sim.turntable]
+scheme = "dual_axis_16"
+encoder_noise_arcsec = 2.0
+[sim.damping]
+height_noise_m = 0.5
+[sim.damping.log]
+noise_mps = 0.02
+scale_factor_ppm = 300.0
+[sim.reset]
+method = "tpr"
+fix_times_h = [0.5, 1.2]
+fix_noise_m = 3.0
+"#
+        ),
+        "moving batch",
+    )
+    .unwrap()
+}
