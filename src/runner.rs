@@ -92,8 +92,8 @@ pub fn run(
 
 /// [`run`] on `threads` threads: with 2 or more, the truth halves of the
 /// ticks (internal truth, gimbals, ideal IMU) run ahead on a second thread,
-/// on a copy of the simulator ([`Simulator::truth_ahead`]), while this one
-/// runs the INS halves ([`Simulator::follow`]) and the records. The results
+/// on a copy of the simulator (`Simulator::truth_ahead`), while this one
+/// runs the INS halves (`Simulator::follow`) and the records. The results
 /// are those of [`run`], bit for bit; the wall time is about that of the
 /// truth halves alone when two cores are free.
 pub fn run_threads(

@@ -166,7 +166,7 @@ struct TruthPart {
 /// that runs only the truth halves ([`Simulator::truth_ahead`]), for the
 /// simulator that runs the INS halves ([`Simulator::follow`]).
 #[derive(Debug, Clone, Default)]
-pub struct TruthStep {
+pub(crate) struct TruthStep {
     segment: Option<Segment>,
     parts: Vec<TruthPart>,
     tracking_error_m: f64,
@@ -541,7 +541,7 @@ impl Simulator {
     /// their increments, split at the scheduled fixes, into `step` (its
     /// buffers are reused). Its own INS side does not move and means nothing
     /// afterwards.
-    pub fn truth_ahead(&mut self, target: &TruthSample, step: &mut TruthStep) -> Result<()> {
+    pub(crate) fn truth_ahead(&mut self, target: &TruthSample, step: &mut TruthStep) -> Result<()> {
         let rates = target_rates(target);
         self.set_target_with_rates(target, rates)?;
         let n = self.ticks_until(target.t_s)?;
@@ -585,7 +585,7 @@ impl Simulator {
     /// computed ahead by [`truth_ahead`](Self::truth_ahead) on a copy of this
     /// simulator taken when both stood at the same tick, with every step in
     /// order: this simulator ends as `advance_to` would leave it, bit for bit.
-    pub fn follow(&mut self, step: &TruthStep) -> Result<()> {
+    pub(crate) fn follow(&mut self, step: &TruthStep) -> Result<()> {
         self.segment = step.segment;
         if step.parts.is_empty() {
             // No tick to run (as run_ticks with n = 0: sums and means untouched).
