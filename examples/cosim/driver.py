@@ -37,9 +37,11 @@ truth, which stays self-consistent. ``"none"`` sends no derivatives.
 from __future__ import annotations
 
 import math
+import os
 import shutil
 import sys
 import time
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -235,7 +237,7 @@ class Result:
 def cosimulate(model, configs, t_end, step=1.0, record_every=60.0, fmu_path=None,
                fixes=None, reference=None, derivatives="secant", chunk=3600, progress=True,
                real_outputs=None, int_outputs=None, desc="co-sim",
-               callbacks=None):
+               callbacks=None, threads=None):
     """Run one or more FMU instances side by side on the same truth.
 
     model      : object with ``state(t_array)`` (examples/models).
@@ -254,6 +256,10 @@ def cosimulate(model, configs, t_end, step=1.0, record_every=60.0, fmu_path=None
     callbacks  : fmi2CallbackFunctions for fmi2Instantiate (None: fmpy's default printing
                  logger). fmpy's native logger proxy has ONE process-global target: keep the
                  callbacks alive for the whole process (see /work/notes/tooling.md).
+    threads    : instances stepped at once (None: one per instance, at most the CPU count).
+                 Each instance steps through a chunk on its own thread (ctypes releases the GIL
+                 in the FMI calls); every instance sees the same calls in the same order either
+                 way, so the results do not depend on it.
     """
     from fmpy import extract, read_model_description
 
@@ -289,6 +295,7 @@ def cosimulate(model, configs, t_end, step=1.0, record_every=60.0, fmu_path=None
     int_outputs = all_int if int_outputs is None else tuple(int_outputs)
     unzip = extract(str(fmu_path))  # private copy: a rebuild of target/fmu mid-run is harmless
     insts = {}
+    pool = None
     try:
         st0 = model.state(np.array([0.0]))
         x0 = np.array([st0["heading_unwrapped"][0] if k == "heading" else st0[k][0] for k in STATE_KEYS])
@@ -309,16 +316,44 @@ def cosimulate(model, configs, t_end, step=1.0, record_every=60.0, fmu_path=None
         max_track = {name: 0.0 for name in insts}
         track_int = {name: 0.0 for name in insts}
 
+        def record_one(name, inst, j):
+            r, i = inst.read()
+            rec[name][j, :len(r)] = r
+            rec[name][j, len(r):len(r) + len(i)] = i
+            rec[name][j, -1] = track_int[name]
+            track_int[name] = 0.0
+
         def record(j):
             t0 = time.perf_counter()
             for name, inst in insts.items():
-                r, i = inst.read()
-                rec[name][j, :len(r)] = r
-                rec[name][j, len(r):len(r) + len(i)] = i
-                rec[name][j, -1] = track_int[name]
-                track_int[name] = 0.0
+                record_one(name, inst, j)
             timing["record"] += time.perf_counter() - t0
 
+        def run_chunk(name, inst, k0, X, D, RE, RN):
+            """Steps one instance through a chunk; returns the time spent recording."""
+            fa = fix_at.get(name)
+            t_rec = 0.0
+            for i in range(len(X) - 1):
+                k = k0 + i
+                inst.set_truth(X[i], None if D is None else D[i])
+                if reference is not None:
+                    inst.set_ref(RE[i], RN[i])
+                if fa:
+                    inst.set_fix(fa.get(k))
+                te = inst.do_step(k * step, step)
+                if te > track_int[name]:
+                    track_int[name] = te
+                if te > max_track[name]:
+                    max_track[name] = te
+                if (k + 1) % rec_k == 0:
+                    r0 = time.perf_counter()
+                    record_one(name, inst, (k + 1) // rec_k)
+                    t_rec += time.perf_counter() - r0
+            return t_rec
+
+        n_threads = min(len(insts), threads or (os.cpu_count() or 1))
+        pool = ThreadPoolExecutor(max_workers=n_threads) if n_threads > 1 else None
+        timing["threads"] = n_threads
         record(0)
         bar = None
         if progress:
@@ -343,34 +378,24 @@ def cosimulate(model, configs, t_end, step=1.0, record_every=60.0, fmu_path=None
                 RE, RN = reference(st, tg)
             timing["model"] += time.perf_counter() - tm
             tf = time.perf_counter()
-            t_rec_acc = 0.0
-            for i in range(k1 - k0):
-                k = k0 + i
-                t = k * step
-                x = X[i]
-                d = None if D is None else D[i]
-                for name, inst in insts.items():
-                    inst.set_truth(x, d)
-                    if reference is not None:
-                        inst.set_ref(RE[i], RN[i])
-                    fa = fix_at.get(name)
-                    if fa:
-                        inst.set_fix(fa.get(k))
-                    te = inst.do_step(t, step)
-                    if te > track_int[name]:
-                        track_int[name] = te
-                    if te > max_track[name]:
-                        max_track[name] = te
-                if (k + 1) % rec_k == 0:
-                    r0 = time.perf_counter()
-                    record((k + 1) // rec_k)
-                    t_rec_acc += time.perf_counter() - r0
-            timing["fmu"] += time.perf_counter() - tf - t_rec_acc
+            if reference is None:
+                RE = RN = None
+            if pool is None:
+                t_recs = [run_chunk(name, inst, k0, X, D, RE, RN) for name, inst in insts.items()]
+            else:
+                jobs = [pool.submit(run_chunk, name, inst, k0, X, D, RE, RN) for name, inst in insts.items()]
+                t_recs = [j.result() for j in jobs]
+            # Recording overlaps across threads: count the longest one as recording time.
+            t_rec = sum(t_recs) if pool is None else max(t_recs)
+            timing["record"] += t_rec
+            timing["fmu"] += time.perf_counter() - tf - t_rec
             if bar is not None:
                 bar.update(k1 - k0)
         if bar is not None:
             bar.close()
     finally:
+        if pool is not None:
+            pool.shutdown(wait=True)
         for inst in insts.values():
             try:
                 inst.close()

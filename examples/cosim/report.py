@@ -62,9 +62,11 @@ def format_timing(res: Result) -> str:
         return "timing: (re-plotted from CSV)"
     t = res.timing
     n = len(res.runs)
-    return ("wall %.1f s: model %.1f s, FMU calls %.1f s (%d instance(s) x %d steps, %.0f us per "
-            "step and instance), recording %.2f s, setup %.2f s"
-            % (t["total"], t["model"], t["fmu"], n, res.steps, t["fmu_step_us"], t["record"], t["setup"]))
+    threads = t.get("threads", 1)
+    return ("wall %.1f s: model %.1f s, FMU calls %.1f s (%d instance(s) x %d steps on %d thread(s), %.0f us "
+            "of wall time per step and instance), recording %.2f s, setup %.2f s"
+            % (t["total"], t["model"], t["fmu"], n, res.steps, threads, t["fmu_step_us"], t["record"],
+               t["setup"]))
 
 
 def write_report(out_dir, title, run_line, table, res, hours, csvs, pngs, replot=False):

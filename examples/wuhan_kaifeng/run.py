@@ -72,6 +72,8 @@ def main(argv=None, callbacks=None):
     ap.add_argument("--vehicle", choices=("trajectory-fmu", "python"), default="trajectory-fmu",
                     help="trajectory-fmu: the project's one Wuhan-Kaifeng route (drins::truth::routes) "
                          "through Trajectory.fmu (default); python: the numpy LandVehicle example model")
+    ap.add_argument("--threads", type=int, default=None,
+                    help="FMU instances stepped at once (default: one thread per instance; same results)")
     ap.add_argument("--no-progress", action="store_true")
     ap.add_argument("--replot", action="store_true",
                     help="no simulation: rebuild plots and summary from the CSVs in --out")
@@ -99,7 +101,7 @@ def main(argv=None, callbacks=None):
             res.timing = {k: v for k, v in json.loads(tj.read_text()).items() if k not in ("hours", "max_tracking_error_m")}
             res.steps = int(round(t_end / a.step))
     else:
-        res = cosimulate(model, configs, t_end, step=a.step, record_every=a.record_every, fmu_path=a.fmu,
+        res = cosimulate(model, configs, t_end, step=a.step, record_every=a.record_every, fmu_path=a.fmu, threads=a.threads,
                          derivatives=a.derivatives, progress=not a.no_progress, callbacks=callbacks, desc="wuhan-kaifeng")
     print(format_timing(res) + "; vehicle model construction %.1f s" % t_model)
 

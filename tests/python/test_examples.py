@@ -177,6 +177,28 @@ def test_driver_derivative_modes_tracking_error(fmu_path, fmu_log):
     assert out["exact"] > 10 * out["secant"] and out["exact"] > 1e-3
 
 
+def test_driver_instances_on_threads_give_the_same_records(fmu_path, fmu_log):
+    """Two instances stepped on two threads see the same calls in the same order as on one:
+    every recorded output, fixes and the damping reference included, is the same bit for bit."""
+    from cosim import gps_fixes
+
+    m = LandVehicle(duration_h=2.0, seed=1)
+    cb = fmu_log.register()
+    configs = {"tpr": {"reset.method": 2}, "conventional": {"reset.method": 1}}
+    fixes = gps_fixes(m, [300.0, 2700.0], seed=5)  # Δ = 0.67 h: TPR accepts the pair
+    runs = {}
+    for threads in (1, 2):
+        res = cosimulate(m, configs, t_end=3600.0, record_every=60.0, fmu_path=fmu_path, callbacks=cb,
+                         fixes=fixes, reference=lambda st, t: (st["v_east"], st["v_north"]),
+                         progress=False, threads=threads)
+        assert res.timing["threads"] == threads
+        runs[threads] = res.runs
+    for name in configs:
+        for k, v in runs[1][name].items():
+            assert v.tobytes() == runs[2][name][k].tobytes(), (name, k)
+    assert runs[1]["tpr"]["reset.count"][-1] == 2
+
+
 class _Shifted:
     """The model seen from t0 on (t = 0 of the run is t0 of the model)."""
 
