@@ -418,6 +418,31 @@ impl Simulator {
         }
     }
 
+    /// The end of the next chunk of ticks toward `end`: the next scheduled
+    /// fix if it comes first.
+    fn chunk_end(&self, end: u64) -> u64 {
+        match self.fix_ticks.get(self.next_fix) {
+            Some(&f) if f > self.tick && f <= end => f,
+            _ => end,
+        }
+    }
+
+    /// True (and the fix counted as done) if a scheduled fix falls on the current tick.
+    fn take_fix_tick(&mut self) -> bool {
+        let due = self.fix_ticks.get(self.next_fix) == Some(&self.tick);
+        if due {
+            self.next_fix += 1;
+        }
+        due
+    }
+
+    /// Starts the sums of one call's increments (for the mean rates).
+    fn clear_sums(&mut self) {
+        self.sum_gyro = Vector3::zeros();
+        self.sum_accel = Vector3::zeros();
+        self.sum_count = 0;
+    }
+
     /// [`run_ticks`](Self::run_ticks) for simulators in lockstep (see
     /// [`advance_together`](Self::advance_together)): the truth half of each
     /// tick is computed by the first and handed to the others.
@@ -430,18 +455,13 @@ impl Simulator {
         }
         let end = lead.end_of_run(n)?;
         for sim in std::iter::once(&mut *lead).chain(rest.iter_mut()) {
-            sim.sum_gyro = Vector3::zeros();
-            sim.sum_accel = Vector3::zeros();
-            sim.sum_count = 0;
+            sim.clear_sums();
         }
         let mut shared = Vec::new();
         while lead.tick < end {
             // Run in chunks up to the next scheduled fix, so the hot loop has
             // no fix test and a fix's error can stop the run.
-            let stop = match lead.fix_ticks.get(lead.next_fix) {
-                Some(&f) if f > lead.tick && f <= end => f,
-                _ => end,
-            };
+            let stop = lead.chunk_end(end);
             if rest.is_empty() {
                 lead.run_alone(stop);
             } else {
@@ -449,8 +469,7 @@ impl Simulator {
             }
             let mut failed = None;
             for sim in std::iter::once(&mut *lead).chain(rest.iter_mut()) {
-                if sim.fix_ticks.get(sim.next_fix) == Some(&sim.tick) {
-                    sim.next_fix += 1;
+                if sim.take_fix_tick() {
                     if let Err(e) = sim.scheduled_fix() {
                         failed.get_or_insert(e);
                     }
@@ -553,10 +572,7 @@ impl Simulator {
         step.segment = self.segment;
         let mut used = 0;
         while self.tick < end {
-            let stop = match self.fix_ticks.get(self.next_fix) {
-                Some(&f) if f > self.tick && f <= end => f,
-                _ => end,
-            };
+            let stop = self.chunk_end(end);
             if step.parts.len() == used {
                 step.parts.push(TruthPart::default());
             }
@@ -569,9 +585,8 @@ impl Simulator {
                 part.incs.push((at_start, dtheta, dv));
             }
             part.end = Some(self.truth_side());
-            if self.fix_ticks.get(self.next_fix) == Some(&self.tick) {
-                self.next_fix += 1;
-            }
+            // The fix itself is the follower's (an INS reset).
+            self.take_fix_tick();
             used += 1;
         }
         step.parts.truncate(used);
@@ -592,9 +607,7 @@ impl Simulator {
             self.tracking_error_m = step.tracking_error_m;
             return Ok(());
         }
-        self.sum_gyro = Vector3::zeros();
-        self.sum_accel = Vector3::zeros();
-        self.sum_count = 0;
+        self.clear_sums();
         for part in &step.parts {
             let end = part.end.as_ref().ok_or_else(|| Error::Sequence {
                 reason: "a truth step without its end state".into(),
@@ -613,8 +626,7 @@ impl Simulator {
                 self.ins_step(at_start, dtheta, dv);
             }
             self.set_truth_side(end);
-            if self.fix_ticks.get(self.next_fix) == Some(&self.tick) {
-                self.next_fix += 1;
+            if self.take_fix_tick() {
                 if let Err(e) = self.scheduled_fix() {
                     self.update_means();
                     return Err(e);
