@@ -233,7 +233,7 @@ impl GaussMarkov {
             rng,
         })
     }
-    #[inline]
+    #[inline(always)]
     fn step(&mut self) -> Vector3<f64> {
         let b = self.state;
         self.state = self.state * self.phi + self.rng.normal3() * self.q;
@@ -496,8 +496,16 @@ impl ImuErrors {
             } else {
                 z
             },
-            gm_gyro_radps: self.gm_g.as_mut().map_or(z, GaussMarkov::step),
-            gm_accel_mps2: self.gm_a.as_mut().map_or(z, GaussMarkov::step),
+            // (a `match`, not `map_or(z, GaussMarkov::step)`: that was an
+            // out-of-line call of ≈ 22 instructions per tick even when off)
+            gm_gyro_radps: match self.gm_g.as_mut() {
+                Some(p) => p.step(),
+                None => z,
+            },
+            gm_accel_mps2: match self.gm_a.as_mut() {
+                Some(p) => p.step(),
+                None => z,
+            },
         }
     }
 
