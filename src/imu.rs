@@ -239,6 +239,17 @@ impl GaussMarkov {
         self.state = self.state * self.phi + self.rng.normal3() * self.q;
         b
     }
+
+    /// This tick's value of a process that may be off (zero then). A `match`
+    /// inlined into the tick, not `map_or(z, GaussMarkov::step)`: that stayed
+    /// an out-of-line call of ≈ 22 instructions per tick even when off.
+    #[inline(always)]
+    fn step_or_zero(p: &mut Option<GaussMarkov>) -> Vector3<f64> {
+        match p {
+            Some(p) => p.step(),
+            None => Vector3::zeros(),
+        }
+    }
 }
 
 /// One tick's realization of each noise effect (SI units), as
@@ -496,16 +507,8 @@ impl ImuErrors {
             } else {
                 z
             },
-            // (a `match`, not `map_or(z, GaussMarkov::step)`: that was an
-            // out-of-line call of ≈ 22 instructions per tick even when off)
-            gm_gyro_radps: match self.gm_g.as_mut() {
-                Some(p) => p.step(),
-                None => z,
-            },
-            gm_accel_mps2: match self.gm_a.as_mut() {
-                Some(p) => p.step(),
-                None => z,
-            },
+            gm_gyro_radps: GaussMarkov::step_or_zero(&mut self.gm_g),
+            gm_accel_mps2: GaussMarkov::step_or_zero(&mut self.gm_a),
         }
     }
 
