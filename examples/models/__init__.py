@@ -1,6 +1,6 @@
 """Vehicle truth models for driving DualAxisINS.fmu from fmpy (pure numpy).
 
-Conventions (drins SYSTEM.md §1): navigation frame East-North-Up, vehicle frame
+Conventions (drins docs/conventions.md): navigation frame East-North-Up, vehicle frame
 Right-Forward-Up; heading clockwise from true north (deg), pitch nose-up positive, roll
 right-side-down positive; WGS-84; latitude/longitude in deg, height in m, v_east/v_north/v_up in
 m/s; time in s from the start of the run.

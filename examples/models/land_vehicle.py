@@ -2,8 +2,8 @@
 
 Pure numpy. Also holds the trajectory machinery shared with ``ship.py``.
 
-Conventions (drins SYSTEM.md §1)
---------------------------------
+Conventions (drins docs/conventions.md)
+---------------------------------------
 * navigation frame East-North-Up; vehicle frame Right-Forward-Up;
 * heading clockwise from true north, reported in [0, 360) deg (``heading``) and, for
   interpolation, continuous/unwrapped (``heading_unwrapped``); ``d_heading`` is the time

@@ -3,7 +3,7 @@
 Pure numpy; uses the trajectory machinery of ``land_vehicle.py`` (planar route with smooth
 raised-cosine-curvature turns, raised-cosine speed law, exact plane -> WGS-84 map).
 
-Conventions (drins SYSTEM.md §1): navigation frame East-North-Up; vehicle frame
+Conventions (drins docs/conventions.md): navigation frame East-North-Up; vehicle frame
 Right-Forward-Up; heading clockwise from true north in [0, 360) deg (``heading_unwrapped`` is the
 continuous version and ``d_heading`` its derivative); pitch nose-up positive; roll
 right-side-down positive; WGS-84; latitude/longitude in deg, height in m, v_east, v_north, v_up

@@ -1,4 +1,4 @@
-"""Trajectory.fmu -> DualAxisINS.fmu in real co-simulation engines (FMI.md gate 7).
+"""Trajectory.fmu -> DualAxisINS.fmu in real co-simulation engines (offline gate 7 of docs/fmu-contract.md).
 
 The Wuhan-Kaifeng system shortened to 2 h (trajectory.duration = 2), TPR chosen *through the
 engine* as the Integer parameter reset.method = 2, scheduled fixes at 0.5 h and 0.9 h, the main

@@ -1,4 +1,4 @@
-"""Offline FMI gates for target/fmu/DualAxisINS.fmu (FMI.md gates 1-4).
+"""Offline FMI gates 1-4 for target/fmu/DualAxisINS.fmu (docs/fmu-contract.md, "The offline gates").
 
 Run: .venv/bin/python -m pytest tests/python -q   (the session fixture runs `cargo xtask fmu`).
 
