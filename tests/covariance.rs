@@ -120,16 +120,10 @@ fn mean_matches_the_full_mechanization_for_every_reset_method() {
     s.run.output_interval_s = 600.0;
     s.sim.imu_rate_hz = 10.0;
     s.sim.reset.fix_times_h = vec![17.0, 21.0];
-    let methods = [
-        ResetMethod::None,
-        ResetMethod::Conventional,
-        ResetMethod::Tpr,
-        ResetMethod::TprLag,
-        ResetMethod::TprLs,
-        ResetMethod::Kalman,
-    ];
+    let methods = ResetMethod::ALL;
     let results = analyse(&s, &methods).unwrap();
-    let sims = run_seeds(&[0, 1, 2, 3, 4, 5], 0, |j| {
+    let jobs: Vec<u64> = (0..methods.len() as u64).collect();
+    let sims = run_seeds(&jobs, 0, |j| {
         let mut sc = s.clone();
         sc.sim.reset.method = methods[j as usize];
         let mut rows = Vec::new();
@@ -337,6 +331,30 @@ fn bad_scenario_is_named() {
     s.sim.reset.fix_times_h = vec![17.0, 17.1];
     let e = analyse(&s, &[ResetMethod::Tpr]).unwrap_err().to_string();
     assert!(e.contains("reset.fix_times_h"), "{e}");
+}
+
+/// A `tpr_ls` window whose middle fix is too close to its anchor passes the
+/// configuration's check (complete windows, first fix to last) but not the
+/// window's own at that fix: the analysis stops there as the simulator does.
+#[test]
+fn a_window_the_simulator_rejects_is_rejected_alike() {
+    let mut s = stationary_scenario();
+    s.run.duration_h = 8.0;
+    s.sim.imu_rate_hz = 10.0;
+    s.sim.reset.method = ResetMethod::TprLs;
+    s.sim.reset.ls_fixes = 3;
+    s.sim.reset.fix_times_h = vec![1.0, 1.2, 6.0];
+    s.validate().unwrap();
+    let cov = analyse(&s, &[]).unwrap_err().to_string();
+    let sim = run(&s, |_: &Simulator| {}, |_| {}).unwrap_err().to_string();
+    for e in [&cov, &sim] {
+        assert!(
+            e.contains("reset.fix_times_h")
+                && e.contains("scheduled fix at t = 4320")
+                && e.contains("Δ = 0.200 h"),
+            "{e}"
+        );
+    }
 }
 
 /// A moving vehicle (2-h land route: turns, accelerations, no swings),

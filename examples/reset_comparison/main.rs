@@ -1,5 +1,5 @@
 //! Comparison of every position-fix reset method of drins — `conventional`,
-//! `tpr` (paper eqs 22–25), `tpr_lag`, `tpr_ls`, `kalman` (src/reset.rs) —
+//! `tpr` (paper eqs 22–25), `tpr_lag`, `tpr_ls`, `kalman` (src/reset/) —
 //! with the same seeds, on two scenarios:
 //!
 //! - `stationary`: the §4.3 scenario (examples/stationary_tpr/scenario.toml,
