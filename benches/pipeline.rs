@@ -7,8 +7,8 @@
 //!   truth is sampled in 1-h chunks outside the timed region, so memory stays
 //!   flat in the run length (`--hours 133 --repeat 1` is the Wuhan–Kaifeng length).
 //! - `--together K [--hours H --repeat N]`: K seeds (1..=K) of the same run
-//!   advanced together (`Simulator::advance_together`: the truth half of each
-//!   tick computed once); median IMU samples/s per core over all K runs.
+//!   advanced together (`drins::sim::Batch`: the truth half of each tick
+//!   computed once); median IMU samples/s per core over all K runs.
 //! - `--mc [--seeds S --hours H --repeat N]`: Monte Carlo scaling, S seeds of an
 //!   H-h run through `drins::montecarlo::run_seeds` with 1 and 2 threads.
 //! - `--dump PATH [--minutes M]`: writes the ideal and the noisy increments and
@@ -20,6 +20,7 @@
 use drins::attitude::q_s_b_from_gimbals;
 use drins::imu::ImuErrors;
 use drins::mechanization::{invert, update, Corrections, Increments, Kinematics};
+use drins::sim::Batch;
 use drins::truth::source::{RouteConfig, Stop, Swing, SwingAxis, TruthSource, TruthSourceConfig};
 use drins::truth::{Segment, TruthState};
 use drins::turntable::Turntable;
@@ -137,18 +138,15 @@ fn run(source: &TruthSource, cfg: &SimConfig, hours: f64) -> (u64, f64, f64) {
 /// runs, seconds inside the simulators, median final radial error).
 fn run_together(source: &TruthSource, k: u64, hours: f64) -> (u64, f64, f64) {
     let s0 = source.sample(0.0);
-    let mut sims: Vec<Simulator> = (1..=k)
-        .map(|seed| {
-            let cfg = SimConfig {
-                seed,
-                ..SimConfig::default()
-            };
-            Simulator::new(&cfg, &s0).expect("sim")
+    let cfgs: Vec<SimConfig> = (1..=k)
+        .map(|seed| SimConfig {
+            seed,
+            ..SimConfig::default()
         })
         .collect();
-    let timed = timed_steps(source, hours, |s| {
-        Simulator::advance_together(&mut sims, s).expect("step")
-    });
+    let mut batch = Batch::new(&cfgs, &s0).expect("batch");
+    let timed = timed_steps(source, hours, |s| batch.advance_to(s).expect("step"));
+    let sims = batch.into_simulators();
     let ticks = sims.iter().map(|s| s.tick()).sum();
     (
         ticks,

@@ -266,8 +266,10 @@ pub struct NoiseSample {
     pub gm_accel_mps2: Vector3<f64>,
 }
 
-#[cfg(test)]
-pub(crate) struct NoiseStreams {
+/// What evolves in [`ImuErrors`]: the white-noise generators and each
+/// Gauss-Markov process's state and generator (None: the process is off).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct NoiseStreams {
     pub arw: Rng,
     pub vrw: Rng,
     pub gm_gyro: Option<(Vector3<f64>, Rng)>,
@@ -457,31 +459,8 @@ impl ImuErrors {
         })
     }
 
-    /// True if `fresh` (just built from the configuration) has the same
-    /// model as `self`: everything but the evolving noise generators and
-    /// Gauss-Markov states, which must be finite. Used to validate restored
-    /// state bytes.
-    pub fn same_model(&self, fresh: &ImuErrors) -> bool {
-        let mut f = fresh.clone();
-        f.arw = self.arw.clone();
-        f.vrw = self.vrw.clone();
-        for (mine, theirs) in [(&self.gm_g, &mut f.gm_g), (&self.gm_a, &mut f.gm_a)] {
-            match (mine, theirs) {
-                (Some(m), Some(t)) if m.state.iter().all(|x| x.is_finite()) => {
-                    t.state = m.state;
-                    t.rng = m.rng.clone();
-                }
-                (None, None) => {}
-                _ => return false,
-            }
-        }
-        f == *self
-    }
-
-    /// The noise generators and Gauss-Markov states (for the tests of stream
-    /// independence).
-    #[cfg(test)]
-    pub(crate) fn noise_streams(&self) -> NoiseStreams {
+    /// The noise generators and Gauss-Markov states (what evolves).
+    pub fn noise_streams(&self) -> NoiseStreams {
         let gm = |p: &Option<GaussMarkov>| p.as_ref().map(|p| (p.state, p.rng.clone()));
         NoiseStreams {
             arw: self.arw.clone(),
@@ -489,6 +468,36 @@ impl ImuErrors {
             gm_gyro: gm(&self.gm_g),
             gm_accel: gm(&self.gm_a),
         }
+    }
+
+    /// Continues from saved [`noise_streams`](Self::noise_streams) of an IMU
+    /// with this model: each Gauss-Markov process on or off as here, its
+    /// state finite.
+    pub fn resume_noise(&mut self, s: NoiseStreams) -> Result<()> {
+        for (name, mine, saved) in [
+            ("gyro", &mut self.gm_g, s.gm_gyro),
+            ("accel", &mut self.gm_a, s.gm_accel),
+        ] {
+            match (mine, saved) {
+                (Some(p), Some((state, rng))) if state.iter().all(|x| x.is_finite()) => {
+                    p.state = state;
+                    p.rng = rng;
+                }
+                (None, None) => {}
+                (mine, saved) => {
+                    return Err(Error::State {
+                        reason: format!(
+                            "{name} Gauss-Markov state {:?} does not fit the model (process {})",
+                            saved.map(|(x, _)| x),
+                            if mine.is_some() { "on" } else { "off" }
+                        ),
+                    })
+                }
+            }
+        }
+        self.arw = s.arw;
+        self.vrw = s.vrw;
+        Ok(())
     }
 
     /// This tick's realization of every noise effect (advances each effect's

@@ -2,7 +2,7 @@
 //! run replays bit for bit and switching one effect on or off (gyro
 //! Gauss-Markov noise, say, or fix noise) never shifts the realization of any
 //! other (TPR and conventional runs with one seed see the very same gyro
-//! noise). `tests` in src/sim.rs check this by toggling each effect.
+//! noise). src/sim/noise_tests.rs checks this by toggling each effect.
 
 use rand_core::{RngCore, SeedableRng};
 use rand_distr::{Distribution, StandardNormal};

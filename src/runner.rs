@@ -5,7 +5,8 @@
 use crate::error::{Error, Result};
 use crate::outputs::{self, Kind, OUTPUTS};
 use crate::scenario::Scenario;
-use crate::sim::{Simulator, TruthStep};
+use crate::sim::handover::{TruthAhead, TruthStep};
+use crate::sim::{Batch, Simulator};
 use crate::stepper::SourceStepper;
 use crate::truth::source::TruthSource;
 use crate::units::{ARCMIN, HOUR_S};
@@ -92,10 +93,10 @@ pub fn run(
 
 /// [`run`] on `threads` threads: with 2 or more, the truth halves of the
 /// ticks (internal truth, gimbals, ideal IMU) run ahead on a second thread,
-/// on a copy of the simulator (`Simulator::truth_ahead`), while this one
-/// runs the INS halves (`Simulator::follow`) and the records. The results
-/// are those of [`run`], bit for bit; the wall time is about that of the
-/// truth halves alone when two cores are free.
+/// on a copy of the simulator's truth (`TruthAhead`), while this one runs
+/// the same tick loop on the ticks it hands over (the INS halves, fixes and
+/// records). The results are those of [`run`], bit for bit; the wall time is
+/// about that of the truth halves alone when two cores are free.
 pub fn run_threads(
     scenario: &Scenario,
     threads: usize,
@@ -145,7 +146,7 @@ fn run_pipelined(
     // A few messages in flight; the consumer returns emptied buffers.
     let (tx, rx) = std::sync::mpsc::sync_channel::<Result<Vec<TruthStep>>>(4);
     let (back_tx, back_rx) = std::sync::mpsc::channel::<Vec<TruthStep>>();
-    let mut lead = sim.clone();
+    let mut ahead = TruthAhead::of(sim);
     std::thread::scope(|scope| {
         scope.spawn(move || {
             let mut i = 1;
@@ -158,7 +159,7 @@ fn run_pipelined(
                     .enumerate()
                     .try_for_each(|(j, step)| {
                         let target = source.try_sample(stepper.point_time_s(i + j as u64))?;
-                        lead.truth_ahead(&target, step)
+                        ahead.step(&target, step)
                     })
                     .map(|()| batch);
                 let failed = r.is_err();
@@ -178,7 +179,7 @@ fn run_pipelined(
                 reason: "the truth thread stopped before the end of the run".into(),
             })??;
             for step in &batch {
-                sim.follow(step)?;
+                sim.follow_step(step)?;
                 after_step(i, sim);
                 i += 1;
             }
@@ -191,15 +192,14 @@ fn run_pipelined(
 
 /// [`run`] for several scenarios that share their truth and their run
 /// settings and differ only in what the INS side of a tick sees (seed,
-/// sensor errors, reset method, damping, alignment …), the simulators
-/// advanced together ([`Simulator::advance_together`]): the truth is sampled
-/// once per communication point and the internal truth and ideal IMU are
-/// computed once per tick for all of them. Each result is the one [`run`]
-/// gives for that scenario, bit for bit; `on_record(k, sim)` is called for
-/// `scenarios[k]` where [`run`] calls `on_record(sim)`. Scenarios that do not
-/// share the truth side (another truth, run section, IMU rate, turntable or
-/// fix times) are an error, and so is an error of any run: run the scenarios
-/// one by one to learn which.
+/// sensor errors, reset method, damping, alignment, fix times …), as one
+/// [`Batch`]: the truth is sampled once per communication point and the
+/// internal truth and ideal IMU are computed once per tick for all of them.
+/// Each result is the one [`run`] gives for that scenario, bit for bit;
+/// `on_record(k, sim)` is called for `scenarios[k]` where [`run`] calls
+/// `on_record(sim)`. Scenarios that do not share the truth (another truth,
+/// run section, IMU rate or turntable) are an error, and so is an error of
+/// any run: run the scenarios one by one to learn which.
 pub fn run_together(
     scenarios: &[Scenario],
     mut on_record: impl FnMut(usize, &Simulator),
@@ -217,29 +217,32 @@ pub fn run_together(
     }
     let (source, end_s) = truth_of(first)?;
     let s0 = source.try_sample(0.0)?;
-    let mut sims = scenarios
-        .iter()
-        .map(|s| {
-            s.validate()?;
-            Simulator::new(&s.sim, &s0)
-        })
-        .collect::<Result<Vec<_>>>()?;
+    for s in scenarios {
+        s.validate()?;
+    }
+    let mut batch = Batch::new(scenarios.iter().map(|s| &s.sim), &s0)?;
     let stepper = SourceStepper::new(first.run.comm_step_s, Some(end_s))?;
     let steps = stepper.points().unwrap_or(1);
     let every = record_every(first);
-    let mut sums = vec![Summary::default(); sims.len()];
-    for (k, sim) in sims.iter().enumerate() {
-        on_record(k, sim);
+    let mut sums = vec![Summary::default(); batch.len()];
+    for k in 0..batch.len() {
+        batch.with_member(k, |sim| on_record(k, sim));
     }
     for i in 1..=steps {
-        Simulator::advance_together(&mut sims, &source.try_sample(stepper.point_time_s(i))?)?;
-        for (k, (sim, s)) in sims.iter().zip(&mut sums).enumerate() {
-            if s.point(sim, i % every == 0 || i == steps) {
-                on_record(k, sim);
+        batch.advance_to(&source.try_sample(stepper.point_time_s(i))?)?;
+        let record = i % every == 0 || i == steps;
+        for (k, s) in sums.iter_mut().enumerate() {
+            s.track(batch.tracking_error_m());
+            if record {
+                batch.with_member(k, |sim| {
+                    s.observe(sim);
+                    on_record(k, sim);
+                });
             }
         }
     }
-    Ok(sims
+    Ok(batch
+        .into_simulators()
         .into_iter()
         .zip(sums)
         .map(|(sim, mut s)| {
@@ -281,8 +284,13 @@ impl Summary {
         if record {
             self.observe(sim);
         }
-        self.max_tracking_error_m = self.max_tracking_error_m.max(sim.tracking_error_m());
+        self.track(sim.tracking_error_m());
         record
+    }
+
+    /// Takes a communication point's tracking error into its maximum.
+    fn track(&mut self, tracking_error_m: f64) {
+        self.max_tracking_error_m = self.max_tracking_error_m.max(tracking_error_m);
     }
 
     /// Takes the errors of a record point into the maxima.
@@ -341,16 +349,16 @@ mod tests {
         assert!(e.contains("truth.path") && e.contains("61"), "{e}");
         assert!(reached <= 60, "reached point {reached}");
 
-        let mut ahead = sim0.clone();
+        let mut ahead = TruthAhead::of(&sim0);
         let mut step = TruthStep::default();
         ahead
-            .truth_ahead(&source.try_sample(1.0).unwrap(), &mut step)
+            .step(&source.try_sample(1.0).unwrap(), &mut step)
             .unwrap();
         ahead
-            .truth_ahead(&source.try_sample(2.0).unwrap(), &mut step)
+            .step(&source.try_sample(2.0).unwrap(), &mut step)
             .unwrap();
         let mut behind = sim0.clone();
-        let e = behind.follow(&step).unwrap_err().to_string();
+        let e = behind.follow_step(&step).unwrap_err().to_string();
         assert!(e.contains("tick 0"), "{e}");
     }
 }

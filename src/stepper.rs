@@ -25,8 +25,11 @@ struct Cursor {
     targeting: bool,
 }
 
-/// The communication-point clock of a run.
+/// The communication-point clock of a run. Its saved form is its
+/// configuration (step, end) and its position; restoring is
+/// [`new`](Self::new) of that configuration with the position.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "Saved")]
 pub struct SourceStepper {
     comm_step_s: f64,
     /// End of the run (s): the last point is clipped to it. None: open-ended.
@@ -34,6 +37,24 @@ pub struct SourceStepper {
     /// None until synchronized with a simulator (new handle, after external
     /// truth was fed, after restoring plain simulator bytes).
     cursor: Option<Cursor>,
+}
+
+/// The fields of a saved [`SourceStepper`], in its order.
+#[derive(Deserialize)]
+struct Saved {
+    comm_step_s: f64,
+    end_s: Option<f64>,
+    cursor: Option<Cursor>,
+}
+
+impl TryFrom<Saved> for SourceStepper {
+    type Error = Error;
+    fn try_from(s: Saved) -> Result<Self> {
+        Ok(SourceStepper {
+            cursor: s.cursor,
+            ..SourceStepper::new(s.comm_step_s, s.end_s)?
+        })
+    }
 }
 
 impl SourceStepper {
@@ -223,17 +244,15 @@ impl SourceStepper {
         }
     }
 
-    /// Checks a decoded stepper against the simulator it was saved with.
+    /// Checks the position of a decoded stepper against the simulator it
+    /// was saved with (its configuration was checked by decoding: [`new`](Self::new)).
     pub fn check_state(&self, sim: &Simulator) -> Result<()> {
-        let fresh = SourceStepper::new(self.comm_step_s, self.end_s).map_err(|e| Error::State {
-            reason: e.to_string(),
-        })?;
         let Some(c) = self.cursor else {
             return Ok(());
         };
         let now = sim.time_s();
-        let t_r = fresh.point_time_s(c.reached);
-        let t_next = fresh.point_time_s(c.reached.saturating_add(1));
+        let t_r = self.point_time_s(c.reached);
+        let t_next = self.point_time_s(c.reached.saturating_add(1));
         // After reaching t_r the last tick is at most one tick before it; a
         // partial step toward t_next stops at or before t_next.
         let ok = t_r.is_finite()
@@ -272,9 +291,12 @@ pub fn save(sim: &Simulator, stepper: &SourceStepper) -> Vec<u8> {
 }
 
 /// Decodes [`save`] bytes, or plain [`Simulator::to_bytes`] (then the
-/// stepper is None: the caller resynchronizes one). Both parts are validated
-/// ([`Simulator::check_state`], [`SourceStepper::check_state`]); trailing
-/// bytes are an error.
+/// stepper is None: the caller resynchronizes one). Each part is restored
+/// from its saved form — a new simulator and stepper of the saved
+/// configuration with the saved evolving fields, checked
+/// ([`Simulator::from_bytes`]) — and the stepper's position is checked
+/// against the simulator ([`SourceStepper::check_state`]); trailing bytes
+/// are an error.
 pub fn restore(bytes: &[u8]) -> Result<(Simulator, Option<SourceStepper>)> {
     if bytes.len() < 8 || &bytes[..8] != DRIVEN_MAGIC {
         return Ok((Simulator::from_bytes(bytes)?, None));

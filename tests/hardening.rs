@@ -17,27 +17,40 @@ fn err(r: drins::Result<impl std::fmt::Debug>) -> String {
     r.unwrap_err().to_string()
 }
 
-/// The byte offset of `dt_s` in simulator state bytes: the simulator is built
-/// with a distinctive start time, and dt_s is followed by t0_s.
-fn dt_offset(bytes: &[u8], dt: f64, t0: f64) -> usize {
-    let mut pat = dt.to_le_bytes().to_vec();
-    pat.extend_from_slice(&t0.to_le_bytes());
+/// The byte offset just after the first occurrence of `pat` in `bytes`.
+fn after(bytes: &[u8], pat: &[u8]) -> usize {
     bytes
-        .windows(16)
-        .position(|w| w == pat.as_slice())
-        .expect("dt_s, t0_s in the state bytes")
+        .windows(pat.len())
+        .position(|w| w == pat)
+        .expect("the pattern in the state bytes")
+        + pat.len()
+}
+
+fn cat(parts: &[&[u8]]) -> Vec<u8> {
+    parts.concat()
 }
 
 // ---- finding 2: restored states are validated like new configurations ----
 
+/// A state holds the configuration, the start sample and what evolves; the
+/// tick length, the turntable schedule, the IMU model, the gains and the
+/// fix ticks are rebuilt from the configuration. So a corrupt IMU rate or
+/// start time is refused as a configuration would be (by field), a
+/// corrupt tick count as an evolving number, and a changed but possible
+/// configuration restores as that configuration's simulator.
 #[test]
-fn finding2_restored_zero_or_tiny_period_is_rejected() {
+fn finding2_restored_configuration_and_evolving_numbers_are_validated() {
     let t0 = 12_345.678;
     let s0 = TruthSample {
         t_s: t0,
         ..wuhan_at_rest()
     };
-    let mut sim = Simulator::new(&SimConfig::default(), &s0).unwrap();
+    let seed = 0x5eed_0123_4567_u64;
+    let cfg = SimConfig {
+        seed,
+        ..SimConfig::default()
+    };
+    let mut sim = Simulator::new(&cfg, &s0).unwrap();
     sim.advance_to(&TruthSample {
         t_s: t0 + 1.0,
         ..s0
@@ -45,19 +58,44 @@ fn finding2_restored_zero_or_tiny_period_is_rejected() {
     .unwrap();
     let good = sim.to_bytes();
     assert!(Simulator::from_bytes(&good).is_ok());
-    let at = dt_offset(&good, sim.dt_s(), t0);
-    for bad_dt in [0.0, 1e-300, -0.005, f64::NAN, 0.0050000001] {
+    let with = |at: usize, v: &[u8]| {
         let mut b = good.clone();
-        b[at..at + 8].copy_from_slice(&f64::to_le_bytes(bad_dt));
-        let m = err(Simulator::from_bytes(&b));
-        assert!(m.contains("dt_s"), "dt {bad_dt}: {m}");
+        b[at..at + v.len()].copy_from_slice(v);
+        b
+    };
+    // The IMU rate follows the seed at the head of the configuration.
+    let rate_at = after(&good, &seed.to_le_bytes());
+    assert_eq!(good[rate_at..rate_at + 8], 200.0f64.to_le_bytes());
+    for bad_rate in [0.0, 1e-300, -200.0, f64::NAN, 1e300] {
+        let m = err(Simulator::from_bytes(&with(
+            rate_at,
+            &bad_rate.to_le_bytes(),
+        )));
+        assert!(m.contains("imu_rate_hz"), "rate {bad_rate}: {m}");
     }
+    // The start time is the first number of the start sample.
+    let t0_at = after(&good, &t0.to_le_bytes()) - 8;
     for bad_t0 in [f64::NAN, 1e300, f64::INFINITY] {
-        let mut b = good.clone();
-        b[at + 8..at + 16].copy_from_slice(&f64::to_le_bytes(bad_t0));
-        let m = err(Simulator::from_bytes(&b));
-        assert!(m.contains("t0_s"), "t0 {bad_t0}: {m}");
+        let m = err(Simulator::from_bytes(&with(t0_at, &bad_t0.to_le_bytes())));
+        assert!(m.contains("truth.time"), "t0 {bad_t0}: {m}");
     }
+    // The tick count (200) comes before the segment, which starts at t0.
+    let tick_at = after(
+        &good,
+        &cat(&[&200u64.to_le_bytes(), &[1], &t0.to_le_bytes()]),
+    ) - 17;
+    let m = err(Simulator::from_bytes(&with(
+        tick_at,
+        &u64::MAX.to_le_bytes(),
+    )));
+    assert!(m.contains("tick count"), "{m}");
+    // Another seed is another possible configuration: everything derived
+    // from it (here the constant sensor errors) is that seed's.
+    let other = Simulator::from_bytes(&with(rate_at - 8, &7u64.to_le_bytes())).unwrap();
+    let fresh = Simulator::new(&SimConfig { seed: 7, ..cfg }, &s0).unwrap();
+    assert_eq!(other.imu_errors().bias_g, fresh.imu_errors().bias_g);
+    assert_ne!(other.imu_errors().bias_g, sim.imu_errors().bias_g);
+    assert_eq!(other.tick(), sim.tick());
     // Trailing bytes after a complete state.
     let mut b = good.clone();
     b.push(0);

@@ -93,19 +93,21 @@ fn statistics_do_not_depend_on_threads_or_shards() {
 fn runs_advanced_together_end_as_they_do_one_by_one_bit_for_bit() {
     use drins::runner::run_together;
     let sc = moving_noisy_scenario(20.0);
-    // Seeds, reset methods and sensor grades that share the truth side.
+    // Seeds, reset methods, sensor grades and fix times that share the truth.
     let mut scenarios = Vec::new();
-    for (seed, method, arw) in [
-        (5u64, ResetMethod::Tpr, 7e-4),
-        (6, ResetMethod::Tpr, 7e-4),
-        (5, ResetMethod::Conventional, 7e-4),
-        (7, ResetMethod::Kalman, 3e-3),
-        (8, ResetMethod::TprLs, 7e-4),
+    for (seed, method, arw, fixes) in [
+        (5u64, ResetMethod::Tpr, 7e-4, [0.5, 1.2]),
+        (6, ResetMethod::Tpr, 7e-4, [0.5, 1.2]),
+        (5, ResetMethod::Conventional, 7e-4, [0.5, 1.2]),
+        (7, ResetMethod::Kalman, 3e-3, [0.5, 1.2]),
+        (8, ResetMethod::TprLs, 7e-4, [0.5, 1.2]),
+        (9, ResetMethod::Tpr, 7e-4, [0.3, 1.0]),
     ] {
         let mut s = sc.clone();
         s.sim.seed = seed;
         s.sim.reset.method = method;
         s.sim.gyro.arw_deg_per_sqrt_h = arw;
+        s.sim.reset.fix_times_h = fixes.to_vec();
         scenarios.push(s);
     }
     let mut together_records: Vec<Vec<Vec<u8>>> = vec![Vec::new(); scenarios.len()];
@@ -144,16 +146,28 @@ fn runs_advanced_together_end_as_they_do_one_by_one_bit_for_bit() {
     assert!(mixed[0].as_ref().unwrap().0.to_bytes() == done[0].0.to_bytes());
 }
 
+/// A batch is one truth: simulators that would need another one (another
+/// IMU rate or turntable) are refused when it is built, by field.
 #[test]
-fn simulators_out_of_lockstep_are_refused() {
+fn a_batch_refuses_simulators_that_need_another_truth() {
+    use drins::sim::Batch;
     let sc = moving_noisy_scenario(20.0);
     let source = drins::truth::source::TruthSource::new(&sc.truth).unwrap();
     let s0 = source.try_sample(0.0).unwrap();
-    let mut a = Simulator::new(&sc.sim, &s0).unwrap();
-    a.advance_to(&source.try_sample(1.0).unwrap()).unwrap();
-    let b = Simulator::new(&sc.sim, &s0).unwrap();
-    let err = Simulator::advance_together(&mut [a, b], &source.try_sample(2.0).unwrap())
-        .unwrap_err()
-        .to_string();
-    assert!(err.contains("lockstep"), "{err}");
+    let mut faster = sc.sim.clone();
+    faster.imu_rate_hz = 50.0;
+    let mut slower_table = sc.sim.clone();
+    slower_table.turntable.rate_deg_per_s *= 0.5;
+    let mut other_seed = sc.sim.clone();
+    other_seed.seed += 1;
+    for (other, field) in [(faster, "imu_rate_hz"), (slower_table, "turntable")] {
+        let err = Batch::new([&sc.sim, &other_seed, &other], &s0)
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains(field) && err.contains("simulator 2"), "{err}");
+    }
+    let mut b = Batch::new([&sc.sim, &other_seed], &s0).unwrap();
+    b.advance_to(&source.try_sample(1.0).unwrap()).unwrap();
+    assert_eq!((b.len(), b.tick()), (2, 20));
+    assert!(Batch::new(std::iter::empty(), &s0).is_err());
 }

@@ -431,7 +431,8 @@ fn finding9_huge_tick_counts_are_rejected() {
 }
 
 /// Finding 2: a decodable state with a zero IMU period used to hang the next
-/// step; trailing bytes were accepted.
+/// step (the period now comes from the saved IMU rate, checked like a new
+/// configuration); trailing bytes were accepted.
 #[test]
 fn finding2_restored_state_is_validated() {
     let (_, h) = new(Some(r#"{"run": {"comm_step_s": 0.5}}"#));
@@ -445,15 +446,16 @@ fn finding2_restored_state_is_validated() {
             DRINS_STATE
         );
         assert!(msg(h).contains("trailing"), "{}", msg(h));
-        // dt_s = 0.005 follows the configuration and precedes t0_s = 0.
-        let mut pat = 0.005f64.to_le_bytes().to_vec();
-        pat.extend_from_slice(&0.0f64.to_le_bytes());
-        let at = good.windows(16).position(|w| w == pat.as_slice()).unwrap();
+        // The IMU period is not saved but derived from imu_rate_hz = 200,
+        // which follows the seed (1) at the head of the configuration.
+        let mut pat = 1u64.to_le_bytes().to_vec();
+        pat.extend_from_slice(&200.0f64.to_le_bytes());
+        let at = 8 + good.windows(16).position(|w| w == pat.as_slice()).unwrap();
         for bad in [0.0, 1e-300] {
             let mut b = good.clone();
             b[at..at + 8].copy_from_slice(&f64::to_le_bytes(bad));
             assert_eq!(drins_sim_restore_state(h, b.as_ptr(), b.len()), DRINS_STATE);
-            assert!(msg(h).contains("dt_s"), "{}", msg(h));
+            assert!(msg(h).contains("imu_rate_hz"), "{}", msg(h));
         }
         // A state saved with another comm step does not fit this handle.
         let (_, other) = new(Some(r#"{"run": {"comm_step_s": 0.25}}"#));

@@ -815,14 +815,16 @@ mod tests {
         long.extend_from_slice(&[0, 0, 0]);
         let e = Instance::core_from_bytes(&long).unwrap_err();
         assert!(e.contains("trailing"), "{e}");
-        let mut pat = 0.005f64.to_le_bytes().to_vec();
-        pat.extend_from_slice(&0.0f64.to_le_bytes());
-        let at = good.windows(16).position(|w| w == pat.as_slice()).unwrap();
+        // The simulator's IMU period comes from its imu_rate_hz (200), which
+        // follows its seed (3): the last such pair (the first is the parameters').
+        let mut pat = 3u64.to_le_bytes().to_vec();
+        pat.extend_from_slice(&200.0f64.to_le_bytes());
+        let at = 8 + good.windows(16).rposition(|w| w == pat.as_slice()).unwrap();
         for bad in [0.0, 1e-300] {
             let mut b = good.clone();
             b[at..at + 8].copy_from_slice(&f64::to_le_bytes(bad));
             let e = Instance::core_from_bytes(&b).unwrap_err();
-            assert!(e.contains("dt_s"), "{e}");
+            assert!(e.contains("imu_rate_hz"), "{e}");
         }
     }
 

@@ -93,7 +93,7 @@ fn realizations(cfg: &SimConfig) -> (Vec<Realization>, Vec<Realization>) {
 
 fn observe(sim: &Simulator) -> Vec<Realization> {
     use Realization::*;
-    let e = &sim.imu;
+    let e = &sim.ins.imu;
     let diag = |m: &nalgebra::Matrix3<f64>| vec![m[(0, 0)], m[(1, 1)], m[(2, 2)]];
     let off = |m: &nalgebra::Matrix3<f64>| {
         let mut v = Vec::new();
@@ -122,9 +122,9 @@ fn observe(sim: &Simulator) -> Vec<Realization> {
         GaussMarkov(streams.gm_gyro),
         GaussMarkov(streams.gm_accel),
         Values(vec![g.inner_rad - t.inner_rad, g.outer_rad - t.outer_rad]),
-        Stream(sim.height_rng.clone()),
-        Stream(sim.log_rng.clone()),
-        Stream(sim.fix_rng.clone()),
+        Stream(sim.ins.height_rng.clone()),
+        Stream(sim.ins.log_rng.clone()),
+        Stream(sim.ins.fix_rng.clone()),
     ]
 }
 
