@@ -327,3 +327,46 @@ pub fn restore(bytes: &[u8]) -> Result<(Simulator, Option<SourceStepper>)> {
     stepper.check_state(&sim)?;
     Ok((sim, Some(stepper)))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::truth::source::{TruthSource, TruthSourceConfig};
+
+    /// A saved stepper is its configuration (step, end) and its position:
+    /// restoring goes through `new`, so a step that `new` refuses is refused
+    /// by name, and a position that does not fit the simulator is refused.
+    #[test]
+    fn a_restored_stepper_is_a_new_one_with_its_position() {
+        let cfg: TruthSourceConfig = serde_json::from_str(
+            r#"{"kind": "stationary", "latitude_deg": 30.0, "longitude_deg": 114.0}"#,
+        )
+        .unwrap();
+        let source = TruthSource::new(&cfg).unwrap();
+        let sim_cfg = crate::SimConfig {
+            imu_rate_hz: 10.0,
+            ..crate::SimConfig::default()
+        };
+        let mut sim = Simulator::new(&sim_cfg, &source.try_sample(0.0).unwrap()).unwrap();
+        let mut st = SourceStepper::new(0.75, Some(30.0)).unwrap();
+        st.advance_until(&mut sim, &source, 5.0).unwrap();
+        let good = save(&sim, &st);
+        let (sim2, st2) = restore(&good).unwrap();
+        assert_eq!(st2.as_ref(), Some(&st));
+        assert_eq!(sim2.to_bytes(), sim.to_bytes());
+        // The stepper follows the simulator: step (f64), end (Option<f64>), cursor.
+        let at = good.len() - (8 + 9 + 10);
+        assert_eq!(good[at..at + 8], 0.75f64.to_le_bytes());
+        for (bad, field) in [(0.0, "run.comm_step_s"), (f64::NAN, "run.comm_step_s")] {
+            let mut b = good.clone();
+            b[at..at + 8].copy_from_slice(&f64::to_le_bytes(bad));
+            let e = restore(&b).unwrap_err().to_string();
+            assert!(e.contains(field), "{bad}: {e}");
+        }
+        // A valid step whose points do not fit the simulator's time.
+        let mut b = good.clone();
+        b[at..at + 8].copy_from_slice(&f64::to_le_bytes(0.01));
+        let e = restore(&b).unwrap_err().to_string();
+        assert!(e.contains("communication point"), "{e}");
+    }
+}
