@@ -25,8 +25,11 @@ struct Cursor {
     targeting: bool,
 }
 
-/// The communication-point clock of a run.
+/// The communication-point clock of a run. Its saved form is its
+/// configuration (step, end) and its position; restoring is
+/// [`new`](Self::new) of that configuration with the position.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "Saved")]
 pub struct SourceStepper {
     comm_step_s: f64,
     /// End of the run (s): the last point is clipped to it. None: open-ended.
@@ -34,6 +37,24 @@ pub struct SourceStepper {
     /// None until synchronized with a simulator (new handle, after external
     /// truth was fed, after restoring plain simulator bytes).
     cursor: Option<Cursor>,
+}
+
+/// The fields of a saved [`SourceStepper`], in its order.
+#[derive(Deserialize)]
+struct Saved {
+    comm_step_s: f64,
+    end_s: Option<f64>,
+    cursor: Option<Cursor>,
+}
+
+impl TryFrom<Saved> for SourceStepper {
+    type Error = Error;
+    fn try_from(s: Saved) -> Result<Self> {
+        Ok(SourceStepper {
+            cursor: s.cursor,
+            ..SourceStepper::new(s.comm_step_s, s.end_s)?
+        })
+    }
 }
 
 impl SourceStepper {
@@ -223,17 +244,15 @@ impl SourceStepper {
         }
     }
 
-    /// Checks a decoded stepper against the simulator it was saved with.
+    /// Checks the position of a decoded stepper against the simulator it
+    /// was saved with (its configuration was checked by decoding: [`new`](Self::new)).
     pub fn check_state(&self, sim: &Simulator) -> Result<()> {
-        let fresh = SourceStepper::new(self.comm_step_s, self.end_s).map_err(|e| Error::State {
-            reason: e.to_string(),
-        })?;
         let Some(c) = self.cursor else {
             return Ok(());
         };
         let now = sim.time_s();
-        let t_r = fresh.point_time_s(c.reached);
-        let t_next = fresh.point_time_s(c.reached.saturating_add(1));
+        let t_r = self.point_time_s(c.reached);
+        let t_next = self.point_time_s(c.reached.saturating_add(1));
         // After reaching t_r the last tick is at most one tick before it; a
         // partial step toward t_next stops at or before t_next.
         let ok = t_r.is_finite()
@@ -272,9 +291,12 @@ pub fn save(sim: &Simulator, stepper: &SourceStepper) -> Vec<u8> {
 }
 
 /// Decodes [`save`] bytes, or plain [`Simulator::to_bytes`] (then the
-/// stepper is None: the caller resynchronizes one). Both parts are validated
-/// ([`Simulator::check_state`], [`SourceStepper::check_state`]); trailing
-/// bytes are an error.
+/// stepper is None: the caller resynchronizes one). Each part is restored
+/// from its saved form — a new simulator and stepper of the saved
+/// configuration with the saved evolving fields, checked
+/// ([`Simulator::from_bytes`]) — and the stepper's position is checked
+/// against the simulator ([`SourceStepper::check_state`]); trailing bytes
+/// are an error.
 pub fn restore(bytes: &[u8]) -> Result<(Simulator, Option<SourceStepper>)> {
     if bytes.len() < 8 || &bytes[..8] != DRIVEN_MAGIC {
         return Ok((Simulator::from_bytes(bytes)?, None));
@@ -304,4 +326,47 @@ pub fn restore(bytes: &[u8]) -> Result<(Simulator, Option<SourceStepper>)> {
     let stepper: SourceStepper = crate::sim::decode_state(stepper_bytes)?;
     stepper.check_state(&sim)?;
     Ok((sim, Some(stepper)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::truth::source::{TruthSource, TruthSourceConfig};
+
+    /// A saved stepper is its configuration (step, end) and its position:
+    /// restoring goes through `new`, so a step that `new` refuses is refused
+    /// by name, and a position that does not fit the simulator is refused.
+    #[test]
+    fn a_restored_stepper_is_a_new_one_with_its_position() {
+        let cfg: TruthSourceConfig = serde_json::from_str(
+            r#"{"kind": "stationary", "latitude_deg": 30.0, "longitude_deg": 114.0}"#,
+        )
+        .unwrap();
+        let source = TruthSource::new(&cfg).unwrap();
+        let sim_cfg = crate::SimConfig {
+            imu_rate_hz: 10.0,
+            ..crate::SimConfig::default()
+        };
+        let mut sim = Simulator::new(&sim_cfg, &source.try_sample(0.0).unwrap()).unwrap();
+        let mut st = SourceStepper::new(0.75, Some(30.0)).unwrap();
+        st.advance_until(&mut sim, &source, 5.0).unwrap();
+        let good = save(&sim, &st);
+        let (sim2, st2) = restore(&good).unwrap();
+        assert_eq!(st2.as_ref(), Some(&st));
+        assert_eq!(sim2.to_bytes(), sim.to_bytes());
+        // The stepper follows the simulator: step (f64), end (Option<f64>), cursor.
+        let at = good.len() - (8 + 9 + 10);
+        assert_eq!(good[at..at + 8], 0.75f64.to_le_bytes());
+        for (bad, field) in [(0.0, "run.comm_step_s"), (f64::NAN, "run.comm_step_s")] {
+            let mut b = good.clone();
+            b[at..at + 8].copy_from_slice(&f64::to_le_bytes(bad));
+            let e = restore(&b).unwrap_err().to_string();
+            assert!(e.contains(field), "{bad}: {e}");
+        }
+        // A valid step whose points do not fit the simulator's time.
+        let mut b = good.clone();
+        b[at..at + 8].copy_from_slice(&f64::to_le_bytes(0.01));
+        let e = restore(&b).unwrap_err().to_string();
+        assert!(e.contains("communication point"), "{e}");
+    }
 }
