@@ -75,32 +75,6 @@ impl ResetState {
         s.kalman = kalman;
         Ok(s)
     }
-
-    /// Checks decoded reset state against its configuration: the state
-    /// [`resume`](Self::resume) builds from its context and progress must be
-    /// this one (same method, window length and context; a valid progress).
-    pub fn check_state(&self, cfg: &ResetConfig) -> Result<()> {
-        let bad = |what: String| Error::State {
-            reason: format!("reset state ({}): {what}", cfg.method.name()),
-        };
-        if self.method != cfg.method {
-            return Err(bad(format!("a state of the {} method", self.method.name())));
-        }
-        let resumed = ResetState::resume(cfg, self.ctx, self.progress())?;
-        if self.window_len != resumed.window_len {
-            return Err(bad(format!(
-                "a window of {} fixes where the configuration has {}",
-                self.window_len, resumed.window_len
-            )));
-        }
-        if self.ctx != resumed.ctx {
-            return Err(bad(format!(
-                "its context {:?} does not match the configuration",
-                self.ctx
-            )));
-        }
-        Ok(())
-    }
 }
 
 /// What in `p` does not fit the fresh state `s` of `cfg`, if anything.

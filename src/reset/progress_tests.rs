@@ -59,7 +59,6 @@ fn resume_of_the_progress_is_the_state_and_goes_on_bit_for_bit() {
     for m in ResetMethod::ALL {
         for n in 0..7 {
             let (mut s, mut k) = after(m, n);
-            s.check_state(&cfg(m)).unwrap();
             let p: ResetProgress =
                 bincode::deserialize(&bincode::serialize(&s.progress()).unwrap()).unwrap();
             let mut r = ResetState::resume(&cfg(m), ctx(), p).unwrap();
@@ -67,10 +66,7 @@ fn resume_of_the_progress_is_the_state_and_goes_on_bit_for_bit() {
             let mut kr = k;
             fix(&mut s, &mut k, n);
             fix(&mut r, &mut kr, n);
-            assert_eq!(
-                bincode::serialize(&r).unwrap(),
-                bincode::serialize(&s).unwrap()
-            );
+            assert_eq!(r, s, "{m:?} after {} fixes", n + 1);
             assert_eq!(kr, k, "{m:?} after {n} fixes");
         }
     }
@@ -79,33 +75,6 @@ fn resume_of_the_progress_is_the_state_and_goes_on_bit_for_bit() {
     assert_eq!(s.progress().open.len(), 2);
     let (s, _) = after(ResetMethod::Kalman, 2);
     assert!(s.progress().kalman.unwrap().t_s > 0.0 && s.azimuth_sigma_rad.is_some());
-}
-
-#[test]
-fn the_state_bytes_keep_their_layout() {
-    for m in ResetMethod::ALL {
-        let (s, _) = after(m, 4);
-        // The fields in the order of the state bytes of version 4.
-        let fields = (
-            s.method,
-            s.count,
-            s.last_reset_s,
-            s.azimuth_estimate_rad,
-            s.azimuth_sigma_rad,
-            s.last_event,
-            s.ctx,
-            s.window_len,
-            &s.window.open,
-            s.window.anchor_dlat_before,
-            &s.kalman,
-        );
-        assert_eq!(
-            bincode::serialize(&s).unwrap(),
-            bincode::serialize(&fields).unwrap()
-        );
-        let len = if m == ResetMethod::TprLs { 3 } else { 2 };
-        assert_eq!(s.window_len, len, "{m:?}");
-    }
 }
 
 #[test]
@@ -205,28 +174,4 @@ fn a_progress_that_does_not_fit_is_named() {
     p.kalman.as_mut().unwrap().t_s += 1.0;
     let e = ResetState::resume(&cfg(ResetMethod::Kalman), ctx(), p).unwrap_err();
     assert!(e.to_string().contains("Kalman filter at"), "{e}");
-}
-
-#[test]
-fn a_state_of_another_configuration_is_rejected() {
-    let (s, _) = after(ResetMethod::Tpr, 3);
-    let e = s.check_state(&cfg(ResetMethod::TprLag)).unwrap_err();
-    assert!(e.to_string().contains("a state of the tpr method"), "{e}");
-    let (s, _) = after(ResetMethod::TprLs, 1);
-    let four = ResetConfig {
-        ls_fixes: 4,
-        ..cfg(ResetMethod::TprLs)
-    };
-    let e = s.check_state(&four).unwrap_err();
-    assert!(e.to_string().contains("a window of 3 fixes"), "{e}");
-    let mut s = s.clone();
-    s.ctx.lag_s = f64::NAN;
-    let e = s.check_state(&cfg(ResetMethod::TprLs)).unwrap_err();
-    assert!(e.to_string().contains("context"), "{e}");
-    // A floor above the stored σ: the stored context is not the configured one.
-    let (s, _) = after(ResetMethod::Kalman, 1);
-    let mut high = cfg(ResetMethod::Kalman);
-    high.kalman.measurement_floor_m = 10.0;
-    let e = s.check_state(&high).unwrap_err();
-    assert!(e.to_string().contains("context"), "{e}");
 }

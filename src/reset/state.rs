@@ -8,15 +8,14 @@ use super::{Fix, Meas, ResetConfig, ResetContext, ResetEvent, ResetMethod};
 use crate::error::{Error, Result};
 use crate::mechanization::Kinematics;
 use nalgebra::Vector3;
-use serde::{Deserialize, Serialize};
 
-/// The window length a state records for a method without windows (the
-/// paper's pair, as in the state bytes of earlier versions).
+/// The window length recorded for a method without windows (never read: only
+/// the window methods use it).
 const NO_WINDOW_LEN: usize = 2;
 
 /// Reset logic state: the configuration's part (method, context, window
 /// length) and what evolves ([`ResetProgress`](super::ResetProgress)).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct ResetState {
     pub method: ResetMethod,
     /// Number of resets performed.

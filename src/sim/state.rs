@@ -14,7 +14,7 @@ use crate::config::SimConfig;
 use crate::error::{Error, Result};
 use crate::imu::NoiseStreams;
 use crate::mechanization::{EarthNode, EarthTerms, Increments, Kinematics};
-use crate::reset::ResetState;
+use crate::reset::{ResetProgress, ResetState};
 use crate::rng::Rng;
 use crate::truth::plausibility::Episodes;
 use crate::truth::{Segment, TruthSample};
@@ -25,15 +25,16 @@ use std::borrow::Cow;
 
 /// Magic and version of the state bytes (`to_bytes`/`from_bytes`).
 const STATE_MAGIC: &[u8; 8] = b"DRINSST\0";
-/// 5: the configuration, the start sample and the evolving fields only.
-const STATE_VERSION: u32 = 5;
+/// 6: the configuration, the start sample and the evolving fields only (the
+/// reset's evolving part, [`ResetProgress`], included).
+const STATE_VERSION: u32 = 6;
 
 #[derive(Serialize, Deserialize)]
 struct Saved<'a> {
     cfg: Cow<'a, SimConfig>,
     start: TruthSample,
     truth: SavedTruth,
-    ins: SavedIns<'a>,
+    ins: SavedIns,
     tracking_error_m: f64,
     episodes: Episodes,
 }
@@ -62,7 +63,7 @@ struct SavedTruth {
 }
 
 #[derive(Serialize, Deserialize)]
-struct SavedIns<'a> {
+struct SavedIns {
     kin: Kinematics,
     prev: SavedIncrements,
     imu_noise: NoiseStreams,
@@ -76,7 +77,7 @@ struct SavedIns<'a> {
     sum_count: u64,
     mean_gyro: Vector3<f64>,
     mean_accel: Vector3<f64>,
-    reset: Cow<'a, ResetState>,
+    reset: ResetProgress,
 }
 
 impl SavedIncrements {
@@ -102,15 +103,16 @@ impl SavedIncrements {
     }
 }
 
-/// The saved part of the reset: the one seam between this form and the
-/// reset's state. For now the whole [`ResetState`] (checked against the
-/// configuration in [`Simulator::check_state`]).
-fn save_reset(r: &ResetState) -> Cow<'_, ResetState> {
-    Cow::Borrowed(r)
+/// The saved part of the reset: its evolving part only.
+fn save_reset(r: &ResetState) -> ResetProgress {
+    r.progress()
 }
-/// The reset of a restored simulator from its saved part (see [`save_reset`]).
-fn restore_reset(saved: Cow<'_, ResetState>) -> ResetState {
-    saved.into_owned()
+/// The reset of a restored simulator: [`ResetState::resume`] of the
+/// configuration, the context `new` derives from the start sample, and the
+/// saved progress (checked against them there).
+fn restore_reset(cfg: &SimConfig, start: &TruthSample, p: ResetProgress) -> Result<ResetState> {
+    let (_, ctx) = super::ins::loops(cfg, start.lat_rad, start.h_m);
+    ResetState::resume(&cfg.reset, ctx, p)
 }
 
 impl<'a> Saved<'a> {
@@ -185,7 +187,7 @@ impl<'a> Saved<'a> {
         ins.sums.count = i.sum_count;
         ins.sums.mean_gyro = i.mean_gyro;
         ins.sums.mean_accel = i.mean_accel;
-        ins.reset = restore_reset(i.reset);
+        ins.reset = restore_reset(&self.cfg, &self.start, i.reset)?;
         sim.tracking_error_m = self.tracking_error_m;
         sim.episodes = self.episodes;
         sim.check_state()?;
@@ -245,8 +247,8 @@ impl Simulator {
     /// Checks the evolving numbers (a restored state runs them through this):
     /// finite, normalized attitudes, latitudes inside ±90°, a tick count whose
     /// time is finite and in range, a segment consistent with the time, Earth
-    /// intervals and the next scheduled fix consistent with the tick, a
-    /// consistent reset state. A state that passes runs like a freshly built
+    /// intervals and the next scheduled fix consistent with the tick (the
+    /// reset's part is checked by [`ResetState::resume`] on restore). A state that passes runs like a freshly built
     /// one: no tick count that overflows, no fix that can never fire.
     pub fn check_state(&self) -> Result<()> {
         let bad = |reason: String| Err(Error::State { reason });
@@ -334,8 +336,7 @@ impl Simulator {
                 return bad("truth segment coefficients are not finite".into());
             }
         }
-        self.ins.fixes.check(t.tick)?;
-        self.ins.reset.check_state(&self.cfg.reset)
+        self.ins.fixes.check(t.tick)
     }
 }
 
