@@ -1,8 +1,10 @@
-//! Generates `modelDescription.xml`, the GUID and `documentation/index.html`
-//! from a model's variable table, described as a [`ModelInfo`]. The GUID is a
-//! hash of the XML written with a placeholder GUID, so it changes whenever
-//! anything in it changes.
+//! Generates `modelDescription.xml`, the GUID, `documentation/index.html`
+//! and the Markdown variable table from a model's [`Identity`] and its
+//! variable table ([`crate::table`]). The GUID is a hash of the XML written
+//! with a placeholder GUID, so it changes whenever anything in it changes.
 
+use crate::model::{Identity, Model};
+use crate::table::{Causality, Type, Var};
 use std::fmt::Write;
 
 const GUID_PLACEHOLDER: &str = "@GUID@";
@@ -27,125 +29,17 @@ pub struct Unit {
     pub display: &'static [(&'static str, f64)],
 }
 
-/// FMI base type of a variable.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum BaseType {
-    Real,
-    Integer,
-    Boolean,
-    String,
-}
-
-impl BaseType {
-    pub fn name(self) -> &'static str {
-        match self {
-            BaseType::Real => "Real",
-            BaseType::Integer => "Integer",
-            BaseType::Boolean => "Boolean",
-            BaseType::String => "String",
-        }
-    }
-}
-
-/// The values of an Integer choice parameter: (name, value, description).
-pub type Choices = &'static [(&'static str, i32, &'static str)];
-
-/// A start value.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Start {
+/// A start value as the writers print it.
+enum Start {
     Num(f64),
     Text(String),
 }
 
-/// One variable as the XML and the documentation see it.
-#[derive(Debug, Clone)]
-pub struct VarInfo {
-    pub name: &'static str,
-    pub vr: u32,
-    pub ty: BaseType,
-    /// "parameter" | "input" | "output".
-    pub causality: &'static str,
-    pub variability: &'static str,
-    pub initial: Option<&'static str>,
-    pub unit: Option<&'static str>,
-    pub min: Option<f64>,
-    pub max: Option<f64>,
-    pub start: Option<Start>,
-    pub description: &'static str,
-    /// For Integer choice parameters: the value list (min/max are its range).
-    pub choices: Option<Choices>,
-}
-
-impl VarInfo {
-    /// The description with the value list of a choice appended.
-    pub fn full_description(&self) -> String {
-        match self.choices {
-            Some(items) => format!("{}: {}", self.description, choice_list(items)),
-            None => self.description.to_string(),
-        }
-    }
-}
-
-/// "none = 0, conventional = 1, …".
-pub fn choice_list(items: Choices) -> String {
-    items
-        .iter()
-        .map(|(n, v, _)| format!("{n} = {v}"))
-        .collect::<Vec<_>>()
-        .join(", ")
-}
-
-/// The value check of one table row: finite, one of `choices` if it has
-/// them, inside the declared [`min`, `max`]; the error names the variable,
-/// its value reference and the value.
-pub fn check_value(
-    name: &str,
-    vr: u32,
-    choices: Option<Choices>,
-    min: Option<f64>,
-    max: Option<f64>,
-    value: f64,
-) -> Result<(), String> {
-    if !value.is_finite() {
-        return Err(format!("{name} (vr {vr}) must be finite but was {value}"));
-    }
-    if let Some(items) = choices {
-        if !items.iter().any(|(_, v, _)| *v as f64 == value) {
-            return Err(format!(
-                "{name} (vr {vr}) expected one of {} but was {value}",
-                choice_list(items)
-            ));
-        }
-    }
-    if let Some(min) = min.filter(|m| value < *m) {
-        return Err(format!(
-            "{name} (vr {vr}) expected >= {min} but was {value}"
-        ));
-    }
-    if let Some(max) = max.filter(|m| value > *m) {
-        return Err(format!(
-            "{name} (vr {vr}) expected <= {max} but was {value}"
-        ));
-    }
-    Ok(())
-}
-
-/// Everything the generators need to know about one model.
-pub struct ModelInfo {
-    pub model_name: &'static str,
-    pub model_identifier: &'static str,
-    pub description: &'static str,
-    pub generation_tool: String,
-    /// Where the table lives, for the "generated from" comment.
-    pub source: &'static str,
-    pub can_interpolate_inputs: bool,
-    pub units: &'static [Unit],
-    pub log_categories: &'static [(&'static str, &'static str)],
-    /// (start, stop, step) in s.
-    pub default_experiment: (f64, f64, f64),
-    pub vars: Vec<VarInfo>,
-    /// Model-specific HTML appended to the documentation (a "Behaviour" section).
-    pub behaviour_html: &'static str,
+/// The start value of a row: a parameter's or input's default.
+fn start_of<M: Model>(v: &Var<M>) -> Option<Start> {
+    v.start()
+        .map(Start::Num)
+        .or_else(|| v.start_text().map(Start::Text))
 }
 
 fn esc(s: &str) -> String {
@@ -166,13 +60,14 @@ pub fn num(x: f64) -> String {
     }
 }
 
-impl ModelInfo {
+impl<M: Model> Identity<M> {
     /// The 1-based indices (position in ModelVariables) of the outputs.
     pub fn output_indices(&self) -> Vec<usize> {
         self.vars
+            .0
             .iter()
             .enumerate()
-            .filter(|(_, v)| v.causality == "output")
+            .filter(|(_, v)| v.causality() == Causality::Output)
             .map(|(i, _)| i + 1)
             .collect()
     }
@@ -243,10 +138,10 @@ impl ModelInfo {
         )
         .unwrap();
         writeln!(w, "  <ModelVariables>").unwrap();
-        for (i, v) in self.vars.iter().enumerate() {
+        for (i, v) in self.vars.0.iter().enumerate() {
             writeln!(w, "    <!-- index {} -->", i + 1).unwrap();
             let initial = v
-                .initial
+                .initial()
                 .map(|s| format!(r#" initial="{s}""#))
                 .unwrap_or_default();
             writeln!(
@@ -254,9 +149,9 @@ impl ModelInfo {
                 r#"    <ScalarVariable name="{}" valueReference="{}" description="{}" causality="{}" variability="{}"{initial}>"#,
                 esc(v.name),
                 v.vr,
-                esc(&v.full_description()),
-                v.causality,
-                v.variability
+                esc(&self.description_of(i, v)),
+                v.causality().name(),
+                v.variability()
             )
             .unwrap();
             let mut attrs = String::new();
@@ -264,7 +159,7 @@ impl ModelInfo {
                 write!(attrs, r#" unit="{}""#, esc(u)).unwrap();
             }
             let bound = |m: f64| {
-                if v.ty == BaseType::Real {
+                if v.ty == Type::Real {
                     num(m)
                 } else {
                     format!("{}", m as i64)
@@ -276,19 +171,19 @@ impl ModelInfo {
             if let Some(m) = v.max {
                 write!(attrs, r#" max="{}""#, bound(m)).unwrap();
             }
-            if let Some(s) = &v.start {
+            if let Some(s) = start_of(v) {
                 let s = match (v.ty, s) {
-                    (BaseType::Real, Start::Num(x)) => num(*x),
-                    (BaseType::Integer, Start::Num(x)) => format!("{}", *x as i64),
-                    (BaseType::Boolean, Start::Num(x)) => {
-                        (if *x != 0.0 { "true" } else { "false" }).to_string()
+                    (Type::Real, Start::Num(x)) => num(x),
+                    (Type::Integer | Type::Choice(_), Start::Num(x)) => format!("{}", x as i64),
+                    (Type::Boolean, Start::Num(x)) => {
+                        (if x != 0.0 { "true" } else { "false" }).to_string()
                     }
-                    (_, Start::Text(t)) => esc(t),
-                    (BaseType::String, Start::Num(x)) => num(*x),
+                    (_, Start::Text(t)) => esc(&t),
+                    (Type::String, Start::Num(x)) => num(x),
                 };
                 write!(attrs, r#" start="{s}""#).unwrap();
             }
-            writeln!(w, "      <{}{attrs}/>", v.ty.name()).unwrap();
+            writeln!(w, "      <{}{attrs}/>", v.ty.family()).unwrap();
             writeln!(w, "    </ScalarVariable>").unwrap();
         }
         writeln!(w, "  </ModelVariables>").unwrap();
@@ -310,9 +205,12 @@ impl ModelInfo {
         x
     }
 
-    /// The GUID: a 128-bit hash of the model description written with a placeholder.
-    pub fn guid(&self) -> String {
-        guid_of(&self.model_description_unhashed())
+    /// The GUID: a 128-bit hash of the model description written with a
+    /// placeholder (computed once).
+    pub fn guid(&self) -> &str {
+        self.guid
+            .0
+            .get_or_init(|| guid_of(&self.model_description_unhashed()))
     }
 
     /// The model description written with the GUID placeholder (what
@@ -321,14 +219,15 @@ impl ModelInfo {
         self.model_description_with(GUID_PLACEHOLDER)
     }
 
-    /// The complete modelDescription.xml with the given GUID (= [`guid`](Self::guid)).
-    pub fn model_description(&self, guid: &str) -> String {
-        self.model_description_with(guid)
+    /// The complete modelDescription.xml.
+    pub fn model_description(&self) -> String {
+        self.model_description_with(self.guid())
     }
 
     /// `documentation/index.html`: the variable table as HTML, the choice
     /// lists and the model's behaviour section.
-    pub fn documentation_html(&self, guid: &str) -> String {
+    pub fn documentation_html(&self) -> String {
+        let guid = self.guid();
         let mut h = String::new();
         let w = &mut h;
         let name = self.model_name;
@@ -347,13 +246,16 @@ impl ModelInfo {
         )
         .unwrap();
         writeln!(w, "{}", self.table_markup(true)).unwrap();
-        let choices: Vec<&VarInfo> = self.vars.iter().filter(|v| v.choices.is_some()).collect();
+        let choices: Vec<(&Var<M>, _)> = self
+            .vars
+            .0
+            .iter()
+            .filter_map(|v| Some((v, v.ty.choices()?)))
+            .collect();
         if !choices.is_empty() {
             writeln!(w, "<h2>Choice parameters (Integer)</h2><ul>").unwrap();
-            for v in choices {
-                let items: Vec<String> = v
-                    .choices
-                    .unwrap_or(&[])
+            for (v, items) in choices {
+                let items: Vec<String> = items
                     .iter()
                     .map(|(n, x, d)| format!("<b>{x}</b> = {n} ({})", esc(d)))
                     .collect();
@@ -391,24 +293,24 @@ impl ModelInfo {
             writeln!(s, "| {} |", head.join(" | ")).unwrap();
             writeln!(s, "|{}", "---|".repeat(head.len())).unwrap();
         }
-        for v in &self.vars {
+        for (i, v) in self.vars.0.iter().enumerate() {
             let f = |x: Option<f64>| x.map(num).unwrap_or_default();
-            let start = match &v.start {
-                Some(Start::Num(x)) => num(*x),
+            let start = match start_of(v) {
+                Some(Start::Num(x)) => num(x),
                 Some(Start::Text(t)) => format!("\"{t}\""),
                 None => String::new(),
             };
             let cells = [
                 v.name.to_string(),
                 v.vr.to_string(),
-                v.ty.name().to_string(),
-                v.causality.to_string(),
-                v.variability.to_string(),
+                v.ty.family().to_string(),
+                v.causality().name().to_string(),
+                v.variability().to_string(),
                 v.unit.unwrap_or("").to_string(),
                 start,
                 f(v.min),
                 f(v.max),
-                v.full_description(),
+                self.description_of(i, v),
             ];
             if html {
                 s.push_str("<tr>");
@@ -432,13 +334,16 @@ impl ModelInfo {
     }
 }
 
-/// FNV-1a, 64 bit, from a given offset basis (stable across Rust versions,
-/// unlike `DefaultHasher`).
 /// The GUID of a model description body: two FNV-1a-64 hashes with different
 /// offset bases, printed as `{8-4-4-4-12}` hex digits.
 pub fn guid_of(body: &str) -> String {
-    let a = fnv1a(body.as_bytes(), 0xcbf2_9ce4_8422_2325);
-    let b = fnv1a(body.as_bytes(), 0x6c62_272e_07bb_0142);
+    let hash = |basis| {
+        let mut h = Fnv1a(basis);
+        h.update(body.as_bytes());
+        h.0
+    };
+    let a = hash(Fnv1a::BASIS);
+    let b = hash(0x6c62_272e_07bb_0142);
     format!(
         "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
         a >> 32,
@@ -449,15 +354,24 @@ pub fn guid_of(body: &str) -> String {
     )
 }
 
-fn fnv1a(bytes: &[u8], basis: u64) -> u64 {
-    bytes.iter().fold(basis, |h, b| {
-        (h ^ *b as u64).wrapping_mul(0x0000_0100_0000_01b3)
-    })
+/// FNV-1a, 64 bit, fed in pieces: stable across Rust versions, unlike
+/// `DefaultHasher` (the GUID, and content hashes a model keeps in its state).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Fnv1a(pub u64);
+
+impl Fnv1a {
+    /// The standard offset basis.
+    pub const BASIS: u64 = 0xcbf2_9ce4_8422_2325;
+
+    pub fn update(&mut self, bytes: &[u8]) {
+        self.0 = bytes.iter().fold(self.0, |h, b| {
+            (h ^ *b as u64).wrapping_mul(0x0000_0100_0000_01b3)
+        });
+    }
 }
 
-/// Min and max of a choice list (the Integer's declared range).
-pub fn choice_range(items: Choices) -> (f64, f64) {
-    let lo = items.iter().map(|c| c.1).min().unwrap_or(0);
-    let hi = items.iter().map(|c| c.1).max().unwrap_or(0);
-    (lo as f64, hi as f64)
+impl Default for Fnv1a {
+    fn default() -> Self {
+        Fnv1a(Fnv1a::BASIS)
+    }
 }

@@ -12,7 +12,7 @@
 //! scenario files onto the FMU (examples/dask_campaign) reads them from the
 //! FMU it runs and no hand-kept table can drift from the binary.
 
-use crate::vars::{Access, Params, Type, Var, CHOICES, FIX_SLOTS, VARS};
+use crate::vars::{Access, Params, Type, Var, FIX_SLOTS, VARS};
 use serde_json::Value;
 
 /// The probe base: the defaults with every fix slot filled (1, 2, … h), so
@@ -67,13 +67,10 @@ pub fn scenario_key(v: &Var) -> Option<String> {
     let x = get(&b);
     let probe = match v.ty {
         Type::Boolean => (x == 0.0) as u8 as f64,
-        Type::Choice(c) => CHOICES[c]
-            .items
-            .iter()
-            .map(|i| i.1 as f64)
-            .find(|i| *i != x)?,
+        Type::Choice(items) => items.iter().map(|i| i.1 as f64).find(|i| *i != x)?,
         Type::Integer => x + 1.0,
         Type::Real => x + 0.5,
+        Type::String => return None,
     };
     let mut p = b.clone();
     set(&mut p, probe);
@@ -87,10 +84,9 @@ pub fn scenario_key(v: &Var) -> Option<String> {
     let [(key, landed)] = <[_; 1]>::try_from(out).ok()?;
     let same = match (v.ty, &landed) {
         (Type::Boolean, Value::Bool(t)) => *t == (probe != 0.0),
-        (Type::Choice(c), Value::String(name)) => CHOICES[c]
-            .items
-            .iter()
-            .any(|i| i.0 == name && i.1 as f64 == probe),
+        (Type::Choice(items), Value::String(name)) => {
+            items.iter().any(|i| i.0 == name && i.1 as f64 == probe)
+        }
         (Type::Integer | Type::Real, Value::Number(n)) => n.as_f64() == Some(probe),
         _ => false,
     };

@@ -1,23 +1,23 @@
-//! THE variable table: the one place where every FMU variable is declared.
-//! Parameters and inputs are written here; the outputs are the rows of the
-//! core's output table ([`drins::outputs`], value reference = the row's id),
-//! plus the FMU's own `metrics.*` ([`FMU_OUTPUTS`]).
-//!
-//! It drives the get/set dispatch of the binary *and* generates
-//! `modelDescription.xml` and `documentation/index.html` ([`crate::xml`]).
-//! The GUID is a hash of the generated XML, so a binary and a model
-//! description from different tables can never be paired.
+//! THE variable table of DualAxisINS: the one place where every FMU variable
+//! is declared, as rows of the shell's generic table
+//! ([`drins_fmi2_shell::Var`]). Parameters and inputs are written here; the
+//! outputs are the rows of the core's output table ([`drins::outputs`], value
+//! reference = the row's id), plus the FMU's own `metrics.*`
+//! ([`FMU_OUTPUTS`]). With the units and the model's identity ([`identity`])
+//! it drives the get/set dispatch of the binary *and* generates
+//! `modelDescription.xml` and `documentation/index.html`. The GUID is a hash
+//! of the generated XML, so a binary and a model description from different
+//! tables can never be paired.
 //!
 //! Choice parameters (`turntable.scheme`, `reset.method`) are FMI `Integer`
 //! with min/max and their value list in the description (SYSTEM.md §3:
-//! libcosim and ecos drop Enumeration variables); [`CHOICES`] holds the lists.
+//! libcosim and ecos drop Enumeration variables).
 //!
-//! Values cross the table as `f64` (Integers and Booleans are
-//! exact in an f64); conversion to the FMI C types happens in [`crate::instance`].
 //! Start values of parameters and inputs are *read* through the getters from
 //! [`Params::default`] / [`Inputs::default`], so the XML cannot disagree with
 //! the binary's defaults.
 
+use crate::model::DualAxisIns;
 use drins::config::{
     MAX_DAMPING_RATIO, MAX_IMU_RATE_HZ, MIN_IMU_RATE_HZ, MIN_VERTICAL_TIME_CONSTANT_S,
 };
@@ -35,55 +35,15 @@ use drins::truth::{
 use drins::turntable::Scheme;
 use drins::units::{ARCMIN, DEG, DEG_PER_H};
 use drins::SimConfig;
+use drins_fmi2_shell::{Choices, GuidCell, Identity, Table};
 use serde::{Deserialize, Serialize};
 use std::cell::OnceCell;
-use std::sync::LazyLock;
+use std::sync::{LazyLock, OnceLock};
 
-/// FMI base type of a variable.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Type {
-    Real,
-    Integer,
-    Boolean,
-    /// An Integer choice, by the index of its value list in [`CHOICES`].
-    Choice(usize),
-}
+pub use drins_fmi2_shell::{Access, Causality, Type};
 
-impl Type {
-    /// The C accessor family that reads/writes it.
-    pub fn family(self) -> &'static str {
-        match self {
-            Type::Real => "Real",
-            Type::Integer | Type::Choice(_) => "Integer",
-            Type::Boolean => "Boolean",
-        }
-    }
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Causality {
-    Parameter,
-    Input,
-    Output,
-}
-
-/// Parameter and input accessors, and output getters.
-#[derive(Clone, Copy)]
-pub enum Access {
-    /// A fixed parameter: settable in Instantiated and InitializationMode only.
-    Param {
-        get: fn(&Params) -> f64,
-        set: fn(&mut Params, f64),
-    },
-    /// An input: settable until termination; `discrete` = piecewise constant.
-    Input {
-        get: fn(&Inputs) -> f64,
-        set: fn(&mut Inputs, f64),
-        discrete: bool,
-    },
-    /// A calculated output.
-    Output(Getter),
-}
+/// A row of the table.
+pub type Var = drins_fmi2_shell::Var<DualAxisIns>;
 
 /// How an output is computed.
 #[derive(Clone, Copy)]
@@ -103,101 +63,33 @@ impl Getter {
     }
 }
 
-/// One row of the table.
-#[derive(Clone, Copy)]
-pub struct Var {
-    pub name: &'static str,
-    pub vr: u32,
-    pub ty: Type,
-    /// Unit name (declared in [`UNITS`]).
-    pub unit: Option<&'static str>,
-    pub min: Option<f64>,
-    pub max: Option<f64>,
-    pub description: &'static str,
-    pub access: Access,
-}
+/// The values of `turntable.scheme` (positions in [`Scheme::ALL`]).
+pub const SCHEME_CHOICES: Choices = &[
+    ("none", 0, "Turntable locked: strapdown INS"),
+    ("single_axis_4", 1, "Azimuth +180, -180, -180, +180"),
+    ("dual_axis_16", 2, "Improved 16-position dual-axis scheme"),
+];
 
-impl Var {
-    pub fn causality(&self) -> Causality {
-        match self.access {
-            Access::Param { .. } => Causality::Parameter,
-            Access::Input { .. } => Causality::Input,
-            Access::Output(_) => Causality::Output,
-        }
-    }
-    /// FMI variability attribute.
-    pub fn variability(&self) -> &'static str {
-        match self.access {
-            Access::Param { .. } => "fixed",
-            Access::Input {
-                discrete: false, ..
-            } => "continuous",
-            Access::Input { discrete: true, .. } => "discrete",
-            Access::Output(_) if self.ty == Type::Real => "continuous",
-            Access::Output(_) => "discrete",
-        }
-    }
-    /// FMI initial attribute (None = not written).
-    pub fn initial(&self) -> Option<&'static str> {
-        match self.access {
-            Access::Param { .. } => Some("exact"),
-            Access::Input { .. } => None,
-            Access::Output(_) => Some("calculated"),
-        }
-    }
-    /// Start value (parameters and inputs), from the defaults.
-    pub fn start(&self) -> Option<f64> {
-        match self.access {
-            Access::Param { get, .. } => Some(get(&Params::default())),
-            Access::Input { get, .. } => Some(get(&Inputs::default())),
-            Access::Output(_) => None,
-        }
-    }
-}
-
-/// The value list of an Integer choice: name, description, items (name, value, description).
-pub struct ChoiceType {
-    pub name: &'static str,
-    pub description: &'static str,
-    pub items: &'static [(&'static str, i32, &'static str)],
-}
-
-pub const CHOICE_SCHEME: usize = 0;
-pub const CHOICE_RESET: usize = 1;
-pub static CHOICES: &[ChoiceType] = &[
-    ChoiceType {
-        name: "Scheme",
-        description: "Turntable rotation scheme",
-        items: &[
-            ("none", 0, "Turntable locked: strapdown INS"),
-            ("single_axis_4", 1, "Azimuth +180, -180, -180, +180"),
-            ("dual_axis_16", 2, "Improved 16-position dual-axis scheme"),
-        ],
-    },
-    ChoiceType {
-        name: "ResetMethod",
-        description: "Position reset method",
-        items: &[
-            ("none", 0, "Fixes are ignored"),
-            ("conventional", 1, "Position := fix"),
-            ("tpr", 2, "Twice Position-fix Reset (paper section 4.2)"),
-            (
-                "tpr_lag",
-                3,
-                "TPR with the velocity-damping lag 2 zeta/omega_s",
-            ),
-            (
-                "tpr_ls",
-                4,
-                "TPR with latitude and longitude errors, least squares",
-            ),
-            (
-                "kalman",
-                5,
-                "Kalman-filter optimum reset (Bona and Smay 1966)",
-            ),
-        ],
-    },
+/// The values of `reset.method` (positions in [`ResetMethod::ALL`]).
+pub const RESET_CHOICES: Choices = &[
+    ("none", 0, "Fixes are ignored"),
+    ("conventional", 1, "Position := fix"),
+    ("tpr", 2, "Twice Position-fix Reset (paper section 4.2)"),
+    (
+        "tpr_lag",
+        3,
+        "TPR with the velocity-damping lag 2 zeta/omega_s",
+    ),
+    (
+        "tpr_ls",
+        4,
+        "TPR with latitude and longitude errors, least squares",
+    ),
+    (
+        "kalman",
+        5,
+        "Kalman-filter optimum reset (Bona and Smay 1966)",
+    ),
 ];
 
 pub use drins_fmi2_shell::xml::Unit;
@@ -503,7 +395,7 @@ fn b(x: bool) -> f64 {
 
 // Choice values are positions in the core's `ALL` lists (SYSTEM.md §3:
 // none = 0, single_axis_4 = 1, dual_axis_16 = 2; none = 0, conventional = 1,
-// tpr = 2). Only values listed in [`CHOICES`] pass `check_value`, so methods the
+// tpr = 2). Only values listed in the choices pass the value check, so methods the
 // core adds later stay unreachable from the FMU until they get an item here.
 fn scheme_from(v: f64) -> Scheme {
     Scheme::ALL
@@ -993,7 +885,7 @@ static LOCAL: &[Var] = &[
     Var {
         name: "turntable.scheme",
         vr: 120,
-        ty: Type::Choice(CHOICE_SCHEME),
+        ty: Type::Choice(SCHEME_CHOICES),
         unit: None,
         min: Some(0.0),
         max: Some(2.0),
@@ -1152,7 +1044,7 @@ static LOCAL: &[Var] = &[
     Var {
         name: "reset.method",
         vr: 136,
-        ty: Type::Choice(CHOICE_RESET),
+        ty: Type::Choice(RESET_CHOICES),
         unit: None,
         min: Some(0.0),
         max: Some(5.0),
@@ -1318,25 +1210,46 @@ fn output_var(o: &'static Output) -> Var {
     }
 }
 
-/// Looks a variable up by value reference.
-pub fn by_vr(vr: u32) -> Option<&'static Var> {
-    // The table is small (~90 rows); a linear scan is cheaper than a map here.
-    VARS.iter().find(|v| v.vr == vr)
-}
-
 /// Looks a variable up by name.
 pub fn by_name(name: &str) -> Option<&'static Var> {
-    VARS.iter().find(|v| v.name == name)
+    identity().vars.by_name(name)
 }
 
-/// Checks a value against the variable's type, choice items and min/max;
-/// the message names the variable and the value.
-pub fn check_value(var: &Var, value: f64) -> Result<(), String> {
-    let choices = match var.ty {
-        Type::Choice(e) => Some(CHOICES[e].items),
-        _ => None,
-    };
-    drins_fmi2_shell::xml::check_value(var.name, var.vr, choices, var.min, var.max, value)
+pub const MODEL_NAME: &str = "DualAxisINS";
+pub const MODEL_IDENTIFIER: &str = "DualAxisINS";
+
+/// Default experiment (s).
+pub const DEFAULT_START_S: f64 = 0.0;
+pub const DEFAULT_STOP_S: f64 = 3600.0;
+pub const DEFAULT_STEP_S: f64 = 1.0;
+
+const BEHAVIOUR: &str = "<p>At fmi2DoStep(t, h) the FMU applies an external fix on a rising edge of fix.valid, sets the damping reference from ref.v_* while ref.valid, reports the distance between its internal truth and the truth inputs at t as truth.tracking_error, extrapolates the inputs to t + h (with the input derivatives of fmi2SetRealInputDerivatives when given, else position along the input velocity with velocity and attitude held) and runs every IMU tick up to t + h. No direct feedthrough.</p>";
+
+/// The model's identity and table, as the shell and its generators see them.
+/// Each parameter's description ends with its scenario key
+/// ([`crate::scenario_keys`]), for masters that map scenario files onto the
+/// FMU: "… [sim] gyro.bias_deg_per_h[0]".
+pub fn identity() -> &'static Identity<DualAxisIns> {
+    static ID: OnceLock<Identity<DualAxisIns>> = OnceLock::new();
+    ID.get_or_init(|| Identity {
+        model_name: MODEL_NAME,
+        model_identifier: MODEL_IDENTIFIER,
+        description: "Dual-axis rotational INS simulator (Zheng et al. 2015): turntable, IMU errors, damped strapdown, TPR resets",
+        generation_tool: format!("drins-fmu {}", env!("CARGO_PKG_VERSION")),
+        source: "fmu/src/vars.rs",
+        can_interpolate_inputs: true,
+        units: UNITS,
+        log_categories: drins_fmi2_shell::xml::LOG_CATEGORIES,
+        default_experiment: (DEFAULT_START_S, DEFAULT_STOP_S, DEFAULT_STEP_S),
+        behaviour_html: BEHAVIOUR,
+        vars: Table(VARS.as_slice()),
+        annotate: |i| {
+            crate::scenario_keys::scenario_keys()[i]
+                .as_ref()
+                .map(|k| format!("[sim] {k}"))
+        },
+        guid: GuidCell::default(),
+    })
 }
 
 #[cfg(test)]
@@ -1386,7 +1299,8 @@ mod tests {
                 Type::Real => 0.25,
                 Type::Boolean => 1.0,
                 Type::Integer => 7.0,
-                Type::Choice(e) => CHOICES[e].items[1].1 as f64,
+                Type::Choice(items) => items[1].1 as f64,
+                Type::String => unreachable!("DualAxisINS has no String variable"),
             };
             match v.access {
                 Access::Param { get, set } => {
@@ -1397,7 +1311,7 @@ mod tests {
                     set(&mut i, x);
                     assert_eq!(get(&i), x, "{}", v.name);
                 }
-                Access::Output(_) => {}
+                Access::Output(_) | Access::Text { .. } => {}
             }
         }
     }
@@ -1406,7 +1320,7 @@ mod tests {
     fn start_values_pass_their_own_checks() {
         for v in VARS.iter() {
             if let Some(s) = v.start() {
-                check_value(v, s).unwrap_or_else(|e| panic!("{e}"));
+                v.check_value(s).unwrap_or_else(|e| panic!("{e}"));
             }
         }
     }
@@ -1414,25 +1328,25 @@ mod tests {
     #[test]
     fn check_value_names_variable_and_value() {
         let scheme = by_name("turntable.scheme").unwrap();
-        let e = check_value(scheme, 7.0).unwrap_err();
+        let e = scheme.check_value(7.0).unwrap_err();
         assert!(e.contains("turntable.scheme") && e.contains('7'), "{e}");
         let lat = by_name("truth.latitude").unwrap();
-        let e = check_value(lat, 91.0).unwrap_err();
+        let e = lat.check_value(91.0).unwrap_err();
         assert!(e.contains("truth.latitude") && e.contains("91"), "{e}");
-        assert!(check_value(lat, f64::NAN).unwrap_err().contains("NaN"));
+        assert!(lat.check_value(f64::NAN).unwrap_err().contains("NaN"));
     }
 
     #[test]
     fn choice_items_match_the_core_order_and_the_declared_range() {
-        for (name, v, _) in CHOICES[CHOICE_SCHEME].items {
+        for (name, v, _) in SCHEME_CHOICES {
             assert_eq!(Scheme::ALL[*v as usize].name(), *name);
         }
-        for (name, v, _) in CHOICES[CHOICE_RESET].items {
+        for (name, v, _) in RESET_CHOICES {
             assert_eq!(ResetMethod::ALL[*v as usize].name(), *name);
         }
         for v in VARS.iter() {
-            if let Type::Choice(e) = v.ty {
-                let (lo, hi) = drins_fmi2_shell::xml::choice_range(CHOICES[e].items);
+            if let Type::Choice(items) = v.ty {
+                let (lo, hi) = drins_fmi2_shell::table::choice_range(items);
                 assert_eq!((v.min, v.max), (Some(lo), Some(hi)), "{}", v.name);
             }
         }

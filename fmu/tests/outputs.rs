@@ -5,8 +5,8 @@ use drins::outputs::OUTPUTS;
 use drins::runner::{run, Record};
 use drins::truth::source::TruthSourceConfig;
 use drins::Scenario;
-use drins_fmu::instance::Instance;
 use drins_fmu::vars::{self, Access, Causality};
+use drins_fmu::Instance;
 
 const LAT_DEG: f64 = 30.3947;
 const LON_DEG: f64 = 114.3494;

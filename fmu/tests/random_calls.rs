@@ -9,17 +9,16 @@
 //! `RANDOM_CALLS_PER_SEED` calls per seed (default 20 000); seeds 1..=4
 //! (`RANDOM_CALLS_SEEDS`).
 
-use drins_fmu::instance::Instance;
-use drins_fmu::instance::{mask, FmiState};
+use drins_fmi2_shell::{mask, FmiState};
 use drins_fmu::types::*;
-use drins_fmu::{vars, xml};
+use drins_fmu::{vars, xml, DualAxisIns};
 
 /// The component behind an fmi2Component handle.
-type Component = drins_fmi2_shell::Component<Instance>;
+type Component = drins_fmi2_shell::Component<DualAxisIns>;
 
 // The 34 entry points exactly as the packaged FMU exports them (the library
 // is linked without its `fmi-exports` feature, so there is one copy).
-drins_fmi2_shell::export_fmi2!(Instance, drins_fmu::xml::LOG_CATEGORIES);
+drins_fmi2_shell::export_fmi2!(DualAxisIns);
 use fmi2_exports::*;
 use std::ffi::CString;
 use std::ptr::{null, null_mut};
@@ -44,7 +43,7 @@ fn value(r: &mut SplitMix64, typical: f64) -> f64 {
 
 fn state_of(c: Fmi2Component) -> FmiState {
     // SAFETY: `c` is a live component from fmi2Instantiate.
-    unsafe { (*(c as *mut Component)).model.state() }
+    unsafe { (*(c as *mut Component)).inst.state() }
 }
 
 fn run_seed(seed: u64, budget: Duration, max_calls: u64) -> (u64, [u64; 6]) {
@@ -186,7 +185,7 @@ fn run_seed(seed: u64, budget: Duration, max_calls: u64) -> (u64, [u64; 6]) {
                             if !corrupt {
                                 assert_eq!(state_of(c), fs);
                             }
-                            t = (*(c as *mut Component)).model.core.time_s;
+                            t = (*(c as *mut Component)).inst.last_successful_time();
                         }
                         counts[st as usize] += 1;
                         continue;

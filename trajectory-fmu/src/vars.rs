@@ -1,12 +1,18 @@
-//! THE variable table of Trajectory.fmu (same design as DualAxisINS's
-//! `fmu/src/vars.rs`): it drives get/set dispatch and generates
-//! `modelDescription.xml`, `documentation/index.html` and the GUID.
-//! Start values are read through the getters from [`Params::default`].
+//! THE variable table of Trajectory.fmu, as rows of the shell's generic
+//! table ([`drins_fmi2_shell::Var`]), with its units and the model's
+//! identity ([`identity`]): it drives the get/set dispatch and generates
+//! `modelDescription.xml`, `documentation/index.html` and the GUID. Start
+//! values are read through the getters from [`Params::default`].
 
+use crate::TrajectoryModel;
 use drins::units::DEG;
-use drins_fmi2_shell::xml::{self, BaseType, Choices, ModelInfo, Start, Unit, VarInfo};
+use drins_fmi2_shell::xml::{self, Unit};
+use drins_fmi2_shell::{Access, Choices, GuidCell, Identity, Table, Type};
 use serde::{Deserialize, Serialize};
 use std::sync::OnceLock;
+
+/// A row of the table.
+pub type Var = drins_fmi2_shell::Var<TrajectoryModel>;
 
 pub const MODEL_NAME: &str = "Trajectory";
 pub const MODEL_IDENTIFIER: &str = "Trajectory";
@@ -87,34 +93,6 @@ pub struct Outputs {
     pub fix_valid: bool,
 }
 
-#[derive(Clone, Copy)]
-pub enum Access {
-    /// A fixed Real/Integer parameter.
-    Param {
-        get: fn(&Params) -> f64,
-        set: fn(&mut Params, f64),
-    },
-    /// A fixed String parameter.
-    Text {
-        get: fn(&Params) -> &str,
-        set: fn(&mut Params, &str),
-    },
-    Output(fn(&Outputs) -> f64),
-}
-
-#[derive(Clone, Copy)]
-pub struct Var {
-    pub name: &'static str,
-    pub vr: u32,
-    pub ty: BaseType,
-    pub unit: Option<&'static str>,
-    pub min: Option<f64>,
-    pub max: Option<f64>,
-    pub description: &'static str,
-    pub choices: Option<Choices>,
-    pub access: Access,
-}
-
 pub static UNITS: &[Unit] = &[
     Unit {
         name: "deg",
@@ -138,22 +116,32 @@ pub static UNITS: &[Unit] = &[
     },
 ];
 
+/// How an output row reads [`Outputs`].
+pub type Getter = fn(&Outputs) -> f64;
+
+fn fix_valid(o: &Outputs) -> f64 {
+    if o.fix_valid {
+        1.0
+    } else {
+        0.0
+    }
+}
+
 const fn truth_out(
     name: &'static str,
     vr: u32,
     unit: &'static str,
     description: &'static str,
-    get: fn(&Outputs) -> f64,
+    get: Getter,
 ) -> Var {
     Var {
         name,
         vr,
-        ty: BaseType::Real,
+        ty: Type::Real,
         unit: Some(unit),
         min: None,
         max: None,
         description,
-        choices: None,
         access: Access::Output(get),
     }
 }
@@ -172,12 +160,11 @@ const fn real_param(
     Var {
         name,
         vr,
-        ty: BaseType::Real,
+        ty: Type::Real,
         unit: Some(unit),
         min,
         max,
         description,
-        choices: None,
         access: Access::Param { get, set },
     }
 }
@@ -211,23 +198,21 @@ pub static VARS: &[Var] = &[
     Var {
         name: "fix.valid",
         vr: 12,
-        ty: BaseType::Boolean,
+        ty: Type::Boolean,
         unit: None,
         min: None,
         max: None,
         description: "true at the first communication point at or after gnss.t1 and gnss.t2 (one step long), else false",
-        choices: None,
-        access: Access::Output(|o| if o.fix_valid { 1.0 } else { 0.0 }),
+        access: Access::Output(fix_valid as Getter),
     },
     Var {
         name: "trajectory.kind",
         vr: 100,
-        ty: BaseType::Integer,
+        ty: Type::Choice(KINDS),
         unit: None,
         min: Some(0.0),
         max: Some(3.0),
         description: "Trajectory",
-        choices: Some(KINDS),
         access: Access::Param {
             get: |p| p.kind as f64,
             set: |p, v| p.kind = v as i32,
@@ -236,12 +221,11 @@ pub static VARS: &[Var] = &[
     Var {
         name: "trajectory.file",
         vr: 101,
-        ty: BaseType::String,
+        ty: Type::String,
         unit: None,
         min: None,
         max: None,
         description: "CSV truth file for trajectory.kind = 3 (columns time_s, latitude_deg, longitude_deg, height_m, v_east_mps, v_north_mps, v_up_mps, roll_deg, pitch_deg, heading_deg); a relative path is looked up in the resources directory, then the working directory",
-        choices: None,
         access: Access::Text {
             get: |p| &p.file,
             set: |p, v| p.file = v.to_string(),
@@ -250,12 +234,11 @@ pub static VARS: &[Var] = &[
     Var {
         name: "trajectory.seed",
         vr: 102,
-        ty: BaseType::Integer,
+        ty: Type::Integer,
         unit: None,
         min: Some(0.0),
         max: None,
         description: "Seed of the route's waypoints and of the GNSS fix noise",
-        choices: None,
         access: Access::Param {
             get: |p| p.seed as f64,
             set: |p, v| p.seed = v as u64,
@@ -343,27 +326,17 @@ pub static VARS: &[Var] = &[
     ),
 ];
 
-pub fn by_vr(vr: u32) -> Option<&'static Var> {
-    VARS.iter().find(|v| v.vr == vr)
-}
-
+/// Looks a variable up by name.
 pub fn by_name(name: &str) -> Option<&'static Var> {
-    VARS.iter().find(|v| v.name == name)
-}
-
-/// Checks a value against the variable's choices and min/max; the message
-/// names the variable and the value.
-pub fn check_value(var: &Var, value: f64) -> Result<(), String> {
-    let choices = var.choices;
-    drins_fmi2_shell::xml::check_value(var.name, var.vr, choices, var.min, var.max, value)
+    identity().vars.by_name(name)
 }
 
 const BEHAVIOUR: &str = "<p>A thin shell over the drins core's truth generators (drins::truth::routes and drins::truth::source): no physics here. The outputs at a communication point t are the trajectory sampled at t (after fmi2ExitInitializationMode: at the start time; after fmi2DoStep(t, h): at t + h). truth.heading is unwrapped so that an interpolating master never sweeps through a 360 to 0 jump. fix.valid is true at the first communication point at or after each of gnss.t1 and gnss.t2 and false at the next one, so DualAxisINS (which takes an external fix on the rising edge of its fix.valid input) applies each fix once; fix.latitude/longitude are the truth at that point plus gnss.noise (1 sigma north and east, seeded by trajectory.seed). Connect truth.* and fix.* to DualAxisINS's inputs of the same names.</p>";
 
-/// The table as the shell's generators see it.
-pub fn info() -> &'static ModelInfo {
-    static INFO: OnceLock<ModelInfo> = OnceLock::new();
-    INFO.get_or_init(|| ModelInfo {
+/// The model's identity and table, as the shell and its generators see them.
+pub fn identity() -> &'static Identity<TrajectoryModel> {
+    static ID: OnceLock<Identity<TrajectoryModel>> = OnceLock::new();
+    ID.get_or_init(|| Identity {
         model_name: MODEL_NAME,
         model_identifier: MODEL_IDENTIFIER,
         description: "Vehicle truth for DualAxisINS: at rest, the Wuhan-Kaifeng field-test route, the ship, or a CSV file; GNSS-like fixes",
@@ -373,66 +346,24 @@ pub fn info() -> &'static ModelInfo {
         units: UNITS,
         log_categories: xml::LOG_CATEGORIES,
         default_experiment: (0.0, 3600.0, 1.0),
-        vars: VARS
-            .iter()
-            .map(|v| {
-                let defaults = Params::default();
-                let (causality, variability, initial, start) = match v.access {
-                    Access::Param { get, .. } => (
-                        "parameter",
-                        "fixed",
-                        Some("exact"),
-                        Some(Start::Num(get(&defaults))),
-                    ),
-                    Access::Text { get, .. } => (
-                        "parameter",
-                        "fixed",
-                        Some("exact"),
-                        Some(Start::Text(get(&defaults).to_string())),
-                    ),
-                    Access::Output(_) => (
-                        "output",
-                        if v.ty == BaseType::Real {
-                            "continuous"
-                        } else {
-                            "discrete"
-                        },
-                        Some("calculated"),
-                        None,
-                    ),
-                };
-                VarInfo {
-                    name: v.name,
-                    vr: v.vr,
-                    ty: v.ty,
-                    causality,
-                    variability,
-                    initial,
-                    unit: v.unit,
-                    min: v.min,
-                    max: v.max,
-                    start,
-                    description: v.description,
-                    choices: v.choices,
-                }
-            })
-            .collect(),
         behaviour_html: BEHAVIOUR,
+        vars: Table(VARS),
+        annotate: |_| None,
+        guid: GuidCell::default(),
     })
 }
 
 /// The GUID: a hash of the generated model description.
 pub fn guid() -> &'static str {
-    static GUID: OnceLock<String> = OnceLock::new();
-    GUID.get_or_init(|| info().guid())
+    identity().guid()
 }
 
 pub fn model_description() -> String {
-    info().model_description(guid())
+    identity().model_description()
 }
 
 pub fn documentation_html() -> String {
-    info().documentation_html(guid())
+    identity().documentation_html()
 }
 
 #[cfg(test)]
@@ -449,7 +380,7 @@ mod tests {
             assert!(names.insert(v.name), "duplicate name {}", v.name);
             assert!(vrs.insert(v.vr), "duplicate vr {}", v.vr);
             if let Access::Param { get, .. } = v.access {
-                check_value(v, get(&p)).unwrap_or_else(|e| panic!("{e}"));
+                v.check_value(get(&p)).unwrap_or_else(|e| panic!("{e}"));
             }
         }
     }
@@ -458,10 +389,10 @@ mod tests {
     fn kind_range_is_the_choice_list_and_bad_values_are_named() {
         let k = by_name("trajectory.kind").unwrap();
         assert_eq!((k.min, k.max), {
-            let (a, b) = xml::choice_range(KINDS);
+            let (a, b) = drins_fmi2_shell::table::choice_range(KINDS);
             (Some(a), Some(b))
         });
-        let e = check_value(k, 4.0).unwrap_err();
+        let e = k.check_value(4.0).unwrap_err();
         assert!(
             e.contains("trajectory.kind") && e.contains('4') && e.contains("csv = 3"),
             "{e}"

@@ -7,7 +7,6 @@
 //! trajectory's outputs at t = 0, computed here by the Trajectory model
 //! itself, so a master that initializes before connecting starts right.
 
-use drins_fmi2_shell::Model;
 use drins_trajectory_fmu::{vars as tv, Trajectory};
 use std::fmt::Write as _;
 

@@ -1,0 +1,310 @@
+//! One FMU instance in safe Rust: the lifecycle, the parameters and inputs
+//! of the model's table, the pending input derivatives and the model once
+//! built. Every fmi2* call ends here after [`crate::fns`] checked its
+//! pointers and its state mask; the same methods serve tests and tools that
+//! drive a model without the C layer.
+
+use crate::lifecycle::{FmiState, Lifecycle};
+use crate::model::{Ctx, Events, Model};
+use crate::table::{Access, Var};
+use crate::R;
+use std::cell::OnceCell;
+use std::path::PathBuf;
+
+pub struct Instance<M: Model> {
+    pub(crate) life: Lifecycle,
+    pub(crate) params: M::Params,
+    pub(crate) inputs: M::Inputs,
+    /// First derivatives of the continuous inputs for the next step
+    /// (fmi2SetRealInputDerivatives), cleared after it.
+    pub(crate) derivatives: Vec<Option<f64>>,
+    /// The model, from fmi2ExitInitializationMode on.
+    pub(crate) model: Option<M>,
+    pub(crate) resource_dir: Option<PathBuf>,
+    pub(crate) events: Events,
+}
+
+impl<M: Model> Default for Instance<M> {
+    fn default() -> Self {
+        Instance {
+            life: Lifecycle::default(),
+            params: M::Params::default(),
+            inputs: M::Inputs::default(),
+            derivatives: vec![None; M::identity().n_continuous_inputs()],
+            model: None,
+            resource_dir: None,
+            events: Events::default(),
+        }
+    }
+}
+
+/// The context of a model call, from the instance's fields (a function, not
+/// a method, so that the model can be borrowed mutably next to it).
+pub(crate) fn ctx<'a, M: Model>(
+    params: &'a M::Params,
+    inputs: &'a M::Inputs,
+    life: &Lifecycle,
+    resource_dir: &'a Option<PathBuf>,
+) -> Ctx<'a, M> {
+    Ctx {
+        params,
+        inputs,
+        start_time_s: life.start_time_s,
+        resource_dir: resource_dir.as_deref(),
+    }
+}
+
+impl<M: Model> Instance<M> {
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// An instance whose model finds its files in `dir` (fmi2Instantiate's
+    /// resource location).
+    pub fn with_resource_dir(dir: Option<PathBuf>) -> Self {
+        Instance {
+            resource_dir: dir,
+            ..Self::default()
+        }
+    }
+
+    pub fn state(&self) -> FmiState {
+        self.life.state
+    }
+
+    /// Moves to `s` (the shell uses it for the Error state; tests to reach
+    /// StepFailed, which these models never enter themselves).
+    pub fn set_state(&mut self, s: FmiState) {
+        self.life.state = s;
+    }
+
+    pub fn lifecycle(&self) -> &Lifecycle {
+        &self.life
+    }
+
+    pub fn params(&self) -> &M::Params {
+        &self.params
+    }
+
+    pub fn inputs(&self) -> &M::Inputs {
+        &self.inputs
+    }
+
+    pub fn derivatives(&self) -> &[Option<f64>] {
+        &self.derivatives
+    }
+
+    pub fn model(&self) -> Option<&M> {
+        self.model.as_ref()
+    }
+
+    /// The events logged since the last [`take_events`](Self::take_events).
+    pub fn events(&self) -> &[(usize, String)] {
+        &self.events.0
+    }
+
+    pub fn take_events(&mut self) -> Vec<(usize, String)> {
+        std::mem::take(&mut self.events.0)
+    }
+
+    fn table(&self) -> &'static crate::table::Table<M> {
+        &M::identity().vars
+    }
+
+    pub fn setup_experiment(&mut self, start_s: f64, stop_s: Option<f64>) -> R {
+        self.life.setup_experiment(start_s, stop_s)
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> R {
+        self.life.state = FmiState::InitializationMode;
+        Ok(())
+    }
+
+    /// Builds the model from the parameters and the inputs at the start time.
+    pub fn exit_initialization_mode(&mut self) -> R {
+        let c = ctx::<M>(&self.params, &self.inputs, &self.life, &self.resource_dir);
+        let model = M::init(&c, &mut self.events)?;
+        self.model = Some(model);
+        self.life.time_s = self.life.start_time_s;
+        self.life.state = FmiState::StepComplete;
+        Ok(())
+    }
+
+    pub fn terminate(&mut self) -> R {
+        self.life.state = FmiState::Terminated;
+        Ok(())
+    }
+
+    /// fmi2Reset: back to Instantiated with the start values (the resource
+    /// directory stays).
+    pub fn reset(&mut self) {
+        let dir = self.resource_dir.take();
+        *self = Self::with_resource_dir(dir);
+    }
+
+    /// Reads one variable as f64 (`family` = "Real" | "Integer" | "Boolean").
+    pub fn get(&self, vr: u32, family: &str) -> R<f64> {
+        Ok(self.get_many(&[vr], family)?[0])
+    }
+
+    /// Reads several variables of one family (one fmi2Get* call). The
+    /// outputs of one call share one view of the model; in
+    /// InitializationMode the view is of the model as it would be built now
+    /// (built once per call).
+    pub fn get_many(&self, vrs: &[u32], family: &str) -> R<Vec<f64>> {
+        let built: OnceCell<R<M>> = OnceCell::new();
+        let view_cell: OnceCell<R<M::View<'_>>> = OnceCell::new();
+        let view = || {
+            view_cell.get_or_init(|| match &self.model {
+                Some(m) => Ok(m.view()),
+                None => {
+                    let c = ctx::<M>(&self.params, &self.inputs, &self.life, &self.resource_dir);
+                    match built.get_or_init(|| M::init(&c, &mut Events::default())) {
+                        Ok(m) => Ok(m.view()),
+                        Err(e) => Err(e.clone()),
+                    }
+                }
+            })
+        };
+        vrs.iter()
+            .map(|&vr| {
+                let v = self.table().get(vr, family)?;
+                match v.access {
+                    Access::Param { get, .. } => Ok(get(&self.params)),
+                    Access::Input { get, .. } => Ok(get(&self.inputs)),
+                    Access::Output(get) => match view() {
+                        Ok(view) => Ok(M::output(view, get)),
+                        Err(e) => Err(format!("{} (vr {vr}) cannot be computed yet: {e}", v.name)),
+                    },
+                    Access::Text { .. } => unreachable!("a String row is not of a numeric family"),
+                }
+            })
+            .collect()
+    }
+
+    /// Writes one variable; the value is checked against the table first.
+    pub fn set(&mut self, vr: u32, family: &str, value: f64) -> R {
+        self.set_many(family, &[(vr, value)])
+    }
+
+    /// Writes several variables (one fmi2Set* call): every value is checked
+    /// first and nothing is written unless all pass.
+    pub fn set_many(&mut self, family: &str, values: &[(u32, f64)]) -> R {
+        let checked = values
+            .iter()
+            .map(|&(vr, x)| {
+                let v = self.settable(vr, family)?;
+                v.check_value(x)?;
+                Ok((v, x))
+            })
+            .collect::<R<Vec<_>>>()?;
+        for (v, x) in checked {
+            match v.access {
+                Access::Param { set, .. } => set(&mut self.params, x),
+                Access::Input { set, .. } => set(&mut self.inputs, x),
+                Access::Text { .. } | Access::Output(_) => unreachable!("rejected by settable"),
+            }
+        }
+        Ok(())
+    }
+
+    /// Reads one String variable.
+    pub fn get_string(&self, vr: u32) -> R<String> {
+        match self.table().get(vr, "String")?.access {
+            Access::Text { get, .. } => Ok(get(&self.params).to_string()),
+            _ => Err(format!(
+                "value reference {vr} expected a String parameter but is not one"
+            )),
+        }
+    }
+
+    /// Writes several String variables (one fmi2SetString call), all checked first.
+    pub fn set_strings(&mut self, values: &[(u32, &str)]) -> R {
+        let checked = values
+            .iter()
+            .map(|&(vr, s)| self.settable(vr, "String").map(|v| (v, s)))
+            .collect::<R<Vec<_>>>()?;
+        for (v, s) in checked {
+            if let Access::Text { set, .. } = v.access {
+                set(&mut self.params, s);
+            }
+        }
+        Ok(())
+    }
+
+    /// The row of `vr` if it may be written now: not an output, and a
+    /// parameter only before the end of initialization.
+    fn settable(&self, vr: u32, family: &str) -> R<&'static Var<M>> {
+        let v = self.table().get(vr, family)?;
+        match v.access {
+            Access::Output(_) => Err(format!("{} (vr {vr}) is an output and cannot be set", v.name)),
+            Access::Param { .. } | Access::Text { .. }
+                if !matches!(self.life.state, FmiState::Instantiated | FmiState::InitializationMode) =>
+            {
+                Err(format!(
+                    "{} (vr {vr}) is a fixed parameter: expected Instantiated or InitializationMode but was {:?}",
+                    v.name, self.life.state
+                ))
+            }
+            _ => Ok(v),
+        }
+    }
+
+    /// One input derivative (see [`set_input_derivatives`](Self::set_input_derivatives)).
+    pub fn set_input_derivative(&mut self, vr: u32, order: i32, value: f64) -> R {
+        self.set_input_derivatives(&[(vr, order, value)])
+    }
+
+    /// fmi2SetRealInputDerivatives: (vr, order, value), all checked before any is stored.
+    pub fn set_input_derivatives(&mut self, values: &[(u32, i32, f64)]) -> R {
+        let slots = values
+            .iter()
+            .map(|&(vr, order, x)| self.derivative_slot(vr, order, x).map(|k| (k, x)))
+            .collect::<R<Vec<_>>>()?;
+        for (k, x) in slots {
+            self.derivatives[k] = Some(x);
+        }
+        Ok(())
+    }
+
+    fn derivative_slot(&self, vr: u32, order: i32, value: f64) -> R<usize> {
+        let v = self.table().get(vr, "Real")?;
+        let Some(k) = self.table().continuous_inputs().position(|x| x.vr == vr) else {
+            return Err(format!(
+                "{} (vr {vr}) is not a continuous input; derivatives are accepted for continuous inputs only",
+                v.name
+            ));
+        };
+        if order != 1 {
+            return Err(format!("der({}) order expected 1 but was {order}", v.name));
+        }
+        if !value.is_finite() {
+            return Err(format!(
+                "der({}) (vr {vr}) must be finite but was {value}",
+                v.name
+            ));
+        }
+        Ok(k)
+    }
+
+    /// fmi2DoStep(t, h): the communication point is checked here, the step
+    /// is the model's; on success the time is t + h and the derivatives are
+    /// cleared.
+    pub fn do_step(&mut self, t_s: f64, h_s: f64) -> R {
+        self.life.check_step(t_s, h_s)?;
+        let c = ctx::<M>(&self.params, &self.inputs, &self.life, &self.resource_dir);
+        let model = self
+            .model
+            .as_mut()
+            .ok_or_else(|| "the model is not initialized".to_string())?;
+        model.step(&c, &self.derivatives, t_s, h_s, &mut self.events)?;
+        self.derivatives.iter_mut().for_each(|d| *d = None);
+        self.life.time_s = t_s + h_s;
+        Ok(())
+    }
+
+    /// fmi2LastSuccessfulTime.
+    pub fn last_successful_time(&self) -> f64 {
+        self.life.time_s
+    }
+}

@@ -1,0 +1,140 @@
+//! What a model supplies to the shell: its identity and variable table
+//! ([`Identity`]), how it is built at fmi2ExitInitializationMode
+//! ([`Model::init`]), one communication step ([`Model::step`]), the view its
+//! outputs are read from ([`Model::view`], [`Model::output`]) and its
+//! evolving state for FMU states ([`Model::save`], [`Model::restore`]).
+//! Everything else — the FMI state machine, times, the variable dispatch, the
+//! FMU-state bytes, logging and the C entry points — is the shell's.
+
+use crate::table::{choice_list, Table, Var};
+use crate::xml::Unit;
+use crate::R;
+use serde::de::DeserializeOwned;
+use serde::Serialize;
+use std::path::Path;
+use std::sync::OnceLock;
+
+/// A model of the shell (the physics, or the truth generator, of one FMU).
+/// All methods are safe Rust.
+pub trait Model: Clone + Sized + 'static {
+    /// The fixed parameters (written by the table's setters before
+    /// initialization; the defaults are the start values).
+    type Params: Clone + Default + Serialize + DeserializeOwned;
+    /// The inputs (`()` for a model without any).
+    type Inputs: Clone + Default + Serialize + DeserializeOwned;
+    /// How an output row reads its value from a [`Model::View`].
+    type Getter: Copy + Send + Sync + 'static;
+    /// What one fmi2Get* call reads its outputs from (built once per call,
+    /// so outputs that share work compute it once).
+    type View<'a>
+    where
+        Self: 'a;
+    /// The evolving part of the model, as an FMU state holds it: what
+    /// [`restore`](Model::restore) cannot rebuild from the parameters.
+    type Saved: Serialize + DeserializeOwned;
+    /// The layout version of [`Saved`](Model::Saved) (part of the FMU-state header).
+    const STATE_VERSION: u32;
+
+    fn identity() -> &'static Identity<Self>;
+
+    /// fmi2ExitInitializationMode: the model built from the parameters and
+    /// the inputs at the start time. Also used to compute the outputs in
+    /// InitializationMode (its events are then dropped).
+    fn init(ctx: &Ctx<Self>, events: &mut Events) -> R<Self>;
+
+    /// fmi2DoStep(t, h), after the shell checked t and h. `derivatives[k]`
+    /// is the first derivative of the k-th continuous input of the table
+    /// (fmi2SetRealInputDerivatives) for this step, if given. An event of
+    /// category [`crate::LOG_WARNING`] makes the call return fmi2Warning.
+    fn step(
+        &mut self,
+        ctx: &Ctx<Self>,
+        derivatives: &[Option<f64>],
+        t_s: f64,
+        h_s: f64,
+        events: &mut Events,
+    ) -> R;
+
+    fn view(&self) -> Self::View<'_>;
+
+    /// The value of an output row.
+    fn output(view: &Self::View<'_>, get: Self::Getter) -> f64;
+
+    fn save(&self) -> Self::Saved;
+
+    /// The model of a decoded FMU state: rebuilt from the parameters (and
+    /// inputs) like [`init`](Model::init), with the evolving part validated
+    /// against them; `time_s` is the state's communication point.
+    fn restore(ctx: &Ctx<Self>, time_s: f64, saved: Self::Saved) -> R<Self>;
+}
+
+/// What the model sees of the instance: the configuration and the
+/// experiment's start.
+pub struct Ctx<'a, M: Model> {
+    pub params: &'a M::Params,
+    pub inputs: &'a M::Inputs,
+    pub start_time_s: f64,
+    /// The FMU's resources directory (from fmi2Instantiate), if any.
+    pub resource_dir: Option<&'a Path>,
+}
+
+/// Messages for the log, drained by the shell after each call: (category
+/// index into the model's log categories, text).
+#[derive(Debug, Default, Clone)]
+pub struct Events(pub Vec<(usize, String)>);
+
+impl Events {
+    pub fn push(&mut self, category: usize, message: String) {
+        self.0.push((category, message));
+    }
+}
+
+/// Everything the generators and the shell need to know about a model.
+pub struct Identity<M: Model> {
+    pub model_name: &'static str,
+    pub model_identifier: &'static str,
+    pub description: &'static str,
+    pub generation_tool: String,
+    /// Where the table lives, for the "generated from" comments.
+    pub source: &'static str,
+    pub can_interpolate_inputs: bool,
+    pub units: &'static [Unit],
+    /// Log categories (name, description); the first four are
+    /// [`crate::xml::LOG_CATEGORIES`].
+    pub log_categories: &'static [(&'static str, &'static str)],
+    /// (start, stop, step) in s.
+    pub default_experiment: (f64, f64, f64),
+    /// Model-specific HTML of the documentation's "Behaviour" section.
+    pub behaviour_html: &'static str,
+    /// The variable table, in the order of ModelVariables.
+    pub vars: Table<M>,
+    /// Text appended to the description of the row at a position (e.g. a
+    /// parameter's scenario key), if any.
+    pub annotate: fn(usize) -> Option<String>,
+    /// The GUID, computed once from the description ([`Identity::guid`]).
+    pub guid: GuidCell,
+}
+
+/// Where an [`Identity`] keeps its GUID (`GuidCell::default()`).
+#[derive(Default)]
+pub struct GuidCell(pub(crate) OnceLock<String>);
+
+impl<M: Model> Identity<M> {
+    /// The row's description as written: the table's text, the annotation,
+    /// then the value list of a choice.
+    pub fn description_of(&self, index: usize, v: &Var<M>) -> String {
+        let text = match (self.annotate)(index) {
+            Some(a) => format!("{} {a}", v.description),
+            None => v.description.to_string(),
+        };
+        match v.ty.choices() {
+            Some(items) => format!("{text}: {}", choice_list(items)),
+            None => text,
+        }
+    }
+
+    /// Number of continuous inputs (the derivative slots).
+    pub fn n_continuous_inputs(&self) -> usize {
+        self.vars.continuous_inputs().count()
+    }
+}
