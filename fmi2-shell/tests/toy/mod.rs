@@ -1,0 +1,410 @@
+//! A tiny model for the shell's own tests, and a master around the generic
+//! entry-point bodies (`fns`) that captures the log lines. The model is
+//! x' = gain · (u + du/dt) with a parameter of each type; u = 13 panics in
+//! the step, u = 99 fails it, u = 7 warns.
+
+#![allow(dead_code)]
+
+use drins_fmi2_shell::types::*;
+use drins_fmi2_shell::xml::LOG_CATEGORIES;
+use drins_fmi2_shell::{
+    fns, Access, Component, Ctx, Events, FmiState, GuidCell, Identity, Model, Table, Type, Var,
+    LOG_EVENTS, LOG_WARNING, R,
+};
+use serde::{Deserialize, Serialize};
+use std::cell::Cell;
+use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::ptr::{null, null_mut};
+use std::sync::{Mutex, OnceLock};
+
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct Params {
+    pub gain: f64,
+    pub mode: i32,
+    pub label: String,
+    pub fail_init: bool,
+}
+
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct Inputs {
+    pub u: f64,
+    pub flag: bool,
+}
+
+#[derive(Debug, Clone)]
+pub struct Toy {
+    pub x: f64,
+    pub steps: u32,
+    /// The derivative of u the last step was given.
+    pub last_der: Option<f64>,
+}
+
+#[derive(Debug, Serialize, Deserialize)]
+pub struct Saved {
+    x: f64,
+    steps: u32,
+    last_der: Option<f64>,
+}
+
+thread_local! {
+    /// Views built and models initialized on this thread.
+    pub static VIEWS: Cell<u32> = const { Cell::new(0) };
+    pub static INITS: Cell<u32> = const { Cell::new(0) };
+}
+
+pub struct View<'a>(&'a Toy);
+
+pub type Getter = fn(&View) -> f64;
+
+fn b(x: bool) -> f64 {
+    x as u8 as f64
+}
+
+pub const MODES: drins_fmi2_shell::Choices =
+    &[("a", 0, "first"), ("b", 1, "second"), ("c", 2, "third")];
+
+pub static VARS: &[Var<Toy>] = &[
+    Var {
+        name: "u",
+        vr: 0,
+        ty: Type::Real,
+        unit: None,
+        min: Some(-100.0),
+        max: Some(100.0),
+        description: "Input",
+        access: Access::Input {
+            get: |i| i.u,
+            set: |i, v| i.u = v,
+            discrete: false,
+        },
+    },
+    Var {
+        name: "flag",
+        vr: 1,
+        ty: Type::Boolean,
+        unit: None,
+        min: None,
+        max: None,
+        description: "A discrete input",
+        access: Access::Input {
+            get: |i| b(i.flag),
+            set: |i, v| i.flag = v != 0.0,
+            discrete: true,
+        },
+    },
+    Var {
+        name: "gain",
+        vr: 10,
+        ty: Type::Real,
+        unit: None,
+        min: Some(0.0),
+        max: None,
+        description: "Gain",
+        access: Access::Param {
+            get: |p| p.gain,
+            set: |p, v| p.gain = v,
+        },
+    },
+    Var {
+        name: "mode",
+        vr: 11,
+        ty: Type::Choice(MODES),
+        unit: None,
+        min: Some(0.0),
+        max: Some(2.0),
+        description: "Mode",
+        access: Access::Param {
+            get: |p| p.mode as f64,
+            set: |p, v| p.mode = v as i32,
+        },
+    },
+    Var {
+        name: "label",
+        vr: 12,
+        ty: Type::String,
+        unit: None,
+        min: None,
+        max: None,
+        description: "Label",
+        access: Access::Text {
+            get: |p| &p.label,
+            set: |p, v| p.label = v.to_string(),
+        },
+    },
+    Var {
+        name: "fail_init",
+        vr: 13,
+        ty: Type::Boolean,
+        unit: None,
+        min: None,
+        max: None,
+        description: "Makes initialization fail",
+        access: Access::Param {
+            get: |p| b(p.fail_init),
+            set: |p, v| p.fail_init = v != 0.0,
+        },
+    },
+    Var {
+        name: "x",
+        vr: 20,
+        ty: Type::Real,
+        unit: None,
+        min: None,
+        max: None,
+        description: "State",
+        access: Access::Output((|v: &View| v.0.x) as Getter),
+    },
+    Var {
+        name: "steps",
+        vr: 21,
+        ty: Type::Integer,
+        unit: None,
+        min: None,
+        max: None,
+        description: "Steps taken",
+        access: Access::Output((|v: &View| v.0.steps as f64) as Getter),
+    },
+];
+
+impl Model for Toy {
+    type Params = Params;
+    type Inputs = Inputs;
+    type Getter = Getter;
+    type View<'a> = View<'a>;
+    type Saved = Saved;
+    const STATE_VERSION: u32 = 7;
+
+    fn identity() -> &'static Identity<Self> {
+        static ID: OnceLock<Identity<Toy>> = OnceLock::new();
+        ID.get_or_init(|| Identity {
+            model_name: "Toy",
+            model_identifier: "Toy",
+            description: "A toy model of the shell's tests",
+            generation_tool: "tests".into(),
+            source: "fmi2-shell/tests/toy/mod.rs",
+            can_interpolate_inputs: true,
+            units: &[],
+            log_categories: LOG_CATEGORIES,
+            default_experiment: (0.0, 10.0, 1.0),
+            behaviour_html: "<p>Toy.</p>",
+            vars: Table(VARS),
+            annotate: |_| None,
+            guid: GuidCell::default(),
+        })
+    }
+
+    fn init(ctx: &Ctx<Self>, events: &mut Events) -> R<Self> {
+        INITS.with(|c| c.set(c.get() + 1));
+        if ctx.params.fail_init {
+            return Err("fail_init (vr 13) is set".into());
+        }
+        events.push(
+            LOG_EVENTS,
+            format!("toy initialized at {}", ctx.start_time_s),
+        );
+        Ok(Toy {
+            x: ctx.inputs.u,
+            steps: 0,
+            last_der: None,
+        })
+    }
+
+    fn step(
+        &mut self,
+        ctx: &Ctx<Self>,
+        der: &[Option<f64>],
+        _t: f64,
+        h: f64,
+        events: &mut Events,
+    ) -> R {
+        let u = ctx.inputs.u;
+        if u == 13.0 {
+            panic!("toy panic at u = 13");
+        }
+        if u == 99.0 {
+            return Err("u = 99 expected anything else".into());
+        }
+        if u == 7.0 {
+            events.push(LOG_WARNING, "u = 7 is suspicious".into());
+        }
+        self.last_der = der[0];
+        self.x += ctx.params.gain * (u + der[0].unwrap_or(0.0)) * h;
+        self.steps += 1;
+        Ok(())
+    }
+
+    fn view(&self) -> View<'_> {
+        VIEWS.with(|c| c.set(c.get() + 1));
+        View(self)
+    }
+
+    fn output(view: &View<'_>, get: Getter) -> f64 {
+        get(view)
+    }
+
+    fn save(&self) -> Saved {
+        Saved {
+            x: self.x,
+            steps: self.steps,
+            last_der: self.last_der,
+        }
+    }
+
+    fn restore(ctx: &Ctx<Self>, _time_s: f64, s: Saved) -> R<Self> {
+        let mut m = Self::init(ctx, &mut Events::default())?;
+        if !s.x.is_finite() {
+            return Err(format!("x = {} expected finite", s.x));
+        }
+        m.x = s.x;
+        m.steps = s.steps;
+        m.last_der = s.last_der;
+        Ok(m)
+    }
+}
+
+pub type Comp = Component<Toy>;
+
+/// One logged line: status, category, message.
+pub type Line = (c_int, String, String);
+
+/// The logger: a Rust function with the fixed arguments of
+/// fmi2CallbackLogger, called through the variadic type. The shell always
+/// passes exactly ("%s", msg), and on x86-64 System V (the only platform
+/// these tests run on) a variadic call passes those arguments in the same
+/// registers as a non-variadic one.
+unsafe extern "C" fn capture(
+    env: *mut c_void,
+    _name: *const c_char,
+    status: c_int,
+    category: *const c_char,
+    _fmt: *const c_char,
+    msg: *const c_char,
+) {
+    let lines = &*(env as *const Mutex<Vec<Line>>);
+    let s = |p: *const c_char| CStr::from_ptr(p).to_string_lossy().into_owned();
+    lines.lock().unwrap().push((status, s(category), s(msg)));
+}
+
+pub fn logger() -> Fmi2CallbackLogger {
+    // SAFETY: see `capture`.
+    unsafe { std::mem::transmute::<*const (), Fmi2CallbackLogger>(capture as *const ()) }
+}
+
+/// A master of one Toy instance.
+pub struct Fmu {
+    pub c: Fmi2Component,
+    pub log: Box<Mutex<Vec<Line>>>,
+}
+
+impl Fmu {
+    pub fn new() -> Self {
+        Self::with_logger(true)
+    }
+
+    /// `with`: with the capturing logger, else a NULL logger.
+    pub fn with_logger(with: bool) -> Self {
+        let log = Box::new(Mutex::new(Vec::new()));
+        let cb = Fmi2CallbackFunctions {
+            logger: with.then(logger),
+            allocate_memory: None,
+            free_memory: None,
+            step_finished: None,
+            component_environment: &*log as *const _ as *mut c_void,
+        };
+        let name = CString::new("toy").unwrap();
+        let guid = CString::new(Toy::identity().guid()).unwrap();
+        // SAFETY: valid strings and callbacks.
+        let c = unsafe {
+            fns::instantiate::<Toy>(
+                name.as_ptr(),
+                FMI2_CO_SIMULATION,
+                guid.as_ptr(),
+                null(),
+                &cb,
+                0,
+            )
+        };
+        assert!(!c.is_null());
+        Fmu { c, log }
+    }
+
+    /// The component behind the handle, as a master holds it (a raw pointer):
+    /// the tests use one such borrow at a time.
+    #[allow(clippy::mut_from_ref)]
+    pub fn comp(&self) -> &mut Comp {
+        // SAFETY: a live component of this master.
+        unsafe { &mut *(self.c as *mut Comp) }
+    }
+
+    pub fn state(&self) -> FmiState {
+        self.comp().inst.state()
+    }
+
+    pub fn lines(&self) -> Vec<Line> {
+        self.log.lock().unwrap().clone()
+    }
+
+    /// The messages logged so far, one per line.
+    pub fn text(&self) -> String {
+        self.lines().iter().map(|l| format!("{}\n", l.2)).collect()
+    }
+
+    pub fn clear(&self) {
+        self.log.lock().unwrap().clear();
+    }
+
+    /// An instance brought into `s` by calls (StepFailed, which the toy
+    /// never enters itself, is set directly).
+    pub fn in_state(s: FmiState) -> Self {
+        let f = Fmu::new();
+        unsafe {
+            if s != FmiState::Instantiated {
+                assert_eq!(fns::enter_initialization_mode::<Toy>(f.c), Fmi2Status::Ok);
+            }
+            if !matches!(s, FmiState::Instantiated | FmiState::InitializationMode) {
+                assert_eq!(fns::exit_initialization_mode::<Toy>(f.c), Fmi2Status::Ok);
+            }
+            match s {
+                FmiState::StepFailed => f.comp().inst.set_state(FmiState::StepFailed),
+                FmiState::Terminated => assert_eq!(fns::terminate::<Toy>(f.c), Fmi2Status::Ok),
+                FmiState::Error => {
+                    assert_eq!(fns::do_step::<Toy>(f.c, 0.0, -1.0), Fmi2Status::Error)
+                }
+                _ => {}
+            }
+        }
+        assert_eq!(f.state(), s);
+        f.clear();
+        f
+    }
+
+    pub fn set_real(&self, vr: u32, x: f64) -> Fmi2Status {
+        unsafe { fns::set_values::<Toy, f64>(self.c, "fmi2SetReal", "Real", &vr, 1, &x, |x| x) }
+    }
+
+    pub fn get_real(&self, vr: u32) -> (Fmi2Status, f64) {
+        let mut x = f64::NAN;
+        let s = unsafe {
+            fns::get_values::<Toy, f64>(self.c, "fmi2GetReal", "Real", &vr, 1, &mut x, |x| x)
+        };
+        (s, x)
+    }
+
+    pub fn step(&self, t: f64, h: f64) -> Fmi2Status {
+        unsafe { fns::do_step::<Toy>(self.c, t, h) }
+    }
+
+    pub fn time(&self) -> f64 {
+        self.comp().inst.last_successful_time()
+    }
+}
+
+impl Drop for Fmu {
+    fn drop(&mut self) {
+        unsafe { fns::free_instance::<Toy>(self.c) };
+    }
+}
+
+pub fn no_state() -> Fmi2FmuState {
+    null_mut()
+}
