@@ -8,6 +8,7 @@
 use crate::fmu_state::MAGIC;
 use crate::instance::Instance;
 use crate::model::Model;
+use crate::table::Type;
 use drins::rng::SplitMix64;
 
 /// What the fuzz did.
@@ -74,4 +75,35 @@ pub fn states<M: Model>(
         }
     }
     counts
+}
+
+/// The first numeric variable of the table whose value is not finite (name,
+/// value), or the error of reading it.
+pub fn first_non_finite<M: Model>(
+    inst: &Instance<M>,
+) -> Option<(&'static str, Result<f64, String>)> {
+    M::identity()
+        .vars
+        .0
+        .iter()
+        .filter(|v| v.ty != Type::String)
+        .map(|v| (v.name, inst.get(v.vr, v.ty.family())))
+        .find(|(_, x)| !matches!(x, Ok(x) if x.is_finite()))
+}
+
+/// The lengths of the truncations of `good` (every `stride`-th) and of its
+/// extensions by 1-16 trailing bytes that `inst` accepts (none should be).
+pub fn truncated_or_extended_accepted<M: Model>(
+    inst: &Instance<M>,
+    good: &[u8],
+    stride: usize,
+) -> Vec<usize> {
+    let extended = (1..=16).map(|n| [good, &vec![0; n]].concat());
+    (0..good.len())
+        .step_by(stride.max(1))
+        .map(|n| good[..n].to_vec())
+        .chain(extended)
+        .filter(|b| inst.snapshot_from_bytes(b).is_ok())
+        .map(|b| b.len())
+        .collect()
 }

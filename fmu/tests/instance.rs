@@ -82,11 +82,8 @@ fn nan_input_is_rejected_at_set() {
     assert!(e.contains("truth.latitude") && e.contains("95"), "{e}");
 }
 
-#[test]
-fn stationary_error_free_tracks_exactly() {
-    let mut i = Instance::new();
-    i.setup_experiment(0.0, Some(100.0)).unwrap();
-    i.enter_initialization_mode().unwrap();
+/// Every 1σ sensor error and the encoder noise off.
+fn error_free(i: &mut Instance) {
     for n in [
         "gyro.bias_sigma",
         "gyro.arw",
@@ -101,6 +98,14 @@ fn stationary_error_free_tracks_exactly() {
     ] {
         i.set(vr(n), "Real", 0.0).unwrap();
     }
+}
+
+#[test]
+fn stationary_error_free_tracks_exactly() {
+    let mut i = Instance::new();
+    i.setup_experiment(0.0, Some(100.0)).unwrap();
+    i.enter_initialization_mode().unwrap();
+    error_free(&mut i);
     i.exit_initialization_mode().unwrap();
     let mut t = 0.0;
     for _ in 0..100 {
@@ -120,20 +125,7 @@ fn fixed_calibration_residual_reaches_the_core() {
     let mut i = Instance::new();
     i.setup_experiment(0.0, None).unwrap();
     i.enter_initialization_mode().unwrap();
-    for n in [
-        "gyro.bias_sigma",
-        "gyro.arw",
-        "gyro.scale_factor_sigma",
-        "gyro.misalignment_sigma",
-        "gyro.g_sensitivity_sigma",
-        "accel.bias_sigma",
-        "accel.vrw",
-        "accel.scale_factor_sigma",
-        "accel.misalignment_sigma",
-        "turntable.encoder_noise",
-    ] {
-        i.set(vr(n), "Real", 0.0).unwrap();
-    }
+    error_free(&mut i);
     i.set(vr("damping.enabled"), "Boolean", 0.0).unwrap();
     i.set(vr("gyro.scale_factor_z"), "Real", 100.0).unwrap();
     let e = i.set(vr("gyro.misalignment_zx"), "Real", 3e4).unwrap_err();

@@ -5,7 +5,7 @@
 //! error (inputs refused by name, or the core's non-finite check); no
 //! truncated or extended state is accepted.
 
-use drins_fmi2_shell::{FmiState, Type};
+use drins_fmi2_shell::{fuzz, FmiState};
 use drins_fmu::{vars, Instance};
 
 fn vr(name: &str) -> u32 {
@@ -63,37 +63,30 @@ fn steps_and_reads_cleanly(i: &mut Instance, o: &mut Outcome) {
         }
         o.stepped += 1;
     }
-    for v in vars::VARS.iter().filter(|v| v.ty != Type::String) {
-        let x = i.get(v.vr, v.ty.family()).unwrap();
-        assert!(
-            x.is_finite(),
-            "{} = {x} after restoring an accepted state",
-            v.name
-        );
+    if let Some((name, x)) = fuzz::first_non_finite(i) {
+        panic!("{name} = {x:?} after restoring an accepted state");
     }
 }
 
 #[test]
 fn state_fuzz_accepts_only_states_that_step() {
     let t0 = std::time::Instant::now();
-    let mut total = drins_fmi2_shell::fuzz::Counts::default();
+    let mut total = fuzz::Counts::default();
     let mut outcome = Outcome::default();
     for n in [3, 20] {
         let i = running(n);
         let good = i.state_bytes().unwrap();
-        let c = drins_fmi2_shell::fuzz::states(&i, &good, 8, 1500, |i| {
+        let c = fuzz::states(&i, &good, 8, 1500, |i| {
             steps_and_reads_cleanly(i, &mut outcome)
         });
         total.accepted += c.accepted;
         total.rejected += c.rejected;
-        for len in (0..good.len()).step_by(7) {
-            assert!(i.snapshot_from_bytes(&good[..len]).is_err(), "{len} bytes");
-        }
-        for extra in 1..=16 {
-            let mut b = good.clone();
-            b.resize(good.len() + extra, 0);
-            assert!(i.snapshot_from_bytes(&b).unwrap_err().contains("trailing"));
-        }
+        let accepted = fuzz::truncated_or_extended_accepted(&i, &good, 7);
+        assert!(
+            accepted.is_empty(),
+            "lengths {accepted:?} of {}",
+            good.len()
+        );
     }
     println!(
         "DualAxisINS state fuzz ({} bytes a state): {} accepted ({outcome:?}), {} rejected, {:.2} s",

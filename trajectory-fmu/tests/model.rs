@@ -7,7 +7,7 @@
 
 use drins::truth::source::{TruthSource, TruthSourceConfig};
 use drins::units::DEG;
-use drins_fmi2_shell::{Access, FmiState, Type};
+use drins_fmi2_shell::{fuzz, Access, FmiState};
 use drins_trajectory_fmu::{vars, Trajectory};
 
 fn vr(n: &str) -> u32 {
@@ -244,13 +244,8 @@ fn steps_and_reads_cleanly(m: &mut Trajectory) {
                 .unwrap_or_else(|e| panic!("an accepted state cannot step: {e}"));
         }
     }
-    for v in vars::VARS.iter().filter(|v| v.ty != Type::String) {
-        let x = m.get(v.vr, v.ty.family()).unwrap();
-        assert!(
-            x.is_finite(),
-            "{} = {x} after restoring an accepted state",
-            v.name
-        );
+    if let Some((name, x)) = fuzz::first_non_finite(m) {
+        panic!("{name} = {x:?} after restoring an accepted state");
     }
 }
 
@@ -261,7 +256,7 @@ fn steps_and_reads_cleanly(m: &mut Trajectory) {
 #[test]
 fn state_fuzz_accepts_only_states_that_step() {
     let t0 = std::time::Instant::now();
-    let mut total = drins_fmi2_shell::fuzz::Counts::default();
+    let mut total = fuzz::Counts::default();
     for (kind, extra) in [
         (
             2,
@@ -279,18 +274,15 @@ fn state_fuzz_accepts_only_states_that_step() {
             steps(&mut m, 3, 77.0);
             m.state_bytes().unwrap()
         }] {
-            let c = drins_fmi2_shell::fuzz::states(&m, &good, 6, 2000, steps_and_reads_cleanly);
+            let c = fuzz::states(&m, &good, 6, 2000, steps_and_reads_cleanly);
             total.accepted += c.accepted;
             total.rejected += c.rejected;
-            for n in 0..good.len() {
-                assert!(m.snapshot_from_bytes(&good[..n]).is_err(), "{n} bytes");
-            }
-            for extra in 1..=16 {
-                let mut b = good.clone();
-                b.resize(good.len() + extra, 0);
-                let e = m.snapshot_from_bytes(&b).unwrap_err();
-                assert!(e.contains("trailing"), "{e}");
-            }
+            let accepted = fuzz::truncated_or_extended_accepted(&m, &good, 1);
+            assert!(
+                accepted.is_empty(),
+                "lengths {accepted:?} of {}",
+                good.len()
+            );
         }
     }
     println!(
