@@ -29,14 +29,15 @@ pub const MAGIC: &[u8; 8] = b"DRINSFMU";
 /// layout; DualAxisINS states up to 3 held the whole instance).
 pub const LAYOUT_VERSION: u32 = 4;
 
-/// An FMU state in memory.
+/// An FMU state in memory: made only by [`Instance::save`] or
+/// [`Instance::snapshot_from_bytes`], so every one holds a valid state.
 #[derive(Clone)]
 pub struct Snapshot<M: Model> {
-    pub life: Lifecycle,
-    pub params: M::Params,
-    pub inputs: M::Inputs,
-    pub derivatives: Vec<Option<f64>>,
-    pub model: Option<M>,
+    life: Lifecycle,
+    params: M::Params,
+    inputs: M::Inputs,
+    derivatives: Vec<Option<f64>>,
+    model: Option<M>,
 }
 
 impl<M: Model> std::fmt::Debug for Snapshot<M> {
@@ -84,6 +85,14 @@ fn too_large(n: u64) -> R {
 }
 
 impl<M: Model> Snapshot<M> {
+    pub fn lifecycle(&self) -> &Lifecycle {
+        &self.life
+    }
+
+    pub fn model(&self) -> Option<&M> {
+        self.model.as_ref()
+    }
+
     fn body(&self) -> BodyRef<'_, M> {
         (
             &self.life,

@@ -6,7 +6,7 @@
 //! Everything else — the FMI state machine, times, the variable dispatch, the
 //! FMU-state bytes, logging and the C entry points — is the shell's.
 
-use crate::table::{choice_list, Table, Var};
+use crate::table::{choice_list, choice_range, Access, Table, Type, Var};
 use crate::xml::Unit;
 use crate::R;
 use serde::de::DeserializeOwned;
@@ -131,6 +131,42 @@ impl<M: Model> Identity<M> {
             Some(items) => format!("{text}: {}", choice_list(items)),
             None => text,
         }
+    }
+
+    /// Checks the table against itself (every model's tests call it):
+    /// unique names and value references, declared units, String rows ⇔
+    /// String accessors, continuous inputs of type Real, choices whose
+    /// declared range is their value list's, start values that pass their
+    /// own checks.
+    pub fn check(&self) -> R {
+        let rows = self.vars.0;
+        for (i, v) in rows.iter().enumerate() {
+            let bad = |what: &str| Err(format!("{} (vr {}): {what}", v.name, v.vr));
+            if rows[..i].iter().any(|w| w.name == v.name || w.vr == v.vr) {
+                return bad("name or value reference used twice");
+            }
+            if let Some(u) = v.unit.filter(|u| !self.units.iter().any(|d| d.name == *u)) {
+                return bad(&format!("unit {u} is not declared"));
+            }
+            if matches!(v.access, Access::Text { .. }) != (v.ty == Type::String) {
+                return bad("a String row needs a String accessor and only it");
+            }
+            if v.is_continuous_input() && v.ty != Type::Real {
+                return bad("a continuous input must be Real");
+            }
+            if let Some(items) = v.ty.choices() {
+                let (lo, hi) = choice_range(items);
+                if (v.min, v.max) != (Some(lo), Some(hi)) {
+                    return bad(&format!(
+                        "min/max expected {lo}/{hi}, the value list's range"
+                    ));
+                }
+            }
+            if let Some(x) = v.start() {
+                v.check_value(x)?;
+            }
+        }
+        Ok(())
     }
 
     /// Number of continuous inputs (the derivative slots).

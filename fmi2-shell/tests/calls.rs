@@ -665,3 +665,67 @@ fn a_state_too_large_to_read_back_is_refused_when_taken() {
         assert!(f.text().contains("expected at most 16777216 bytes"));
     }
 }
+
+#[test]
+fn identity_check_finds_inconsistent_tables() {
+    Toy::identity().check().unwrap();
+    let bad = |rows: Vec<drins_fmi2_shell::Var<Toy>>, needle: &str| {
+        let id = drins_fmi2_shell::Identity::<Toy> {
+            vars: drins_fmi2_shell::Table(Box::leak(rows.into_boxed_slice())),
+            model_name: "Toy",
+            model_identifier: "Toy",
+            description: "",
+            generation_tool: String::new(),
+            source: "",
+            can_interpolate_inputs: false,
+            units: &[],
+            log_categories: drins_fmi2_shell::xml::LOG_CATEGORIES,
+            default_experiment: (0.0, 1.0, 1.0),
+            behaviour_html: "",
+            annotate: |_| None,
+            guid: Default::default(),
+        };
+        let e = id.check().unwrap_err();
+        assert!(e.contains(needle), "{needle} not in {e}");
+    };
+    let v = toy::VARS;
+    bad(
+        vec![v[0], v[2], v[0]],
+        "u (vr 0): name or value reference used twice",
+    );
+    bad(
+        vec![drins_fmi2_shell::Var {
+            unit: Some("m"),
+            ..v[0]
+        }],
+        "unit m is not declared",
+    );
+    bad(
+        vec![drins_fmi2_shell::Var {
+            ty: drins_fmi2_shell::Type::Real,
+            ..v[4]
+        }],
+        "a String row needs a String accessor",
+    );
+    bad(
+        vec![drins_fmi2_shell::Var {
+            ty: drins_fmi2_shell::Type::Integer,
+            ..v[0]
+        }],
+        "a continuous input must be Real",
+    );
+    bad(
+        vec![drins_fmi2_shell::Var {
+            max: Some(3.0),
+            ..v[3]
+        }],
+        "min/max expected 0/2",
+    );
+    bad(
+        vec![drins_fmi2_shell::Var {
+            min: Some(1.0),
+            ..v[2]
+        }],
+        "gain (vr 10) expected >= 1 but was 0",
+    );
+}

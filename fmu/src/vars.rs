@@ -1255,29 +1255,10 @@ pub fn identity() -> &'static Identity<DualAxisIns> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use std::collections::HashSet;
 
     #[test]
-    fn names_and_vrs_are_unique() {
-        let mut names = HashSet::new();
-        let mut vrs = HashSet::new();
-        for v in VARS.iter() {
-            assert!(names.insert(v.name), "duplicate name {}", v.name);
-            assert!(vrs.insert(v.vr), "duplicate vr {}", v.vr);
-        }
-    }
-
-    #[test]
-    fn every_unit_is_declared() {
-        for v in VARS.iter() {
-            if let Some(u) = v.unit {
-                assert!(
-                    UNITS.iter().any(|d| d.name == u),
-                    "{}: unit {u} not declared",
-                    v.name
-                );
-            }
-        }
+    fn the_table_is_consistent() {
+        identity().check().unwrap();
     }
 
     #[test]
@@ -1317,15 +1298,6 @@ mod tests {
     }
 
     #[test]
-    fn start_values_pass_their_own_checks() {
-        for v in VARS.iter() {
-            if let Some(s) = v.start() {
-                v.check_value(s).unwrap_or_else(|e| panic!("{e}"));
-            }
-        }
-    }
-
-    #[test]
     fn check_value_names_variable_and_value() {
         let scheme = by_name("turntable.scheme").unwrap();
         let e = scheme.check_value(7.0).unwrap_err();
@@ -1337,18 +1309,12 @@ mod tests {
     }
 
     #[test]
-    fn choice_items_match_the_core_order_and_the_declared_range() {
+    fn choice_items_match_the_core_order() {
         for (name, v, _) in SCHEME_CHOICES {
             assert_eq!(Scheme::ALL[*v as usize].name(), *name);
         }
         for (name, v, _) in RESET_CHOICES {
             assert_eq!(ResetMethod::ALL[*v as usize].name(), *name);
-        }
-        for v in VARS.iter() {
-            if let Type::Choice(items) = v.ty {
-                let (lo, hi) = drins_fmi2_shell::table::choice_range(items);
-                assert_eq!((v.min, v.max), (Some(lo), Some(hi)), "{}", v.name);
-            }
         }
     }
 

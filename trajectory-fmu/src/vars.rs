@@ -369,29 +369,16 @@ pub fn documentation_html() -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use std::collections::HashSet;
 
     #[test]
-    fn names_and_vrs_are_unique_and_start_values_pass_their_checks() {
-        let mut names = HashSet::new();
-        let mut vrs = HashSet::new();
-        let p = Params::default();
-        for v in VARS {
-            assert!(names.insert(v.name), "duplicate name {}", v.name);
-            assert!(vrs.insert(v.vr), "duplicate vr {}", v.vr);
-            if let Access::Param { get, .. } = v.access {
-                v.check_value(get(&p)).unwrap_or_else(|e| panic!("{e}"));
-            }
-        }
+    fn the_table_is_consistent() {
+        identity().check().unwrap();
     }
 
     #[test]
-    fn kind_range_is_the_choice_list_and_bad_values_are_named() {
+    fn kind_is_the_choice_list_and_bad_values_are_named() {
         let k = by_name("trajectory.kind").unwrap();
-        assert_eq!((k.min, k.max), {
-            let (a, b) = drins_fmi2_shell::table::choice_range(KINDS);
-            (Some(a), Some(b))
-        });
+        assert_eq!(k.ty, Type::Choice(KINDS));
         let e = k.check_value(4.0).unwrap_err();
         assert!(
             e.contains("trajectory.kind") && e.contains('4') && e.contains("csv = 3"),
