@@ -1,4 +1,4 @@
-//! Attitude conventions and conversions (SYSTEM.md §1).
+//! Attitude conventions and conversions (docs/conventions.md#vehicle-attitude).
 //!
 //! - n: East-North-Up; b: Right-Forward-Up.
 //! - Heading ψ clockwise from true north, pitch θ nose-up positive, roll γ

@@ -1,4 +1,5 @@
-//! Navigation errors against the internal truth (SYSTEM.md §1): computed when
+//! Navigation errors against the internal truth (docs/conventions.md#attitude-error and
+//! docs/conventions.md#position-errors-and-the-psi-angle): computed when
 //! asked for, never in the hot loop.
 //!
 //! - φ: Ĉ_s^n = exp(−[φ×]) C_s^n ≈ (I − [φ×]) C_s^n (computed vs true), so

@@ -1,5 +1,5 @@
 //! Closed-form error behaviour of the full mechanization, stationary at Wuhan,
-//! turntable locked, no damping, one error at a time (SYSTEM.md §5).
+//! turntable locked, no damping, one error at a time (docs/validation.md#closed-forms-of-the-error-dynamics).
 //!
 //! The IMU rate is 20 Hz here: for a vehicle at rest with a locked table the
 //! ideal increments are exact at any rate, and the error dynamics (hours) do

@@ -1,4 +1,4 @@
-//! Fidelity at low IMU rates (SYSTEM.md §5): a stationary, rotating
+//! Fidelity at low IMU rates (docs/validation.md#fidelity-at-low-imu-rates): a stationary, rotating
 //! (16-position), 24-h run with constant gyro bias 0.01°/h and accelerometer
 //! bias 100 µg on every axis, damping and resets off. The RMS difference of
 //! φ_E, φ_N, φ_U and of the north/east position errors between a low rate and

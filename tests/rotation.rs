@@ -1,5 +1,5 @@
 //! Rotation modulation: the 16-position scheme averages out constant sensor
-//! biases (SYSTEM.md §5), and a locked table does not (negative control).
+//! biases (docs/validation.md#rotation-modulation), and a locked table does not (negative control).
 
 mod common;
 use common::*;

@@ -1,5 +1,5 @@
 //! Round trip: an error-free IMU on a moving, swinging vehicle with the
-//! 16-position turntable rotating navigates without error (SYSTEM.md §5).
+//! 16-position turntable rotating navigates without error (docs/validation.md#round-trip).
 
 mod common;
 use common::*;

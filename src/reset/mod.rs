@@ -1,4 +1,4 @@
-//! Position-fix resets (SYSTEM.md §2 "Resets"; paper §4.2).
+//! Position-fix resets (docs/model.md#resets; paper §4.2).
 //!
 //! - `conventional`: INS position := fix; the attitude quaternion is kept, so
 //!   φ is unchanged and ψ jumps: ψ⁺ = ψ⁻ + δθ⁻ (eq 8 with δθ⁺ = 0).
@@ -18,13 +18,13 @@
 //!      φ̂_U(t₂) = sec L · ψ_z^{s'}(t₂)                              (eq 24).
 //!   ```
 //!
-//!   Signs (SYSTEM.md §1): δL = INS − fix; φ_U > 0 ⇔ INS heading too large.
+//!   Signs (docs/conventions.md#attitude-error): δL = INS − fix; φ_U > 0 ⇔ INS heading too large.
 //!   The heading is corrected by Ĉ ← (I + [φ̂×]) Ĉ with φ̂ = [0, 0, φ̂_U]
 //!   (applied as the exact rotation q(φ̂) ⊗ q̂), then the position is reset.
 //!   A positive φ_U(t₁) makes δL fall (δL(t₂) ≈ −sin ΩΔ cos L φ_U(t₁)), as
 //!   the tests against the internal truth confirm.
 //!
-//! Beyond the paper (SYSTEM.md §2, note):
+//! Beyond the paper (docs/model.md#beyond-the-paper):
 //! - `tpr_lag`: with velocity damping the measured position error lags ψ by
 //!   τ ≈ 2ζ/ω_s (the low-frequency delay of the damped Schuler loop
 //!   ω_s²/(s² + 2ζω_s s + ω_s²) ≈ e^{−2ζs/ω_s}). The position measured at t₂

@@ -1,4 +1,4 @@
-//! The simulator (SYSTEM.md §2; ARCHITECTURE.md "The path of one IMU tick"):
+//! The simulator (docs/model.md; ARCHITECTURE.md "The path of one IMU tick"):
 //! [`Simulator`] is a truth half (`truth::Truth`: internal truth, gimbals,
 //! ideal IMU; seed-independent) and an INS half (`ins::Ins`: sensor errors,
 //! damping, mechanization, resets), advanced one IMU tick at a time by the

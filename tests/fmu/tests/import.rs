@@ -1,4 +1,5 @@
-//! FMI.md gates 5 and 6: the packaged DualAxisINS.fmu loaded by the `fmi`
+//! Offline gates 5 and 6 (docs/fmu-contract.md#the-offline-gates-and-their-tests): the packaged
+//! DualAxisINS.fmu loaded by the `fmi`
 //! crate (0.8) and by a C master compiled with gcc. Both first run
 //! `cargo xtask fmu` (incremental; DRINS_SKIP_XTASK=1 uses an existing archive).
 
