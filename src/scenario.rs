@@ -8,7 +8,9 @@
 //! output_interval_s = 60.0   # results CSV decimation (s)
 //!
 //! [truth]
-//! kind = "stationary"        # or "csv" (path = ...) or "route" (see RouteConfig)
+//! kind = "stationary"        # or "csv" (path = ...), "route" (see RouteConfig) or a named
+//!                            # trajectory of truth::routes::KINDS: "wuhan_kaifeng", "ship"
+//!                            # (duration_h = its default, seed = 1)
 //! latitude_deg = 30.3947
 //! longitude_deg = 114.3494
 //!
@@ -247,5 +249,26 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(e.contains("speed"), "{e}");
+    }
+
+    #[test]
+    fn named_truth_parses_from_toml_and_json_and_writes_back() {
+        use crate::truth::routes::WUHAN_KAIFENG;
+        let toml_text = "[truth]\nkind = \"wuhan_kaifeng\"\nduration_h = 2.0\nseed = 4\n";
+        let a = Scenario::from_toml(toml_text, "s.toml").unwrap();
+        let b = Scenario::from_json(
+            r#"{"truth": {"kind": "wuhan_kaifeng", "duration_h": 2.0, "seed": 4}}"#,
+            "s.json",
+        )
+        .unwrap();
+        assert_eq!(a.truth, WUHAN_KAIFENG.config(2.0, 4));
+        assert_eq!(b.truth, a.truth);
+        let written = toml::to_string(&a).unwrap();
+        assert!(written.contains(toml_text), "{written}");
+        assert_eq!(Scenario::from_toml(&written, "w").unwrap().truth, a.truth);
+        let e = Scenario::from_toml("[truth]\nkind = \"wuhan\"\n", "s.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("s.toml") && e.contains("`wuhan`"), "{e}");
     }
 }

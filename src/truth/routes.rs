@@ -1,19 +1,153 @@
 //! The project's named trajectories, **defined once**: the Wuhan–Kaifeng
 //! land-vehicle route of the paper's field test (§5) and the East China Sea
-//! ship. The CLI (`[truth] kind = "wuhan_kaifeng"` / `"ship"`), the C API
-//! (same JSON), `Trajectory.fmu` (`trajectory.kind` = 1 / 2) and the SSP
-//! packages all build their truth from these functions through the core's
-//! route generator ([`super::source::Route`]).
+//! ship, and the registry [`KINDS`] of every kind of trajectory that
+//! `Trajectory.fmu` offers (at rest, the two routes, CSV playback), each with
+//! its `trajectory.kind` value, name and description.
 //!
-//! Both are a pure function of (duration, seed): the seed moves the
+//! Scenario files name a trajectory by its name (`[truth] kind =
+//! "wuhan_kaifeng"`, the same JSON for the C API): the `Serialize` and
+//! `Deserialize` impls of [`TruthSourceConfig`] at the end of this file look
+//! the names up here; the generic sources (stationary, CSV, route) are
+//! [`super::source`]'s, which knows no names. `Trajectory.fmu` and `cargo
+//! xtask ssp` read the same table.
+//!
+//! Both routes are a pure function of (duration, seed): the seed moves the
 //! intermediate waypoints sideways (stream [`Stream::Route`]), the duration
 //! scales the distance covered. A shortened Wuhan–Kaifeng run drives the same
 //! fraction of the way north as the full 133-h run, with the same share of
 //! time at rest, so short and full runs see the same kind of motion.
 
-use super::source::{RouteConfig, Stop, Swing, SwingAxis};
+use super::source::{RouteConfig, RouteGenerator, Stop, Swing, SwingAxis, TruthSourceConfig};
 use crate::error::{Error, Result};
 use crate::rng::{Rng, Stream};
+use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+/// How a kind of trajectory gets its truth.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum KindTruth {
+    /// At rest at a position, height and heading the caller gives.
+    Stationary,
+    /// A named route.
+    Route(RouteGenerator),
+    /// Samples of a CSV file the caller names.
+    Csv,
+}
+
+/// One kind of trajectory of the registry.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Kind {
+    /// Its value of `Trajectory.fmu`'s Integer parameter `trajectory.kind`.
+    pub value: i32,
+    /// One line for the FMU's documentation.
+    pub description: &'static str,
+    pub truth: KindTruth,
+}
+
+impl Kind {
+    /// Its name: `[truth] kind` in scenario files, the FMU's choice name.
+    pub const fn name(&self) -> &'static str {
+        match self.truth {
+            KindTruth::Stationary => "stationary",
+            KindTruth::Route(g) => g.name,
+            KindTruth::Csv => "csv",
+        }
+    }
+}
+
+/// The Wuhan–Kaifeng field-test route ([`wuhan_kaifeng`], 133 h by default).
+pub const WUHAN_KAIFENG: RouteGenerator = RouteGenerator {
+    name: "wuhan_kaifeng",
+    default_duration_h: WUHAN_KAIFENG_H,
+    route: wuhan_kaifeng,
+};
+
+/// The East China Sea ship ([`ship`], 72 h by default).
+pub const SHIP: RouteGenerator = RouteGenerator {
+    name: "ship",
+    default_duration_h: SHIP_H,
+    route: ship,
+};
+
+/// THE registry of kinds of trajectory, in `trajectory.kind` order.
+pub const KINDS: [Kind; 4] = [
+    Kind {
+        value: 0,
+        description: "At rest at a given position, height and heading",
+        truth: KindTruth::Stationary,
+    },
+    Kind {
+        value: 1,
+        description: "The Wuhan-Kaifeng field-test route (drins::truth::routes::wuhan_kaifeng)",
+        truth: KindTruth::Route(WUHAN_KAIFENG),
+    },
+    Kind {
+        value: 2,
+        description: "The East China Sea ship (drins::truth::routes::ship)",
+        truth: KindTruth::Route(SHIP),
+    },
+    Kind {
+        value: 3,
+        description: "A CSV file with the CLI's truth columns, linearly interpolated",
+        truth: KindTruth::Csv,
+    },
+];
+
+/// [`KINDS`] as (name, value, description), the shape of an FMU choice list.
+pub const CHOICES: [(&str, i32, &str); KINDS.len()] = {
+    let mut c = [("", 0, ""); KINDS.len()];
+    let mut i = 0;
+    while i < KINDS.len() {
+        c[i] = (KINDS[i].name(), KINDS[i].value, KINDS[i].description);
+        i += 1;
+    }
+    c
+};
+
+/// The kind with this `trajectory.kind` value.
+pub fn by_value(value: i32) -> Option<&'static Kind> {
+    KINDS.iter().find(|k| k.value == value)
+}
+
+/// The kind with this name.
+pub fn by_name(name: &str) -> Option<&'static Kind> {
+    KINDS.iter().find(|k| k.name() == name)
+}
+
+/// The kind of a named route (None if it is not in the registry).
+pub fn kind_of(route: &RouteGenerator) -> Option<&'static Kind> {
+    KINDS
+        .iter()
+        .find(|k| matches!(k.truth, KindTruth::Route(g) if g == *route))
+}
+
+/// The named route with this name.
+pub fn route_by_name(name: &str) -> Option<RouteGenerator> {
+    KINDS.iter().find_map(|k| match k.truth {
+        KindTruth::Route(g) if g.name == name => Some(g),
+        _ => None,
+    })
+}
+
+/// Every `[truth] kind` of scenario files: the generic sources, then the
+/// named routes.
+pub fn scenario_kinds() -> Vec<&'static str> {
+    let mut names = super::source::GENERIC_KINDS.to_vec();
+    for k in &KINDS {
+        if !names.contains(&k.name()) {
+            names.push(k.name());
+        }
+    }
+    names
+}
+
+/// `stationary = 0, wuhan_kaifeng = 1, …`: the registry for error messages.
+pub fn value_list() -> String {
+    KINDS
+        .iter()
+        .map(|k| format!("{} = {}", k.name(), k.value))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
 
 /// Start and end of the field test (paper §5), `[latitude, longitude]` deg.
 pub const WUHAN_DEG: [f64; 2] = [30.3947, 114.3494];
@@ -192,6 +326,227 @@ pub fn ship(duration_h: f64, seed: u64) -> Result<RouteConfig> {
     })
 }
 
+/// Scenario syntax: a generic source is its variant's table (the derives of
+/// [`TruthSourceConfig`]); a named route is `kind = <name>` with optional
+/// `duration_h` (its default) and `seed` (1).
+impl Serialize for TruthSourceConfig {
+    fn serialize<S: Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        match self {
+            TruthSourceConfig::Named {
+                generator,
+                duration_h,
+                seed,
+            } => {
+                let mut t = s.serialize_struct("TruthSourceConfig", 3)?;
+                t.serialize_field("kind", generator.name)?;
+                t.serialize_field("duration_h", duration_h)?;
+                t.serialize_field("seed", seed)?;
+                t.end()
+            }
+            generic => TruthSourceConfig::serialize(generic, s),
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for TruthSourceConfig {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        use buffer::Value;
+        use serde::de::{Error as _, IntoDeserializer};
+        let table = Value::deserialize(d)?;
+        let kind = match table.field("kind") {
+            Some(Value::Str(k)) => Some(k.clone()),
+            _ => None,
+        };
+        let Some(kind) = kind else {
+            // No kind, or not a string: the derive names the problem.
+            return TruthSourceConfig::deserialize(table.into_deserializer());
+        };
+        if super::source::GENERIC_KINDS.contains(&kind.as_str()) {
+            return TruthSourceConfig::deserialize(table.into_deserializer());
+        }
+        let Some(generator) = route_by_name(&kind) else {
+            return Err(D::Error::custom(format!(
+                "unknown truth kind `{kind}`, expected one of {}",
+                scenario_kinds()
+                    .iter()
+                    .map(|n| format!("`{n}`"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )));
+        };
+        #[derive(Deserialize)]
+        #[serde(deny_unknown_fields)]
+        struct Fields {
+            duration_h: Option<f64>,
+            seed: Option<u64>,
+        }
+        let f = Fields::deserialize(table.without("kind").into_deserializer())?;
+        Ok(generator.config(
+            f.duration_h.unwrap_or(generator.default_duration_h),
+            f.seed.unwrap_or(1),
+        ))
+    }
+}
+
+/// A buffered serde value: the `[truth]` table is read once, its `kind`
+/// looked up, then the table deserialized from here (as serde's internally
+/// tagged enums do with their private buffer). Every value of TOML and JSON
+/// keeps its type (u64 seeds, non-finite floats, null).
+mod buffer {
+    use serde::de::{self, Deserialize, Deserializer, IntoDeserializer, Visitor};
+    use std::marker::PhantomData;
+
+    #[derive(Debug, Clone, PartialEq)]
+    pub enum Value {
+        Unit,
+        Bool(bool),
+        I64(i64),
+        U64(u64),
+        F64(f64),
+        Str(String),
+        Seq(Vec<Value>),
+        Map(Vec<(Value, Value)>),
+    }
+
+    impl Value {
+        /// The value of a map's entry.
+        pub fn field(&self, key: &str) -> Option<&Value> {
+            match self {
+                Value::Map(m) => m
+                    .iter()
+                    .find(|(k, _)| matches!(k, Value::Str(s) if s == key))
+                    .map(|(_, v)| v),
+                _ => None,
+            }
+        }
+
+        /// A map without the entry `key` (anything else unchanged).
+        pub fn without(self, key: &str) -> Value {
+            match self {
+                Value::Map(m) => Value::Map(
+                    m.into_iter()
+                        .filter(|(k, _)| !matches!(k, Value::Str(s) if s == key))
+                        .collect(),
+                ),
+                v => v,
+            }
+        }
+    }
+
+    struct ValueVisitor;
+
+    impl<'de> Visitor<'de> for ValueVisitor {
+        type Value = Value;
+        fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+            f.write_str("a value")
+        }
+        fn visit_bool<E>(self, v: bool) -> Result<Value, E> {
+            Ok(Value::Bool(v))
+        }
+        fn visit_i64<E>(self, v: i64) -> Result<Value, E> {
+            Ok(Value::I64(v))
+        }
+        fn visit_u64<E>(self, v: u64) -> Result<Value, E> {
+            Ok(Value::U64(v))
+        }
+        fn visit_f64<E>(self, v: f64) -> Result<Value, E> {
+            Ok(Value::F64(v))
+        }
+        fn visit_str<E>(self, v: &str) -> Result<Value, E> {
+            Ok(Value::Str(v.to_owned()))
+        }
+        fn visit_string<E>(self, v: String) -> Result<Value, E> {
+            Ok(Value::Str(v))
+        }
+        fn visit_unit<E>(self) -> Result<Value, E> {
+            Ok(Value::Unit)
+        }
+        fn visit_none<E>(self) -> Result<Value, E> {
+            Ok(Value::Unit)
+        }
+        fn visit_some<D: Deserializer<'de>>(self, d: D) -> Result<Value, D::Error> {
+            Value::deserialize(d)
+        }
+        fn visit_seq<A: de::SeqAccess<'de>>(self, mut a: A) -> Result<Value, A::Error> {
+            let mut v = Vec::new();
+            while let Some(x) = a.next_element()? {
+                v.push(x);
+            }
+            Ok(Value::Seq(v))
+        }
+        fn visit_map<A: de::MapAccess<'de>>(self, mut a: A) -> Result<Value, A::Error> {
+            let mut m = Vec::new();
+            while let Some(e) = a.next_entry()? {
+                m.push(e);
+            }
+            Ok(Value::Map(m))
+        }
+    }
+
+    impl<'de> Deserialize<'de> for Value {
+        fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Value, D::Error> {
+            d.deserialize_any(ValueVisitor)
+        }
+    }
+
+    /// Deserializes from a buffered value, with the errors of the format
+    /// it was read from.
+    pub struct ValueDeserializer<E>(Value, PhantomData<E>);
+
+    impl<'de, E: de::Error> IntoDeserializer<'de, E> for Value {
+        type Deserializer = ValueDeserializer<E>;
+        fn into_deserializer(self) -> ValueDeserializer<E> {
+            ValueDeserializer(self, PhantomData)
+        }
+    }
+
+    impl<'de, E: de::Error> Deserializer<'de> for ValueDeserializer<E> {
+        type Error = E;
+        fn deserialize_any<V: Visitor<'de>>(self, v: V) -> Result<V::Value, E> {
+            match self.0 {
+                Value::Unit => v.visit_unit(),
+                Value::Bool(x) => v.visit_bool(x),
+                Value::I64(x) => v.visit_i64(x),
+                Value::U64(x) => v.visit_u64(x),
+                Value::F64(x) => v.visit_f64(x),
+                Value::Str(x) => v.visit_string(x),
+                Value::Seq(x) => de::value::SeqDeserializer::new(x.into_iter()).deserialize_any(v),
+                Value::Map(x) => de::value::MapDeserializer::new(x.into_iter()).deserialize_any(v),
+            }
+        }
+        fn deserialize_option<V: Visitor<'de>>(self, v: V) -> Result<V::Value, E> {
+            match self.0 {
+                Value::Unit => v.visit_none(),
+                _ => v.visit_some(self),
+            }
+        }
+        fn deserialize_newtype_struct<V: Visitor<'de>>(
+            self,
+            _name: &'static str,
+            v: V,
+        ) -> Result<V::Value, E> {
+            v.visit_newtype_struct(self)
+        }
+        fn deserialize_enum<V: Visitor<'de>>(
+            self,
+            _name: &'static str,
+            _variants: &'static [&'static str],
+            v: V,
+        ) -> Result<V::Value, E> {
+            match self.0 {
+                Value::Str(s) => v.visit_enum(s.into_deserializer()),
+                other => ValueDeserializer(other, PhantomData).deserialize_any(v),
+            }
+        }
+        serde::forward_to_deserialize_any! {
+            bool i8 i16 i32 i64 i128 u8 u16 u32 u64 u128 f32 f64 char str string
+            bytes byte_buf unit unit_struct seq tuple tuple_struct map struct
+            identifier ignored_any
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::super::source::Route;
@@ -236,21 +591,159 @@ mod tests {
 
     #[test]
     fn scenario_files_name_the_routes() {
-        use super::super::source::{TruthSource, TruthSourceConfig};
+        use super::super::source::TruthSource;
         let cfg: TruthSourceConfig =
             toml::from_str("kind = \"wuhan_kaifeng\"\nduration_h = 2.0\nseed = 3").unwrap();
+        assert_eq!(cfg, WUHAN_KAIFENG.config(2.0, 3));
         let src = TruthSource::new(&cfg).unwrap();
         let direct = Route::new(&wuhan_kaifeng(2.0, 3).unwrap()).unwrap();
         assert_eq!(src.sample(1800.0).lat_rad, direct.sample(1800.0).lat_rad);
         let cfg: TruthSourceConfig = toml::from_str("kind = \"ship\"").unwrap();
-        assert!(matches!(
-            cfg,
-            TruthSourceConfig::Ship {
-                duration_h: SHIP_H,
-                seed: 1
+        assert_eq!(cfg, SHIP.config(SHIP_H, 1));
+        let e = toml::from_str::<TruthSourceConfig>("kind = \"ship\"\nspeed = 3")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("unknown field `speed`, expected `duration_h` or `seed`"),
+            "{e}"
+        );
+        let e = toml::from_str::<TruthSourceConfig>("kind = \"ship\"\nseed = -1")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("-1"), "{e}");
+        // JSON (the C API): a u64 seed beyond i64, an integer duration.
+        let cfg: TruthSourceConfig = serde_json::from_str(
+            r#"{"seed": 18446744073709551615, "kind": "ship", "duration_h": 3}"#,
+        )
+        .unwrap();
+        assert_eq!(cfg, SHIP.config(3.0, u64::MAX));
+    }
+
+    #[test]
+    fn unknown_kinds_list_every_kind() {
+        for text in ["kind = \"train\"", "kind = \"train\"\nseed = 1"] {
+            let e = toml::from_str::<TruthSourceConfig>(text)
+                .unwrap_err()
+                .to_string();
+            assert!(
+                e.contains(
+                    "unknown truth kind `train`, expected one of `stationary`, `csv`, `route`, `wuhan_kaifeng`, `ship`"
+                ),
+                "{e}"
+            );
+        }
+        let e = toml::from_str::<TruthSourceConfig>("seed = 1")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("missing field `kind`"), "{e}");
+    }
+
+    #[test]
+    fn generic_kinds_parse_and_fail_as_the_derive_says() {
+        let cfg: TruthSourceConfig = toml::from_str(
+            "kind = \"stationary\"\nlatitude_deg = 30.0\nlongitude_deg = 114.0\nheading_deg = nan",
+        )
+        .unwrap();
+        let TruthSourceConfig::Stationary { heading_deg, .. } = cfg else {
+            panic!("{cfg:?}")
+        };
+        assert!(heading_deg.is_nan());
+        for (text, want) in [
+            ("kind = \"stationary\"\nlatitude_deg = 30.0", "missing field `longitude_deg`"),
+            ("kind = \"csv\"\npath = \"a.csv\"\nrows = 3", "unknown field `rows`"),
+            ("kind = \"route\"\nstart_deg = [30.0, 114.0]\nwaypoints_deg = [[30.1, 114.0]]\nswings = [{ axis = \"yaw\", amplitude = 1.0, period_s = 2.0 }]", "unknown variant `yaw`"),
+            ("kind = \"route\"\nstart_deg = [30.0]\nwaypoints_deg = [[30.1, 114.0]]", "invalid length 1"),
+        ] {
+            let e = toml::from_str::<TruthSourceConfig>(text)
+                .unwrap_err()
+                .to_string();
+            assert!(e.contains(want), "{text}: {e}");
+        }
+        let e = serde_json::from_str::<TruthSourceConfig>(
+            r#"{"kind": "stationary", "latitude_deg": null, "longitude_deg": 1}"#,
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(e.contains("invalid type: null, expected f64"), "{e}");
+    }
+
+    #[test]
+    fn every_source_writes_back_to_itself() {
+        let mut route = None;
+        for text in [
+            "kind = \"stationary\"\nlatitude_deg = 30.0\nlongitude_deg = 114.0\n",
+            "kind = \"csv\"\npath = \"a.csv\"\n",
+            "kind = \"route\"\nstart_deg = [30.0, 114.0]\nwaypoints_deg = [[30.1, 114.0]]\nswings = [{ axis = \"roll\", amplitude = 1.0, period_s = 2.0 }]\n",
+            "kind = \"wuhan_kaifeng\"\nduration_h = 5.0\nseed = 2\n",
+            "kind = \"ship\"\nduration_h = 72.0\nseed = 1\n",
+        ] {
+            let cfg: TruthSourceConfig = toml::from_str(text).unwrap();
+            if matches!(cfg, TruthSourceConfig::Route(_)) {
+                route = Some(cfg.clone());
             }
-        ));
-        assert!(toml::from_str::<TruthSourceConfig>("kind = \"ship\"\nspeed = 3").is_err());
+            let again: TruthSourceConfig = toml::from_str(&toml::to_string(&cfg).unwrap()).unwrap();
+            assert_eq!(again, cfg, "{text}");
+            let json: TruthSourceConfig =
+                serde_json::from_str(&serde_json::to_string(&cfg).unwrap()).unwrap();
+            assert_eq!(json, cfg, "{text}");
+        }
+        // A named route is written as the file says it (the default filled in).
+        let cfg: TruthSourceConfig = toml::from_str("kind = \"ship\"").unwrap();
+        assert_eq!(
+            toml::to_string(&cfg).unwrap(),
+            "kind = \"ship\"\nduration_h = 72.0\nseed = 1\n"
+        );
+        assert!(route.is_some());
+    }
+
+    #[test]
+    fn the_registry_is_consistent() {
+        let mut values = std::collections::HashSet::new();
+        let mut names = std::collections::HashSet::new();
+        for (i, k) in KINDS.iter().enumerate() {
+            assert!(values.insert(k.value) && names.insert(k.name()), "{k:?}");
+            assert_eq!(by_value(k.value), Some(k));
+            assert_eq!(by_name(k.name()), Some(k));
+            assert_eq!(CHOICES[i], (k.name(), k.value, k.description));
+            // Every kind is a `[truth] kind` of scenario files.
+            assert!(scenario_kinds().contains(&k.name()), "{k:?}");
+            if let KindTruth::Route(g) = k.truth {
+                assert_eq!(kind_of(&g), Some(k));
+                assert_eq!(route_by_name(g.name), Some(g));
+                let text = format!("kind = \"{}\"", g.name);
+                let cfg: TruthSourceConfig = toml::from_str(&text).unwrap();
+                assert_eq!(cfg, g.config(g.default_duration_h, 1));
+            }
+        }
+        // The values are 0, 1, …: the FMU's range is the registry's.
+        let mut v: Vec<i32> = values.into_iter().collect();
+        v.sort();
+        assert_eq!(v, (0..KINDS.len() as i32).collect::<Vec<_>>());
+        assert_eq!(by_value(KINDS.len() as i32), None);
+        assert_eq!(
+            value_list(),
+            "stationary = 0, wuhan_kaifeng = 1, ship = 2, csv = 3"
+        );
+        // Stationary and CSV are the generic sources of the same name.
+        let stationary: TruthSourceConfig =
+            toml::from_str("kind = \"stationary\"\nlatitude_deg = 1.0\nlongitude_deg = 2.0")
+                .unwrap();
+        assert!(matches!(stationary, TruthSourceConfig::Stationary { .. }));
+        assert_eq!(by_name("stationary").unwrap().truth, KindTruth::Stationary);
+        let csv: TruthSourceConfig = toml::from_str("kind = \"csv\"\npath = \"x\"").unwrap();
+        assert!(matches!(csv, TruthSourceConfig::Csv { .. }));
+        assert_eq!(by_name("csv").unwrap().truth, KindTruth::Csv);
+        assert!(by_name("route").is_none(), "route is a scenario kind only");
+    }
+
+    #[test]
+    fn named_routes_sample_the_same_bits_as_the_reference() {
+        use super::super::source::tests::check_sample_bits;
+        for seed in 1..=3 {
+            check_sample_bits(&wuhan_kaifeng(5.0, seed).unwrap());
+        }
+        check_sample_bits(&wuhan_kaifeng(133.0, 1).unwrap());
+        check_sample_bits(&ship(3.0, 1).unwrap());
     }
 
     #[test]

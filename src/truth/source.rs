@@ -15,9 +15,23 @@ use std::f64::consts::PI;
 /// the rate is O(δ²·d³ψ/dt³) ≈ 1e-10 rad/s, far below anything sensed.
 const RATE_DIFF_HALF_S: f64 = 1e-3;
 
-/// Where the trajectory truth comes from.
+/// Where the trajectory truth comes from: a generic source (at rest, CSV
+/// playback, a route of the route generator) or a named route
+/// generator at a duration and seed.
+///
+/// Scenario files spell it as a table tagged by `kind`: `"stationary"`,
+/// `"csv"`, `"route"` (the fields of each variant), or the name of a named
+/// trajectory with optional `duration_h` and `seed`. The names belong to the
+/// registry of named trajectories ([`super::routes`]), which also implements
+/// `Serialize` and `Deserialize` for this type; the derives here (`remote =
+/// "Self"`) are the generic kinds' half of that syntax.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+#[serde(
+    remote = "Self",
+    tag = "kind",
+    rename_all = "snake_case",
+    deny_unknown_fields
+)]
 pub enum TruthSourceConfig {
     /// A vehicle at rest.
     Stationary {
@@ -38,30 +52,50 @@ pub enum TruthSourceConfig {
     Csv { path: String },
     /// A generated route (land vehicle or ship).
     Route(RouteConfig),
-    /// The Wuhan–Kaifeng field-test route ([`super::routes::wuhan_kaifeng`]).
-    WuhanKaifeng {
-        #[serde(default = "default_wk_h")]
+    /// A named route generator over `duration_h` hours with `seed`
+    /// ([`RouteGenerator::config`]).
+    #[serde(skip)]
+    Named {
+        generator: RouteGenerator,
         duration_h: f64,
-        #[serde(default = "default_seed")]
-        seed: u64,
-    },
-    /// The East China Sea ship ([`super::routes::ship`]).
-    Ship {
-        #[serde(default = "default_ship_h")]
-        duration_h: f64,
-        #[serde(default = "default_seed")]
         seed: u64,
     },
 }
 
-fn default_wk_h() -> f64 {
-    super::routes::WUHAN_KAIFENG_H
+/// The `kind`s of the generic sources in scenario files (the variants of
+/// [`TruthSourceConfig`] but `Named`).
+pub const GENERIC_KINDS: [&str; 3] = ["stationary", "csv", "route"];
+
+/// A route generator with a name: a pure function of (duration, seed) that
+/// returns a route configuration. The named trajectories of the project are
+/// the registry's ([`super::routes`]).
+#[derive(Debug, Clone, Copy)]
+pub struct RouteGenerator {
+    /// Its `kind` in scenario files.
+    pub name: &'static str,
+    /// Its duration when none is given (h).
+    pub default_duration_h: f64,
+    /// The route over a duration (h) with a seed.
+    pub route: fn(f64, u64) -> Result<RouteConfig>,
 }
-fn default_ship_h() -> f64 {
-    super::routes::SHIP_H
+
+impl RouteGenerator {
+    /// The truth source of this route over `duration_h` hours with `seed`.
+    pub fn config(&self, duration_h: f64, seed: u64) -> TruthSourceConfig {
+        TruthSourceConfig::Named {
+            generator: *self,
+            duration_h,
+            seed,
+        }
+    }
 }
-fn default_seed() -> u64 {
-    1
+
+/// Two generators are the same if they have the same name (names are unique
+/// in the registry).
+impl PartialEq for RouteGenerator {
+    fn eq(&self, other: &Self) -> bool {
+        self.name == other.name
+    }
 }
 
 impl Default for TruthSourceConfig {
@@ -957,12 +991,11 @@ impl TruthSource {
             }
             TruthSourceConfig::Csv { path } => TruthSource::Csv(CsvTable::from_path(path)?),
             TruthSourceConfig::Route(r) => TruthSource::Route(Route::new(r)?),
-            TruthSourceConfig::WuhanKaifeng { duration_h, seed } => TruthSource::Route(Route::new(
-                &super::routes::wuhan_kaifeng(*duration_h, *seed)?,
-            )?),
-            TruthSourceConfig::Ship { duration_h, seed } => {
-                TruthSource::Route(Route::new(&super::routes::ship(*duration_h, *seed)?)?)
-            }
+            TruthSourceConfig::Named {
+                generator,
+                duration_h,
+                seed,
+            } => TruthSource::Route(Route::new(&(generator.route)(*duration_h, *seed)?)?),
         })
     }
 
@@ -1002,7 +1035,7 @@ impl TruthSource {
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use super::*;
 
     fn route_cfg() -> RouteConfig {
@@ -1111,7 +1144,6 @@ mod tests {
 
     #[test]
     fn sample_is_bit_identical_to_three_independent_states() {
-        use super::super::routes::{ship, wuhan_kaifeng};
         let mut cfgs = vec![route_cfg()];
         // No grade (zero grade pitch), gated roll, pitch and heave swings.
         let mut flat = route_cfg();
@@ -1131,37 +1163,40 @@ mod tests {
         cfgs.push(flat.clone());
         flat.swings_scale_with_speed = false;
         cfgs.push(flat);
-        for seed in 1..=3 {
-            cfgs.push(wuhan_kaifeng(5.0, seed).unwrap());
-        }
-        cfgs.push(wuhan_kaifeng(133.0, 1).unwrap());
-        cfgs.push(ship(3.0, 1).unwrap());
         for cfg in &cfgs {
-            let r = Route::new(cfg).unwrap();
-            assert!(r.drives_ordered);
-            let ts = times(&r, 20_000);
-            for &t in &ts {
-                let at = r.along_track(t);
-                let linear = r.along_track_from(t, 0);
-                assert_eq!(
-                    (at.0.to_bits(), at.1.to_bits()),
-                    (linear.0.to_bits(), linear.1.to_bits()),
-                    "t = {t}"
-                );
-                // In time order (the memo hits at rest), then each time
-                // again right after a distant one (it misses).
-                assert_eq!(bits(&r.sample(t)), bits(&r.sample_reference(t)), "t = {t}");
-            }
-            let fresh = r.clone();
-            for (i, &t) in ts.iter().enumerate().rev().step_by(7) {
-                let far = ts[(i * 7919) % ts.len()];
-                assert_eq!(bits(&fresh.sample(far)), bits(&r.sample_reference(far)));
-                assert_eq!(
-                    bits(&fresh.sample(t)),
-                    bits(&r.sample_reference(t)),
-                    "t = {t}"
-                );
-            }
+            check_sample_bits(cfg);
+        }
+    }
+
+    /// The route's sample, in time order and after distant times (memo hit
+    /// and miss), is the same bits as the reference computation; its
+    /// along-track bisection the same as the linear search. The named
+    /// routes' test (`super::super::routes`) runs it on them too.
+    pub(in crate::truth) fn check_sample_bits(cfg: &RouteConfig) {
+        let r = Route::new(cfg).unwrap();
+        assert!(r.drives_ordered);
+        let ts = times(&r, 20_000);
+        for &t in &ts {
+            let at = r.along_track(t);
+            let linear = r.along_track_from(t, 0);
+            assert_eq!(
+                (at.0.to_bits(), at.1.to_bits()),
+                (linear.0.to_bits(), linear.1.to_bits()),
+                "t = {t}"
+            );
+            // In time order (the memo hits at rest), then each time
+            // again right after a distant one (it misses).
+            assert_eq!(bits(&r.sample(t)), bits(&r.sample_reference(t)), "t = {t}");
+        }
+        let fresh = r.clone();
+        for (i, &t) in ts.iter().enumerate().rev().step_by(7) {
+            let far = ts[(i * 7919) % ts.len()];
+            assert_eq!(bits(&fresh.sample(far)), bits(&r.sample_reference(far)));
+            assert_eq!(
+                bits(&fresh.sample(t)),
+                bits(&r.sample_reference(t)),
+                "t = {t}"
+            );
         }
     }
 

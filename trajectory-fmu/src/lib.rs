@@ -79,14 +79,10 @@ pub fn source_config(p: &Params, resource_dir: Option<&PathBuf>) -> R<TruthSourc
             pitch_deg: 0.0,
             heading_deg: p.heading_deg,
         },
-        vars::KIND_WUHAN_KAIFENG => TruthSourceConfig::WuhanKaifeng {
-            duration_h: dur(routes::WUHAN_KAIFENG_H),
-            seed: p.seed,
-        },
-        vars::KIND_SHIP => TruthSourceConfig::Ship {
-            duration_h: dur(routes::SHIP_H),
-            seed: p.seed,
-        },
+        vars::KIND_WUHAN_KAIFENG => {
+            routes::WUHAN_KAIFENG.config(dur(routes::WUHAN_KAIFENG_H), p.seed)
+        }
+        vars::KIND_SHIP => routes::SHIP.config(dur(routes::SHIP_H), p.seed),
         vars::KIND_CSV => {
             if p.file.is_empty() {
                 return Err(
@@ -416,11 +412,7 @@ mod tests {
     #[test]
     fn outputs_are_the_core_route_sampled_at_the_communication_points() {
         let mut m = started(1, &[("trajectory.duration", 2.0), ("trajectory.seed", 3.0)]);
-        let route = TruthSource::new(&TruthSourceConfig::WuhanKaifeng {
-            duration_h: 2.0,
-            seed: 3,
-        })
-        .unwrap();
+        let route = TruthSource::new(&routes::WUHAN_KAIFENG.config(2.0, 3)).unwrap();
         let mut t = 0.0;
         for _ in 0..50 {
             m.do_step(t, 20.0).unwrap();

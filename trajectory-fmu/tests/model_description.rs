@@ -46,7 +46,10 @@ fn outputs_carry_the_ins_input_names_and_kind_is_an_integer() {
             "{n} is not a DualAxisINS input"
         );
     }
-    assert!(xml.contains(r#"<Integer min="0" max="3" start="0"/>"#));
+    // trajectory.kind ranges over the core's registry of trajectories.
+    let values = drins::truth::routes::KINDS.iter().map(|k| k.value);
+    let (lo, hi) = (values.clone().min().unwrap(), values.max().unwrap());
+    assert!(xml.contains(&format!(r#"<Integer min="{lo}" max="{hi}" start="0"/>"#)));
     assert!(!xml.contains("<Enumeration"));
 }
 

@@ -6,7 +6,11 @@
 //! and ecos reject `ssv:Enumeration`). The INS truth start values are the
 //! trajectory's outputs at t = 0, computed here by the Trajectory model
 //! itself, so a master that initializes before connecting starts right.
+//! The routes, their `trajectory.kind` values and durations come from the
+//! core's registry of named trajectories (`drins::truth::routes`).
 
+use drins::truth::routes;
+use drins::truth::source::RouteGenerator;
 use drins_fmi2_shell::Model;
 use drins_trajectory_fmu::{vars as tv, Trajectory};
 use std::fmt::Write as _;
@@ -93,6 +97,16 @@ pub fn truth_at_start(traj: &[(&'static str, Val)]) -> Result<Vec<(&'static str,
         .collect()
 }
 
+/// Trajectory's parameters that select a named route of the registry over its default duration.
+fn route_params(route: &RouteGenerator) -> Vec<(&'static str, Val)> {
+    let kind = routes::kind_of(route).expect("the systems' routes are in the registry");
+    vec![
+        ("trajectory.kind", Val::Int(kind.value.into())),
+        ("trajectory.duration", Val::Real(route.default_duration_h)),
+        ("trajectory.seed", Val::Int(1)),
+    ]
+}
+
 pub fn wuhan_kaifeng() -> System {
     let mut ins = main_job_sensors();
     ins.extend([
@@ -104,13 +118,9 @@ pub fn wuhan_kaifeng() -> System {
     System {
         name: "WuhanKaifeng",
         description: "Wuhan-Kaifeng field test (Zheng et al. 2015, section 5): Trajectory (route wuhan_kaifeng, 133 h) drives DualAxisINS; Table 1 sensors after calibration, 16-position rotation, damping 0.707, TPR with scheduled fixes at 72 h and 76 h",
-        stop_s: 133.0 * 3600.0,
+        stop_s: routes::WUHAN_KAIFENG.default_duration_h * 3600.0,
         step_s: 1.0,
-        traj: vec![
-            ("trajectory.kind", Val::Int(1)),
-            ("trajectory.duration", Val::Real(133.0)),
-            ("trajectory.seed", Val::Int(1)),
-        ],
+        traj: route_params(&routes::WUHAN_KAIFENG),
         ins,
         real_links: TRUTH.to_vec(),
         bool_links: vec![],
@@ -130,19 +140,18 @@ pub fn ship() -> System {
     ]);
     let mut real_links = TRUTH.to_vec();
     real_links.extend(["fix.latitude", "fix.longitude"]);
+    let mut traj = route_params(&routes::SHIP);
+    traj.extend([
+        ("gnss.t1", Val::Real(36.0)),
+        ("gnss.t2", Val::Real(40.0)),
+        ("gnss.noise", Val::Real(3.0)),
+    ]);
     System {
         name: "Ship",
         description: "Ship at sea for 72 h: Trajectory (route ship) drives DualAxisINS and gives it GNSS fixes at 36 h and 40 h (fix.* connected, 3 m noise); log-referenced damping (0.5 % scale, current 0.05/0.03 m/s), TPR",
-        stop_s: 72.0 * 3600.0,
+        stop_s: routes::SHIP.default_duration_h * 3600.0,
         step_s: 1.0,
-        traj: vec![
-            ("trajectory.kind", Val::Int(2)),
-            ("trajectory.duration", Val::Real(72.0)),
-            ("trajectory.seed", Val::Int(1)),
-            ("gnss.t1", Val::Real(36.0)),
-            ("gnss.t2", Val::Real(40.0)),
-            ("gnss.noise", Val::Real(3.0)),
-        ],
+        traj,
         ins,
         real_links,
         bool_links: vec!["fix.valid"],
@@ -360,4 +369,31 @@ pub fn osp(sys: &System, traj_src: &str, ins_src: &str) -> Result<String, String
     writeln!(w, "  </Connections>").unwrap();
     writeln!(w, "</OspSystemStructure>").unwrap();
     Ok(w)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn systems_select_their_route_by_the_registry_value() {
+        for (sys, route) in [
+            (wuhan_kaifeng(), routes::WUHAN_KAIFENG),
+            (ship(), routes::SHIP),
+        ] {
+            let kind = sys
+                .traj
+                .iter()
+                .find(|(n, _)| *n == "trajectory.kind")
+                .map(|(_, v)| *v);
+            assert!(
+                matches!(kind, Some(Val::Int(k)) if routes::by_value(k as i32).map(|k| k.name()) == Some(route.name)),
+                "{}: {kind:?}",
+                sys.name
+            );
+            assert_eq!(sys.stop_s, route.default_duration_h * 3600.0);
+            // Trajectory.fmu sets up this route from these parameters.
+            assert!(truth_at_start(&sys.traj).is_ok(), "{}", sys.name);
+        }
+    }
 }
