@@ -12,14 +12,8 @@ cargo fmt --all -- --check
 echo "[test] building the FMUs for linux64, win64, darwin64, target/dist and the SSP packages (cargo xtask ssp)"
 # `cargo xtask ssp` runs `cargo xtask fmu` first, then packs target/ssp/*.ssp from those FMUs.
 cargo xtask ssp
-# `cargo xtask fmu` (inside `ssp`) rewrites the committed modelDescription.xml from the variable
-# table; a difference means the committed file is stale (the header and the FMU
-# README table are compared by their own tests).
-echo "[test] generated files are committed (git diff --exit-code)"
-git diff --exit-code --stat -- modelDescription/ || {
-  echo "[test] modelDescription/ differs from what the variable table generates: commit the regenerated file" >&2
-  exit 1
-}
+# The committed generated files (modelDescription/*.xml, fmu/README.md's table, capi/include/drins.h)
+# are compared by their Rust tests below, which fail when one is stale and name `cargo xtask generate`.
 echo "[test] cargo clippy --workspace --all-targets -- -D warnings"
 cargo clippy --workspace --all-targets -- -D warnings
 # Built once above: the Rust import tests and the pytest fixtures use these archives as they are.

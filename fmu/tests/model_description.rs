@@ -1,7 +1,6 @@
-//! The committed modelDescription/modelDescription.xml must equal what the
-//! variable table generates. Regenerate with
-//! `UPDATE_MODEL_DESCRIPTION=1 cargo test -p drins-fmu --test model_description`
-//! (or `cargo xtask fmu`, which writes it too).
+//! The committed modelDescription/modelDescription.xml and the variable table
+//! of fmu/README.md must equal what the variable table generates. The tests
+//! only compare; `cargo xtask generate` writes both.
 
 use std::path::PathBuf;
 
@@ -13,9 +12,6 @@ fn committed() -> PathBuf {
 fn committed_model_description_is_up_to_date() {
     let generated = drins_fmu::xml::model_description();
     let path = committed();
-    if std::env::var_os("UPDATE_MODEL_DESCRIPTION").is_some() {
-        std::fs::write(&path, &generated).unwrap();
-    }
     let on_disk = std::fs::read_to_string(&path).unwrap_or_default();
     if on_disk != generated {
         let line = on_disk
@@ -24,7 +20,7 @@ fn committed_model_description_is_up_to_date() {
             .position(|(a, b)| a != b)
             .map(|i| i + 1);
         panic!(
-            "{} is stale (first differing line {:?}); regenerate with UPDATE_MODEL_DESCRIPTION=1 cargo test -p drins-fmu --test model_description",
+            "{} is stale (first differing line {:?}); regenerate it with `cargo xtask generate` and commit it",
             path.display(),
             line
         );
@@ -92,11 +88,10 @@ fn readme_variable_table_is_up_to_date() {
     let i = text.find(begin).expect("BEGIN marker") + begin.len();
     let j = text.find(end).expect("END marker");
     let table = drins_fmu::xml::table_markup(false);
-    if std::env::var_os("UPDATE_MODEL_DESCRIPTION").is_some() {
-        std::fs::write(&path, format!("{}{table}{}", &text[..i], &text[j..])).unwrap();
-        return;
-    }
-    assert!(text[i..j] == table, "fmu/README.md variable table is stale; run UPDATE_MODEL_DESCRIPTION=1 cargo test -p drins-fmu --test model_description");
+    assert!(
+        text[i..j] == table,
+        "fmu/README.md variable table is stale; regenerate it with `cargo xtask generate` and commit it"
+    );
 }
 
 #[test]

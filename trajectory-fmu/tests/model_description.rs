@@ -1,6 +1,6 @@
 //! The committed modelDescription/Trajectory.xml must equal what the
-//! variable table generates (`cargo xtask fmu` rewrites it; so does
-//! `UPDATE_MODEL_DESCRIPTION=1 cargo test -p drins-trajectory-fmu`).
+//! variable table generates. The test only compares; `cargo xtask generate`
+//! writes it.
 
 use std::path::PathBuf;
 
@@ -8,15 +8,19 @@ use std::path::PathBuf;
 fn committed_model_description_is_up_to_date() {
     let generated = drins_trajectory_fmu::vars::model_description();
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../modelDescription/Trajectory.xml");
-    if std::env::var_os("UPDATE_MODEL_DESCRIPTION").is_some() {
-        std::fs::write(&path, &generated).unwrap();
-    }
     let on_disk = std::fs::read_to_string(&path).unwrap_or_default();
-    assert!(
-        on_disk == generated,
-        "{} is stale; regenerate with cargo xtask fmu",
-        path.display()
-    );
+    if on_disk != generated {
+        let line = on_disk
+            .lines()
+            .zip(generated.lines())
+            .position(|(a, b)| a != b)
+            .map(|i| i + 1);
+        panic!(
+            "{} is stale (first differing line {:?}); regenerate it with `cargo xtask generate` and commit it",
+            path.display(),
+            line
+        );
+    }
 }
 
 #[test]

@@ -4,7 +4,7 @@
 //! `target/fmu/<modelIdentifier>.fmu` (modelDescription.xml, `binaries/<platform>/`,
 //! `documentation/index.html` with a "Platforms" section saying which binaries are inside and how
 //! each was built). It also writes the C library for the same platforms with its header to
-//! `target/dist/` and rewrites the committed model descriptions.
+//! `target/dist/`. It writes nothing outside `target/`.
 //!
 //! All crates of one platform are built by ONE cargo invocation (`-p drins-fmu -p drins-capi …`),
 //! so the core and its dependencies compile once per target, in the `portable` profile (release
@@ -24,7 +24,11 @@
 //!
 //! `cargo xtask ssp` packages the Trajectory → DualAxisINS systems as SSP and OSP
 //! configurations (see `ssp.rs`).
-//! `cargo xtask vars-md` prints the INS variable table as Markdown (fmu/README.md).
+//!
+//! `cargo xtask generate` writes every committed generated file ([`generated`]): both
+//! modelDescription XMLs, the variable table of fmu/README.md and the C header. Nothing else
+//! writes them; their tests compare and name this command when a file is stale.
+//! `cargo xtask vars-md` prints the INS variable table as Markdown.
 
 mod ssp;
 
@@ -44,7 +48,8 @@ struct FmuSpec {
     lib_name: &'static str,
     model_description: fn() -> String,
     documentation_html: fn() -> String,
-    /// Workspace-relative path of the committed copy of the model description.
+    /// Workspace-relative path of the committed copy of the model description
+    /// (`cargo xtask generate` writes it).
     committed_model_description: &'static str,
 }
 
@@ -424,8 +429,6 @@ fn with_platforms(doc: String, section: &str) -> String {
 
 fn pack(spec: &FmuSpec, built: &[Built], platforms_section: &str) -> Result<PathBuf, String> {
     let md = (spec.model_description)();
-    std::fs::write(root().join(spec.committed_model_description), &md)
-        .map_err(|e| format!("{}: {e}", spec.committed_model_description))?;
     let doc = with_platforms((spec.documentation_html)(), platforms_section);
     let out_dir = target_dir().join("fmu");
     std::fs::create_dir_all(&out_dir).map_err(|e| e.to_string())?;
@@ -557,6 +560,84 @@ fn fmu() -> Result<Vec<PathBuf>, String> {
     Ok(archives)
 }
 
+/// Every committed generated file (workspace-relative path) with its content: the model
+/// descriptions of [`FMUS`], the variable table of fmu/README.md, the C header. `cargo xtask
+/// generate` writes them; the tests of their crates compare (fmu/tests/model_description.rs,
+/// trajectory-fmu/tests/model_description.rs, capi/tests/header.rs).
+fn generated() -> Result<Vec<(&'static str, String)>, String> {
+    let mut files: Vec<(&'static str, String)> = FMUS
+        .iter()
+        .map(|s| (s.committed_model_description, (s.model_description)()))
+        .collect();
+    files.push(("fmu/README.md", fmu_readme()?));
+    files.push((CAPI_HEADER, header()?));
+    Ok(files)
+}
+
+/// The C header from cbindgen (`xtask/src/header.rs`), run as the `xtask-header` binary.
+fn header() -> Result<String, String> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let args = [
+        "run",
+        "--quiet",
+        "--package",
+        "xtask",
+        "--features",
+        "header",
+        "--bin",
+        "xtask-header",
+    ];
+    let out = Command::new(&cargo)
+        .current_dir(root())
+        .args(args)
+        .stderr(std::process::Stdio::inherit())
+        .output()
+        .map_err(|e| format!("cannot run {cargo}: {e}"))?;
+    if !out.status.success() {
+        return Err(format!("cargo {} failed: {}", args.join(" "), out.status));
+    }
+    String::from_utf8(out.stdout).map_err(|e| format!("xtask-header: {e}"))
+}
+
+/// Markers of the generated variable table in fmu/README.md.
+const TABLE_BEGIN: &str = "<!-- BEGIN VARIABLES -->\n";
+const TABLE_END: &str = "<!-- END VARIABLES -->";
+
+/// fmu/README.md with the variable table between its markers regenerated.
+fn fmu_readme() -> Result<String, String> {
+    let text = std::fs::read_to_string(root().join("fmu/README.md"))
+        .map_err(|e| format!("fmu/README.md: {e}"))?;
+    let (Some(i), Some(j)) = (text.find(TABLE_BEGIN), text.find(TABLE_END)) else {
+        return Err(format!(
+            "fmu/README.md: the markers {:?} and {TABLE_END:?} are missing",
+            TABLE_BEGIN.trim_end()
+        ));
+    };
+    let i = i + TABLE_BEGIN.len();
+    Ok(format!(
+        "{}{}{}",
+        &text[..i],
+        drins_fmu::xml::table_markup(false),
+        &text[j..]
+    ))
+}
+
+/// `cargo xtask generate`: writes every file of [`generated`] whose content changed.
+fn generate() -> Result<Vec<PathBuf>, String> {
+    let mut written = Vec::new();
+    for (rel, new) in generated()? {
+        let path = root().join(rel);
+        if std::fs::read_to_string(&path).ok().as_deref() == Some(new.as_str()) {
+            eprintln!("[xtask] {rel}: up to date");
+        } else {
+            std::fs::write(&path, &new).map_err(|e| format!("{rel}: {e}"))?;
+            eprintln!("[xtask] {rel}: written");
+            written.push(path);
+        }
+    }
+    Ok(written)
+}
+
 /// `cargo xtask ssp`: builds both FMUs, then writes `target/ssp/<Name>.ssp`
 /// (SystemStructure.ssd + resources/*.fmu) and
 /// `target/ssp/<Name>/OspSystemStructure.xml` for each packaged system.
@@ -612,22 +693,23 @@ fn ssp() -> Result<Vec<PathBuf>, String> {
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
+    let print = |ps: Vec<PathBuf>| {
+        for p in ps {
+            println!("{}", p.display())
+        }
+    };
     let r = match args.first().map(String::as_str) {
-        Some("fmu") => fmu().map(|ps| {
-            for p in ps {
-                println!("{}", p.display())
-            }
-        }),
-        Some("ssp") => ssp().map(|ps| {
-            for p in ps {
-                println!("{}", p.display())
-            }
-        }),
+        Some("fmu") => fmu().map(print),
+        Some("ssp") => ssp().map(print),
+        Some("generate") => generate().map(print),
         Some("vars-md") => {
             print!("{}", drins_fmu::xml::table_markup(false));
             Ok(())
         }
-        _ => Err("usage: cargo xtask fmu | cargo xtask ssp | cargo xtask vars-md".into()),
+        _ => Err(
+            "usage: cargo xtask fmu | cargo xtask ssp | cargo xtask generate | cargo xtask vars-md"
+                .into(),
+        ),
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,
