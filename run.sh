@@ -7,13 +7,15 @@
 #   ./run.sh --quick         # 2-h smoke run
 #   ./run.sh --out /tmp/wk   # any option of examples/wuhan_kaifeng/run.py passes through
 #
-# On a fresh Debian 12 machine it installs what is missing (apt packages, the Python venv in .venv:
-# scripts/setup.sh) and builds the FMU (cargo xtask fmu; needs a Rust toolchain, e.g. from rustup).
+# On a fresh Debian 12 machine it installs what the main job needs (a C linker, the Python venv in
+# .venv with fmpy: bash scripts/setup.sh) and builds both FMUs for this machine only (cargo xtask fmu
+# --host: one native cargo build, no cross toolchain; needs a Rust toolchain, e.g. from rustup).
+# The three-platform archives are the test suite's and the release's: cargo xtask fmu, ./test.sh.
 set -euo pipefail
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 cd "$REPO"
 
-echo "[run] setup (apt packages + Python venv)"
+echo "[run] setup (C linker + Python venv: bash scripts/setup.sh)"
 bash scripts/setup.sh
 if ! command -v cargo >/dev/null 2>&1; then
   [ -f "$HOME/.cargo/env" ] && . "$HOME/.cargo/env"
@@ -22,8 +24,8 @@ if ! command -v cargo >/dev/null 2>&1; then
   echo "[run] error: cargo not found; install a Rust toolchain (rustup) first" >&2
   exit 1
 fi
-echo "[run] building the FMU (cargo xtask fmu)"
-cargo xtask fmu
+echo "[run] building the FMUs for this machine (cargo xtask fmu --host)"
+cargo xtask fmu --host
 echo "[run] co-simulation: .venv/bin/python examples/wuhan_kaifeng/run.py $*"
 
 OUT="$REPO/examples/wuhan_kaifeng/out"

@@ -20,9 +20,14 @@
 //! documentation says which platforms it has); linux64 falls back, loudly, to the native build
 //! (which needs the build machine's glibc) when zig is missing or the zig build fails.
 //! `DRINS_FMU_PLATFORMS=linux64,win64` restricts the build to some platforms (development).
-//! `scripts/setup.sh` installs every toolchain.
+//! `scripts/setup.sh --full` installs every toolchain.
 //!
-//! `cargo xtask ssp` packages the Trajectory → DualAxisINS systems as SSP and OSP
+//! `cargo xtask fmu --host` builds the FMUs for the machine it runs on only: one plain native
+//! `cargo build` of the FMU cdylibs in the `portable` profile (`target/portable/`), no cross
+//! toolchain, no C library; the archives carry that one platform (what `./run.sh` and
+//! `./test.sh --quick` use). The three-platform archives are `cargo xtask fmu`'s.
+//!
+//! `cargo xtask ssp [--host]` packages the Trajectory → DualAxisINS systems as SSP and OSP
 //! configurations (see `ssp.rs`).
 //!
 //! `cargo xtask generate` writes every committed generated file ([`generated`]): both
@@ -144,6 +149,29 @@ const PLATFORMS: &[Platform] = &[
     },
 ];
 
+/// What `--host` says of its binaries.
+const HOST_HOW: &str = "native cargo build for the build machine (cargo xtask fmu --host): needs \
+    its C library or newer; the release archives are built by cargo xtask fmu";
+
+/// The FMI 2.0 platform of the machine xtask runs on (xtask is built for it).
+fn host_platform() -> Result<&'static Platform, String> {
+    let (os, arch) = (std::env::consts::OS, std::env::consts::ARCH);
+    let fmi = match (os, arch) {
+        ("linux", "x86_64") => "linux64",
+        ("windows", "x86_64") => "win64",
+        ("macos", "x86_64" | "aarch64") => "darwin64",
+        _ => {
+            return Err(format!(
+                "no FMI 2.0 platform of the project for {os}/{arch}"
+            ))
+        }
+    };
+    Ok(PLATFORMS
+        .iter()
+        .find(|p| p.fmi == fmi)
+        .expect("every host platform is in PLATFORMS"))
+}
+
 /// The native fallback for linux64 (build machine's glibc).
 const NATIVE_LINUX_HOW: &str = "x86_64 ELF shared object, native cargo build (FALLBACK: \
     needs the glibc of the build machine or newer, see GLIBC_ versions in objdump -T)";
@@ -235,9 +263,9 @@ fn toolchain_missing(p: &Platform) -> Option<String> {
     None
 }
 
-/// The cargo invocation that builds every FMU package and the C library for some targets
-/// (none = native host build).
-fn build(zig: bool, targets: &[&str]) -> Result<(), String> {
+/// The cargo invocation that builds every FMU package (and the C library: `capi`) for some
+/// targets (none = native host build).
+fn build(zig: bool, targets: &[&str], capi: bool) -> Result<(), String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let mut cmd = Command::new(&cargo);
     cmd.current_dir(root()).env("PATH", path_with_venv());
@@ -250,7 +278,9 @@ fn build(zig: bool, targets: &[&str]) -> Result<(), String> {
         cmd.args(["-p", spec.package]);
         cmd.args(["--features", &format!("{}/fmi-exports", spec.package)]);
     }
-    cmd.args(["-p", CAPI_PACKAGE]);
+    if capi {
+        cmd.args(["-p", CAPI_PACKAGE]);
+    }
     let args: Vec<String> = cmd
         .get_args()
         .map(|a| a.to_string_lossy().into_owned())
@@ -356,7 +386,7 @@ fn build_platform(p: &'static Platform) -> Result<Built, String> {
     };
     let attempt = match toolchain_missing(p) {
         Some(why) => Err(why),
-        None => build(p.zig, p.targets),
+        None => build(p.zig, p.targets, true),
     };
     match attempt {
         Ok(()) if p.targets.len() > 1 => {
@@ -379,7 +409,7 @@ fn build_platform(p: &'static Platform) -> Result<Built, String> {
                  native build: the linux64 binaries need this machine's glibc or newer. Run \
                  scripts/setup.sh for the portable build."
             ));
-            build(false, &[])?;
+            build(false, &[], true)?;
             Ok(done(out_dir(None), NATIVE_LINUX_HOW))
         }
         Err(why) => Err(why),
@@ -499,34 +529,64 @@ fn dist(built: &[Built], skipped: &[(&str, String)]) -> Result<PathBuf, String> 
     Ok(dist)
 }
 
-fn fmu() -> Result<Vec<PathBuf>, String> {
+/// Which platforms `cargo xtask fmu` builds.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+enum Selection {
+    /// Every platform of [`PLATFORMS`] (or those of `DRINS_FMU_PLATFORMS`), and `target/dist/`.
+    All,
+    /// The build machine's platform only, natively, FMUs only (`--host`).
+    Host,
+}
+
+fn fmu(selection: Selection) -> Result<Vec<PathBuf>, String> {
     let t0 = Instant::now();
-    let only: Option<Vec<String>> = std::env::var("DRINS_FMU_PLATFORMS")
-        .ok()
-        .filter(|s| !s.trim().is_empty())
-        .map(|s| s.split(',').map(|p| p.trim().to_string()).collect());
-    if let Some(o) = &only {
-        if let Some(bad) = o
-            .iter()
-            .find(|p| !PLATFORMS.iter().any(|q| q.fmi == p.as_str()))
-        {
-            return Err(format!(
-                "DRINS_FMU_PLATFORMS: unknown platform {bad:?} (known: linux64, win64, darwin64)"
-            ));
-        }
-    }
     let mut built = Vec::new();
     let mut skipped: Vec<(&str, String)> = Vec::new();
-    for p in PLATFORMS {
-        if only.as_ref().is_some_and(|o| !o.iter().any(|q| q == p.fmi)) {
-            skipped.push((p.fmi, "not selected by DRINS_FMU_PLATFORMS".into()));
-            continue;
+    if selection == Selection::Host {
+        let host = host_platform()?;
+        let t = Instant::now();
+        build(false, &[], false)?;
+        built.push(Built {
+            platform: host,
+            dir: out_dir(None),
+            how: HOST_HOW,
+            seconds: t.elapsed().as_secs_f64(),
+        });
+        for p in PLATFORMS.iter().filter(|p| p.fmi != host.fmi) {
+            skipped.push((
+                p.fmi,
+                "cargo xtask fmu --host builds the host platform only".into(),
+            ));
         }
-        match build_platform(p) {
-            Ok(b) => built.push(b),
-            Err(why) => {
-                loud(&format!("SKIPPING {}: {why}. Run scripts/setup.sh.", p.fmi));
-                skipped.push((p.fmi, why));
+    } else {
+        let only: Option<Vec<String>> = std::env::var("DRINS_FMU_PLATFORMS")
+            .ok()
+            .filter(|s| !s.trim().is_empty())
+            .map(|s| s.split(',').map(|p| p.trim().to_string()).collect());
+        if let Some(o) = &only {
+            if let Some(bad) = o
+                .iter()
+                .find(|p| !PLATFORMS.iter().any(|q| q.fmi == p.as_str()))
+            {
+                return Err(format!(
+                    "DRINS_FMU_PLATFORMS: unknown platform {bad:?} (known: linux64, win64, darwin64)"
+                ));
+            }
+        }
+        for p in PLATFORMS {
+            if only.as_ref().is_some_and(|o| !o.iter().any(|q| q == p.fmi)) {
+                skipped.push((p.fmi, "not selected by DRINS_FMU_PLATFORMS".into()));
+                continue;
+            }
+            match build_platform(p) {
+                Ok(b) => built.push(b),
+                Err(why) => {
+                    loud(&format!(
+                        "SKIPPING {}: {why}. Run scripts/setup.sh --full.",
+                        p.fmi
+                    ));
+                    skipped.push((p.fmi, why));
+                }
             }
         }
     }
@@ -538,7 +598,10 @@ fn fmu() -> Result<Vec<PathBuf>, String> {
     for spec in FMUS {
         archives.push(pack(spec, &built, &section)?);
     }
-    let d = dist(&built, &skipped)?;
+    let dist_dir = match selection {
+        Selection::All => Some(dist(&built, &skipped)?),
+        Selection::Host => None,
+    };
     for b in &built {
         eprintln!(
             "[xtask] {:<8} {:6.1} s  {}",
@@ -551,10 +614,13 @@ fn fmu() -> Result<Vec<PathBuf>, String> {
     let names: Vec<&str> = built.iter().map(|b| b.platform.fmi).collect();
     let fmus: Vec<&str> = FMUS.iter().map(|s| s.model_identifier).collect();
     eprintln!(
-        "[xtask] wrote {} for [{}] and {} in {:.1} s",
+        "[xtask] wrote {} for [{}]{} in {:.1} s",
         fmus.join(", "),
         names.join(", "),
-        d.display(),
+        dist_dir.map_or(" (no C library: --host)".to_string(), |d| format!(
+            " and {}",
+            d.display()
+        )),
         t0.elapsed().as_secs_f64()
     );
     Ok(archives)
@@ -641,8 +707,8 @@ fn generate() -> Result<Vec<PathBuf>, String> {
 /// `cargo xtask ssp`: builds both FMUs, then writes `target/ssp/<Name>.ssp`
 /// (SystemStructure.ssd + resources/*.fmu) and
 /// `target/ssp/<Name>/OspSystemStructure.xml` for each packaged system.
-fn ssp() -> Result<Vec<PathBuf>, String> {
-    let fmus = fmu()?;
+fn ssp(selection: Selection) -> Result<Vec<PathBuf>, String> {
+    let fmus = fmu(selection)?;
     let find = |id: &str| {
         fmus.iter()
             .find(|p| p.file_stem().is_some_and(|s| s == id))
@@ -691,6 +757,8 @@ fn ssp() -> Result<Vec<PathBuf>, String> {
     Ok(written)
 }
 
+const USAGE: &str = "usage: cargo xtask fmu [--host] | cargo xtask ssp [--host] | cargo xtask generate | cargo xtask vars-md";
+
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let print = |ps: Vec<PathBuf>| {
@@ -698,18 +766,21 @@ fn main() -> ExitCode {
             println!("{}", p.display())
         }
     };
-    let r = match args.first().map(String::as_str) {
-        Some("fmu") => fmu().map(print),
-        Some("ssp") => ssp().map(print),
-        Some("generate") => generate().map(print),
-        Some("vars-md") => {
+    let selection = match args.get(1..).unwrap_or_default() {
+        [] => Ok(Selection::All),
+        [h] if h == "--host" => Ok(Selection::Host),
+        rest => Err(format!("unexpected arguments {rest:?}; {USAGE}")),
+    };
+    let r = match (args.first().map(String::as_str), selection) {
+        (_, Err(e)) => Err(e),
+        (Some("fmu"), Ok(s)) => fmu(s).map(print),
+        (Some("ssp"), Ok(s)) => ssp(s).map(print),
+        (Some("generate"), Ok(Selection::All)) => generate().map(print),
+        (Some("vars-md"), Ok(Selection::All)) => {
             print!("{}", drins_fmu::xml::table_markup(false));
             Ok(())
         }
-        _ => Err(
-            "usage: cargo xtask fmu | cargo xtask ssp | cargo xtask generate | cargo xtask vars-md"
-                .into(),
-        ),
+        _ => Err(USAGE.into()),
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,
