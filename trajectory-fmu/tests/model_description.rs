@@ -9,18 +9,11 @@ fn committed_model_description_is_up_to_date() {
     let generated = drins_trajectory_fmu::vars::model_description();
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../modelDescription/Trajectory.xml");
     let on_disk = std::fs::read_to_string(&path).unwrap_or_default();
-    if on_disk != generated {
-        let line = on_disk
-            .lines()
-            .zip(generated.lines())
-            .position(|(a, b)| a != b)
-            .map(|i| i + 1);
-        panic!(
-            "{} is stale (first differing line {:?}); regenerate it with `cargo xtask generate` and commit it",
-            path.display(),
-            line
-        );
-    }
+    assert!(
+        on_disk == generated,
+        "{} is stale; regenerate it with `cargo xtask generate` and commit it",
+        path.display()
+    );
 }
 
 #[test]
