@@ -10,7 +10,7 @@ pub mod vars;
 
 use drins::earth::Radii;
 use drins::rng::{Rng, Stream};
-use drins::truth::routes;
+use drins::truth::routes::{self, KindTruth};
 use drins::truth::source::{CsvTable, TruthSource, TruthSourceConfig};
 use drins::truth::MAX_ABS_HEADING_DEG;
 use drins::units::{DEG, HOUR_S};
@@ -54,17 +54,18 @@ pub struct Saved {
     pub csv_hash: Option<u64>,
 }
 
-/// The truth source configuration the parameters select.
+/// The truth source configuration the parameters select: the kind
+/// `trajectory.kind` names in the core's registry ([`routes::KINDS`]).
 pub fn source_config(p: &Params, resource_dir: Option<&PathBuf>) -> R<TruthSourceConfig> {
-    let dur = |default_h: f64| {
-        if p.duration_h == 0.0 {
-            default_h
-        } else {
-            p.duration_h
-        }
-    };
-    Ok(match p.kind {
-        vars::KIND_STATIONARY => TruthSourceConfig::Stationary {
+    let kind = routes::by_value(p.kind).ok_or_else(|| {
+        format!(
+            "trajectory.kind expected one of {} but was {}",
+            routes::value_list(),
+            p.kind
+        )
+    })?;
+    Ok(match kind.truth {
+        KindTruth::Stationary => TruthSourceConfig::Stationary {
             latitude_deg: p.lat_deg,
             longitude_deg: p.lon_deg,
             height_m: p.height_m,
@@ -72,20 +73,20 @@ pub fn source_config(p: &Params, resource_dir: Option<&PathBuf>) -> R<TruthSourc
             pitch_deg: 0.0,
             heading_deg: p.heading_deg,
         },
-        vars::KIND_WUHAN_KAIFENG => TruthSourceConfig::WuhanKaifeng {
-            duration_h: dur(routes::WUHAN_KAIFENG_H),
-            seed: p.seed,
-        },
-        vars::KIND_SHIP => TruthSourceConfig::Ship {
-            duration_h: dur(routes::SHIP_H),
-            seed: p.seed,
-        },
-        vars::KIND_CSV => {
+        KindTruth::Route(g) => {
+            let duration_h = if p.duration_h == 0.0 {
+                g.default_duration_h
+            } else {
+                p.duration_h
+            };
+            g.config(duration_h, p.seed)
+        }
+        KindTruth::Csv => {
             if p.file.is_empty() {
-                return Err(
-                    "trajectory.file expected a CSV path for trajectory.kind = 3 but was empty"
-                        .into(),
-                );
+                return Err(format!(
+                    "trajectory.file expected a CSV path for trajectory.kind = {} but was empty",
+                    kind.value
+                ));
             }
             let given = PathBuf::from(&p.file);
             let path = match resource_dir {
@@ -96,7 +97,6 @@ pub fn source_config(p: &Params, resource_dir: Option<&PathBuf>) -> R<TruthSourc
                 path: path.to_string_lossy().into_owned(),
             }
         }
-        k => return Err(format!("trajectory.kind expected 0..3 but was {k}")),
     })
 }
 

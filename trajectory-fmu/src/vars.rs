@@ -17,33 +17,10 @@ pub type Var = drins_fmi2_shell::Var<TrajectoryModel>;
 pub const MODEL_NAME: &str = "Trajectory";
 pub const MODEL_IDENTIFIER: &str = "Trajectory";
 
-/// `trajectory.kind` values.
-pub static KINDS: Choices = &[
-    (
-        "stationary",
-        0,
-        "At rest at stationary.latitude/longitude/height/heading",
-    ),
-    (
-        "wuhan_kaifeng",
-        1,
-        "The Wuhan-Kaifeng field-test route (drins::truth::routes::wuhan_kaifeng)",
-    ),
-    (
-        "ship",
-        2,
-        "The East China Sea ship (drins::truth::routes::ship)",
-    ),
-    (
-        "csv",
-        3,
-        "CSV file trajectory.file with the CLI's truth columns",
-    ),
-];
-pub const KIND_STATIONARY: i32 = 0;
-pub const KIND_WUHAN_KAIFENG: i32 = 1;
-pub const KIND_SHIP: i32 = 2;
-pub const KIND_CSV: i32 = 3;
+/// `trajectory.kind` values: the core's registry of kinds of trajectory.
+pub static KINDS: Choices = &drins::truth::routes::CHOICES;
+/// The default kind (at rest).
+pub const KIND_STATIONARY: i32 = drins::truth::routes::KINDS[0].value;
 
 /// Parameters in FMU units.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

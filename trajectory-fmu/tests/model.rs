@@ -5,7 +5,7 @@
 //! and the state fuzz (byte overwrites, truncation, trailing bytes): every
 //! accepted state steps and reads without NaN.
 
-use drins::truth::source::{TruthSource, TruthSourceConfig};
+use drins::truth::source::TruthSource;
 use drins::units::DEG;
 use drins_fmi2_shell::{fuzz, Access, FmiState};
 use drins_trajectory_fmu::{vars, Trajectory};
@@ -54,11 +54,7 @@ fn steps(m: &mut Trajectory, n: usize, h: f64) -> Vec<Vec<u64>> {
 #[test]
 fn outputs_are_the_core_route_sampled_at_the_communication_points() {
     let mut m = started(1, &[("trajectory.duration", 2.0), ("trajectory.seed", 3.0)]);
-    let route = TruthSource::new(&TruthSourceConfig::WuhanKaifeng {
-        duration_h: 2.0,
-        seed: 3,
-    })
-    .unwrap();
+    let route = TruthSource::new(&drins::truth::routes::WUHAN_KAIFENG.config(2.0, 3)).unwrap();
     steps(&mut m, 50, 20.0);
     let s = route.sample(1000.0);
     assert_eq!(

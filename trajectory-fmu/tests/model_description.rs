@@ -1,6 +1,6 @@
 //! The committed modelDescription/Trajectory.xml must equal what the
-//! variable table generates (`cargo xtask fmu` rewrites it; so does
-//! `UPDATE_MODEL_DESCRIPTION=1 cargo test -p drins-trajectory-fmu`).
+//! variable table generates. The test only compares; `cargo xtask generate`
+//! writes it.
 
 use std::path::PathBuf;
 
@@ -8,13 +8,10 @@ use std::path::PathBuf;
 fn committed_model_description_is_up_to_date() {
     let generated = drins_trajectory_fmu::vars::model_description();
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../modelDescription/Trajectory.xml");
-    if std::env::var_os("UPDATE_MODEL_DESCRIPTION").is_some() {
-        std::fs::write(&path, &generated).unwrap();
-    }
     let on_disk = std::fs::read_to_string(&path).unwrap_or_default();
     assert!(
         on_disk == generated,
-        "{} is stale; regenerate with cargo xtask fmu",
+        "{} is stale; regenerate it with `cargo xtask generate` and commit it",
         path.display()
     );
 }
@@ -46,7 +43,10 @@ fn outputs_carry_the_ins_input_names_and_kind_is_an_integer() {
             "{n} is not a DualAxisINS input"
         );
     }
-    assert!(xml.contains(r#"<Integer min="0" max="3" start="0"/>"#));
+    // trajectory.kind ranges over the core's registry of trajectories.
+    let values = drins::truth::routes::KINDS.iter().map(|k| k.value);
+    let (lo, hi) = (values.clone().min().unwrap(), values.max().unwrap());
+    assert!(xml.contains(&format!(r#"<Integer min="{lo}" max="{hi}" start="0"/>"#)));
     assert!(!xml.contains("<Enumeration"));
 }
 
