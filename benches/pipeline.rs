@@ -256,8 +256,9 @@ fn dump() {
     let cfg = SimConfig::default();
     let dt = 1.0 / cfg.imu_rate_hz;
     let s0 = source.sample(0.0);
-    let tt = Turntable::new(&cfg.turntable, cfg.seed).unwrap();
-    let mut imu = ImuErrors::new(&cfg.gyro, &cfg.accel, dt, cfg.seed).unwrap();
+    let si = cfg.si().expect("configuration");
+    let tt = Turntable::new(&si.turntable, cfg.seed).unwrap();
+    let mut imu = ImuErrors::new(&si.gyro, &si.accel, dt, cfg.seed);
     let mut att = TruthState::from_sample(&s0);
     let g0 = tt.angles(0.0);
     let mut truth = Kinematics {

@@ -13,163 +13,217 @@
 //! instability b_{k+1} = e^{−Δt/τ} b_k + σ√(1−e^{−2Δt/τ}) w_k is off by default.
 
 use crate::error::{Error, Result};
+use crate::params::{params, Range};
 use crate::rng::{Rng, Stream};
 use crate::units::*;
 use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
 
-macro_rules! default_fn {
-    ($name:ident, $v:expr) => {
-        fn $name() -> f64 {
-            $v
-        }
-    };
-}
-default_fn!(d_gyro_bias, 0.005);
-default_fn!(d_arw, 0.0007);
-default_fn!(d_sf, 30.0);
-default_fn!(d_mis, 20.0);
-default_fn!(d_gsens, 0.0001);
-default_fn!(d_accel_bias, 100.0);
-default_fn!(d_vrw, 50.0);
-default_fn!(d_tau, 3600.0);
+/// Largest accepted fixed scale factor residual (ppm): 10 %, far beyond any
+/// navigation-grade sensor, where the first-order model still holds.
+pub const MAX_SCALE_FACTOR_PPM: f64 = 1.0e5;
+/// Largest accepted fixed misalignment residual (arcsec, ≈ 5.6° = 0.1 rad):
+/// the small-angle form of eqs (6)–(7) holds to 0.5 %.
+pub const MAX_MISALIGNMENT_ARCSEC: f64 = 2.0e4;
+/// Largest accepted fixed g-dependent bias (deg/h/g).
+pub const MAX_G_SENSITIVITY_DEG_PER_H_PER_G: f64 = 1.0e3;
 
-/// Gyro error parameters (datasheet units). Defaults = Table 1.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct GyroConfig {
-    /// Constant bias, 1σ per axis (deg/h). Default 0.005.
-    #[serde(default = "d_gyro_bias")]
-    pub bias_sigma_deg_per_h: f64,
-    /// Angle random walk (deg/√h). Default 0.0007.
-    #[serde(default = "d_arw")]
-    pub arw_deg_per_sqrt_h: f64,
-    /// Scale factor error, 1σ (ppm). Default 30.
-    #[serde(default = "d_sf")]
-    pub scale_factor_sigma_ppm: f64,
-    /// Misalignment, 1σ of each β of eq (6) (arcsec). Default 20.
-    #[serde(default = "d_mis")]
-    pub misalignment_sigma_arcsec: f64,
-    /// g-dependent bias, 1σ of each entry of K_g (deg/h/g). Default 0.0001.
-    #[serde(default = "d_gsens")]
-    pub g_sensitivity_sigma_deg_per_h_per_g: f64,
-    /// Fixed bias per sensor axis added on top of the draw (deg/h).
-    #[serde(default)]
-    pub bias_deg_per_h: [f64; 3],
-    /// Fixed scale factor residual per sensor axis, the diagonal of S_g, added
-    /// on top of the draw (ppm). A calibrated unit's residuals go here.
-    #[serde(default)]
-    pub scale_factor_ppm: [f64; 3],
-    /// Fixed misalignment residuals β of eq (6), added on top of the draws
-    /// (arcsec). The s frame is defined by the gyro axes, so a gyro triad has
-    /// three angles, not six.
-    #[serde(default)]
-    pub misalignment_arcsec: GyroMisalignment,
-    /// Fixed g-dependent bias matrix K_g, rows = gyro axes x, y, z, columns =
-    /// specific force x, y, z, added on top of the draws (deg/h/g).
-    #[serde(default)]
-    pub g_sensitivity_deg_per_h_per_g: [[f64; 3]; 3],
-    /// Gauss-Markov bias instability, 1σ (deg/h). Default 0 (off).
-    #[serde(default)]
-    pub gm_sigma_deg_per_h: f64,
-    /// Gauss-Markov correlation time (s). Default 3600.
-    #[serde(default = "d_tau")]
-    pub gm_tau_s: f64,
-}
+/// A 1σ or a noise density.
+const SIGMA: Range = Range::at_least(0.0);
+/// A Gauss-Markov correlation time (the FMU declares 1e-3 s as its minimum).
+const TAU: Range = Range::above(0.0).fmi_min(1e-3);
+/// Fixed residuals stay small, so that the small-angle and first-order forms
+/// of eqs (4)–(7) hold (1e5 ppm = 10 %, 2e4″ ≈ 5.6°).
+const SCALE_RESIDUAL: Range = Range::symmetric(MAX_SCALE_FACTOR_PPM);
+const MISALIGNMENT_RESIDUAL: Range = Range::symmetric(MAX_MISALIGNMENT_ARCSEC);
+const G_RESIDUAL: Range = Range::symmetric(MAX_G_SENSITIVITY_DEG_PER_H_PER_G);
 
-/// Accelerometer error parameters (datasheet units). Defaults = Table 1.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct AccelConfig {
-    /// Constant bias, 1σ per axis (µg). Default 100.
-    #[serde(default = "d_accel_bias")]
-    pub bias_sigma_ug: f64,
-    /// Velocity random walk (µg/√Hz). Default 50.
-    #[serde(default = "d_vrw")]
-    pub vrw_ug_per_sqrt_hz: f64,
-    /// Scale factor error, 1σ (ppm). Default 30.
-    #[serde(default = "d_sf")]
-    pub scale_factor_sigma_ppm: f64,
-    /// Misalignment, 1σ of each η of eq (7) (arcsec). Default 20.
-    #[serde(default = "d_mis")]
-    pub misalignment_sigma_arcsec: f64,
-    /// Fixed bias per sensor axis added on top of the draw (µg).
-    #[serde(default)]
-    pub bias_ug: [f64; 3],
-    /// Fixed scale factor residual per sensor axis, the diagonal of S_a, added
-    /// on top of the draw (ppm).
-    #[serde(default)]
-    pub scale_factor_ppm: [f64; 3],
-    /// Fixed misalignment residuals η of eq (7), added on top of the draws (arcsec).
-    #[serde(default)]
-    pub misalignment_arcsec: AccelMisalignment,
-    /// Gauss-Markov bias instability, 1σ (µg). Default 0 (off).
-    #[serde(default)]
-    pub gm_sigma_ug: f64,
-    /// Gauss-Markov correlation time (s). Default 3600.
-    #[serde(default = "d_tau")]
-    pub gm_tau_s: f64,
-}
-
-/// The three gyro misalignment angles of eq (6) (arcsec):
-/// N_g − I = [[0, 0, 0], [−β_yz, 0, 0], [−β_zy, −β_zx, 0]].
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct GyroMisalignment {
-    #[serde(default)]
-    pub yz: f64,
-    #[serde(default)]
-    pub zy: f64,
-    #[serde(default)]
-    pub zx: f64,
-}
-
-/// The six accelerometer misalignment angles of eq (7) (arcsec):
-/// N_a − I = [[0, η_xz, −η_xy], [−η_yz, 0, −η_yx], [η_zy, −η_zx, 0]].
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct AccelMisalignment {
-    #[serde(default)]
-    pub xz: f64,
-    #[serde(default)]
-    pub xy: f64,
-    #[serde(default)]
-    pub yz: f64,
-    #[serde(default)]
-    pub yx: f64,
-    #[serde(default)]
-    pub zy: f64,
-    #[serde(default)]
-    pub zx: f64,
-}
-
-impl GyroMisalignment {
-    fn values(&self) -> [(&'static str, f64); 3] {
-        [("yz", self.yz), ("zy", self.zy), ("zx", self.zx)]
+params! {
+    /// Gyro error parameters (datasheet units). Defaults = Table 1.
+    pub struct GyroConfig => GyroSi {
+        /// Constant bias, 1σ per axis (deg/h). Default 0.005.
+        bias_sigma_deg_per_h: f64 = 0.005 => bias_sigma_rad_s * DEG_PER_H, value {
+            range: SIGMA,
+            fmu: (Sensors, "gyro.bias_sigma", 100, "deg/h", "Gyro constant bias, 1 sigma per axis (drawn per run)"),
+        };
+        /// Angle random walk (deg/√h). Default 0.0007.
+        arw_deg_per_sqrt_h: f64 = 0.0007 => arw_rad_per_sqrt_s * DEG_PER_SQRT_H, value {
+            range: SIGMA,
+            fmu: (Sensors, "gyro.arw", 101, "deg/h0.5", "Gyro angle random walk"),
+        };
+        /// Scale factor error, 1σ (ppm). Default 30.
+        scale_factor_sigma_ppm: f64 = 30.0 => scale_factor_sigma * PPM, value {
+            range: SIGMA,
+            fmu: (Sensors, "gyro.scale_factor_sigma", 102, "ppm", "Gyro scale factor error, 1 sigma"),
+        };
+        /// Misalignment, 1σ of each β of eq (6) (arcsec). Default 20.
+        misalignment_sigma_arcsec: f64 = 20.0 => misalignment_sigma_rad * ARCSEC, value {
+            range: SIGMA,
+            fmu: (Sensors, "gyro.misalignment_sigma", 103, "arcsec", "Gyro misalignment, 1 sigma of each angle of eq (6)"),
+        };
+        /// g-dependent bias, 1σ of each entry of K_g (deg/h/g). Default 0.0001.
+        g_sensitivity_sigma_deg_per_h_per_g: f64 = 0.0001
+            => g_sensitivity_sigma_rad_s_per_mps2 * DEG_PER_H_PER_G, value {
+            range: SIGMA,
+            fmu: (Sensors, "gyro.g_sensitivity_sigma", 104, "deg/h/g", "Gyro g-dependent bias, 1 sigma of each entry"),
+        };
+        /// Fixed bias per sensor axis added on top of the draw (deg/h).
+        bias_deg_per_h: [f64; 3] = [0.0; 3] => bias_rad_s * DEG_PER_H, array {
+            elements: {
+                [0] fmu (Sensors, "gyro.bias_x", 105, "deg/h", "Fixed gyro bias added on top of the draw, sensor x"),
+                [1] fmu (Sensors, "gyro.bias_y", 106, "deg/h", "Fixed gyro bias added on top of the draw, sensor y"),
+                [2] fmu (Sensors, "gyro.bias_z", 107, "deg/h", "Fixed gyro bias added on top of the draw, sensor z"),
+            },
+        };
+        /// Fixed scale factor residual per sensor axis, the diagonal of S_g, added
+        /// on top of the draw (ppm). A calibrated unit's residuals go here.
+        scale_factor_ppm: [f64; 3] = [0.0; 3] => scale_factor * PPM, array {
+            range: SCALE_RESIDUAL,
+            elements: {
+                [0] fmu (Calibration, "gyro.scale_factor_x", 160, "ppm", "Fixed gyro scale factor residual added on top of the draw, sensor x (diagonal of S_g)"),
+                [1] fmu (Calibration, "gyro.scale_factor_y", 161, "ppm", "Fixed gyro scale factor residual added on top of the draw, sensor y (diagonal of S_g)"),
+                [2] fmu (Calibration, "gyro.scale_factor_z", 162, "ppm", "Fixed gyro scale factor residual added on top of the draw, sensor z (diagonal of S_g)"),
+            },
+        };
+        /// Fixed misalignment residuals β of eq (6), added on top of the draws
+        /// (arcsec). The s frame is defined by the gyro axes, so a gyro triad has
+        /// three angles, not six.
+        misalignment_arcsec: GyroMisalignment = GyroMisalignment::default() => misalignment_rad, nested {};
+        /// Fixed g-dependent bias matrix K_g, rows = gyro axes x, y, z, columns =
+        /// specific force x, y, z, added on top of the draws (deg/h/g).
+        g_sensitivity_deg_per_h_per_g: [[f64; 3]; 3] = [[0.0; 3]; 3]
+            => g_sensitivity_rad_s_per_mps2 * DEG_PER_H_PER_G, array {
+            range: G_RESIDUAL,
+            elements: {
+                [0][0] fmu (Calibration, "gyro.g_sensitivity_xx", 166, "deg/h/g", "Fixed g-dependent gyro bias K_g, gyro x per g of specific force along x, added on top of the draw"),
+                [0][1] fmu (Calibration, "gyro.g_sensitivity_xy", 167, "deg/h/g", "Fixed g-dependent gyro bias K_g, gyro x per g of specific force along y, added on top of the draw"),
+                [0][2] fmu (Calibration, "gyro.g_sensitivity_xz", 168, "deg/h/g", "Fixed g-dependent gyro bias K_g, gyro x per g of specific force along z, added on top of the draw"),
+                [1][0] fmu (Calibration, "gyro.g_sensitivity_yx", 169, "deg/h/g", "Fixed g-dependent gyro bias K_g, gyro y per g of specific force along x, added on top of the draw"),
+                [1][1] fmu (Calibration, "gyro.g_sensitivity_yy", 170, "deg/h/g", "Fixed g-dependent gyro bias K_g, gyro y per g of specific force along y, added on top of the draw"),
+                [1][2] fmu (Calibration, "gyro.g_sensitivity_yz", 171, "deg/h/g", "Fixed g-dependent gyro bias K_g, gyro y per g of specific force along z, added on top of the draw"),
+                [2][0] fmu (Calibration, "gyro.g_sensitivity_zx", 172, "deg/h/g", "Fixed g-dependent gyro bias K_g, gyro z per g of specific force along x, added on top of the draw"),
+                [2][1] fmu (Calibration, "gyro.g_sensitivity_zy", 173, "deg/h/g", "Fixed g-dependent gyro bias K_g, gyro z per g of specific force along y, added on top of the draw"),
+                [2][2] fmu (Calibration, "gyro.g_sensitivity_zz", 174, "deg/h/g", "Fixed g-dependent gyro bias K_g, gyro z per g of specific force along z, added on top of the draw"),
+            },
+        };
+        /// Gauss-Markov bias instability, 1σ (deg/h). Default 0 (off).
+        gm_sigma_deg_per_h: f64 = 0.0 => gm_sigma_rad_s * DEG_PER_H, value {
+            range: SIGMA,
+            fmu: (Sensors, "gyro.gm_sigma", 108, "deg/h", "Gyro Gauss-Markov bias instability, 1 sigma (0 = off)"),
+        };
+        /// Gauss-Markov correlation time (s). Default 3600.
+        gm_tau_s: f64 = 3600.0 => gm_tau_s, value {
+            range: TAU,
+            fmu: (Sensors, "gyro.gm_tau", 109, "s", "Gyro Gauss-Markov correlation time"),
+        };
     }
 }
 
-impl AccelMisalignment {
-    fn values(&self) -> [(&'static str, f64); 6] {
-        [
-            ("xz", self.xz),
-            ("xy", self.xy),
-            ("yz", self.yz),
-            ("yx", self.yx),
-            ("zy", self.zy),
-            ("zx", self.zx),
-        ]
+params! {
+    /// Accelerometer error parameters (datasheet units). Defaults = Table 1.
+    pub struct AccelConfig => AccelSi {
+        /// Constant bias, 1σ per axis (µg). Default 100.
+        bias_sigma_ug: f64 = 100.0 => bias_sigma_mps2 * UG, value {
+            range: SIGMA,
+            fmu: (Sensors, "accel.bias_sigma", 110, "ug", "Accelerometer constant bias, 1 sigma per axis (drawn per run)"),
+        };
+        /// Velocity random walk (µg/√Hz). Default 50.
+        vrw_ug_per_sqrt_hz: f64 = 50.0 => vrw_mps_per_sqrt_s * UG_PER_SQRT_HZ, value {
+            range: SIGMA,
+            fmu: (Sensors, "accel.vrw", 111, "ug/Hz0.5", "Accelerometer velocity random walk"),
+        };
+        /// Scale factor error, 1σ (ppm). Default 30.
+        scale_factor_sigma_ppm: f64 = 30.0 => scale_factor_sigma * PPM, value {
+            range: SIGMA,
+            fmu: (Sensors, "accel.scale_factor_sigma", 112, "ppm", "Accelerometer scale factor error, 1 sigma"),
+        };
+        /// Misalignment, 1σ of each η of eq (7) (arcsec). Default 20.
+        misalignment_sigma_arcsec: f64 = 20.0 => misalignment_sigma_rad * ARCSEC, value {
+            range: SIGMA,
+            fmu: (Sensors, "accel.misalignment_sigma", 113, "arcsec", "Accelerometer misalignment, 1 sigma of each angle of eq (7)"),
+        };
+        /// Fixed bias per sensor axis added on top of the draw (µg).
+        bias_ug: [f64; 3] = [0.0; 3] => bias_mps2 * UG, array {
+            elements: {
+                [0] fmu (Sensors, "accel.bias_x", 114, "ug", "Fixed accelerometer bias added on top of the draw, sensor x"),
+                [1] fmu (Sensors, "accel.bias_y", 115, "ug", "Fixed accelerometer bias added on top of the draw, sensor y"),
+                [2] fmu (Sensors, "accel.bias_z", 116, "ug", "Fixed accelerometer bias added on top of the draw, sensor z"),
+            },
+        };
+        /// Fixed scale factor residual per sensor axis, the diagonal of S_a, added
+        /// on top of the draw (ppm).
+        scale_factor_ppm: [f64; 3] = [0.0; 3] => scale_factor * PPM, array {
+            range: SCALE_RESIDUAL,
+            elements: {
+                [0] fmu (Calibration, "accel.scale_factor_x", 175, "ppm", "Fixed accelerometer scale factor residual added on top of the draw, sensor x (diagonal of S_a)"),
+                [1] fmu (Calibration, "accel.scale_factor_y", 176, "ppm", "Fixed accelerometer scale factor residual added on top of the draw, sensor y (diagonal of S_a)"),
+                [2] fmu (Calibration, "accel.scale_factor_z", 177, "ppm", "Fixed accelerometer scale factor residual added on top of the draw, sensor z (diagonal of S_a)"),
+            },
+        };
+        /// Fixed misalignment residuals η of eq (7), added on top of the draws (arcsec).
+        misalignment_arcsec: AccelMisalignment = AccelMisalignment::default() => misalignment_rad, nested {};
+        /// Gauss-Markov bias instability, 1σ (µg). Default 0 (off).
+        gm_sigma_ug: f64 = 0.0 => gm_sigma_mps2 * UG, value {
+            range: SIGMA,
+            fmu: (Sensors, "accel.gm_sigma", 117, "ug", "Accelerometer Gauss-Markov bias instability, 1 sigma (0 = off)"),
+        };
+        /// Gauss-Markov correlation time (s). Default 3600.
+        gm_tau_s: f64 = 3600.0 => gm_tau_s, value {
+            range: TAU,
+            fmu: (Sensors, "accel.gm_tau", 118, "s", "Accelerometer Gauss-Markov correlation time"),
+        };
     }
 }
 
-impl Default for GyroConfig {
-    fn default() -> Self {
-        serde_json::from_str("{}").expect("defaults")
+params! {
+    /// The three gyro misalignment angles of eq (6) (arcsec):
+    /// N_g − I = [[0, 0, 0], [−β_yz, 0, 0], [−β_zy, −β_zx, 0]].
+    #[derive(Copy)]
+    pub struct GyroMisalignment => GyroMisalignmentSi {
+        yz: f64 = 0.0 => yz * ARCSEC, value {
+            range: MISALIGNMENT_RESIDUAL,
+            fmu: (Calibration, "gyro.misalignment_yz", 163, "arcsec", "Fixed gyro misalignment beta_yz of eq (6), added on top of the draw"),
+        };
+        zy: f64 = 0.0 => zy * ARCSEC, value {
+            range: MISALIGNMENT_RESIDUAL,
+            fmu: (Calibration, "gyro.misalignment_zy", 164, "arcsec", "Fixed gyro misalignment beta_zy of eq (6), added on top of the draw"),
+        };
+        zx: f64 = 0.0 => zx * ARCSEC, value {
+            range: MISALIGNMENT_RESIDUAL,
+            fmu: (Calibration, "gyro.misalignment_zx", 165, "arcsec", "Fixed gyro misalignment beta_zx of eq (6), added on top of the draw"),
+        };
     }
 }
-impl Default for AccelConfig {
-    fn default() -> Self {
-        serde_json::from_str("{}").expect("defaults")
+
+params! {
+    /// The six accelerometer misalignment angles of eq (7) (arcsec):
+    /// N_a − I = [[0, η_xz, −η_xy], [−η_yz, 0, −η_yx], [η_zy, −η_zx, 0]].
+    #[derive(Copy)]
+    pub struct AccelMisalignment => AccelMisalignmentSi {
+        xz: f64 = 0.0 => xz * ARCSEC, value {
+            range: MISALIGNMENT_RESIDUAL,
+            fmu: (Calibration, "accel.misalignment_xz", 178, "arcsec", "Fixed accelerometer misalignment eta_xz of eq (7), added on top of the draw"),
+        };
+        xy: f64 = 0.0 => xy * ARCSEC, value {
+            range: MISALIGNMENT_RESIDUAL,
+            fmu: (Calibration, "accel.misalignment_xy", 179, "arcsec", "Fixed accelerometer misalignment eta_xy of eq (7), added on top of the draw"),
+        };
+        yz: f64 = 0.0 => yz * ARCSEC, value {
+            range: MISALIGNMENT_RESIDUAL,
+            fmu: (Calibration, "accel.misalignment_yz", 180, "arcsec", "Fixed accelerometer misalignment eta_yz of eq (7), added on top of the draw"),
+        };
+        yx: f64 = 0.0 => yx * ARCSEC, value {
+            range: MISALIGNMENT_RESIDUAL,
+            fmu: (Calibration, "accel.misalignment_yx", 181, "arcsec", "Fixed accelerometer misalignment eta_yx of eq (7), added on top of the draw"),
+        };
+        zy: f64 = 0.0 => zy * ARCSEC, value {
+            range: MISALIGNMENT_RESIDUAL,
+            fmu: (Calibration, "accel.misalignment_zy", 182, "arcsec", "Fixed accelerometer misalignment eta_zy of eq (7), added on top of the draw"),
+        };
+        zx: f64 = 0.0 => zx * ARCSEC, value {
+            range: MISALIGNMENT_RESIDUAL,
+            fmu: (Calibration, "accel.misalignment_zx", 183, "arcsec", "Fixed accelerometer misalignment eta_zx of eq (7), added on top of the draw"),
+        };
     }
 }
 
@@ -300,163 +354,52 @@ pub struct ImuErrors {
     vrw: Rng,
 }
 
-/// Largest accepted fixed scale factor residual (ppm): 10 %, far beyond any
-/// navigation-grade sensor, where the first-order model still holds.
-pub const MAX_SCALE_FACTOR_PPM: f64 = 1.0e5;
-/// Largest accepted fixed misalignment residual (arcsec, ≈ 5.6° = 0.1 rad):
-/// the small-angle form of eqs (6)–(7) holds to 0.5 %.
-pub const MAX_MISALIGNMENT_ARCSEC: f64 = 2.0e4;
-/// Largest accepted fixed g-dependent bias (deg/h/g).
-pub const MAX_G_SENSITIVITY_DEG_PER_H_PER_G: f64 = 1.0e3;
-
-fn check(field: &str, v: f64) -> Result<f64> {
-    if v.is_finite() && v >= 0.0 {
-        Ok(v)
-    } else {
-        Err(Error::config(
-            field,
-            format!("must be >= 0 and finite, got {v}"),
-        ))
-    }
-}
-
 impl ImuErrors {
-    /// Draws the run's errors. Constant errors come from the `Draws` stream of
-    /// `seed`, each noise effect from its own stream ([`Stream`]).
-    pub fn new(g: &GyroConfig, a: &AccelConfig, dt_s: f64, seed: u64) -> Result<Self> {
-        check("gyro.bias_sigma_deg_per_h", g.bias_sigma_deg_per_h)?;
-        check("gyro.arw_deg_per_sqrt_h", g.arw_deg_per_sqrt_h)?;
-        check("gyro.scale_factor_sigma_ppm", g.scale_factor_sigma_ppm)?;
-        check(
-            "gyro.misalignment_sigma_arcsec",
-            g.misalignment_sigma_arcsec,
-        )?;
-        check(
-            "gyro.g_sensitivity_sigma_deg_per_h_per_g",
-            g.g_sensitivity_sigma_deg_per_h_per_g,
-        )?;
-        check("gyro.gm_sigma_deg_per_h", g.gm_sigma_deg_per_h)?;
-        check("accel.bias_sigma_ug", a.bias_sigma_ug)?;
-        check("accel.vrw_ug_per_sqrt_hz", a.vrw_ug_per_sqrt_hz)?;
-        check("accel.scale_factor_sigma_ppm", a.scale_factor_sigma_ppm)?;
-        check(
-            "accel.misalignment_sigma_arcsec",
-            a.misalignment_sigma_arcsec,
-        )?;
-        check("accel.gm_sigma_ug", a.gm_sigma_ug)?;
-        for (f, v) in [
-            ("gyro.gm_tau_s", g.gm_tau_s),
-            ("accel.gm_tau_s", a.gm_tau_s),
-        ] {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(Error::config(f, format!("must be positive, got {v}")));
-            }
-        }
-        for (i, v) in g.bias_deg_per_h.iter().enumerate() {
-            crate::error::finite(&format!("gyro.bias_deg_per_h[{i}]"), *v)
-                .map_err(|e| Error::config("gyro.bias_deg_per_h", e.to_string()))?;
-        }
-        for (i, v) in a.bias_ug.iter().enumerate() {
-            crate::error::finite(&format!("accel.bias_ug[{i}]"), *v)
-                .map_err(|e| Error::config("accel.bias_ug", e.to_string()))?;
-        }
-        // Fixed residuals: finite and small, so that the small-angle and
-        // first-order forms of eqs (4)–(7) hold (1e5 ppm = 10 %, 2e4″ ≈ 5.6°).
-        let residual = |field: String, v: f64, limit: f64| -> Result<()> {
-            if v.is_finite() && v.abs() <= limit {
-                Ok(())
-            } else {
-                Err(Error::config(
-                    &field,
-                    format!("must be finite with |value| <= {limit}, got {v}"),
-                ))
-            }
-        };
-        for (i, v) in g.scale_factor_ppm.iter().enumerate() {
-            residual(
-                format!("gyro.scale_factor_ppm[{i}]"),
-                *v,
-                MAX_SCALE_FACTOR_PPM,
-            )?;
-        }
-        for (i, v) in a.scale_factor_ppm.iter().enumerate() {
-            residual(
-                format!("accel.scale_factor_ppm[{i}]"),
-                *v,
-                MAX_SCALE_FACTOR_PPM,
-            )?;
-        }
-        for (n, v) in g.misalignment_arcsec.values() {
-            residual(
-                format!("gyro.misalignment_arcsec.{n}"),
-                v,
-                MAX_MISALIGNMENT_ARCSEC,
-            )?;
-        }
-        for (n, v) in a.misalignment_arcsec.values() {
-            residual(
-                format!("accel.misalignment_arcsec.{n}"),
-                v,
-                MAX_MISALIGNMENT_ARCSEC,
-            )?;
-        }
-        for (i, row) in g.g_sensitivity_deg_per_h_per_g.iter().enumerate() {
-            for (j, v) in row.iter().enumerate() {
-                residual(
-                    format!("gyro.g_sensitivity_deg_per_h_per_g[{i}][{j}]"),
-                    *v,
-                    MAX_G_SENSITIVITY_DEG_PER_H_PER_G,
-                )?;
-            }
-        }
+    /// Draws the run's errors from the SI view of a validated configuration.
+    /// Constant errors come from the `Draws` stream of `seed`, each noise
+    /// effect from its own stream ([`Stream`]).
+    pub fn new(g: &GyroSi, a: &AccelSi, dt_s: f64, seed: u64) -> Self {
         let mut d = Rng::new(seed, Stream::Draws);
         let mut v3 = |s: f64| Vector3::new(d.normal() * s, d.normal() * s, d.normal() * s);
-        let bias_g =
-            v3(g.bias_sigma_deg_per_h * DEG_PER_H) + Vector3::from(g.bias_deg_per_h) * DEG_PER_H;
+        let bias_g = v3(g.bias_sigma_rad_s) + Vector3::from(g.bias_rad_s);
         // The draws come first, in a fixed order, whatever the fixed values:
         // a fixed residual never shifts a random draw.
-        let sf_g = v3(g.scale_factor_sigma_ppm * PPM) + Vector3::from(g.scale_factor_ppm) * PPM;
-        let gm = &g.misalignment_arcsec;
-        let beta = v3(g.misalignment_sigma_arcsec * ARCSEC) // β_yz, β_zy, β_zx
-            + Vector3::new(gm.yz, gm.zy, gm.zx) * ARCSEC;
-        let bias_a = v3(a.bias_sigma_ug * UG) + Vector3::from(a.bias_ug) * UG;
-        let sf_a = v3(a.scale_factor_sigma_ppm * PPM) + Vector3::from(a.scale_factor_ppm) * PPM;
-        let am = &a.misalignment_arcsec;
-        let eta1 = v3(a.misalignment_sigma_arcsec * ARCSEC) // η_xz, η_xy, η_yz
-            + Vector3::new(am.xz, am.xy, am.yz) * ARCSEC;
-        let eta2 = v3(a.misalignment_sigma_arcsec * ARCSEC) // η_yx, η_zy, η_zx
-            + Vector3::new(am.yx, am.zy, am.zx) * ARCSEC;
-        let ks = g.g_sensitivity_sigma_deg_per_h_per_g * DEG_PER_H_PER_G;
-        let k_fixed = &g.g_sensitivity_deg_per_h_per_g;
-        let k_g = Matrix3::from_fn(|i, j| d.normal() * ks + k_fixed[i][j] * DEG_PER_H_PER_G);
+        let sf_g = v3(g.scale_factor_sigma) + Vector3::from(g.scale_factor);
+        let gm = &g.misalignment_rad;
+        let beta = v3(g.misalignment_sigma_rad) // β_yz, β_zy, β_zx
+            + Vector3::new(gm.yz, gm.zy, gm.zx);
+        let bias_a = v3(a.bias_sigma_mps2) + Vector3::from(a.bias_mps2);
+        let sf_a = v3(a.scale_factor_sigma) + Vector3::from(a.scale_factor);
+        let am = &a.misalignment_rad;
+        let eta1 = v3(a.misalignment_sigma_rad) // η_xz, η_xy, η_yz
+            + Vector3::new(am.xz, am.xy, am.yz);
+        let eta2 = v3(a.misalignment_sigma_rad) // η_yx, η_zy, η_zx
+            + Vector3::new(am.yx, am.zy, am.zx);
+        let ks = g.g_sensitivity_sigma_rad_s_per_mps2;
+        let k_fixed = &g.g_sensitivity_rad_s_per_mps2;
+        let k_g = Matrix3::from_fn(|i, j| d.normal() * ks + k_fixed[i][j]);
         // eq (6): N_g − I = [[0,0,0],[−β_yz,0,0],[−β_zy,−β_zx,0]]
         let n_g = Matrix3::new(0.0, 0.0, 0.0, -beta.x, 0.0, 0.0, -beta.y, -beta.z, 0.0);
         // eq (7): N_a − I = [[0,η_xz,−η_xy],[−η_yz,0,−η_yx],[η_zy,−η_zx,0]]
         let n_a = Matrix3::new(
             0.0, eta1.x, -eta1.y, -eta1.z, 0.0, -eta2.x, eta2.y, -eta2.z, 0.0,
         );
-        let gm_g = GaussMarkov::new(
-            g.gm_sigma_deg_per_h * DEG_PER_H,
-            g.gm_tau_s,
-            dt_s,
-            seed,
-            Stream::GyroGm,
-        );
-        let gm_a = GaussMarkov::new(a.gm_sigma_ug * UG, a.gm_tau_s, dt_s, seed, Stream::AccelGm);
-        Ok(ImuErrors {
+        let gm_g = GaussMarkov::new(g.gm_sigma_rad_s, g.gm_tau_s, dt_s, seed, Stream::GyroGm);
+        let gm_a = GaussMarkov::new(a.gm_sigma_mps2, a.gm_tau_s, dt_s, seed, Stream::AccelGm);
+        ImuErrors {
             bias_g,
             m_g: Matrix3::from_diagonal(&sf_g) + n_g,
             k_g,
-            dtheta_noise_rad: g.arw_deg_per_sqrt_h * DEG_PER_SQRT_H * dt_s.sqrt(),
+            dtheta_noise_rad: g.arw_rad_per_sqrt_s * dt_s.sqrt(),
             bias_a,
             m_a: Matrix3::from_diagonal(&sf_a) + n_a,
-            dv_noise_mps: a.vrw_ug_per_sqrt_hz * UG_PER_SQRT_HZ * dt_s.sqrt(),
+            dv_noise_mps: a.vrw_mps_per_sqrt_s * dt_s.sqrt(),
             gm_g,
             gm_a,
             dt_s,
             arw: Rng::new(seed, Stream::GyroArw),
             vrw: Rng::new(seed, Stream::AccelVrw),
-        })
+        }
     }
 
     /// The noise generators and Gauss-Markov states (what evolves).
@@ -547,7 +490,7 @@ mod tests {
     fn fixed_bias_only_gives_that_bias() {
         let mut g = GyroConfig::error_free();
         g.bias_deg_per_h = [0.01, 0.0, 0.0];
-        let mut e = ImuErrors::new(&g, &AccelConfig::error_free(), 0.005, 1).unwrap();
+        let mut e = ImuErrors::new(&g.to_si(), &AccelConfig::error_free().to_si(), 0.005, 1);
         let (dth, dv) = e.apply(&Vector3::zeros(), &Vector3::zeros());
         assert!(
             (dth.x - 0.01 * DEG_PER_H * 0.005).abs() < 1e-20
@@ -562,7 +505,7 @@ mod tests {
         let mut g = GyroConfig::error_free();
         g.arw_deg_per_sqrt_h = 0.01;
         let dt = 0.005;
-        let mut e = ImuErrors::new(&g, &AccelConfig::error_free(), dt, 3).unwrap();
+        let mut e = ImuErrors::new(&g.to_si(), &AccelConfig::error_free().to_si(), dt, 3);
         let n = 400_000;
         let mut s2 = 0.0;
         for _ in 0..n {
@@ -579,7 +522,7 @@ mod tests {
         g.misalignment_sigma_arcsec = 20.0;
         let mut a = AccelConfig::error_free();
         a.misalignment_sigma_arcsec = 20.0;
-        let e = ImuErrors::new(&g, &a, 0.005, 5).unwrap();
+        let e = ImuErrors::new(&g.to_si(), &a.to_si(), 0.005, 5);
         // Gyro: strictly lower triangular (x_s is the x gyro axis, y_s in the x-y gyro plane).
         assert!(e.m_g[(0, 1)] == 0.0 && e.m_g[(0, 2)] == 0.0 && e.m_g[(1, 2)] == 0.0);
         assert!(e.m_g[(1, 0)] != 0.0 && e.m_g[(2, 0)] != 0.0 && e.m_g[(2, 1)] != 0.0);
@@ -600,7 +543,7 @@ mod tests {
         g.gm_sigma_deg_per_h = 0.01;
         g.gm_tau_s = 10.0;
         let dt = 0.01;
-        let mut e = ImuErrors::new(&g, &AccelConfig::error_free(), dt, 9).unwrap();
+        let mut e = ImuErrors::new(&g.to_si(), &AccelConfig::error_free().to_si(), dt, 9);
         let n = 500_000;
         let mut s2 = 0.0;
         for _ in 0..n {
@@ -618,9 +561,11 @@ mod tests {
             arw_deg_per_sqrt_h: -1.0,
             ..GyroConfig::default()
         };
-        let e = ImuErrors::new(&g, &AccelConfig::default(), 0.005, 1)
-            .unwrap_err()
-            .to_string();
+        let cfg = crate::SimConfig {
+            gyro: g,
+            ..Default::default()
+        };
+        let e = cfg.validate().unwrap_err().to_string();
         assert!(
             e.contains("gyro.arw_deg_per_sqrt_h") && e.contains("-1"),
             "{e}"

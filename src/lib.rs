@@ -263,6 +263,7 @@ pub mod mechanization;
 pub mod metrics;
 pub mod montecarlo;
 pub mod outputs;
+pub mod params;
 pub mod psi_model;
 pub mod reset;
 pub mod rng;

@@ -9,6 +9,7 @@
 //! rate through the ideal IMU.
 
 use crate::error::{Error, Result};
+use crate::params::{params, Kind, Range, ToSi};
 use crate::rng::{counter_normal, Stream};
 use crate::units::{ARCSEC, DEG};
 use serde::{Deserialize, Serialize};
@@ -23,38 +24,80 @@ pub enum Gimbal {
     Outer,
 }
 
-/// Built-in rotation schemes (FMU enumeration values in brackets).
+/// Built-in rotation schemes (their descriptions: [`Scheme::spec`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Scheme {
-    /// Turntable locked: a strapdown INS [0].
+    /// Turntable locked: a strapdown INS.
     None,
-    /// Azimuth +180, −180, −180, +180 [1].
+    /// Azimuth +180, −180, −180, +180.
     #[serde(rename = "single_axis_4")]
     SingleAxis4,
-    /// The "improved 16-position" dual-axis scheme of SYSTEM.md §2 [2].
+    /// The "improved 16-position" dual-axis scheme of SYSTEM.md §2.
     #[serde(rename = "dual_axis_16")]
     DualAxis16,
-    /// The user-defined `steps` list [3].
+    /// The user-defined `steps` list.
     Custom,
 }
 
+/// The description of one rotation scheme.
+#[derive(Debug, Clone, Copy)]
+pub struct SchemeSpec {
+    pub scheme: Scheme,
+    /// The name in scenario files.
+    pub name: &'static str,
+    /// The FMU Integer value (= the position in [`Scheme::ALL`]).
+    pub value: i32,
+    /// One line, ASCII (the FMU's choice list).
+    pub description: &'static str,
+}
+
 impl Scheme {
+    /// Every scheme, in the order of their values.
     pub const ALL: [Scheme; 4] = [
         Scheme::None,
         Scheme::SingleAxis4,
         Scheme::DualAxis16,
         Scheme::Custom,
     ];
-    pub fn name(self) -> &'static str {
-        match self {
-            Scheme::None => "none",
-            Scheme::SingleAxis4 => "single_axis_4",
-            Scheme::DualAxis16 => "dual_axis_16",
-            Scheme::Custom => "custom",
+
+    /// The description of the scheme (the only `match` over the schemes
+    /// besides their step lists, [`builtin_steps`]).
+    pub const fn spec(self) -> SchemeSpec {
+        let (name, value, description) = match self {
+            Scheme::None => ("none", 0, "Turntable locked: strapdown INS"),
+            Scheme::SingleAxis4 => ("single_axis_4", 1, "Azimuth +180, -180, -180, +180"),
+            Scheme::DualAxis16 => ("dual_axis_16", 2, "Improved 16-position dual-axis scheme"),
+            Scheme::Custom => ("custom", 3, "The steps list of the scenario file"),
+        };
+        SchemeSpec {
+            scheme: self,
+            name,
+            value,
+            description,
         }
     }
+
+    pub const fn name(self) -> &'static str {
+        self.spec().name
+    }
 }
+
+// The values are positions in ALL.
+const _: () = {
+    let mut i = 0;
+    while i < Scheme::ALL.len() {
+        assert!(Scheme::ALL[i].spec().value == i as i32);
+        i += 1;
+    }
+};
+
+// `turntable.scheme` of the FMU: every scheme but `custom`, whose steps are a
+// list (a scenario file's).
+crate::params::choice!(
+    Scheme,
+    [Scheme::None, Scheme::SingleAxis4, Scheme::DualAxis16]
+);
 
 /// One user-defined step; rate, acceleration and dwell default to the
 /// turntable-wide values.
@@ -69,56 +112,86 @@ pub struct StepConfig {
     pub dwell_s: Option<f64>,
 }
 
-fn d_rate() -> f64 {
-    10.0
-}
-fn d_accel() -> f64 {
-    10.0
-}
-fn d_dwell() -> f64 {
-    180.0
-}
-fn d_encoder() -> f64 {
-    18.0
-}
-fn d_scheme() -> Scheme {
-    Scheme::DualAxis16
+/// A [`StepConfig`] in SI.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepSi {
+    pub gimbal: Gimbal,
+    pub angle_rad: f64,
+    pub rate_rad_s: Option<f64>,
+    pub accel_rad_s2: Option<f64>,
+    pub dwell_s: Option<f64>,
 }
 
-/// Turntable configuration.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct TurntableConfig {
-    /// `none`, `single_axis_4`, `dual_axis_16` (default) or `custom`.
-    #[serde(default = "d_scheme")]
-    pub scheme: Scheme,
-    /// Constant rotation rate (deg/s), default 10.
-    #[serde(default = "d_rate")]
-    pub rate_deg_per_s: f64,
-    /// Rotation acceleration (deg/s²), default 10.
-    #[serde(default = "d_accel")]
-    pub accel_deg_per_s2: f64,
-    /// Dwell after each rotation (s), default 180.
-    #[serde(default = "d_dwell")]
-    pub dwell_s: f64,
-    /// Encoder angle noise, 1σ (arcsec), default 18 (Table 1).
-    #[serde(default = "d_encoder")]
-    pub encoder_noise_arcsec: f64,
-    /// Steps of the `custom` scheme.
-    #[serde(default)]
-    pub steps: Vec<StepConfig>,
-}
-
-impl Default for TurntableConfig {
-    fn default() -> Self {
-        TurntableConfig {
-            scheme: d_scheme(),
-            rate_deg_per_s: d_rate(),
-            accel_deg_per_s2: d_accel(),
-            dwell_s: d_dwell(),
-            encoder_noise_arcsec: d_encoder(),
-            steps: Vec::new(),
+impl ToSi for StepConfig {
+    type Si = StepSi;
+    fn scaled(&self, _: f64) -> StepSi {
+        StepSi {
+            gimbal: self.gimbal,
+            angle_rad: self.angle_deg * DEG,
+            rate_rad_s: self.rate_deg_per_s.map(|r| r * DEG),
+            accel_rad_s2: self.accel_deg_per_s2.map(|a| a * DEG),
+            dwell_s: self.dwell_s,
         }
+    }
+}
+
+params! {
+    /// Turntable configuration.
+    pub struct TurntableConfig => TurntableSi {
+        /// `none`, `single_axis_4`, `dual_axis_16` (default) or `custom`.
+        scheme: Scheme = Scheme::DualAxis16 => scheme, value {
+            fmu: (Turntable, "turntable.scheme", 120, -, "Rotation scheme"),
+        };
+        /// Constant rotation rate (deg/s), default 10.
+        rate_deg_per_s: f64 = 10.0 => rate_rad_s * DEG, value {
+            range: POSITIVE,
+            fmu: (Turntable, "turntable.rate", 121, "deg/s", "Gimbal rotation rate"),
+        };
+        /// Rotation acceleration (deg/s²), default 10.
+        accel_deg_per_s2: f64 = 10.0 => accel_rad_s2 * DEG, value {
+            range: POSITIVE,
+            fmu: (Turntable, "turntable.accel", 122, "deg/s2", "Gimbal rotation acceleration"),
+        };
+        /// Dwell after each rotation (s), default 180.
+        dwell_s: f64 = 180.0 => dwell_s, value {
+            range: Range::at_least(0.0),
+            fmu: (Turntable, "turntable.dwell", 123, "s", "Dwell after each rotation"),
+        };
+        /// Encoder angle noise, 1σ (arcsec), default 18 (Table 1).
+        encoder_noise_arcsec: f64 = 18.0 => encoder_noise_rad * ARCSEC, value {
+            range: Range::at_least(0.0),
+            fmu: (Turntable, "turntable.encoder_noise", 124, "arcsec", "Encoder angle noise, 1 sigma"),
+        };
+        /// Steps of the `custom` scheme (checked by [`TurntableConfig::check_steps`]).
+        steps: Vec<StepConfig> = Vec::new() => steps, opaque {};
+    }
+}
+
+/// A rate or an acceleration: positive (the FMU declares 1e-3 as its minimum).
+const POSITIVE: Range = Range::above(0.0).fmi_min(1e-3);
+
+impl TurntableConfig {
+    /// The rules on the `custom` steps (the table checks the turntable-wide
+    /// values): each step's angle finite, its own rate and acceleration
+    /// positive and its dwell >= 0; then the schedule they make
+    /// ([`Turntable::new`]: `custom` needs a step, a cycle takes time).
+    pub fn check_steps(&self) -> Result<()> {
+        if self.scheme == Scheme::Custom {
+            for (i, s) in self.steps.iter().enumerate() {
+                let f = |n: &str| format!("turntable.steps[{i}].{n}");
+                Range::ANY.check(&f("angle_deg"), Kind::Real, s.angle_deg)?;
+                for (n, v, range) in [
+                    ("rate_deg_per_s", s.rate_deg_per_s, POSITIVE),
+                    ("accel_deg_per_s2", s.accel_deg_per_s2, POSITIVE),
+                    ("dwell_s", s.dwell_s, Range::at_least(0.0)),
+                ] {
+                    if let Some(v) = v {
+                        range.check(&f(n), Kind::Real, v)?;
+                    }
+                }
+            }
+        }
+        Turntable::new(&self.to_si(), 0).map(drop)
     }
 }
 
@@ -188,31 +261,11 @@ pub struct GimbalAngles {
 }
 
 impl Turntable {
-    pub fn new(cfg: &TurntableConfig, seed: u64) -> Result<Self> {
-        let positive = |v: f64, field: &str| {
-            if v.is_finite() && v > 0.0 {
-                Ok(v)
-            } else {
-                Err(Error::config(
-                    field,
-                    format!("must be positive and finite, got {v}"),
-                ))
-            }
-        };
-        let non_neg = |v: f64, field: &str| {
-            if v.is_finite() && v >= 0.0 {
-                Ok(v)
-            } else {
-                Err(Error::config(
-                    field,
-                    format!("must be >= 0 and finite, got {v}"),
-                ))
-            }
-        };
-        positive(cfg.rate_deg_per_s, "turntable.rate_deg_per_s")?;
-        positive(cfg.accel_deg_per_s2, "turntable.accel_deg_per_s2")?;
-        non_neg(cfg.dwell_s, "turntable.dwell_s")?;
-        non_neg(cfg.encoder_noise_arcsec, "turntable.encoder_noise_arcsec")?;
+    /// The turntable of a validated configuration's SI view (the step values
+    /// are checked by [`TurntableConfig::check_steps`], which calls this for
+    /// the schedule's own rules: `custom` needs a step, a cycle takes time).
+    pub fn new(cfg: &TurntableSi, seed: u64) -> Result<Self> {
+        // (gimbal, angle rad, rate rad/s, acceleration rad/s², dwell s)
         let raw: Vec<(Gimbal, f64, f64, f64, f64)> = if cfg.scheme == Scheme::Custom {
             if cfg.steps.is_empty() {
                 return Err(Error::config(
@@ -222,43 +275,27 @@ impl Turntable {
             }
             cfg.steps
                 .iter()
-                .enumerate()
-                .map(|(i, s)| {
-                    let f = |n: &str| format!("turntable.steps[{i}].{n}");
-                    if !s.angle_deg.is_finite() {
-                        return Err(Error::config(
-                            f("angle_deg"),
-                            format!("must be finite, got {}", s.angle_deg),
-                        ));
-                    }
-                    Ok((
+                .map(|s| {
+                    (
                         s.gimbal,
-                        s.angle_deg,
-                        positive(
-                            s.rate_deg_per_s.unwrap_or(cfg.rate_deg_per_s),
-                            &f("rate_deg_per_s"),
-                        )?,
-                        positive(
-                            s.accel_deg_per_s2.unwrap_or(cfg.accel_deg_per_s2),
-                            &f("accel_deg_per_s2"),
-                        )?,
-                        non_neg(s.dwell_s.unwrap_or(cfg.dwell_s), &f("dwell_s"))?,
-                    ))
+                        s.angle_rad,
+                        s.rate_rad_s.unwrap_or(cfg.rate_rad_s),
+                        s.accel_rad_s2.unwrap_or(cfg.accel_rad_s2),
+                        s.dwell_s.unwrap_or(cfg.dwell_s),
+                    )
                 })
-                .collect::<Result<_>>()?
+                .collect()
         } else {
             builtin_steps(cfg.scheme)
                 .into_iter()
-                .map(|(g, a)| (g, a, cfg.rate_deg_per_s, cfg.accel_deg_per_s2, cfg.dwell_s))
+                .map(|(g, a)| (g, a * DEG, cfg.rate_rad_s, cfg.accel_rad_s2, cfg.dwell_s))
                 .collect()
         };
         let mut steps = Vec::with_capacity(raw.len());
         let mut t = 0.0;
         let mut angles = [0.0, 0.0];
-        for (gimbal, angle_deg, rate, accel, dwell) in raw {
-            let angle_rad = angle_deg * DEG;
-            let accel_rad_s2 = accel * DEG;
-            let peak = (rate * DEG).min((angle_rad.abs() * accel_rad_s2).sqrt());
+        for (gimbal, angle_rad, rate_rad_s, accel_rad_s2, dwell) in raw {
+            let peak = rate_rad_s.min((angle_rad.abs() * accel_rad_s2).sqrt());
             let ramp_s = peak / accel_rad_s2;
             let move_s = if peak > 0.0 {
                 2.0 * ramp_s + (angle_rad.abs() - peak * ramp_s) / peak
@@ -285,7 +322,7 @@ impl Turntable {
             steps,
             period_s: t,
             net: angles,
-            encoder_sigma_rad: cfg.encoder_noise_arcsec * ARCSEC,
+            encoder_sigma_rad: cfg.encoder_noise_rad,
             seed,
         })
     }
@@ -415,7 +452,7 @@ mod tests {
     use nalgebra::Matrix3;
 
     fn table_16() -> Turntable {
-        Turntable::new(&TurntableConfig::default(), 1).unwrap()
+        Turntable::new(&TurntableConfig::default().to_si(), 1).unwrap()
     }
 
     #[test]
@@ -470,7 +507,8 @@ mod tests {
             &TurntableConfig {
                 scheme: Scheme::None,
                 ..Default::default()
-            },
+            }
+            .to_si(),
             1,
         )
         .unwrap();
@@ -535,7 +573,7 @@ mod tests {
             ],
             ..Default::default()
         };
-        for tt in [table_16(), Turntable::new(&custom, 1).unwrap()] {
+        for tt in [table_16(), Turntable::new(&custom.to_si(), 1).unwrap()] {
             let mut prev = tt.angles(0.0);
             for k in 0..200_000u64 {
                 let t = k as f64 * 0.0173 - 5.0;
@@ -573,7 +611,8 @@ mod tests {
             &TurntableConfig {
                 scheme: Scheme::None,
                 ..Default::default()
-            },
+            }
+            .to_si(),
             1,
         )
         .unwrap();
@@ -591,7 +630,8 @@ mod tests {
                 &TurntableConfig {
                     scheme,
                     ..Default::default()
-                },
+                }
+                .to_si(),
                 1,
             )
             .unwrap();
@@ -625,23 +665,83 @@ mod tests {
 
     #[test]
     fn bad_config_is_named() {
-        let e = Turntable::new(
-            &TurntableConfig {
+        let cfg = crate::SimConfig {
+            turntable: TurntableConfig {
                 rate_deg_per_s: -1.0,
                 ..Default::default()
             },
-            1,
-        )
-        .unwrap_err();
-        assert!(e.to_string().contains("turntable.rate_deg_per_s") && e.to_string().contains("-1"));
-        let e = Turntable::new(
-            &TurntableConfig {
-                scheme: Scheme::Custom,
-                ..Default::default()
-            },
-            1,
-        )
-        .unwrap_err();
-        assert!(e.to_string().contains("turntable.steps"));
+            ..Default::default()
+        };
+        let e = cfg.validate().unwrap_err().to_string();
+        assert!(
+            e.contains("turntable.rate_deg_per_s") && e.contains("-1"),
+            "{e}"
+        );
+        let custom = |steps: Vec<StepConfig>| TurntableConfig {
+            scheme: Scheme::Custom,
+            steps,
+            ..Default::default()
+        };
+        let e = custom(vec![]).check_steps().unwrap_err().to_string();
+        assert!(e.contains("turntable.steps"), "{e}");
+        let step = |angle_deg: f64, rate: Option<f64>, dwell_s: Option<f64>| StepConfig {
+            gimbal: Gimbal::Inner,
+            angle_deg,
+            rate_deg_per_s: rate,
+            accel_deg_per_s2: None,
+            dwell_s,
+        };
+        assert!(custom(vec![step(90.0, Some(5.0), Some(0.0))])
+            .check_steps()
+            .is_ok());
+        for (bad, key, value) in [
+            (
+                step(f64::NAN, None, None),
+                "turntable.steps[1].angle_deg",
+                "NaN",
+            ),
+            (
+                step(90.0, Some(0.0), None),
+                "turntable.steps[1].rate_deg_per_s",
+                "0",
+            ),
+            (
+                step(90.0, None, Some(-2.0)),
+                "turntable.steps[1].dwell_s",
+                "-2",
+            ),
+        ] {
+            let e = custom(vec![step(90.0, None, None), bad])
+                .check_steps()
+                .unwrap_err()
+                .to_string();
+            assert!(
+                e.contains(key) && e.contains(&format!("got {value}")),
+                "{e}"
+            );
+        }
+        // Steps that neither turn nor dwell make a cycle of no time.
+        let e = custom(vec![step(0.0, None, Some(0.0))])
+            .check_steps()
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("zero duration"), "{e}");
+    }
+
+    #[test]
+    fn scheme_values_are_positions_and_the_fmu_offers_the_builtins() {
+        use crate::params::{Kind, Value};
+        for (i, s) in Scheme::ALL.iter().enumerate() {
+            let spec = s.spec();
+            assert_eq!((spec.scheme, spec.value), (*s, i as i32));
+            assert!(spec.description.is_ascii() && !spec.description.is_empty());
+        }
+        let Kind::Choice(items) = <Scheme as Value>::KIND else {
+            panic!("the scheme is a choice");
+        };
+        let names: Vec<&str> = items.iter().map(|i| i.0).collect();
+        assert_eq!(names, ["none", "single_axis_4", "dual_axis_16"]);
+        assert_eq!(Scheme::from_f64(3.0), None);
+        assert_eq!(Scheme::from_f64(1.0), Some(Scheme::SingleAxis4));
     }
 }

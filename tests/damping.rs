@@ -54,7 +54,7 @@ fn run(damping: bool) -> Stats {
             n += 1.0;
         }
     });
-    let cycle = (drins::turntable::Turntable::new(&cfg.turntable, 1)
+    let cycle = (drins::turntable::Turntable::new(&cfg.si().unwrap().turntable, 1)
         .unwrap()
         .period_s()
         / 60.0)

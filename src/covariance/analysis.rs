@@ -6,6 +6,7 @@ use super::resets::MethodState;
 use super::sensors::{constants, Const};
 use super::*;
 use crate::attitude::{q_b_n_from_euler, q_s_b_from_gimbals};
+use crate::config::SimSi;
 use crate::earth::EarthAt;
 use crate::psi_model::Gains;
 use crate::reset::ResetContext;
@@ -24,6 +25,8 @@ pub(super) struct Frame {
 
 pub(super) struct Analysis {
     pub(super) scenario: Scenario,
+    /// The scenario's configuration in SI.
+    pub(super) si: SimSi,
     pub(super) source: TruthSource,
     pub(super) stationary: bool,
     /// The truth of a vehicle at rest: Earth terms, C_b^n, f^n.
@@ -54,12 +57,11 @@ pub(super) struct Analysis {
 
 impl Analysis {
     pub(super) fn new(s: &Scenario) -> Result<Self> {
-        let cfg = &s.sim;
+        let si = s.sim.si()?;
+        let cfg = &si;
         let source = TruthSource::new(&s.truth)?;
         let stationary = matches!(s.truth, TruthSourceConfig::Stationary { .. });
         let turntable = Turntable::new(&cfg.turntable, cfg.seed)?;
-        // Validate the IMU terms exactly as the simulator does.
-        crate::imu::ImuErrors::new(&cfg.gyro, &cfg.accel, 1.0 / cfg.imu_rate_hz, cfg.seed)?;
         let t0 = source.sample(0.0);
         let (damping, ctx) = crate::sim::loops(cfg, t0.lat_rad, t0.h_m);
         let gains = Gains {
@@ -75,16 +77,16 @@ impl Analysis {
                 (m - 3, sigma, tau)
             })
         };
-        let gm_g = gm(cfg.gyro.gm_sigma_deg_per_h * DEG_PER_H, cfg.gyro.gm_tau_s);
-        let gm_a = gm(cfg.accel.gm_sigma_ug * UG, cfg.accel.gm_tau_s);
+        let gm_g = gm(cfg.gyro.gm_sigma_rad_s, cfg.gyro.gm_tau_s);
+        let gm_a = gm(cfg.accel.gm_sigma_mps2, cfg.accel.gm_tau_s);
         let (method_state, m) = MethodState::new(&cfg.reset, m);
-        let consts = constants(s);
-        let fixed_g = Vector3::from(cfg.gyro.bias_deg_per_h) * DEG_PER_H;
-        let fixed_a = Vector3::from(cfg.accel.bias_ug) * UG;
+        let consts = constants(cfg);
+        let fixed_g = Vector3::from(cfg.gyro.bias_rad_s);
+        let fixed_a = Vector3::from(cfg.accel.bias_mps2);
         let dt_imu = 1.0 / cfg.imu_rate_hz;
         let mut qc = M9::zeros();
-        let q_g = (cfg.gyro.arw_deg_per_sqrt_h * DEG_PER_SQRT_H).powi(2);
-        let q_a = (cfg.accel.vrw_ug_per_sqrt_hz * UG_PER_SQRT_HZ).powi(2);
+        let q_g = cfg.gyro.arw_rad_per_sqrt_s.powi(2);
+        let q_a = cfg.accel.vrw_mps_per_sqrt_s.powi(2);
         for i in 0..3 {
             qc[(PSI + i, PSI + i)] = q_g;
             qc[(DV + i, DV + i)] = q_a;
@@ -108,8 +110,11 @@ impl Analysis {
         } else {
             Vector3::zeros()
         };
+        // The one configuration value not read from the SI view: k_h·ppm·PPM
+        // in this order keeps the analysis bit for bit (k_h·(ppm·PPM), the SI
+        // view's, can differ in the last bit).
         let log_scale = if gains.k_h > 0.0 {
-            gains.k_h * d.log.scale_factor_ppm * PPM
+            gains.k_h * s.sim.damping.log.scale_factor_ppm * PPM
         } else {
             0.0
         };
@@ -120,11 +125,8 @@ impl Analysis {
             || fixed_a != Vector3::zeros();
         let nc = consts.len();
         let mut mean = DVector::zeros(m);
-        let phi0 = Vector3::new(
-            cfg.align.error_east_arcmin,
-            cfg.align.error_north_arcmin,
-            cfg.align.error_up_arcmin,
-        ) * ARCMIN;
+        let a = &cfg.align;
+        let phi0 = Vector3::new(a.error_east_rad, a.error_north_rad, a.error_up_rad);
         // ψ(0) = φ(0): no position error at the start.
         mean.fixed_rows_mut::<3>(PSI).copy_from(&phi0);
         let mut p = DMatrix::zeros(m, m);
@@ -143,6 +145,7 @@ impl Analysis {
         });
         Ok(Analysis {
             scenario: s.clone(),
+            si,
             source,
             stationary,
             at_rest,
@@ -258,12 +261,11 @@ impl Analysis {
         let end_s = run.duration_h * HOUR_S;
         let out_s = run.output_interval_s;
         let fixes: Vec<f64> = self
-            .scenario
-            .sim
+            .si
             .reset
-            .fix_times_h
+            .fix_times_s
             .iter()
-            .map(|t| t * HOUR_S)
+            .copied()
             .filter(|t| *t <= end_s)
             .collect();
         let mut rows = vec![self.row(0.0)];

@@ -8,7 +8,7 @@ use super::{DR, PSI};
 use crate::earth::EarthAt;
 use crate::error::{Error, Result};
 use crate::reset::window::{Window, WindowHost};
-use crate::reset::{FixRule, Kalman, Meas, ResetConfig, ResetContext, WindowSpec};
+use crate::reset::{FixRule, Kalman, Meas, ResetContext, ResetSi, WindowSpec};
 use nalgebra::{DMatrix, DVector};
 
 /// Where the reset method keeps what it remembers.
@@ -38,12 +38,12 @@ pub(super) enum MethodState {
 impl MethodState {
     /// The memory of `cfg`'s method in the states from `m` on, and the state
     /// dimension with it.
-    pub(super) fn new(cfg: &ResetConfig, m: usize) -> (Self, usize) {
+    pub(super) fn new(cfg: &ResetSi, m: usize) -> (Self, usize) {
         match cfg.method.spec().rule {
             FixRule::Ignore => (MethodState::Ignore, m),
             FixRule::Position => (MethodState::Position, m),
             FixRule::Window(spec) => {
-                let len = spec.len(cfg);
+                let len = spec.len(cfg.ls_fixes);
                 let slots = (0..len - 1).map(|i| [m + 2 * i, m + 2 * i + 1]).collect();
                 let before = m + 2 * (len - 1);
                 let window = Window::default();
@@ -301,7 +301,7 @@ impl Analysis {
         let m = self.m;
         let (n_n, n_e) = (m, m + 1);
         let t = map.rows(0, m).into_owned();
-        let sig = self.scenario.sim.reset.fix_noise_m;
+        let sig = self.si.reset.fix_noise_m;
         let mut pe = DMatrix::<f64>::zeros(m + 2, m + 2);
         pe.view_mut((0, 0), (m, m)).copy_from(&self.p);
         pe[(n_n, n_n)] = sig * sig;

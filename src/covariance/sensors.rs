@@ -4,9 +4,8 @@
 
 use super::analysis::Analysis;
 use super::{DV, MOVE_QUADRATURE_S, PSI, V9};
+use crate::config::SimSi;
 use crate::psi_model::PsiModel;
-use crate::scenario::Scenario;
-use crate::units::*;
 use nalgebra::{DMatrix, Matrix3, SMatrix};
 
 /// How one random constant enters the sensor-frame increment errors:
@@ -25,9 +24,9 @@ pub(super) enum Const {
 }
 
 /// The random constants of a configuration with their 1σ (SI), the zero ones left out.
-pub(super) fn constants(s: &Scenario) -> Vec<(Const, f64)> {
-    let g = &s.sim.gyro;
-    let a = &s.sim.accel;
+pub(super) fn constants(cfg: &SimSi) -> Vec<(Const, f64)> {
+    let g = &cfg.gyro;
+    let a = &cfg.accel;
     let mut v = Vec::new();
     let mut add = |sigma: f64, cs: &[Const]| {
         if sigma > 0.0 {
@@ -35,17 +34,14 @@ pub(super) fn constants(s: &Scenario) -> Vec<(Const, f64)> {
         }
     };
     use Const::*;
+    add(g.bias_sigma_rad_s, &[GyroBias(0), GyroBias(1), GyroBias(2)]);
     add(
-        g.bias_sigma_deg_per_h * DEG_PER_H,
-        &[GyroBias(0), GyroBias(1), GyroBias(2)],
-    );
-    add(
-        g.scale_factor_sigma_ppm * PPM,
+        g.scale_factor_sigma,
         &[GyroScale(0), GyroScale(1), GyroScale(2)],
     );
     // eq (6): N_g − I = [[0,0,0],[−β_yz,0,0],[−β_zy,−β_zx,0]]
     add(
-        g.misalignment_sigma_arcsec * ARCSEC,
+        g.misalignment_sigma_rad,
         &[
             GyroMis(1, 0, -1.0),
             GyroMis(2, 0, -1.0),
@@ -53,18 +49,18 @@ pub(super) fn constants(s: &Scenario) -> Vec<(Const, f64)> {
         ],
     );
     let kg: Vec<Const> = (0..9).map(|k| GyroG(k / 3, k % 3)).collect();
-    add(g.g_sensitivity_sigma_deg_per_h_per_g * DEG_PER_H_PER_G, &kg);
+    add(g.g_sensitivity_sigma_rad_s_per_mps2, &kg);
     add(
-        a.bias_sigma_ug * UG,
+        a.bias_sigma_mps2,
         &[AccelBias(0), AccelBias(1), AccelBias(2)],
     );
     add(
-        a.scale_factor_sigma_ppm * PPM,
+        a.scale_factor_sigma,
         &[AccelScale(0), AccelScale(1), AccelScale(2)],
     );
     // eq (7): N_a − I = [[0,η_xz,−η_xy],[−η_yz,0,−η_yx],[η_zy,−η_zx,0]]
     add(
-        a.misalignment_sigma_arcsec * ARCSEC,
+        a.misalignment_sigma_rad,
         &[
             AccelMis(0, 1, 1.0),
             AccelMis(0, 2, -1.0),

@@ -2,7 +2,7 @@
 //! [`crate::reset`] docs, one update per fix, and that update as the linear map
 //! the covariance analysis applies.
 
-use super::{KalmanConfig, Meas, ResetContext};
+use super::{KalmanSi, Meas, ResetContext};
 use crate::earth::OMEGA_IE_RAD_S;
 use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
@@ -21,9 +21,9 @@ pub struct Kalman {
 impl Kalman {
     /// The filter at the start of a run: x = 0, P from the configured 1σ
     /// (given in n; rotated into s' at the first fix).
-    pub(crate) fn new(cfg: &KalmanConfig) -> Self {
-        let az = cfg.initial_azimuth_sigma_arcmin * crate::units::ARCMIN;
-        let lv = cfg.initial_level_sigma_arcmin * crate::units::ARCMIN;
+    pub(crate) fn new(cfg: &KalmanSi) -> Self {
+        let az = cfg.initial_azimuth_sigma_rad;
+        let lv = cfg.initial_level_sigma_rad;
         Kalman {
             t_s: 0.0,
             x: Vector3::zeros(),

@@ -53,11 +53,11 @@ pub struct WindowSpec {
 }
 
 impl WindowSpec {
-    /// Fixes per window under `cfg`.
-    pub fn len(&self, cfg: &ResetConfig) -> usize {
+    /// Fixes per window with `reset.ls_fixes` = `ls_fixes`.
+    pub fn len(&self, ls_fixes: usize) -> usize {
         match self.fixes {
             WindowFixes::Pair => 2,
-            WindowFixes::LsFixes => cfg.ls_fixes,
+            WindowFixes::LsFixes => ls_fixes,
         }
     }
 
@@ -179,6 +179,9 @@ impl ResetMethod {
     }
 }
 
+// `reset.method` of the FMU: every method.
+crate::params::choice!(ResetMethod, ResetMethod::ALL);
+
 // The FMU maps its Integer onto a position in ALL: the two must agree.
 const _: () = {
     let mut i = 0;
@@ -211,10 +214,11 @@ fn least_squares(all: &[Meas], dlat_before: f64, ctx: &ResetContext) -> f64 {
 }
 
 impl MethodSpec {
-    /// Fixes per window under `cfg`, if the method has windows.
-    pub fn window_len(&self, cfg: &ResetConfig) -> Option<usize> {
+    /// Fixes per window with `reset.ls_fixes` = `ls_fixes`, if the method
+    /// has windows.
+    pub fn window_len(&self, ls_fixes: usize) -> Option<usize> {
         match self.rule {
-            FixRule::Window(w) => Some(w.len(cfg)),
+            FixRule::Window(w) => Some(w.len(ls_fixes)),
             FixRule::Ignore | FixRule::Position | FixRule::Kalman => None,
         }
     }
@@ -238,7 +242,7 @@ impl MethodSpec {
     /// The method's rules on the scheduled fix times of `cfg`: each complete
     /// window spans a Δ with |sin ΩΔ| ≥ [`super::MIN_SIN_OMEGA_DELTA`].
     pub fn check_fix_times(&self, cfg: &ResetConfig) -> Result<()> {
-        let Some(window) = self.window_len(cfg) else {
+        let Some(window) = self.window_len(cfg.ls_fixes) else {
             return Ok(());
         };
         for w in cfg.fix_times_h.chunks(window) {
@@ -278,13 +282,9 @@ mod tests {
 
     #[test]
     fn windows_of_each_method() {
-        let cfg = ResetConfig {
-            ls_fixes: 4,
-            ..ResetConfig::default()
-        };
         let lens: Vec<Option<usize>> = ResetMethod::ALL
             .iter()
-            .map(|m| m.spec().window_len(&cfg))
+            .map(|m| m.spec().window_len(4))
             .collect();
         assert_eq!(lens, [None, None, Some(2), Some(2), Some(4), None]);
         let kalman: Vec<bool> = ResetMethod::ALL

@@ -69,7 +69,7 @@ mod progress_tests;
 mod state;
 pub(crate) mod window;
 
-pub use config::{KalmanConfig, ResetConfig};
+pub use config::{KalmanConfig, KalmanSi, ResetConfig, ResetSi};
 pub use estimators::{tpr_estimate, window_estimate, MIN_SIN_OMEGA_DELTA};
 pub use kalman::Kalman;
 pub use method::{Estimator, FixRule, MethodSpec, ResetMethod, WindowFixes, WindowSpec};
@@ -119,7 +119,7 @@ pub struct ResetContext {
 impl ResetContext {
     /// The context the reset of `cfg` works with: the fix σ raised to the
     /// Kalman measurement floor.
-    pub(crate) fn floored(self, cfg: &ResetConfig) -> Self {
+    pub(crate) fn floored(self, cfg: &ResetSi) -> Self {
         ResetContext {
             fix_sigma_m: self.fix_sigma_m.max(cfg.kalman.measurement_floor_m),
             ..self

@@ -5,7 +5,7 @@
 
 use super::kalman::Kalman;
 use super::window::Window;
-use super::{Meas, ResetConfig, ResetContext, ResetEvent, ResetState};
+use super::{Meas, ResetContext, ResetEvent, ResetSi, ResetState};
 use crate::error::{Error, Result};
 use serde::{Deserialize, Serialize};
 
@@ -48,7 +48,7 @@ impl ResetState {
     /// The state of `cfg` and `ctx` (as [`new`](Self::new)) that has made
     /// `progress`; an error names what in `progress` is not finite, does not
     /// fit the configured method or is out of order.
-    pub fn resume(cfg: &ResetConfig, ctx: ResetContext, progress: ResetProgress) -> Result<Self> {
+    pub fn resume(cfg: &ResetSi, ctx: ResetContext, progress: ResetProgress) -> Result<Self> {
         let mut s = ResetState::new(cfg, ctx);
         check(&s, cfg, &progress).map_err(|what| Error::State {
             reason: format!("reset state ({}): {what}", cfg.method.name()),
@@ -78,7 +78,7 @@ impl ResetState {
 }
 
 /// What in `p` does not fit the fresh state `s` of `cfg`, if anything.
-fn check(s: &ResetState, cfg: &ResetConfig, p: &ResetProgress) -> std::result::Result<(), String> {
+fn check(s: &ResetState, cfg: &ResetSi, p: &ResetProgress) -> std::result::Result<(), String> {
     let spec = cfg.method.spec();
     let c = &s.ctx;
     if ![c.lag_s, c.gyro_psd_rad2_per_s, c.fix_sigma_m]
@@ -107,7 +107,7 @@ fn check(s: &ResetState, cfg: &ResetConfig, p: &ResetProgress) -> std::result::R
         return Err("a number is not finite".into());
     }
     // The method's window, filter and estimates.
-    let max_open = spec.window_len(cfg).map_or(0, |n| n - 1);
+    let max_open = spec.window_len(cfg.ls_fixes).map_or(0, |n| n - 1);
     if p.open.len() > max_open {
         return Err(format!(
             "{} open fixes where a window leaves at most {max_open} open",

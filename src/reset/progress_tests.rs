@@ -15,12 +15,13 @@ fn ctx() -> ResetContext {
     }
 }
 
-fn cfg(method: ResetMethod) -> ResetConfig {
+fn cfg(method: ResetMethod) -> ResetSi {
     ResetConfig {
         method,
         ls_fixes: 3,
         ..ResetConfig::default()
     }
+    .to_si()
 }
 
 fn ins() -> Kinematics {

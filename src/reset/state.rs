@@ -4,7 +4,7 @@
 use super::kalman::Kalman;
 use super::method::{FixRule, WindowSpec};
 use super::window::{Window, WindowHost};
-use super::{Fix, Meas, ResetConfig, ResetContext, ResetEvent, ResetMethod};
+use super::{Fix, Meas, ResetContext, ResetEvent, ResetMethod, ResetSi};
 use crate::error::{Error, Result};
 use crate::mechanization::Kinematics;
 use nalgebra::Vector3;
@@ -36,7 +36,8 @@ pub struct ResetState {
 }
 
 impl ResetState {
-    pub fn new(cfg: &ResetConfig, ctx: ResetContext) -> Self {
+    /// The reset of a configuration's SI view ([`crate::SimConfig::si`]).
+    pub fn new(cfg: &ResetSi, ctx: ResetContext) -> Self {
         let spec = cfg.method.spec();
         ResetState {
             method: cfg.method,
@@ -46,7 +47,7 @@ impl ResetState {
             azimuth_sigma_rad: None,
             last_event: None,
             ctx: ctx.floored(cfg),
-            window_len: spec.window_len(cfg).unwrap_or(NO_WINDOW_LEN),
+            window_len: spec.window_len(cfg.ls_fixes).unwrap_or(NO_WINDOW_LEN),
             window: Window::default(),
             // Initial covariance given in n; the filter state lives in s'
             // (rotated at the first use by the latitude of the first fix).

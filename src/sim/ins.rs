@@ -5,7 +5,7 @@
 //! fixes, so one truth can drive many of them (a batch).
 
 use super::truth::{Truth, TruthTick};
-use crate::config::{LogConfig, SimConfig};
+use crate::config::{LogSi, SimSi};
 use crate::error::{Error, Result};
 use crate::imu::ImuErrors;
 use crate::mechanization::{update, Corrections, Increments, Kinematics};
@@ -13,7 +13,6 @@ use crate::reset::{Fix, ResetContext, ResetState};
 use crate::rng::{Rng, Stream};
 use crate::truth::TruthSample;
 use crate::turntable::Turntable;
-use crate::units::{ARCMIN, HOUR_S, PPM};
 use nalgebra::Vector3;
 
 /// Damping loop gains, fixed at construction.
@@ -29,7 +28,7 @@ pub(crate) struct Damping {
 
 /// The damping gains and the reset context of `cfg` for a run starting at
 /// latitude `lat_rad`, height `h_m` (shared with `covariance`).
-pub(crate) fn loops(cfg: &SimConfig, lat_rad: f64, h_m: f64) -> (Damping, ResetContext) {
+pub(crate) fn loops(cfg: &SimSi, lat_rad: f64, h_m: f64) -> (Damping, ResetContext) {
     let e = crate::earth::EarthAt::new(lat_rad, h_m, &Vector3::zeros());
     let tau = cfg.damping.vertical_time_constant_s;
     let damping = Damping {
@@ -45,7 +44,7 @@ pub(crate) fn loops(cfg: &SimConfig, lat_rad: f64, h_m: f64) -> (Damping, ResetC
         } else {
             0.0
         },
-        gyro_psd_rad2_per_s: (cfg.gyro.arw_deg_per_sqrt_h * crate::units::DEG_PER_SQRT_H).powi(2),
+        gyro_psd_rad2_per_s: cfg.gyro.arw_rad_per_sqrt_s.powi(2),
         fix_sigma_m: cfg.reset.fix_noise_m,
     };
     (damping, ctx)
@@ -60,12 +59,12 @@ pub(crate) struct FixSchedule {
 }
 
 impl FixSchedule {
-    fn new(cfg: &SimConfig, dt_s: f64) -> Self {
+    fn new(cfg: &SimSi, dt_s: f64) -> Self {
         let ticks = cfg
             .reset
-            .fix_times_h
+            .fix_times_s
             .iter()
-            .map(|t| ((t * HOUR_S / dt_s).round() as u64).max(1))
+            .map(|t| ((t / dt_s).round() as u64).max(1))
             .collect();
         FixSchedule { ticks, next: 0 }
     }
@@ -128,7 +127,7 @@ pub(crate) struct Ins {
     dt_s: f64,
     damping: Damping,
     height_noise_m: f64,
-    log: LogConfig,
+    log: LogSi,
     fix_noise_m: f64,
     /// The turntable with this INS's seed: its encoder readings.
     pub(crate) encoders: Turntable,
@@ -149,27 +148,25 @@ pub(crate) struct Ins {
 }
 
 impl Ins {
-    /// The INS of `cfg` (validated by the caller) aligned on the truth
-    /// `truth` of the start sample `initial`, with the initial alignment error.
+    /// The INS of the SI view `cfg` of a validated configuration aligned on
+    /// the truth `truth` of the start sample `initial`, with the initial
+    /// alignment error.
     pub(crate) fn new(
-        cfg: &SimConfig,
+        cfg: &SimSi,
         dt_s: f64,
         initial: &TruthSample,
         truth: &Kinematics,
         encoders: Turntable,
-    ) -> Result<Self> {
-        let imu = ImuErrors::new(&cfg.gyro, &cfg.accel, dt_s, cfg.seed)?;
+    ) -> Self {
+        let imu = ImuErrors::new(&cfg.gyro, &cfg.accel, dt_s, cfg.seed);
         // Initial alignment error: Ĉ = exp(−[φ×]) C.
-        let phi0 = Vector3::new(
-            cfg.align.error_east_arcmin,
-            cfg.align.error_north_arcmin,
-            cfg.align.error_up_arcmin,
-        ) * ARCMIN;
+        let a = &cfg.align;
+        let phi0 = Vector3::new(a.error_east_rad, a.error_north_rad, a.error_up_rad);
         let mut kin = *truth;
         kin.q_s_n = crate::errors::with_attitude_error(&truth.q_s_n, &phi0);
         let (damping, reset_ctx) = loops(cfg, initial.lat_rad, initial.h_m);
         let z = Vector3::zeros();
-        Ok(Ins {
+        Ins {
             dt_s,
             damping,
             height_noise_m: cfg.damping.height_noise_m,
@@ -193,7 +190,7 @@ impl Ins {
                 mean_accel: z,
             },
             memo: Default::default(),
-        })
+        }
     }
 
     /// The INS half of a tick: sensor errors on the ideal increments,
@@ -248,7 +245,7 @@ impl Ins {
             return r;
         }
         let log = &self.log;
-        let s = 1.0 + log.scale_factor_ppm * PPM;
+        let s = 1.0 + log.scale_factor;
         let mut r = [
             truth_v.x * s + log.bias_east_mps,
             truth_v.y * s + log.bias_north_mps,

@@ -63,7 +63,7 @@ pub struct Simulator {
 impl Simulator {
     /// Builds the simulator with the internal truth at `initial`.
     pub fn new(cfg: &SimConfig, initial: &TruthSample) -> Result<Self> {
-        cfg.validate()?;
+        let si = cfg.si()?;
         initial.validate()?;
         if initial.t_s.abs() > crate::limits::MAX_ABS_TIME_S {
             return Err(Error::input(
@@ -75,10 +75,10 @@ impl Simulator {
                 ),
             ));
         }
-        let dt_s = 1.0 / cfg.imu_rate_hz;
-        let turntable = Turntable::new(&cfg.turntable, cfg.seed)?;
+        let dt_s = 1.0 / si.imu_rate_hz;
+        let turntable = Turntable::new(&si.turntable, si.seed)?;
         let truth = Truth::new(turntable.clone(), dt_s, initial);
-        let ins = Ins::new(cfg, dt_s, initial, &truth.now.kin, turntable)?;
+        let ins = Ins::new(&si, dt_s, initial, &truth.now.kin, turntable);
         Ok(Simulator {
             cfg: cfg.clone(),
             start: *initial,

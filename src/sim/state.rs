@@ -111,8 +111,9 @@ fn save_reset(r: &ResetState) -> ResetProgress {
 /// configuration, the context `new` derives from the start sample, and the
 /// saved progress (checked against them there).
 fn restore_reset(cfg: &SimConfig, start: &TruthSample, p: ResetProgress) -> Result<ResetState> {
-    let (_, ctx) = super::ins::loops(cfg, start.lat_rad, start.h_m);
-    ResetState::resume(&cfg.reset, ctx, p)
+    let si = cfg.si()?;
+    let (_, ctx) = super::ins::loops(&si, start.lat_rad, start.h_m);
+    ResetState::resume(&si.reset, ctx, p)
 }
 
 impl<'a> Saved<'a> {

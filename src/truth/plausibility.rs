@@ -10,95 +10,46 @@
 //! need larger limits (`sim.plausibility.*`, FMU `plausibility.*`).
 
 use crate::error::{Error, Result};
+use crate::params::{params, Range};
 use serde::{Deserialize, Serialize};
 
-fn d_speed_warn() -> f64 {
-    100.0
-}
-fn d_speed_max() -> f64 {
-    400.0
-}
-fn d_accel_warn() -> f64 {
-    20.0
-}
-fn d_accel_max() -> f64 {
-    100.0
-}
-fn d_jump_warn() -> f64 {
-    100.0
-}
-fn d_jump_max() -> f64 {
-    10_000.0
-}
+/// A limit: positive (the FMU declares 1e-3 as its minimum).
+const LIMIT: Range = Range::above(0.0).fmi_min(1e-3);
 
-/// Limits on the truth inputs (SI). A `*_warn` at or above its `*_max` means
-/// no warning before the error.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct PlausibilityConfig {
-    /// Ground speed above which a warning is raised (m/s). Default 100.
-    #[serde(default = "d_speed_warn")]
-    pub speed_warn_mps: f64,
-    /// Ground speed above which the input is refused (m/s). Default 400.
-    #[serde(default = "d_speed_max")]
-    pub speed_max_mps: f64,
-    /// Acceleration implied by the inputs over one step, warning (m/s²). Default 20.
-    #[serde(default = "d_accel_warn")]
-    pub accel_warn_mps2: f64,
-    /// Acceleration implied by the inputs over one step, refused (m/s²). Default 100.
-    #[serde(default = "d_accel_max")]
-    pub accel_max_mps2: f64,
-    /// Distance from the internal truth to the inputs, warning (m). Default 100.
-    #[serde(default = "d_jump_warn")]
-    pub jump_warn_m: f64,
-    /// Distance from the internal truth to the inputs, refused (m). Default 10 km.
-    #[serde(default = "d_jump_max")]
-    pub jump_max_m: f64,
-}
-
-impl Default for PlausibilityConfig {
-    fn default() -> Self {
-        PlausibilityConfig {
-            speed_warn_mps: d_speed_warn(),
-            speed_max_mps: d_speed_max(),
-            accel_warn_mps2: d_accel_warn(),
-            accel_max_mps2: d_accel_max(),
-            jump_warn_m: d_jump_warn(),
-            jump_max_m: d_jump_max(),
-        }
-    }
-}
-
-impl PlausibilityConfig {
-    pub fn validate(&self) -> Result<()> {
-        for (w, m, fw, fm) in [
-            (
-                self.speed_warn_mps,
-                self.speed_max_mps,
-                "plausibility.speed_warn_mps",
-                "plausibility.speed_max_mps",
-            ),
-            (
-                self.accel_warn_mps2,
-                self.accel_max_mps2,
-                "plausibility.accel_warn_mps2",
-                "plausibility.accel_max_mps2",
-            ),
-            (
-                self.jump_warn_m,
-                self.jump_max_m,
-                "plausibility.jump_warn_m",
-                "plausibility.jump_max_m",
-            ),
-        ] {
-            if !(w.is_finite() && w > 0.0) {
-                return Err(Error::config(fw, format!("must be positive, got {w}")));
-            }
-            if !(m.is_finite() && m > 0.0) {
-                return Err(Error::config(fm, format!("must be positive, got {m}")));
-            }
-        }
-        Ok(())
+params! {
+    /// Limits on the truth inputs (SI). A `*_warn` at or above its `*_max` means
+    /// no warning before the error.
+    pub struct PlausibilityConfig => PlausibilitySi {
+        /// Ground speed above which a warning is raised (m/s). Default 100.
+        speed_warn_mps: f64 = 100.0 => speed_warn_mps, value {
+            range: LIMIT,
+            fmu: (Plausibility, "plausibility.speed_warn", 141, "m/s", "Ground speed of the truth inputs above which fmi2Warning is returned (once per episode)"),
+        };
+        /// Ground speed above which the input is refused (m/s). Default 400.
+        speed_max_mps: f64 = 400.0 => speed_max_mps, value {
+            range: LIMIT,
+            fmu: (Plausibility, "plausibility.speed_max", 142, "m/s", "Ground speed of the truth inputs above which fmi2DoStep fails"),
+        };
+        /// Acceleration implied by the inputs over one step, warning (m/s²). Default 20.
+        accel_warn_mps2: f64 = 20.0 => accel_warn_mps2, value {
+            range: LIMIT,
+            fmu: (Plausibility, "plausibility.accel_warn", 143, "m/s2", "Acceleration implied by the velocity inputs over a step, warning bound"),
+        };
+        /// Acceleration implied by the inputs over one step, refused (m/s²). Default 100.
+        accel_max_mps2: f64 = 100.0 => accel_max_mps2, value {
+            range: LIMIT,
+            fmu: (Plausibility, "plausibility.accel_max", 144, "m/s2", "Acceleration implied by the velocity inputs over a step, error bound"),
+        };
+        /// Distance from the internal truth to the inputs, warning (m). Default 100.
+        jump_warn_m: f64 = 100.0 => jump_warn_m, value {
+            range: LIMIT,
+            fmu: (Plausibility, "plausibility.jump_warn", 145, "m", "Distance of the truth inputs from the internal truth, warning bound"),
+        };
+        /// Distance from the internal truth to the inputs, refused (m). Default 10 km.
+        jump_max_m: f64 = 10_000.0 => jump_max_m, value {
+            range: LIMIT,
+            fmu: (Plausibility, "plausibility.jump_max", 146, "m", "Distance of the truth inputs from the internal truth, error bound (inputs not connected at initialization?)"),
+        };
     }
 }
 
