@@ -8,7 +8,6 @@
 //! state.
 
 pub mod model;
-pub mod scenario_keys;
 pub mod vars;
 
 pub use drins_fmi2_shell::types;

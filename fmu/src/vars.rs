@@ -1,7 +1,10 @@
-//! THE variable table of DualAxisINS: the one place where every FMU variable
-//! is declared, as rows of the shell's generic table
-//! ([`drins_fmi2_shell::Var`]). Parameters and inputs are written here; the
-//! outputs are the rows of the core's output table ([`drins::outputs`], value
+//! THE variable table of DualAxisINS, as rows of the shell's generic table
+//! ([`drins_fmi2_shell::Var`]). The inputs are written here; the parameters
+//! are the rows of the core's parameter table that have an FMU variable
+//! ([`drins::SimConfig::table`], [`drins::params`]: name, value reference,
+//! unit, range, description and scenario key declared with the field), plus
+//! the FMU's own scheduled-fix slots and `metrics.*` parameters; the outputs
+//! are the rows of the core's output table ([`drins::outputs`], value
 //! reference = the row's id), plus the FMU's own `metrics.*`
 //! ([`FMU_OUTPUTS`]). With the units and the model's identity ([`identity`])
 //! it drives the get/set dispatch of the binary *and* generates
@@ -11,31 +14,25 @@
 //!
 //! Choice parameters (`turntable.scheme`, `reset.method`) are FMI `Integer`
 //! with min/max and their value list in the description (SYSTEM.md §3:
-//! libcosim and ecos drop Enumeration variables).
+//! libcosim and ecos drop Enumeration variables); their items are the core
+//! enums' descriptions (`Scheme::spec`, `ResetMethod::spec`).
 //!
 //! Start values of parameters and inputs are *read* through the getters from
 //! [`Params::default`] / [`Inputs::default`], so the XML cannot disagree with
 //! the binary's defaults.
 
 use crate::model::DualAxisIns;
-use drins::config::{
-    MAX_DAMPING_RATIO, MAX_IMU_RATE_HZ, MIN_IMU_RATE_HZ, MIN_VERTICAL_TIME_CONSTANT_S,
-};
-use drins::imu::{
-    MAX_G_SENSITIVITY_DEG_PER_H_PER_G, MAX_MISALIGNMENT_ARCSEC, MAX_SCALE_FACTOR_PPM,
-};
 use drins::metrics::{TprMetrics, TprMetricsBuilder, PAPER_WINDOW_H};
 use drins::outputs::{self, Kind, Output, OUTPUTS};
-use drins::reset::ResetMethod;
+use drins::params::{self, Group, Lens};
 use drins::truth::TruthInputs;
 use drins::truth::{
     MAX_ABS_HEADING_DEG, MAX_ABS_HEIGHT_M, MAX_ABS_LAT_DEG, MAX_ABS_LON_DEG, MAX_ABS_PITCH_DEG,
     MAX_ABS_ROLL_DEG,
 };
-use drins::turntable::Scheme;
 use drins::units::{ARCMIN, DEG, DEG_PER_H};
 use drins::SimConfig;
-use drins_fmi2_shell::{Choices, GuidCell, Identity, Table};
+use drins_fmi2_shell::{GuidCell, Identity, Table};
 use serde::{Deserialize, Serialize};
 use std::cell::OnceCell;
 use std::sync::{LazyLock, OnceLock};
@@ -62,35 +59,6 @@ impl Getter {
         }
     }
 }
-
-/// The values of `turntable.scheme` (positions in [`Scheme::ALL`]).
-pub const SCHEME_CHOICES: Choices = &[
-    ("none", 0, "Turntable locked: strapdown INS"),
-    ("single_axis_4", 1, "Azimuth +180, -180, -180, +180"),
-    ("dual_axis_16", 2, "Improved 16-position dual-axis scheme"),
-];
-
-/// The values of `reset.method` (positions in [`ResetMethod::ALL`]).
-pub const RESET_CHOICES: Choices = &[
-    ("none", 0, "Fixes are ignored"),
-    ("conventional", 1, "Position := fix"),
-    ("tpr", 2, "Twice Position-fix Reset (paper section 4.2)"),
-    (
-        "tpr_lag",
-        3,
-        "TPR with the velocity-damping lag 2 zeta/omega_s",
-    ),
-    (
-        "tpr_ls",
-        4,
-        "TPR with latitude and longitude errors, least squares",
-    ),
-    (
-        "kalman",
-        5,
-        "Kalman-filter optimum reset (Bona and Smay 1966)",
-    ),
-];
 
 pub use drins_fmi2_shell::xml::Unit;
 
@@ -393,60 +361,6 @@ fn b(x: bool) -> f64 {
     }
 }
 
-// Choice values are positions in the core's `ALL` lists (SYSTEM.md §3:
-// none = 0, single_axis_4 = 1, dual_axis_16 = 2; none = 0, conventional = 1,
-// tpr = 2). Only values listed in the choices pass the value check, so methods the
-// core adds later stay unreachable from the FMU until they get an item here.
-fn scheme_from(v: f64) -> Scheme {
-    Scheme::ALL
-        .get(v as usize)
-        .copied()
-        .unwrap_or(Scheme::DualAxis16)
-}
-fn scheme_to(s: Scheme) -> f64 {
-    Scheme::ALL.iter().position(|x| *x == s).unwrap_or(0) as f64
-}
-fn method_from(v: f64) -> ResetMethod {
-    ResetMethod::ALL
-        .get(v as usize)
-        .copied()
-        .unwrap_or(ResetMethod::None)
-}
-fn method_to(m: ResetMethod) -> f64 {
-    ResetMethod::ALL.iter().position(|x| *x == m).unwrap_or(0) as f64
-}
-
-const NONNEG: Option<f64> = Some(0.0);
-
-/// The same variable with a declared maximum.
-const fn with_max(v: Var, max: f64) -> Var {
-    Var {
-        max: Some(max),
-        ..v
-    }
-}
-
-/// A Real fixed parameter.
-/// A fixed calibration residual: a Real parameter in [−limit, limit], the
-/// range the core accepts ([`drins::imu`]).
-macro_rules! residual {
-    ($name:literal, $vr:literal, $unit:literal, $limit:expr, $desc:literal, $($field:tt)+) => {
-        Var {
-            name: $name,
-            vr: $vr,
-            ty: Type::Real,
-            unit: Some($unit),
-            min: Some(-$limit),
-            max: Some($limit),
-            description: $desc,
-            access: Access::Param {
-                get: |p| p.cfg.$($field)+,
-                set: |p, v| p.cfg.$($field)+ = v,
-            },
-        }
-    };
-}
-
 /// A scheduled-fix slot parameter (`reset.t1` … `reset.t16`, [`FIX_SLOTS`]).
 macro_rules! fix_slot {
     ($name:literal, $vr:literal, $i:literal, $desc:literal) => {
@@ -454,7 +368,6 @@ macro_rules! fix_slot {
             $name,
             $vr,
             "h",
-            NONNEG,
             $desc,
             |p| p.reset_t_h[$i],
             |p, v| p.reset_t_h[$i] = v,
@@ -462,11 +375,11 @@ macro_rules! fix_slot {
     };
 }
 
+/// A Real parameter of the FMU's own, >= 0.
 const fn pr(
     name: &'static str,
     vr: u32,
     unit: &'static str,
-    min: Option<f64>,
     description: &'static str,
     get: fn(&Params) -> f64,
     set: fn(&mut Params, f64),
@@ -476,12 +389,185 @@ const fn pr(
         vr,
         ty: Type::Real,
         unit: Some(unit),
-        min,
+        min: Some(0.0),
         max: None,
         description,
         access: Access::Param { get, set },
     }
 }
+
+/// The scheduled-fix slots: slot k lands on `reset.fix_times_h[k]` when the
+/// slots before it are set.
+static FIX_SLOT_VARS: [Var; FIX_SLOTS] = [
+    fix_slot!("reset.t1", 137, 0, "First scheduled fix (0 = none)"),
+    fix_slot!("reset.t2", 138, 1, "Second scheduled fix (0 = none)"),
+    fix_slot!(
+        "reset.t3",
+        184,
+        2,
+        "Scheduled fix 3 (0 = none; the nonzero reset.t* in order are the fix times)"
+    ),
+    fix_slot!(
+        "reset.t4",
+        185,
+        3,
+        "Scheduled fix 4 (0 = none; the nonzero reset.t* in order are the fix times)"
+    ),
+    fix_slot!(
+        "reset.t5",
+        186,
+        4,
+        "Scheduled fix 5 (0 = none; the nonzero reset.t* in order are the fix times)"
+    ),
+    fix_slot!(
+        "reset.t6",
+        187,
+        5,
+        "Scheduled fix 6 (0 = none; the nonzero reset.t* in order are the fix times)"
+    ),
+    fix_slot!(
+        "reset.t7",
+        188,
+        6,
+        "Scheduled fix 7 (0 = none; the nonzero reset.t* in order are the fix times)"
+    ),
+    fix_slot!(
+        "reset.t8",
+        189,
+        7,
+        "Scheduled fix 8 (0 = none; the nonzero reset.t* in order are the fix times)"
+    ),
+    fix_slot!(
+        "reset.t9",
+        190,
+        8,
+        "Scheduled fix 9 (0 = none; the nonzero reset.t* in order are the fix times)"
+    ),
+    fix_slot!(
+        "reset.t10",
+        191,
+        9,
+        "Scheduled fix 10 (0 = none; the nonzero reset.t* in order are the fix times)"
+    ),
+    fix_slot!(
+        "reset.t11",
+        192,
+        10,
+        "Scheduled fix 11 (0 = none; the nonzero reset.t* in order are the fix times)"
+    ),
+    fix_slot!(
+        "reset.t12",
+        193,
+        11,
+        "Scheduled fix 12 (0 = none; the nonzero reset.t* in order are the fix times)"
+    ),
+    fix_slot!(
+        "reset.t13",
+        194,
+        12,
+        "Scheduled fix 13 (0 = none; the nonzero reset.t* in order are the fix times)"
+    ),
+    fix_slot!(
+        "reset.t14",
+        195,
+        13,
+        "Scheduled fix 14 (0 = none; the nonzero reset.t* in order are the fix times)"
+    ),
+    fix_slot!(
+        "reset.t15",
+        196,
+        14,
+        "Scheduled fix 15 (0 = none; the nonzero reset.t* in order are the fix times)"
+    ),
+    fix_slot!(
+        "reset.t16",
+        197,
+        15,
+        "Scheduled fix 16 (0 = none; the nonzero reset.t* in order are the fix times)"
+    ),
+];
+
+/// Parameters of the FMU itself, not of the simulator: how its `metrics.*`
+/// outputs are computed (the scenario's metrics are the CLI's own columns).
+static METRICS_PARAMS: [Var; 2] = [
+    pr(
+        "metrics.t2",
+        147,
+        "h",
+        "Second fix time t2 of the metrics.* outputs (0 = the second scheduled fix reset.t*; set it for external fixes)",
+        |p| p.metrics_t2_h,
+        |p, v| p.metrics_t2_h = v,
+    ),
+    pr(
+        "metrics.window",
+        148,
+        "h",
+        "Window W after t2 of metrics.max_radial_window (the paper's 51 h)",
+        |p| p.metrics_window_h,
+        |p, v| p.metrics_window_h = v,
+    ),
+];
+
+/// The simulator's configuration in the parameters: the core's rows
+/// ([`SimConfig::table`]) read and write it through this.
+struct Cfg;
+
+impl Lens for Cfg {
+    type Root = Params;
+    type Target = SimConfig;
+    fn get(p: &Params) -> &SimConfig {
+        &p.cfg
+    }
+    fn get_mut(p: &mut Params) -> &mut SimConfig {
+        &mut p.cfg
+    }
+}
+
+/// The FMU variable of a core row that has one (value reference, name, unit,
+/// description from its declaration; min/max from its range or its choice
+/// items; start = the default, read through the getter).
+fn param_var(row: &params::Param<Params>) -> Option<(Group, Var)> {
+    let f = row.fmu?;
+    let params::Access::Value { kind, get, set } = row.access else {
+        return None;
+    };
+    let (ty, (min, max)) = match kind {
+        params::Kind::Real => (Type::Real, row.range.fmi_bounds()),
+        params::Kind::Integer => (Type::Integer, row.range.fmi_bounds()),
+        params::Kind::Boolean => (Type::Boolean, (None, None)),
+        params::Kind::Choice(items) => {
+            let (lo, hi) = drins_fmi2_shell::table::choice_range(items);
+            (Type::Choice(items), (Some(lo), Some(hi)))
+        }
+    };
+    let var = Var {
+        name: f.name,
+        vr: f.vr,
+        ty,
+        unit: f.unit,
+        min,
+        max,
+        description: f.description,
+        access: Access::Param { get, set },
+    };
+    Some((f.group, var))
+}
+
+/// Every parameter with its scenario key (None: the FMU's own), in the
+/// order of ModelVariables: by [`Group`], the core's rows before the FMU's
+/// own in each, each in declaration order.
+fn parameters() -> Vec<(Var, Option<String>)> {
+    let mut all: Vec<(Group, Var, Option<String>)> = params::rows::<Cfg>()
+        .iter()
+        .filter_map(|row| param_var(row).map(|(g, v)| (g, v, Some(row.key.clone()))))
+        .collect();
+    let slots = FIX_SLOT_VARS.iter().enumerate();
+    all.extend(slots.map(|(k, v)| (Group::Reset, *v, Some(format!("reset.fix_times_h[{k}]")))));
+    all.extend(METRICS_PARAMS.iter().map(|v| (Group::Metrics, *v, None)));
+    all.sort_by_key(|p| p.0);
+    all.into_iter().map(|(_, v, k)| (v, k)).collect()
+}
+
 /// A continuous Real truth input (a field of [`TruthInputs`]).
 macro_rules! truth_in {
     ($name:literal, $vr:literal, $unit:literal, $min:expr, $max:expr, $field:ident, $desc:literal $(,)?) => {
@@ -502,8 +588,8 @@ macro_rules! truth_in {
     };
 }
 
-/// The parameters and inputs, in the order of ModelVariables.
-static LOCAL: &[Var] = &[
+/// The inputs, in the order of ModelVariables.
+static INPUTS: &[Var] = &[
     // ---- inputs: truth (continuous, take input derivatives) ----
     truth_in!(
         "truth.latitude",
@@ -671,515 +757,33 @@ static LOCAL: &[Var] = &[
             discrete: true,
         },
     },
-    // ---- parameters: gyro (Table 1) ----
-    pr(
-        "gyro.bias_sigma",
-        100,
-        "deg/h",
-        NONNEG,
-        "Gyro constant bias, 1 sigma per axis (drawn per run)",
-        |p| p.cfg.gyro.bias_sigma_deg_per_h,
-        |p, v| p.cfg.gyro.bias_sigma_deg_per_h = v,
-    ),
-    pr(
-        "gyro.arw",
-        101,
-        "deg/h0.5",
-        NONNEG,
-        "Gyro angle random walk",
-        |p| p.cfg.gyro.arw_deg_per_sqrt_h,
-        |p, v| p.cfg.gyro.arw_deg_per_sqrt_h = v,
-    ),
-    pr(
-        "gyro.scale_factor_sigma",
-        102,
-        "ppm",
-        NONNEG,
-        "Gyro scale factor error, 1 sigma",
-        |p| p.cfg.gyro.scale_factor_sigma_ppm,
-        |p, v| p.cfg.gyro.scale_factor_sigma_ppm = v,
-    ),
-    pr(
-        "gyro.misalignment_sigma",
-        103,
-        "arcsec",
-        NONNEG,
-        "Gyro misalignment, 1 sigma of each angle of eq (6)",
-        |p| p.cfg.gyro.misalignment_sigma_arcsec,
-        |p, v| p.cfg.gyro.misalignment_sigma_arcsec = v,
-    ),
-    pr(
-        "gyro.g_sensitivity_sigma",
-        104,
-        "deg/h/g",
-        NONNEG,
-        "Gyro g-dependent bias, 1 sigma of each entry",
-        |p| p.cfg.gyro.g_sensitivity_sigma_deg_per_h_per_g,
-        |p, v| p.cfg.gyro.g_sensitivity_sigma_deg_per_h_per_g = v,
-    ),
-    pr(
-        "gyro.bias_x",
-        105,
-        "deg/h",
-        None,
-        "Fixed gyro bias added on top of the draw, sensor x",
-        |p| p.cfg.gyro.bias_deg_per_h[0],
-        |p, v| p.cfg.gyro.bias_deg_per_h[0] = v,
-    ),
-    pr(
-        "gyro.bias_y",
-        106,
-        "deg/h",
-        None,
-        "Fixed gyro bias added on top of the draw, sensor y",
-        |p| p.cfg.gyro.bias_deg_per_h[1],
-        |p, v| p.cfg.gyro.bias_deg_per_h[1] = v,
-    ),
-    pr(
-        "gyro.bias_z",
-        107,
-        "deg/h",
-        None,
-        "Fixed gyro bias added on top of the draw, sensor z",
-        |p| p.cfg.gyro.bias_deg_per_h[2],
-        |p, v| p.cfg.gyro.bias_deg_per_h[2] = v,
-    ),
-    pr(
-        "gyro.gm_sigma",
-        108,
-        "deg/h",
-        NONNEG,
-        "Gyro Gauss-Markov bias instability, 1 sigma (0 = off)",
-        |p| p.cfg.gyro.gm_sigma_deg_per_h,
-        |p, v| p.cfg.gyro.gm_sigma_deg_per_h = v,
-    ),
-    pr(
-        "gyro.gm_tau",
-        109,
-        "s",
-        Some(1e-3),
-        "Gyro Gauss-Markov correlation time",
-        |p| p.cfg.gyro.gm_tau_s,
-        |p, v| p.cfg.gyro.gm_tau_s = v,
-    ),
-    // ---- parameters: accelerometer ----
-    pr(
-        "accel.bias_sigma",
-        110,
-        "ug",
-        NONNEG,
-        "Accelerometer constant bias, 1 sigma per axis (drawn per run)",
-        |p| p.cfg.accel.bias_sigma_ug,
-        |p, v| p.cfg.accel.bias_sigma_ug = v,
-    ),
-    pr(
-        "accel.vrw",
-        111,
-        "ug/Hz0.5",
-        NONNEG,
-        "Accelerometer velocity random walk",
-        |p| p.cfg.accel.vrw_ug_per_sqrt_hz,
-        |p, v| p.cfg.accel.vrw_ug_per_sqrt_hz = v,
-    ),
-    pr(
-        "accel.scale_factor_sigma",
-        112,
-        "ppm",
-        NONNEG,
-        "Accelerometer scale factor error, 1 sigma",
-        |p| p.cfg.accel.scale_factor_sigma_ppm,
-        |p, v| p.cfg.accel.scale_factor_sigma_ppm = v,
-    ),
-    pr(
-        "accel.misalignment_sigma",
-        113,
-        "arcsec",
-        NONNEG,
-        "Accelerometer misalignment, 1 sigma of each angle of eq (7)",
-        |p| p.cfg.accel.misalignment_sigma_arcsec,
-        |p, v| p.cfg.accel.misalignment_sigma_arcsec = v,
-    ),
-    pr(
-        "accel.bias_x",
-        114,
-        "ug",
-        None,
-        "Fixed accelerometer bias added on top of the draw, sensor x",
-        |p| p.cfg.accel.bias_ug[0],
-        |p, v| p.cfg.accel.bias_ug[0] = v,
-    ),
-    pr(
-        "accel.bias_y",
-        115,
-        "ug",
-        None,
-        "Fixed accelerometer bias added on top of the draw, sensor y",
-        |p| p.cfg.accel.bias_ug[1],
-        |p, v| p.cfg.accel.bias_ug[1] = v,
-    ),
-    pr(
-        "accel.bias_z",
-        116,
-        "ug",
-        None,
-        "Fixed accelerometer bias added on top of the draw, sensor z",
-        |p| p.cfg.accel.bias_ug[2],
-        |p, v| p.cfg.accel.bias_ug[2] = v,
-    ),
-    pr(
-        "accel.gm_sigma",
-        117,
-        "ug",
-        NONNEG,
-        "Accelerometer Gauss-Markov bias instability, 1 sigma (0 = off)",
-        |p| p.cfg.accel.gm_sigma_ug,
-        |p, v| p.cfg.accel.gm_sigma_ug = v,
-    ),
-    pr(
-        "accel.gm_tau",
-        118,
-        "s",
-        Some(1e-3),
-        "Accelerometer Gauss-Markov correlation time",
-        |p| p.cfg.accel.gm_tau_s,
-        |p, v| p.cfg.accel.gm_tau_s = v,
-    ),
-    // ---- parameters: fixed calibration residuals (added to the 1 sigma draws) ----
-    residual!("gyro.scale_factor_x", 160, "ppm", MAX_SCALE_FACTOR_PPM, "Fixed gyro scale factor residual added on top of the draw, sensor x (diagonal of S_g)", gyro.scale_factor_ppm[0]),
-    residual!("gyro.scale_factor_y", 161, "ppm", MAX_SCALE_FACTOR_PPM, "Fixed gyro scale factor residual added on top of the draw, sensor y (diagonal of S_g)", gyro.scale_factor_ppm[1]),
-    residual!("gyro.scale_factor_z", 162, "ppm", MAX_SCALE_FACTOR_PPM, "Fixed gyro scale factor residual added on top of the draw, sensor z (diagonal of S_g)", gyro.scale_factor_ppm[2]),
-    residual!("gyro.misalignment_yz", 163, "arcsec", MAX_MISALIGNMENT_ARCSEC, "Fixed gyro misalignment beta_yz of eq (6), added on top of the draw", gyro.misalignment_arcsec.yz),
-    residual!("gyro.misalignment_zy", 164, "arcsec", MAX_MISALIGNMENT_ARCSEC, "Fixed gyro misalignment beta_zy of eq (6), added on top of the draw", gyro.misalignment_arcsec.zy),
-    residual!("gyro.misalignment_zx", 165, "arcsec", MAX_MISALIGNMENT_ARCSEC, "Fixed gyro misalignment beta_zx of eq (6), added on top of the draw", gyro.misalignment_arcsec.zx),
-    residual!("gyro.g_sensitivity_xx", 166, "deg/h/g", MAX_G_SENSITIVITY_DEG_PER_H_PER_G, "Fixed g-dependent gyro bias K_g, gyro x per g of specific force along x, added on top of the draw", gyro.g_sensitivity_deg_per_h_per_g[0][0]),
-    residual!("gyro.g_sensitivity_xy", 167, "deg/h/g", MAX_G_SENSITIVITY_DEG_PER_H_PER_G, "Fixed g-dependent gyro bias K_g, gyro x per g of specific force along y, added on top of the draw", gyro.g_sensitivity_deg_per_h_per_g[0][1]),
-    residual!("gyro.g_sensitivity_xz", 168, "deg/h/g", MAX_G_SENSITIVITY_DEG_PER_H_PER_G, "Fixed g-dependent gyro bias K_g, gyro x per g of specific force along z, added on top of the draw", gyro.g_sensitivity_deg_per_h_per_g[0][2]),
-    residual!("gyro.g_sensitivity_yx", 169, "deg/h/g", MAX_G_SENSITIVITY_DEG_PER_H_PER_G, "Fixed g-dependent gyro bias K_g, gyro y per g of specific force along x, added on top of the draw", gyro.g_sensitivity_deg_per_h_per_g[1][0]),
-    residual!("gyro.g_sensitivity_yy", 170, "deg/h/g", MAX_G_SENSITIVITY_DEG_PER_H_PER_G, "Fixed g-dependent gyro bias K_g, gyro y per g of specific force along y, added on top of the draw", gyro.g_sensitivity_deg_per_h_per_g[1][1]),
-    residual!("gyro.g_sensitivity_yz", 171, "deg/h/g", MAX_G_SENSITIVITY_DEG_PER_H_PER_G, "Fixed g-dependent gyro bias K_g, gyro y per g of specific force along z, added on top of the draw", gyro.g_sensitivity_deg_per_h_per_g[1][2]),
-    residual!("gyro.g_sensitivity_zx", 172, "deg/h/g", MAX_G_SENSITIVITY_DEG_PER_H_PER_G, "Fixed g-dependent gyro bias K_g, gyro z per g of specific force along x, added on top of the draw", gyro.g_sensitivity_deg_per_h_per_g[2][0]),
-    residual!("gyro.g_sensitivity_zy", 173, "deg/h/g", MAX_G_SENSITIVITY_DEG_PER_H_PER_G, "Fixed g-dependent gyro bias K_g, gyro z per g of specific force along y, added on top of the draw", gyro.g_sensitivity_deg_per_h_per_g[2][1]),
-    residual!("gyro.g_sensitivity_zz", 174, "deg/h/g", MAX_G_SENSITIVITY_DEG_PER_H_PER_G, "Fixed g-dependent gyro bias K_g, gyro z per g of specific force along z, added on top of the draw", gyro.g_sensitivity_deg_per_h_per_g[2][2]),
-    residual!("accel.scale_factor_x", 175, "ppm", MAX_SCALE_FACTOR_PPM, "Fixed accelerometer scale factor residual added on top of the draw, sensor x (diagonal of S_a)", accel.scale_factor_ppm[0]),
-    residual!("accel.scale_factor_y", 176, "ppm", MAX_SCALE_FACTOR_PPM, "Fixed accelerometer scale factor residual added on top of the draw, sensor y (diagonal of S_a)", accel.scale_factor_ppm[1]),
-    residual!("accel.scale_factor_z", 177, "ppm", MAX_SCALE_FACTOR_PPM, "Fixed accelerometer scale factor residual added on top of the draw, sensor z (diagonal of S_a)", accel.scale_factor_ppm[2]),
-    residual!("accel.misalignment_xz", 178, "arcsec", MAX_MISALIGNMENT_ARCSEC, "Fixed accelerometer misalignment eta_xz of eq (7), added on top of the draw", accel.misalignment_arcsec.xz),
-    residual!("accel.misalignment_xy", 179, "arcsec", MAX_MISALIGNMENT_ARCSEC, "Fixed accelerometer misalignment eta_xy of eq (7), added on top of the draw", accel.misalignment_arcsec.xy),
-    residual!("accel.misalignment_yz", 180, "arcsec", MAX_MISALIGNMENT_ARCSEC, "Fixed accelerometer misalignment eta_yz of eq (7), added on top of the draw", accel.misalignment_arcsec.yz),
-    residual!("accel.misalignment_yx", 181, "arcsec", MAX_MISALIGNMENT_ARCSEC, "Fixed accelerometer misalignment eta_yx of eq (7), added on top of the draw", accel.misalignment_arcsec.yx),
-    residual!("accel.misalignment_zy", 182, "arcsec", MAX_MISALIGNMENT_ARCSEC, "Fixed accelerometer misalignment eta_zy of eq (7), added on top of the draw", accel.misalignment_arcsec.zy),
-    residual!("accel.misalignment_zx", 183, "arcsec", MAX_MISALIGNMENT_ARCSEC, "Fixed accelerometer misalignment eta_zx of eq (7), added on top of the draw", accel.misalignment_arcsec.zx),
-    with_max(
-        pr(
-            "imu.rate",
-            119,
-            "Hz",
-            Some(MIN_IMU_RATE_HZ),
-            "IMU output rate",
-            |p| p.cfg.imu_rate_hz,
-            |p, v| p.cfg.imu_rate_hz = v,
-        ),
-        MAX_IMU_RATE_HZ,
-    ),
-    // ---- parameters: turntable ----
-    Var {
-        name: "turntable.scheme",
-        vr: 120,
-        ty: Type::Choice(SCHEME_CHOICES),
-        unit: None,
-        min: Some(0.0),
-        max: Some(2.0),
-        description: "Rotation scheme",
-        access: Access::Param {
-            get: |p| scheme_to(p.cfg.turntable.scheme),
-            set: |p, v| p.cfg.turntable.scheme = scheme_from(v),
-        },
-    },
-    pr(
-        "turntable.rate",
-        121,
-        "deg/s",
-        Some(1e-3),
-        "Gimbal rotation rate",
-        |p| p.cfg.turntable.rate_deg_per_s,
-        |p, v| p.cfg.turntable.rate_deg_per_s = v,
-    ),
-    pr(
-        "turntable.accel",
-        122,
-        "deg/s2",
-        Some(1e-3),
-        "Gimbal rotation acceleration",
-        |p| p.cfg.turntable.accel_deg_per_s2,
-        |p, v| p.cfg.turntable.accel_deg_per_s2 = v,
-    ),
-    pr(
-        "turntable.dwell",
-        123,
-        "s",
-        NONNEG,
-        "Dwell after each rotation",
-        |p| p.cfg.turntable.dwell_s,
-        |p, v| p.cfg.turntable.dwell_s = v,
-    ),
-    pr(
-        "turntable.encoder_noise",
-        124,
-        "arcsec",
-        NONNEG,
-        "Encoder angle noise, 1 sigma",
-        |p| p.cfg.turntable.encoder_noise_arcsec,
-        |p, v| p.cfg.turntable.encoder_noise_arcsec = v,
-    ),
-    // ---- parameters: alignment ----
-    pr(
-        "align.error_east",
-        125,
-        "arcmin",
-        None,
-        "Initial attitude error phi_E",
-        |p| p.cfg.align.error_east_arcmin,
-        |p, v| p.cfg.align.error_east_arcmin = v,
-    ),
-    pr(
-        "align.error_north",
-        126,
-        "arcmin",
-        None,
-        "Initial attitude error phi_N",
-        |p| p.cfg.align.error_north_arcmin,
-        |p, v| p.cfg.align.error_north_arcmin = v,
-    ),
-    pr(
-        "align.error_up",
-        127,
-        "arcmin",
-        None,
-        "Initial attitude error phi_U",
-        |p| p.cfg.align.error_up_arcmin,
-        |p, v| p.cfg.align.error_up_arcmin = v,
-    ),
-    // ---- parameters: damping ----
-    Var {
-        name: "damping.enabled",
-        vr: 128,
-        ty: Type::Boolean,
-        unit: None,
-        min: None,
-        max: None,
-        description: "Horizontal velocity damping on/off",
-        access: Access::Param {
-            get: |p| b(p.cfg.damping.enabled),
-            set: |p, v| p.cfg.damping.enabled = v != 0.0,
-        },
-    },
-    Var {
-        name: "damping.ratio",
-        vr: 129,
-        ty: Type::Real,
-        unit: None,
-        min: Some(0.0),
-        max: Some(MAX_DAMPING_RATIO),
-        description: "Damping ratio zeta",
-        access: Access::Param {
-            get: |p| p.cfg.damping.ratio,
-            set: |p, v| p.cfg.damping.ratio = v,
-        },
-    },
-    pr(
-        "damping.log_scale_factor",
-        130,
-        "ppm",
-        None,
-        "Scale factor error of the internal velocity reference (log)",
-        |p| p.cfg.damping.log.scale_factor_ppm,
-        |p, v| p.cfg.damping.log.scale_factor_ppm = v,
-    ),
-    pr(
-        "damping.log_bias_east",
-        131,
-        "m/s",
-        None,
-        "Bias of the internal velocity reference, east",
-        |p| p.cfg.damping.log.bias_east_mps,
-        |p, v| p.cfg.damping.log.bias_east_mps = v,
-    ),
-    pr(
-        "damping.log_bias_north",
-        132,
-        "m/s",
-        None,
-        "Bias of the internal velocity reference, north",
-        |p| p.cfg.damping.log.bias_north_mps,
-        |p, v| p.cfg.damping.log.bias_north_mps = v,
-    ),
-    pr(
-        "damping.log_noise",
-        133,
-        "m/s",
-        NONNEG,
-        "White noise of the internal velocity reference, 1 sigma per tick",
-        |p| p.cfg.damping.log.noise_mps,
-        |p, v| p.cfg.damping.log.noise_mps = v,
-    ),
-    pr(
-        "damping.height_noise",
-        134,
-        "m",
-        NONNEG,
-        "Height reference noise, 1 sigma per tick",
-        |p| p.cfg.damping.height_noise_m,
-        |p, v| p.cfg.damping.height_noise_m = v,
-    ),
-    pr(
-        "damping.vertical_time_constant",
-        135,
-        "s",
-        Some(MIN_VERTICAL_TIME_CONSTANT_S),
-        "Time constant of the vertical-channel loop",
-        |p| p.cfg.damping.vertical_time_constant_s,
-        |p, v| p.cfg.damping.vertical_time_constant_s = v,
-    ),
-    // ---- parameters: resets ----
-    Var {
-        name: "reset.method",
-        vr: 136,
-        ty: Type::Choice(RESET_CHOICES),
-        unit: None,
-        min: Some(0.0),
-        max: Some(5.0),
-        description: "Position reset method",
-        access: Access::Param {
-            get: |p| method_to(p.cfg.reset.method),
-            set: |p, v| p.cfg.reset.method = method_from(v),
-        },
-    },
-    fix_slot!("reset.t1", 137, 0, "First scheduled fix (0 = none)"),
-    fix_slot!("reset.t2", 138, 1, "Second scheduled fix (0 = none)"),
-    fix_slot!("reset.t3", 184, 2, "Scheduled fix 3 (0 = none; the nonzero reset.t* in order are the fix times)"),
-    fix_slot!("reset.t4", 185, 3, "Scheduled fix 4 (0 = none; the nonzero reset.t* in order are the fix times)"),
-    fix_slot!("reset.t5", 186, 4, "Scheduled fix 5 (0 = none; the nonzero reset.t* in order are the fix times)"),
-    fix_slot!("reset.t6", 187, 5, "Scheduled fix 6 (0 = none; the nonzero reset.t* in order are the fix times)"),
-    fix_slot!("reset.t7", 188, 6, "Scheduled fix 7 (0 = none; the nonzero reset.t* in order are the fix times)"),
-    fix_slot!("reset.t8", 189, 7, "Scheduled fix 8 (0 = none; the nonzero reset.t* in order are the fix times)"),
-    fix_slot!("reset.t9", 190, 8, "Scheduled fix 9 (0 = none; the nonzero reset.t* in order are the fix times)"),
-    fix_slot!("reset.t10", 191, 9, "Scheduled fix 10 (0 = none; the nonzero reset.t* in order are the fix times)"),
-    fix_slot!("reset.t11", 192, 10, "Scheduled fix 11 (0 = none; the nonzero reset.t* in order are the fix times)"),
-    fix_slot!("reset.t12", 193, 11, "Scheduled fix 12 (0 = none; the nonzero reset.t* in order are the fix times)"),
-    fix_slot!("reset.t13", 194, 12, "Scheduled fix 13 (0 = none; the nonzero reset.t* in order are the fix times)"),
-    fix_slot!("reset.t14", 195, 13, "Scheduled fix 14 (0 = none; the nonzero reset.t* in order are the fix times)"),
-    fix_slot!("reset.t15", 196, 14, "Scheduled fix 15 (0 = none; the nonzero reset.t* in order are the fix times)"),
-    fix_slot!("reset.t16", 197, 15, "Scheduled fix 16 (0 = none; the nonzero reset.t* in order are the fix times)"),
-    pr(
-        "fix.noise",
-        139,
-        "m",
-        NONNEG,
-        "Horizontal noise of the scheduled fixes, 1 sigma per axis",
-        |p| p.cfg.reset.fix_noise_m,
-        |p, v| p.cfg.reset.fix_noise_m = v,
-    ),
-    Var {
-        name: "seed",
-        vr: 140,
-        ty: Type::Integer,
-        unit: None,
-        min: Some(0.0),
-        max: None,
-        description: "Seed of every random stream",
-        access: Access::Param {
-            get: |p| p.cfg.seed as f64,
-            set: |p, v| p.cfg.seed = v as u64,
-        },
-    },
-    // ---- parameters: reset metrics (drins::metrics) ----
-    pr(
-        "metrics.t2",
-        147,
-        "h",
-        NONNEG,
-        "Second fix time t2 of the metrics.* outputs (0 = the second scheduled fix reset.t*; set it for external fixes)",
-        |p| p.metrics_t2_h,
-        |p, v| p.metrics_t2_h = v,
-    ),
-    pr(
-        "metrics.window",
-        148,
-        "h",
-        NONNEG,
-        "Window W after t2 of metrics.max_radial_window (the paper's 51 h)",
-        |p| p.metrics_window_h,
-        |p, v| p.metrics_window_h = v,
-    ),
-    // ---- parameters: plausibility of the truth inputs (drins::truth::plausibility) ----
-    pr(
-        "plausibility.speed_warn",
-        141,
-        "m/s",
-        Some(1e-3),
-        "Ground speed of the truth inputs above which fmi2Warning is returned (once per episode)",
-        |p| p.cfg.plausibility.speed_warn_mps,
-        |p, v| p.cfg.plausibility.speed_warn_mps = v,
-    ),
-    pr(
-        "plausibility.speed_max",
-        142,
-        "m/s",
-        Some(1e-3),
-        "Ground speed of the truth inputs above which fmi2DoStep fails",
-        |p| p.cfg.plausibility.speed_max_mps,
-        |p, v| p.cfg.plausibility.speed_max_mps = v,
-    ),
-    pr(
-        "plausibility.accel_warn",
-        143,
-        "m/s2",
-        Some(1e-3),
-        "Acceleration implied by the velocity inputs over a step, warning bound",
-        |p| p.cfg.plausibility.accel_warn_mps2,
-        |p, v| p.cfg.plausibility.accel_warn_mps2 = v,
-    ),
-    pr(
-        "plausibility.accel_max",
-        144,
-        "m/s2",
-        Some(1e-3),
-        "Acceleration implied by the velocity inputs over a step, error bound",
-        |p| p.cfg.plausibility.accel_max_mps2,
-        |p, v| p.cfg.plausibility.accel_max_mps2 = v,
-    ),
-    pr(
-        "plausibility.jump_warn",
-        145,
-        "m",
-        Some(1e-3),
-        "Distance of the truth inputs from the internal truth, warning bound",
-        |p| p.cfg.plausibility.jump_warn_m,
-        |p, v| p.cfg.plausibility.jump_warn_m = v,
-    ),
-    pr(
-        "plausibility.jump_max",
-        146,
-        "m",
-        Some(1e-3),
-        "Distance of the truth inputs from the internal truth, error bound (inputs not connected at initialization?)",
-        |p| p.cfg.plausibility.jump_max_m,
-        |p, v| p.cfg.plausibility.jump_max_m = v,
-    ),
 ];
 
-/// The table: parameters and inputs ([`LOCAL`]), then every output of the
-/// core's table ([`drins::outputs::OUTPUTS`], value reference = the output's
-/// id), then [`FMU_OUTPUTS`]. Order = order in ModelVariables (index = position + 1); value
-/// references are unique across all types.
-pub static VARS: LazyLock<Vec<Var>> = LazyLock::new(|| {
-    LOCAL
+/// The table: the inputs ([`INPUTS`]), the parameters ([`SimConfig::table`]'s
+/// rows with an FMU variable and the FMU's own, by [`Group`]), then every
+/// output of the core's table ([`drins::outputs::OUTPUTS`], value reference
+/// = the output's id), then [`FMU_OUTPUTS`]; and the scenario key of each.
+/// Order = order in ModelVariables (index = position + 1); value references
+/// are unique across all types.
+static LAYOUT: LazyLock<(Vec<Var>, Vec<Option<String>>)> = LazyLock::new(|| {
+    INPUTS
         .iter()
-        .copied()
-        .chain(OUTPUTS.iter().map(output_var))
-        .chain(FMU_OUTPUTS.iter().copied())
-        .collect()
+        .map(|v| (*v, None))
+        .chain(parameters())
+        .chain(OUTPUTS.iter().map(|o| (output_var(o), None)))
+        .chain(FMU_OUTPUTS.iter().map(|v| (*v, None)))
+        .unzip()
 });
+
+/// The variables, in the order of ModelVariables ([`LAYOUT`]).
+pub static VARS: LazyLock<Vec<Var>> = LazyLock::new(|| LAYOUT.0.clone());
+
+/// The scenario key of the variable at `index` of [`VARS`]: the path below
+/// the scenario's `[sim]` where its value lands unchanged (none for inputs,
+/// outputs and `metrics.*`).
+pub fn scenario_key(index: usize) -> Option<&'static str> {
+    LAYOUT.1.get(index)?.as_deref()
+}
 
 /// The FMU variable of a core output. One row differs: `truth.tracking_error`
 /// is measured by the FMU at the start of each step against the inputs at t
@@ -1227,8 +831,8 @@ const BEHAVIOUR: &str = "<p>At fmi2DoStep(t, h) the FMU applies an external fix 
 
 /// The model's identity and table, as the shell and its generators see them.
 /// Each parameter's description ends with its scenario key
-/// ([`crate::scenario_keys`]), for masters that map scenario files onto the
-/// FMU: "… [sim] gyro.bias_deg_per_h[0]".
+/// ([`scenario_key`]), for masters that map scenario files onto the FMU:
+/// "… [sim] gyro.bias_deg_per_h[0]".
 pub fn identity() -> &'static Identity<DualAxisIns> {
     static ID: OnceLock<Identity<DualAxisIns>> = OnceLock::new();
     ID.get_or_init(|| Identity {
@@ -1243,11 +847,7 @@ pub fn identity() -> &'static Identity<DualAxisIns> {
         default_experiment: (DEFAULT_START_S, DEFAULT_STOP_S, DEFAULT_STEP_S),
         behaviour_html: BEHAVIOUR,
         vars: Table(VARS.as_slice()),
-        annotate: |i| {
-            crate::scenario_keys::scenario_keys()[i]
-                .as_ref()
-                .map(|k| format!("[sim] {k}"))
-        },
+        annotate: |i| scenario_key(i).map(|k| format!("[sim] {k}")),
         guid: GuidCell::default(),
     })
 }
@@ -1309,12 +909,19 @@ mod tests {
     }
 
     #[test]
-    fn choice_items_match_the_core_order() {
-        for (name, v, _) in SCHEME_CHOICES {
-            assert_eq!(Scheme::ALL[*v as usize].name(), *name);
+    fn choice_items_are_the_core_specs() {
+        let items = |name| by_name(name).unwrap().ty.choices().unwrap();
+        let scheme: Vec<_> = items("turntable.scheme").iter().map(|i| i.0).collect();
+        assert_eq!(scheme, ["none", "single_axis_4", "dual_axis_16"]);
+        for (name, v, d) in items("turntable.scheme") {
+            let s = drins::turntable::Scheme::ALL[*v as usize].spec();
+            assert_eq!((s.name, s.description), (*name, *d));
         }
-        for (name, v, _) in RESET_CHOICES {
-            assert_eq!(ResetMethod::ALL[*v as usize].name(), *name);
+        let methods = items("reset.method");
+        assert_eq!(methods.len(), drins::reset::ResetMethod::ALL.len());
+        for (name, v, d) in methods {
+            let s = drins::reset::ResetMethod::ALL[*v as usize].spec();
+            assert_eq!((s.name, s.description), (*name, *d));
         }
     }
 
