@@ -2,7 +2,9 @@
 //!
 //! Inside the core every angle is in radians, every rate in rad/s, every
 //! specific force in m/s². A config value `x_deg_per_h` becomes `x * DEG_PER_H`
-//! rad/s, and nothing else in the crate knows about degrees or micro-g.
+//! rad/s in the SI view of the parameter table ([`crate::SimConfig::si`]), the
+//! factor declared with the parameter ([`crate::params`]); outputs go back to
+//! datasheet units in the output table ([`crate::outputs`]).
 
 use std::f64::consts::PI;
 

@@ -46,8 +46,9 @@ DEFAULT_FMU = REPO / "target" / "fmu" / "DualAxisINS.fmu"
 TRAJECTORY_FMU = "Trajectory.fmu"
 
 #: Each DualAxisINS parameter's scenario key, as the FMU's own modelDescription.xml states it at
-#: the end of the variable description ("... [sim] gyro.bias_deg_per_h[0]"); drins-fmu derives it
-#: by probing the parameter's setter (fmu/src/scenario_keys.rs), so this table cannot drift.
+#: the end of the variable description ("... [sim] gyro.bias_deg_per_h[0]"); drins-fmu writes the
+#: key each parameter is declared with in the core's parameter table (drins::params), and its
+#: tests check that a value set through the FMU lands there unchanged, so this cannot drift.
 KEY_RE = re.compile(r"\[sim\] ([A-Za-z0-9_.\[\]]+)")
 CHOICE_RE = re.compile(r"(\w+) = (-?\d+)")
 
