@@ -1,7 +1,7 @@
 //! The parameter table: every configuration parameter declared once.
 //!
 //! A configuration struct ([`SimConfig`](crate::SimConfig) and the structs it
-//! nests) is one [`params!`] invocation, and each of its fields one entry:
+//! nests) is one `params!` invocation, and each of its fields one entry:
 //!
 //! ```text
 //! /// Constant bias, 1σ per axis (deg/h). Default 0.005.
@@ -27,10 +27,10 @@
 //!
 //! Kinds of rows:
 //! - `value { range: …, fmu: (…), }`: one scalar ([`Value`]: `f64`, `bool`,
-//!   `u64`, `usize`, or a choice enum made one with [`choice!`]);
+//!   `u64`, `usize`, or a choice enum made one with `choice!`);
 //! - `array { range: …, elements: { [0] fmu (…), [1] fmu (…), … }, }`: a fixed
 //!   array of `f64` (`[i][j]` for a matrix), one row and FMU variable per element;
-//! - `nested {}`: a struct declared with [`params!`] itself, its keys under this one's;
+//! - `nested {}`: a struct declared with `params!` itself, its keys under this one's;
 //! - `list { range: …, }`: a `Vec<f64>` whose elements each have the range (no FMU
 //!   variable: FMI 2.0 has no arrays);
 //! - `opaque {}`: a field checked by a rule of its struct (the custom turntable steps).
@@ -112,7 +112,8 @@ impl Value for usize {
 
 /// The SI view of a value: `self * factor` for a number (element by element
 /// for arrays and lists), the value itself for what has no unit, the `…Si`
-/// struct of a configuration struct.
+/// struct of a configuration struct. The conversion only: the validated view
+/// is [`SimConfig::si`](crate::SimConfig::si).
 pub trait ToSi {
     type Si;
     fn scaled(&self, factor: f64) -> Self::Si;
@@ -390,7 +391,7 @@ impl<A: Lens, B: Lens<Root = A::Target>> Lens for Then<A, B> {
     }
 }
 
-/// A configuration struct declared with [`params!`]: its rows, reached
+/// A configuration struct declared with `params!`: its rows, reached
 /// through `L` from a root, with keys under `prefix`.
 pub trait Params: 'static {
     fn collect<L: Lens<Target = Self>>(prefix: &str, out: &mut Vec<Param<L::Root>>);
@@ -520,7 +521,7 @@ macro_rules! fmu {
 }
 pub(crate) use fmu;
 
-/// The rows of one entry of [`params!`], by kind.
+/// The rows of one entry of `params!`, by kind.
 macro_rules! row {
     ($L:ident, $S:ident, $prefix:ident, $out:ident, $field:ident: $ty:ty, ($($factor:expr)?),
      value { $(range: $range:expr,)? $(fmu: $fmu:tt,)? }) => {

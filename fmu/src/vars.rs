@@ -775,7 +775,7 @@ static LAYOUT: LazyLock<(Vec<Var>, Vec<Option<String>>)> = LazyLock::new(|| {
         .unzip()
 });
 
-/// The variables, in the order of ModelVariables ([`LAYOUT`]).
+/// The variables, in the order of ModelVariables (`LAYOUT`).
 pub static VARS: LazyLock<Vec<Var>> = LazyLock::new(|| LAYOUT.0.clone());
 
 /// The scenario key of the variable at `index` of [`VARS`]: the path below
@@ -832,7 +832,7 @@ const BEHAVIOUR: &str = "<p>At fmi2DoStep(t, h) the FMU applies an external fix 
 /// The model's identity and table, as the shell and its generators see them.
 /// Each parameter's description ends with its scenario key
 /// ([`scenario_key`]), for masters that map scenario files onto the FMU:
-/// "… [sim] gyro.bias_deg_per_h[0]".
+/// "… \[sim\] gyro.bias_deg_per_h\[0\]".
 pub fn identity() -> &'static Identity<DualAxisIns> {
     static ID: OnceLock<Identity<DualAxisIns>> = OnceLock::new();
     ID.get_or_init(|| Identity {
