@@ -1,26 +1,41 @@
-//! What fmi2Instantiate returns: the instance with the master's callbacks,
-//! the log categories switched on, and the common shape of every entry point
-//! ([`call`]: panic boundary → NULL check → allowed-state mask → body →
-//! status + log lines).
+//! What fmi2Instantiate and fmi3InstantiateCoSimulation return: the
+//! instance with the master's callbacks, the log categories switched on, and
+//! the common shape of every entry point of both versions ([`call`]: panic
+//! boundary → NULL check → allowed-state mask → body → status + log lines).
 //!
-//! Every function that fails returns fmi2Error (state → Error) and logs one
-//! line `"fmi2X: <what> expected <…> but was <…>"` in category
-//! `logStatusError`. Errors and warnings are logged even with loggingOn =
-//! false; other categories follow fmi2SetDebugLogging. A call in a state its
-//! mask forbids logs `"fmi2X: Illegal call sequence: …"`, returns fmi2Error
-//! and leaves the state. A NULL logger is never called.
+//! Every function that fails returns fmi2Error/fmi3Error (state → Error,
+//! which FMI 3.0 calls Terminated) and logs one line `"fmi2X: <what>
+//! expected <…> but was <…>"` in category `logStatusError`. A call in a
+//! state its mask forbids logs `"fmiNX: Illegal call sequence: …"` and
+//! returns the error status; FMI 2.0 leaves the state, FMI 3.0 (where every
+//! fmi3Error ends in Terminated) moves to Error. A panic returns Fatal: FMI
+//! 2.0 moves to Error, FMI 3.0 to Fatal (only fmi3FreeInstance remains).
+//!
+//! Logging: FMI 2.0 logs errors and warnings even with loggingOn = false,
+//! the other categories follow fmi2SetDebugLogging (logCalls starts off).
+//! FMI 3.0 calls the logger only for categories switched on: loggingOn =
+//! true switches all on, fmi3SetDebugLogging each. A NULL logger is never
+//! called.
 
+use crate::fmi3::types::Fmi3Callbacks;
 use crate::instance::Instance;
-use crate::lifecycle::{mask_names, FmiState};
+use crate::lifecycle::{mask_names, FmiState, FmiVersion};
 use crate::model::Model;
 use crate::types::*;
 use crate::{LOG_CALLS, LOG_ERROR, LOG_WARNING};
-use std::ffi::{c_int, CString};
+use std::ffi::{c_int, c_void, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
+
+/// The master's callbacks, as each version passes them.
+#[derive(Clone, Copy)]
+pub(crate) enum Callbacks {
+    Fmi2(Fmi2CallbackFunctions),
+    Fmi3(Fmi3Callbacks),
+}
 
 pub struct Component<M: Model> {
     pub(crate) name: CString,
-    pub(crate) callbacks: Fmi2CallbackFunctions,
+    pub(crate) callbacks: Callbacks,
     pub(crate) logging_on: bool,
     /// Per log category of the model: switched on.
     pub(crate) categories: Vec<bool>,
@@ -32,12 +47,12 @@ pub struct Component<M: Model> {
 impl<M: Model> Component<M> {
     pub(crate) fn new(
         name: String,
-        callbacks: Fmi2CallbackFunctions,
+        callbacks: Callbacks,
         logging_on: bool,
         inst: Instance<M>,
     ) -> Self {
         let mut categories = vec![true; M::identity().log_categories.len()];
-        if let Some(c) = categories.get_mut(LOG_CALLS) {
+        if let (Callbacks::Fmi2(_), Some(c)) = (callbacks, categories.get_mut(LOG_CALLS)) {
             *c = false;
         }
         Component {
@@ -50,19 +65,27 @@ impl<M: Model> Component<M> {
         }
     }
 
-    pub(crate) fn log(&self, status: Fmi2Status, category: usize, msg: &str) {
-        // Errors and warnings are always logged; other categories on request.
-        let enabled = category == LOG_ERROR
-            || category == LOG_WARNING
-            || (self.logging_on && self.categories.get(category).copied().unwrap_or(false));
+    pub(crate) fn log(&self, status: Status, category: usize, msg: &str) {
+        let on = self.logging_on && self.categories.get(category).copied().unwrap_or(false);
+        let enabled = match self.callbacks {
+            // FMI 2.0: errors and warnings always; other categories on request.
+            Callbacks::Fmi2(_) => on || category == LOG_ERROR || category == LOG_WARNING,
+            // FMI 3.0: no logger call for a category that is off.
+            Callbacks::Fmi3(_) => on,
+        };
         if !enabled {
             return;
         }
         let names = M::identity().log_categories;
         let cat =
             CString::new(names.get(category).map_or("logStatusError", |c| c.0)).unwrap_or_default();
-        // SAFETY: the logger (if any) is the master's; "%s" with a NUL-terminated string.
-        unsafe { emit(&self.callbacks, &self.name, status, &cat, msg) }
+        // SAFETY: the logger (if any) is the master's; NUL-terminated strings.
+        unsafe {
+            match &self.callbacks {
+                Callbacks::Fmi2(cb) => emit(cb, &self.name, status, &cat, msg),
+                Callbacks::Fmi3(cb) => cb.emit(status, &cat, msg),
+            }
+        }
     }
 
     /// Logs the instance's events; true if one of them was a warning.
@@ -71,9 +94,9 @@ impl<M: Model> Component<M> {
         for (cat, msg) in self.inst.take_events() {
             let status = if cat == LOG_WARNING {
                 warned = true;
-                Fmi2Status::Warning
+                Status::Warning
             } else {
-                Fmi2Status::Ok
+                Status::Ok
             };
             self.log(status, cat, &msg);
         }
@@ -86,12 +109,12 @@ impl<M: Model> Component<M> {
 pub(crate) unsafe fn emit(
     cb: &Fmi2CallbackFunctions,
     name: &CString,
-    status: Fmi2Status,
+    status: Status,
     category: &CString,
     msg: &str,
 ) {
     if let Some(logger) = cb.logger {
-        let m = CString::new(msg.replace('\0', "\\0")).unwrap_or_default();
+        let m = c_message(msg);
         logger(
             cb.component_environment,
             name.as_ptr(),
@@ -103,38 +126,50 @@ pub(crate) unsafe fn emit(
     }
 }
 
-pub(crate) type CallResult = Result<Fmi2Status, String>;
+/// A message as a C string (a NUL inside it is written as `\0`).
+pub(crate) fn c_message(msg: &str) -> CString {
+    CString::new(msg.replace('\0', "\\0")).unwrap_or_default()
+}
 
-/// The common shape of every entry point with a component.
+pub(crate) type CallResult = Result<Status, String>;
+
+/// The common shape of every entry point with a component (of either
+/// version: the instance knows which).
 pub(crate) fn call<M: Model>(
-    c: Fmi2Component,
+    c: *mut c_void,
     fname: &str,
     allowed: u32,
     f: impl FnOnce(&mut Component<M>) -> CallResult,
-) -> Fmi2Status {
+) -> Status {
     if c.is_null() {
-        return Fmi2Status::Error;
+        return Status::Error;
     }
-    // SAFETY: a non-NULL component is one we returned from fmi2Instantiate.
+    // SAFETY: a non-NULL component is one we returned from an instantiate
+    // function; no other reference to it is alive (a callback into the
+    // master is made between two calls, never inside one).
     let comp = unsafe { &mut *(c as *mut Component<M>) };
+    let version = comp.inst.version();
     let r = catch_unwind(AssertUnwindSafe(|| {
         let state = comp.inst.state();
         if !state.allows(allowed) {
             let m = format!(
                 "{fname}: Illegal call sequence: expected state {} but was {}",
-                mask_names(allowed),
-                state.name()
+                mask_names(allowed, version),
+                state.name_in(version)
             );
-            comp.log(Fmi2Status::Error, LOG_ERROR, &m);
-            return Fmi2Status::Error;
+            comp.log(Status::Error, LOG_ERROR, &m);
+            if version == FmiVersion::Fmi3 && state != FmiState::Fatal {
+                comp.inst.set_state(FmiState::Error);
+            }
+            return Status::Error;
         }
-        comp.log(Fmi2Status::Ok, LOG_CALLS, fname);
+        comp.log(Status::Ok, LOG_CALLS, fname);
         match f(comp) {
             // A call that logged a warning event (e.g. implausible truth
-            // inputs below the hard bound) returns fmi2Warning.
+            // inputs below the hard bound) returns a warning.
             Ok(s) => {
-                if comp.flush_events() && s == Fmi2Status::Ok {
-                    Fmi2Status::Warning
+                if comp.flush_events() && s == Status::Ok {
+                    Status::Warning
                 } else {
                     s
                 }
@@ -142,8 +177,8 @@ pub(crate) fn call<M: Model>(
             Err(msg) => {
                 let _ = comp.inst.take_events();
                 comp.inst.set_state(FmiState::Error);
-                comp.log(Fmi2Status::Error, LOG_ERROR, &format!("{fname}: {msg}"));
-                Fmi2Status::Error
+                comp.log(Status::Error, LOG_ERROR, &format!("{fname}: {msg}"));
+                Status::Error
             }
         }
     }));
@@ -154,13 +189,16 @@ pub(crate) fn call<M: Model>(
             .or_else(|| p.downcast_ref::<String>().cloned())
             .unwrap_or_default();
         let _ = catch_unwind(AssertUnwindSafe(|| {
-            comp.inst.set_state(FmiState::Error);
+            comp.inst.set_state(match version {
+                FmiVersion::Fmi2 => FmiState::Error,
+                FmiVersion::Fmi3 => FmiState::Fatal,
+            });
             comp.log(
-                Fmi2Status::Fatal,
+                Status::Fatal,
                 LOG_ERROR,
                 &format!("{fname}: internal error (panic): {what}"),
             );
         }));
-        Fmi2Status::Fatal
+        Status::Fatal
     })
 }

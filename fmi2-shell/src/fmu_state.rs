@@ -1,14 +1,19 @@
-//! FMU states (fmi2GetFMUstate … fmi2DeSerializeFMUstate): one validated
-//! path for every model.
+//! FMU states (fmi2GetFMUstate … fmi2DeSerializeFMUstate and fmi3GetFMUState
+//! … fmi3DeserializeFMUState): one validated path for every model and both
+//! versions.
 //!
-//! A state is the shell's part (FMI state and times, pending input
-//! derivatives), the model's parameters and inputs, and the model's evolving
-//! part ([`Model::Saved`]). In memory ([`Snapshot`]) it holds a copy of the
-//! model itself, so fmi2SetFMUstate is a copy. As bytes it is
+//! A state is the shell's part (FMI state and times, FMI 3.0 clock
+//! statuses, pending input derivatives), the model's parameters and inputs,
+//! and the model's evolving part ([`Model::Saved`]). In memory ([`Snapshot`])
+//! it holds a copy of the model itself, so fmi2SetFMUstate is a copy. As
+//! bytes it is
 //!
-//! `DRINSFMU` | u32 layout version | u32 model state version | GUID | bincode 1.3 body
+//! `DRINSFMU` | u32 layout version | u32 model state version | id | bincode 1.3 body
 //!
-//! with the body (lifecycle, parameters, inputs, derivatives, saved part),
+//! where the id is the GUID for an FMI 2.0 instance and the
+//! instantiationToken for an FMI 3.0 one (so a state crosses neither models
+//! nor versions: their states differ), with the body (lifecycle, parameters,
+//! inputs, derivatives, saved part),
 //! at most [`MAX_STATE_BYTES`] in all: a larger state is refused when it is
 //! taken (fmi2GetFMUstate), not only when it is read back. Reading checks the
 //! header, the size, rejects trailing bytes, and validates like a new
@@ -18,21 +23,24 @@
 //! parameters and validates the evolving part against them.
 
 use crate::instance::{ctx, Instance};
-use crate::lifecycle::Lifecycle;
+use crate::lifecycle::{FmiState, FmiVersion, Lifecycle};
 use crate::model::Model;
 use crate::R;
 use drins::limits::MAX_STATE_BYTES;
 
 /// The magic of every FMU state the shell writes.
 pub const MAGIC: &[u8; 8] = b"DRINSFMU";
-/// The layout of the bytes around the model's part (4: the generic shell's
-/// layout; DualAxisINS states up to 3 held the whole instance).
-pub const LAYOUT_VERSION: u32 = 4;
+/// The layout of the bytes around the model's part (5: the lifecycle holds
+/// the FMI 3.0 clock statuses; 4: the generic shell's layout; DualAxisINS
+/// states up to 3 held the whole instance).
+pub const LAYOUT_VERSION: u32 = 5;
 
 /// An FMU state in memory: made only by [`Instance::save`] or
 /// [`Instance::snapshot_from_bytes`], so every one holds a valid state.
 #[derive(Clone)]
 pub struct Snapshot<M: Model> {
+    /// The GUID or instantiationToken of the instance that took it.
+    id: &'static str,
     life: Lifecycle,
     params: M::Params,
     inputs: M::Inputs,
@@ -71,8 +79,8 @@ type Body<M> = (
     Option<<M as Model>::Saved>,
 );
 
-fn header_len<M: Model>() -> usize {
-    16 + M::identity().guid().len()
+fn header_len(id: &str) -> usize {
+    16 + id.len()
 }
 
 fn too_large(n: u64) -> R {
@@ -103,29 +111,34 @@ impl<M: Model> Snapshot<M> {
         )
     }
 
-    /// The serialized size (header included).
-    fn encoded_len(&self) -> u64 {
-        encoded_len::<M>(&self.body())
+    /// The GUID or instantiationToken of the instance that took it.
+    pub(crate) fn id(&self) -> &'static str {
+        self.id
     }
 
-    /// The state as bytes (fmi2SerializeFMUstate).
+    /// The serialized size (header included).
+    fn encoded_len(&self) -> u64 {
+        encoded_len(self.id, &self.body())
+    }
+
+    /// The state as bytes (fmi2SerializeFMUstate, fmi3SerializeFMUState).
     pub fn to_bytes(&self) -> R<Vec<u8>> {
         let body = self.body();
-        let n = encoded_len::<M>(&body);
+        let n = encoded_len(self.id, &body);
         too_large(n)?;
         let mut out = Vec::with_capacity(n as usize);
         out.extend_from_slice(MAGIC);
         out.extend_from_slice(&LAYOUT_VERSION.to_le_bytes());
         out.extend_from_slice(&M::STATE_VERSION.to_le_bytes());
-        out.extend_from_slice(M::identity().guid().as_bytes());
+        out.extend_from_slice(self.id.as_bytes());
         bincode::serialize_into(&mut out, &body).expect("bincode into a Vec cannot fail");
         Ok(out)
     }
 }
 
-fn encoded_len<M: Model>(body: &impl serde::Serialize) -> u64 {
+fn encoded_len(id: &str, body: &impl serde::Serialize) -> u64 {
     let n = bincode::serialized_size(body).expect("bincode sizes plain data");
-    header_len::<M>() as u64 + n
+    header_len(id) as u64 + n
 }
 
 impl<M: Model> Instance<M> {
@@ -133,6 +146,7 @@ impl<M: Model> Instance<M> {
     /// exceed [`MAX_STATE_BYTES`].
     pub fn save(&self) -> R<Snapshot<M>> {
         let s = Snapshot {
+            id: self.state_id,
             life: self.life.clone(),
             params: self.params.clone(),
             inputs: self.inputs.clone(),
@@ -143,7 +157,8 @@ impl<M: Model> Instance<M> {
         Ok(s)
     }
 
-    /// fmi2SetFMUstate.
+    /// fmi2SetFMUstate / fmi3SetFMUState (of a snapshot of this instance's
+    /// version: the handles and bytes are checked for it).
     pub fn restore(&mut self, s: &Snapshot<M>) {
         self.life = s.life.clone();
         self.params = s.params.clone();
@@ -164,7 +179,7 @@ impl<M: Model> Instance<M> {
     pub fn snapshot_from_bytes(&self, bytes: &[u8]) -> R<Snapshot<M>> {
         let id = M::identity();
         too_large(bytes.len() as u64)?;
-        let head = header_len::<M>();
+        let head = header_len(self.state_id);
         if bytes.len() < head || &bytes[..8] != MAGIC {
             return Err(format!(
                 "FMU state expected to start with \"DRINSFMU\" but it does not ({} bytes)",
@@ -186,8 +201,12 @@ impl<M: Model> Instance<M> {
                 word(12)
             ));
         }
-        if &bytes[16..head] != id.guid().as_bytes() {
-            return Err("FMU state was written by an FMU with a different GUID".into());
+        if &bytes[16..head] != self.state_id.as_bytes() {
+            return Err(match self.version {
+                FmiVersion::Fmi2 => "FMU state was written by an FMU with a different GUID (or by the FMI 3.0 front)",
+                FmiVersion::Fmi3 => "FMU state was written by an FMU with a different instantiationToken (or by the FMI 2.0 front)",
+            }
+            .into());
         }
         let body: Body<M> = drins::sim::decode_state(&bytes[head..]).map_err(|e| match e {
             drins::Error::State { reason } => format!("FMU state cannot be decoded: {reason}"),
@@ -199,7 +218,13 @@ impl<M: Model> Instance<M> {
 
     fn validated(&self, (life, params, inputs, derivatives, saved): Body<M>) -> R<Snapshot<M>> {
         let id = M::identity();
-        life.check()?;
+        life.check(self.version, self.life.clocks.len())?;
+        if life.state == FmiState::EventMode && !self.event_mode_used {
+            return Err(format!(
+                "state {} expected eventModeUsed = true at instantiation",
+                life.state.name()
+            ));
+        }
         id.vars.check_values(&params, &inputs)?;
         if derivatives.len() != id.n_continuous_inputs() {
             return Err(format!(
@@ -231,6 +256,7 @@ impl<M: Model> Instance<M> {
             }
         };
         Ok(Snapshot {
+            id: self.state_id,
             life,
             params,
             inputs,

@@ -51,8 +51,9 @@ pub fn corrupt(good: &[u8], r: &mut SplitMix64) -> Vec<u8> {
 }
 
 /// `trials` corrupted copies of `good` (a state of `inst`'s model) read back
-/// by `inst`; each accepted one is restored into a new instance (with
-/// `inst`'s resource directory) and passed to `check`.
+/// by `inst`; each accepted one is restored into a new instance like `inst`
+/// ([`Instance::fresh`]: its resource directory, version and clocks) and
+/// passed to `check`.
 pub fn states<M: Model>(
     inst: &Instance<M>,
     good: &[u8],
@@ -68,7 +69,7 @@ pub fn states<M: Model>(
             Err(_) => counts.rejected += 1,
             Ok(s) => {
                 counts.accepted += 1;
-                let mut fresh = Instance::with_resource_dir(inst.resource_dir.clone());
+                let mut fresh = inst.fresh();
                 fresh.restore(&s);
                 check(&mut fresh);
             }

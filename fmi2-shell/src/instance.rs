@@ -1,10 +1,15 @@
 //! One FMU instance in safe Rust: the lifecycle, the parameters and inputs
 //! of the model's table, the pending input derivatives and the model once
-//! built. Every fmi2* call ends here after [`crate::fns`] checked its
-//! pointers and its state mask; the same methods serve tests and tools that
-//! drive a model without the C layer.
+//! built. Every fmi2* and fmi3* call ends here after [`crate::fns`] or
+//! [`crate::fmi3::fns`] checked its pointers and its state mask; the same
+//! methods serve tests and tools that drive a model without the C layer.
+//! The variable dispatch (type checks, atomic set arrays, fixed parameters,
+//! outputs, one view per get) is the same for both versions; an FMI 3.0
+//! instance names types the FMI 3.0 way and, in IntermediateUpdateMode,
+//! takes the intermediate values of its continuous inputs (see
+//! [`crate::fmi3`]).
 
-use crate::lifecycle::{FmiState, Lifecycle};
+use crate::lifecycle::{FmiState, FmiVersion, Lifecycle};
 use crate::model::{Ctx, Events, Model};
 use crate::table::{Access, Var};
 use crate::R;
@@ -22,18 +27,34 @@ pub struct Instance<M: Model> {
     pub(crate) model: Option<M>,
     pub(crate) resource_dir: Option<PathBuf>,
     pub(crate) events: Events,
+    /// The version of the front that made the instance.
+    pub(crate) version: FmiVersion,
+    /// What its FMU states carry in their header and handles: the GUID
+    /// (FMI 2.0) or the instantiationToken (FMI 3.0).
+    pub(crate) state_id: &'static str,
+    /// FMI 3.0: eventModeUsed of fmi3InstantiateCoSimulation.
+    pub(crate) event_mode_used: bool,
+    /// FMI 3.0, per continuous input: whether the master set it among its
+    /// requiredIntermediateVariables (with an intermediateUpdate callback),
+    /// and the value it set in the current IntermediateUpdateMode.
+    pub(crate) intermediate: Vec<(bool, Option<f64>)>,
 }
 
 impl<M: Model> Default for Instance<M> {
     fn default() -> Self {
+        let n = M::identity().n_continuous_inputs();
         Instance {
             life: Lifecycle::default(),
             params: M::Params::default(),
             inputs: M::Inputs::default(),
-            derivatives: vec![None; M::identity().n_continuous_inputs()],
+            derivatives: vec![None; n],
             model: None,
             resource_dir: None,
             events: Events::default(),
+            version: FmiVersion::Fmi2,
+            state_id: M::identity().guid(),
+            event_mode_used: false,
+            intermediate: vec![(false, None); n],
         }
     }
 }
@@ -70,6 +91,11 @@ impl<M: Model> Instance<M> {
 
     pub fn state(&self) -> FmiState {
         self.life.state
+    }
+
+    /// The FMI version of the front that made the instance.
+    pub fn version(&self) -> FmiVersion {
+        self.version
     }
 
     /// Moves to `s` (the shell uses it for the Error state; tests to reach
@@ -135,11 +161,26 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    /// fmi2Reset: back to Instantiated with the start values (the resource
-    /// directory stays).
+    /// A new instance as instantiation made this one: the same resource
+    /// directory, version, state id, eventModeUsed, intermediate variables
+    /// and number of clocks, with the start values.
+    pub fn fresh(&self) -> Self {
+        let mut fresh = Instance {
+            resource_dir: self.resource_dir.clone(),
+            version: self.version,
+            state_id: self.state_id,
+            event_mode_used: self.event_mode_used,
+            intermediate: self.intermediate.iter().map(|(r, _)| (*r, None)).collect(),
+            ..Self::default()
+        };
+        fresh.life.clocks = vec![crate::lifecycle::ClockState::Inactive; self.life.clocks.len()];
+        fresh
+    }
+
+    /// fmi2Reset / fmi3Reset: back to Instantiated with the start values
+    /// ([`fresh`](Self::fresh)).
     pub fn reset(&mut self) {
-        let dir = self.resource_dir.take();
-        *self = Self::with_resource_dir(dir);
+        *self = self.fresh();
     }
 
     /// Reads one variable as f64 (`family` = "Real" | "Integer" | "Boolean").
@@ -168,7 +209,7 @@ impl<M: Model> Instance<M> {
         };
         vrs.iter()
             .map(|&vr| {
-                let v = self.table().get(vr, family)?;
+                let v = self.table().get_in(vr, family, self.version)?;
                 match v.access {
                     Access::Param { get, .. } => Ok(get(&self.params)),
                     Access::Input { get, .. } => Ok(get(&self.inputs)),
@@ -188,7 +229,9 @@ impl<M: Model> Instance<M> {
     }
 
     /// Writes several variables (one fmi2Set* call): every value is checked
-    /// first and nothing is written unless all pass.
+    /// first and nothing is written unless all pass. In IntermediateUpdateMode
+    /// the values are the intermediate values of continuous inputs at the
+    /// callback's time (kept aside for the step, see [`crate::fmi3`]).
     pub fn set_many(&mut self, family: &str, values: &[(u32, f64)]) -> R {
         let checked = values
             .iter()
@@ -198,6 +241,16 @@ impl<M: Model> Instance<M> {
                 Ok((v, x))
             })
             .collect::<R<Vec<_>>>()?;
+        if self.life.state == FmiState::IntermediateUpdateMode {
+            let slots = checked
+                .iter()
+                .map(|(v, x)| self.intermediate_slot(v).map(|k| (k, *x)))
+                .collect::<R<Vec<_>>>()?;
+            for (k, x) in slots {
+                self.intermediate[k].1 = Some(x);
+            }
+            return Ok(());
+        }
         for (v, x) in checked {
             match v.access {
                 Access::Param { set, .. } => set(&mut self.params, x),
@@ -208,9 +261,24 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
+    /// The continuous-input slot of a row set in IntermediateUpdateMode: a
+    /// continuous input among the master's requiredIntermediateVariables.
+    fn intermediate_slot(&self, v: &Var<M>) -> R<usize> {
+        self.table()
+            .continuous_inputs()
+            .position(|x| x.vr == v.vr)
+            .filter(|k| self.intermediate[*k].0)
+            .ok_or_else(|| {
+                format!(
+                    "{} (vr {}) expected a continuous input in requiredIntermediateVariables (the only variables set in IntermediateUpdateMode)",
+                    v.name, v.vr
+                )
+            })
+    }
+
     /// Reads one String variable.
     pub fn get_string(&self, vr: u32) -> R<String> {
-        match self.table().get(vr, "String")?.access {
+        match self.table().get_in(vr, "String", self.version)?.access {
             Access::Text { get, .. } => Ok(get(&self.params).to_string()),
             _ => Err(format!(
                 "value reference {vr} expected a String parameter but is not one"
@@ -235,15 +303,15 @@ impl<M: Model> Instance<M> {
     /// The row of `vr` if it may be written now: not an output, and a
     /// parameter only before the end of initialization.
     fn settable(&self, vr: u32, family: &str) -> R<&'static Var<M>> {
-        let v = self.table().get(vr, family)?;
+        let v = self.table().get_in(vr, family, self.version)?;
         match v.access {
             Access::Output(_) => Err(format!("{} (vr {vr}) is an output and cannot be set", v.name)),
             Access::Param { .. } | Access::Text { .. }
                 if !matches!(self.life.state, FmiState::Instantiated | FmiState::InitializationMode) =>
             {
                 Err(format!(
-                    "{} (vr {vr}) is a fixed parameter: expected Instantiated or InitializationMode but was {:?}",
-                    v.name, self.life.state
+                    "{} (vr {vr}) is a fixed parameter: expected Instantiated or InitializationMode but was {}",
+                    v.name, self.life.state.name_in(self.version)
                 ))
             }
             _ => Ok(v),

@@ -1,22 +1,28 @@
-//! # drins-fmi2-shell — the one generic FMI 2.0 Co-Simulation shell
+//! # drins-fmi2-shell — the one generic FMI Co-Simulation shell (FMI 2.0 and 3.0)
 //!
 //! Both FMUs of the project (`DualAxisINS.fmu`, `Trajectory.fmu`) are this
 //! shell over a small model (the way the Reference-FMUs have one C shell over
 //! small model files). A model supplies its variable table, its identity and
 //! four functions ([`Model`]: `init`, `step`, the outputs' view, the evolving
-//! state); the shell owns everything else:
+//! state); the shell owns everything else, for two fronts: FMI 2.0
+//! ([`fns`], [`export_fmi2!`]) and FMI 3.0 ([`fmi3`], [`export_fmi3!`]),
+//! both exported by the same cdylib. Shared by the two fronts: the model
+//! trait, the table, the instance dispatch, the lifecycle, the FMU-state
+//! bytes and their validation, the value checks, logging and the panic
+//! boundary.
 //!
 //! | module | what |
 //! |---|---|
-//! | [`lifecycle`] | the six FMI states, the allowed-state mask of every function, start/stop/current time, the communication-point checks of fmi2DoStep |
+//! | [`lifecycle`] | the states of both versions, the allowed-state masks of the FMI 2.0 functions, start/stop/current time, the communication-point checks of a step, the FMI 3.0 clock statuses |
 //! | [`table`] | the generic variable table ([`Var`]: name, vr, type, unit, range, description, accessors), value checks |
 //! | [`model`] | the [`Model`] trait and the model's [`Identity`] |
 //! | [`instance`] | [`Instance`]: the safe instance (lifecycle, parameters, inputs, derivatives, model) and the table dispatch: type-family checks, atomic set arrays, fixed-parameter and output refusals, one view per get call |
 //! | [`fmu_state`] | FMU states in memory and as bytes: header, size limit, trailing bytes, validation through [`Model::restore`] |
-//! | [`component`] | the component of fmi2Instantiate: callbacks, log categories, the panic boundary and the mask check of every call |
-//! | [`fns`] | the bodies of the 34 functions (pointers → [`Instance`]) |
-//! | [`export_fmi2!`] | the 34 `extern "C"` functions for a model type, once per cdylib |
-//! | [`xml`] | modelDescription.xml, the GUID, documentation/index.html and the Markdown table from the [`Identity`] |
+//! | [`component`] | the component of fmi2Instantiate / fmi3InstantiateCoSimulation: callbacks, log categories, the panic boundary and the mask check of every call |
+//! | [`fns`] | the bodies of the 34 FMI 2.0 functions (pointers → [`Instance`]) and the parts the FMI 3.0 bodies share |
+//! | [`export_fmi2!`] | the 34 `extern "C"` fmi2* functions for a model type, once per cdylib |
+//! | [`fmi3`] | the FMI 3.0 front: the [`fmi3::Fmi3`] additions of a model, its masks, C types, bodies, [`export_fmi3!`] and XML writer |
+//! | [`xml`] | the FMI 2.0 modelDescription.xml, the GUID, documentation/index.html and the Markdown table from the [`Identity`] |
 //! | [`fuzz`] | corrupted FMU-state bytes for the models' state fuzz tests |
 //!
 //! There is no global mutable state.
@@ -26,6 +32,7 @@
 pub mod component;
 mod exports;
 mod ffi;
+pub mod fmi3;
 pub mod fmu_state;
 pub mod fns;
 pub mod fuzz;
@@ -38,9 +45,10 @@ pub mod xml;
 
 pub use component::Component;
 pub use ffi::parse_resource_uri;
+pub use fmi3::{Fmi3, InputClock};
 pub use fmu_state::Snapshot;
 pub use instance::Instance;
-pub use lifecycle::{mask, FmiState, Lifecycle, TIME_TOL_S};
+pub use lifecycle::{mask, ClockState, FmiState, FmiVersion, Lifecycle, TIME_TOL_S};
 pub use model::{Ctx, Events, GuidCell, Identity, Model};
 pub use table::{Access, Causality, Choices, Table, Type, Var};
 

@@ -1,7 +1,11 @@
-//! The FMI 2.0 Co-Simulation state machine and the experiment clock: the six
-//! states, the allowed-state mask of every function, `fmi2SetupExperiment`
-//! and the communication-point checks of `fmi2DoStep`. Models never see or
-//! set any of this.
+//! The FMI state machine and the experiment clock, for both versions: the
+//! states (one enum: the states FMI 2.0 and 3.0 share, and those of one
+//! version only), their names in each version, the allowed-state masks of
+//! the FMI 2.0 functions ([`mask`]; the FMI 3.0 masks are in
+//! [`crate::fmi3::mask`]), the start/stop time (`fmi2SetupExperiment`,
+//! `fmi3EnterInitializationMode`), the communication-point checks of
+//! `fmi2DoStep`/`fmi3DoStep` and the activation status of the FMI 3.0 input
+//! clocks. Models never see or set any of this.
 
 use crate::R;
 use drins::limits::MAX_ABS_TIME_S;
@@ -12,19 +16,78 @@ use serde::{Deserialize, Serialize};
 /// is still far below one IMU tick (5 ms).
 pub const TIME_TOL_S: f64 = 1e-6;
 
-/// FMI 2.0 Co-Simulation states (one bit each, for the allowed-state masks).
+/// The FMI version a front (and each instance) speaks.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum FmiVersion {
+    #[default]
+    Fmi2,
+    Fmi3,
+}
+
+impl FmiVersion {
+    /// The prefix of the function names ("fmi2", "fmi3").
+    pub fn prefix(self) -> &'static str {
+        match self {
+            FmiVersion::Fmi2 => "fmi2",
+            FmiVersion::Fmi3 => "fmi3",
+        }
+    }
+
+    /// The states of this version's Co-Simulation state machine.
+    pub fn states(self) -> &'static [FmiState] {
+        match self {
+            FmiVersion::Fmi2 => &FmiState::FMI2_STATES,
+            FmiVersion::Fmi3 => &FmiState::FMI3_STATES,
+        }
+    }
+
+    /// The states an FMU state of this version can hold (those a get can be
+    /// called in and that a decoded state may restore).
+    fn saved_states(self) -> &'static [FmiState] {
+        use FmiState::*;
+        match self {
+            FmiVersion::Fmi2 => &FmiState::FMI2_STATES,
+            FmiVersion::Fmi3 => &[
+                Instantiated,
+                InitializationMode,
+                EventMode,
+                StepComplete,
+                Terminated,
+                Error,
+            ],
+        }
+    }
+}
+
+/// The Co-Simulation states of both versions (one bit each, for the
+/// allowed-state masks). The FMI 2.0 states first, in their order: an FMU
+/// state stores the variant's index.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum FmiState {
     Instantiated = 1,
     InitializationMode = 2,
+    /// FMI 2.0 StepComplete, FMI 3.0 StepMode.
     StepComplete = 4,
+    /// FMI 2.0 only (never entered by these models; tests set it).
     StepFailed = 8,
     Terminated = 16,
+    /// After a failed call. FMI 2.0 Error; in FMI 3.0 a call that returns
+    /// fmi3Error ends in Terminated, and this is that Terminated (the same
+    /// calls are allowed) with the memory that no model may exist.
     Error = 32,
+    /// FMI 3.0 only: hasEventMode, entered when eventModeUsed = true.
+    EventMode = 64,
+    /// FMI 3.0 only: inside the intermediateUpdate callback of fmi3DoStep.
+    IntermediateUpdateMode = 128,
+    /// FMI 3.0 only, never entered: no structural parameters.
+    ConfigurationMode = 256,
+    /// FMI 3.0 only: after fmi3Fatal (a panic); only fmi3FreeInstance is allowed.
+    Fatal = 512,
 }
 
 impl FmiState {
-    pub const ALL: [FmiState; 6] = [
+    /// The states of the FMI 2.0 Co-Simulation state machine.
+    pub const FMI2_STATES: [FmiState; 6] = [
         FmiState::Instantiated,
         FmiState::InitializationMode,
         FmiState::StepComplete,
@@ -33,6 +96,21 @@ impl FmiState {
         FmiState::Error,
     ];
 
+    /// The states of the FMI 3.0 Co-Simulation state machine (with event
+    /// mode, without Reconfiguration and Scheduled Execution states).
+    pub const FMI3_STATES: [FmiState; 9] = [
+        FmiState::Instantiated,
+        FmiState::ConfigurationMode,
+        FmiState::InitializationMode,
+        FmiState::EventMode,
+        FmiState::StepComplete,
+        FmiState::IntermediateUpdateMode,
+        FmiState::Terminated,
+        FmiState::Error,
+        FmiState::Fatal,
+    ];
+
+    /// The shell's name of the state (FMI 2.0's where it has one).
     pub fn name(self) -> &'static str {
         match self {
             FmiState::Instantiated => "Instantiated",
@@ -41,6 +119,19 @@ impl FmiState {
             FmiState::StepFailed => "StepFailed",
             FmiState::Terminated => "Terminated",
             FmiState::Error => "Error",
+            FmiState::EventMode => "EventMode",
+            FmiState::IntermediateUpdateMode => "IntermediateUpdateMode",
+            FmiState::ConfigurationMode => "ConfigurationMode",
+            FmiState::Fatal => "Fatal",
+        }
+    }
+
+    /// The name of the state in a version's standard.
+    pub fn name_in(self, v: FmiVersion) -> &'static str {
+        match (v, self) {
+            (FmiVersion::Fmi3, FmiState::StepComplete) => "StepMode",
+            (FmiVersion::Fmi3, FmiState::Error) => "Terminated (after an error)",
+            _ => self.name(),
         }
     }
 
@@ -50,12 +141,18 @@ impl FmiState {
     }
 
     /// Whether a model exists in this state: none before
-    /// fmi2ExitInitializationMode, one after it (Error: either).
+    /// the end of initialization, one after it (Error, Fatal: either).
     pub fn has_model(self) -> Option<bool> {
         match self {
-            FmiState::Instantiated | FmiState::InitializationMode => Some(false),
-            FmiState::StepComplete | FmiState::StepFailed | FmiState::Terminated => Some(true),
-            FmiState::Error => None,
+            FmiState::Instantiated | FmiState::InitializationMode | FmiState::ConfigurationMode => {
+                Some(false)
+            }
+            FmiState::StepComplete
+            | FmiState::StepFailed
+            | FmiState::Terminated
+            | FmiState::EventMode
+            | FmiState::IntermediateUpdateMode => Some(true),
+            FmiState::Error | FmiState::Fatal => None,
         }
     }
 }
@@ -86,24 +183,38 @@ pub mod mask {
     pub const STATUS: u32 = STEP | FAILED | TERM;
 }
 
-/// "Instantiated or InitializationMode".
-pub fn mask_names(m: u32) -> String {
-    FmiState::ALL
+/// The activation status of an FMI 3.0 input clock (see
+/// [`crate::fmi3::InputClock`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum ClockState {
+    Inactive,
+    /// Activated by fmi3SetClock in this Event Mode (fmi3GetClock: active).
+    Active,
+    /// Deactivated by fmi3UpdateDiscreteStates or fmi3EnterStepMode; the
+    /// Boolean input it pulses is true until the next fmi3DoStep ends.
+    Ticked,
+}
+
+/// "Instantiated or InitializationMode": the states of a version a mask allows.
+pub fn mask_names(m: u32, v: FmiVersion) -> String {
+    v.states()
         .iter()
         .filter(|s| s.allows(m))
-        .map(|s| s.name())
+        .map(|s| s.name_in(v))
         .collect::<Vec<_>>()
         .join(" or ")
 }
 
 /// The FMI state and the experiment clock of one instance. `time_s` is the
-/// end of the last successful step (fmi2LastSuccessfulTime).
+/// end of the last successful step (fmi2LastSuccessfulTime). `clocks` holds
+/// one status per input clock of an FMI 3.0 instance (none in FMI 2.0).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Lifecycle {
     pub state: FmiState,
     pub start_time_s: f64,
     pub stop_time_s: Option<f64>,
     pub time_s: f64,
+    pub clocks: Vec<ClockState>,
 }
 
 impl Default for Lifecycle {
@@ -113,6 +224,7 @@ impl Default for Lifecycle {
             start_time_s: 0.0,
             stop_time_s: None,
             time_s: 0.0,
+            clocks: Vec::new(),
         }
     }
 }
@@ -157,9 +269,46 @@ impl Lifecycle {
         Ok(())
     }
 
-    /// Validates a decoded clock like a new experiment: finite times within
-    /// ±[`MAX_ABS_TIME_S`], start ≤ time ≤ stop (within [`TIME_TOL_S`]).
-    pub fn check(&self) -> R {
+    /// Validates a decoded lifecycle of an instance of version `v` with
+    /// `n_clocks` input clocks: a state of that version an FMU state can
+    /// hold, one clock status per input clock (active only in Event Mode,
+    /// ticked only in Event or Step Mode), and the times like a new
+    /// experiment: finite, within ±[`MAX_ABS_TIME_S`], start ≤ time ≤ stop
+    /// (within [`TIME_TOL_S`]).
+    pub fn check(&self, v: FmiVersion, n_clocks: usize) -> R {
+        if !v.saved_states().contains(&self.state) {
+            return Err(format!(
+                "state {} expected one of {}",
+                self.state.name(),
+                v.saved_states()
+                    .iter()
+                    .map(|s| s.name_in(v))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ));
+        }
+        let n = if v == FmiVersion::Fmi3 { n_clocks } else { 0 };
+        if self.clocks.len() != n {
+            return Err(format!(
+                "{} input clock statuses expected {n}",
+                self.clocks.len()
+            ));
+        }
+        for c in &self.clocks {
+            let ok = match c {
+                ClockState::Inactive => true,
+                ClockState::Active => self.state == FmiState::EventMode,
+                ClockState::Ticked => {
+                    matches!(self.state, FmiState::EventMode | FmiState::StepComplete)
+                }
+            };
+            if !ok {
+                return Err(format!(
+                    "input clock {c:?} expected Inactive in state {}",
+                    self.state.name_in(v)
+                ));
+            }
+        }
         let t_ok = |t: f64| t.is_finite() && t.abs() <= MAX_ABS_TIME_S;
         if !t_ok(self.start_time_s)
             || !t_ok(self.time_s)
@@ -188,11 +337,18 @@ mod tests {
 
     #[test]
     fn masks_name_their_states() {
+        let v2 = FmiVersion::Fmi2;
         assert_eq!(
-            mask_names(mask::SET),
+            mask_names(mask::SET, v2),
             "Instantiated or InitializationMode or StepComplete"
         );
-        assert_eq!(mask_names(mask::DO_STEP), "StepComplete");
+        assert_eq!(mask_names(mask::DO_STEP, v2), "StepComplete");
+        assert_eq!(mask_names(mask::DO_STEP, FmiVersion::Fmi3), "StepMode");
+        assert_eq!(
+            mask_names(mask::ERR | FmiState::EventMode as u32, v2),
+            "Error",
+            "FMI 2.0 names FMI 2.0 states only"
+        );
         assert!(FmiState::Error.allows(mask::RESET) && !FmiState::Error.allows(mask::TERMINATE));
     }
 
@@ -234,7 +390,7 @@ mod tests {
             .contains("stopTime expected >= startTime = 5 but was 4"));
         assert_eq!(l, Lifecycle::default(), "a refused setup changes nothing");
         l.setup_experiment(5.0, Some(6.0)).unwrap();
-        l.check().unwrap();
+        l.check(FmiVersion::Fmi2, 1).unwrap();
         for bad in [
             Lifecycle {
                 time_s: 4.0,
@@ -253,7 +409,67 @@ mod tests {
                 ..l.clone()
             },
         ] {
-            assert!(bad.check().is_err(), "{bad:?}");
+            assert!(bad.check(FmiVersion::Fmi2, 0).is_err(), "{bad:?}");
+        }
+    }
+
+    #[test]
+    fn decoded_states_and_clocks_belong_to_the_version() {
+        let v3 = FmiVersion::Fmi3;
+        let l = |state, clocks: &[ClockState]| Lifecycle {
+            state,
+            clocks: clocks.to_vec(),
+            ..Lifecycle::default()
+        };
+        use ClockState::*;
+        l(FmiState::EventMode, &[Active]).check(v3, 1).unwrap();
+        l(FmiState::StepComplete, &[Ticked]).check(v3, 1).unwrap();
+        for (bad, v, n, needle) in [
+            (
+                l(FmiState::EventMode, &[]),
+                FmiVersion::Fmi2,
+                0,
+                "state EventMode expected one of",
+            ),
+            (
+                l(FmiState::StepFailed, &[Inactive]),
+                v3,
+                1,
+                "state StepFailed expected one of",
+            ),
+            (
+                l(FmiState::Fatal, &[Inactive]),
+                v3,
+                1,
+                "state Fatal expected",
+            ),
+            (
+                l(FmiState::StepComplete, &[]),
+                v3,
+                1,
+                "0 input clock statuses expected 1",
+            ),
+            (
+                l(FmiState::StepComplete, &[Inactive]),
+                FmiVersion::Fmi2,
+                1,
+                "expected 0",
+            ),
+            (
+                l(FmiState::StepComplete, &[Active]),
+                v3,
+                1,
+                "Active expected Inactive in state StepMode",
+            ),
+            (
+                l(FmiState::Terminated, &[Ticked]),
+                v3,
+                1,
+                "Ticked expected Inactive",
+            ),
+        ] {
+            let e = bad.check(v, n).unwrap_err();
+            assert!(e.contains(needle), "{needle} not in {e}");
         }
     }
 }

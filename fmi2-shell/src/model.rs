@@ -111,13 +111,15 @@ pub struct Identity<M: Model> {
     /// Text appended to the description of the row at a position (e.g. a
     /// parameter's scenario key), if any.
     pub annotate: fn(usize) -> Option<String>,
-    /// The GUID, computed once from the description ([`Identity::guid`]).
+    /// The GUID and the FMI 3.0 instantiationToken, computed once from the
+    /// descriptions ([`Identity::guid`], [`Identity::instantiation_token`]).
     pub guid: GuidCell,
 }
 
-/// Where an [`Identity`] keeps its GUID (`GuidCell::default()`).
+/// Where an [`Identity`] keeps its GUID and its FMI 3.0 instantiationToken
+/// (`GuidCell::default()`).
 #[derive(Default)]
-pub struct GuidCell(pub(crate) OnceLock<String>);
+pub struct GuidCell(pub(crate) OnceLock<String>, pub(crate) OnceLock<String>);
 
 impl<M: Model> Identity<M> {
     /// The row's description as written: the table's text, the annotation,

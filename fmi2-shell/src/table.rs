@@ -10,6 +10,7 @@
 //! Values cross the table as `f64` (Integers and Booleans are exact in an
 //! f64); the conversion to the FMI C types is in [`crate::fns`].
 
+use crate::lifecycle::FmiVersion;
 use crate::{Model, R};
 
 /// The values of an Integer choice: (name, value, description).
@@ -36,6 +37,16 @@ impl Type {
             Type::Integer | Type::Choice(_) => "Integer",
             Type::Boolean => "Boolean",
             Type::String => "String",
+        }
+    }
+
+    /// The type's name in a version: FMI 3.0 writes Real as Float64 and
+    /// Integer (and choices) as Int32; Boolean and String keep their names.
+    pub fn name_in(self, v: FmiVersion) -> &'static str {
+        match (v, self) {
+            (FmiVersion::Fmi3, Type::Real) => "Float64",
+            (FmiVersion::Fmi3, Type::Integer | Type::Choice(_)) => "Int32",
+            _ => self.family(),
         }
     }
 
@@ -251,20 +262,26 @@ impl<M: Model> Table<M> {
         self.0.iter().find(|v| v.name == name)
     }
 
-    /// The row of `vr`, accessed as `family`: an unknown value reference or
-    /// one of another type is an error naming both.
+    /// The row of `vr`, accessed as `family` (an FMI 2.0 type name): an
+    /// unknown value reference or one of another type is an error naming both.
     pub fn get(&self, vr: u32, family: &str) -> R<&'static Var<M>> {
-        let v = self
+        self.get_in(vr, family, FmiVersion::Fmi2)
+    }
+
+    /// [`get`](Self::get) with the type names of version `v` (FMI 3.0:
+    /// Float64, Int32, Boolean, String; any other name is refused by type).
+    pub fn get_in(&self, vr: u32, family: &str, v: FmiVersion) -> R<&'static Var<M>> {
+        let row = self
             .by_vr(vr)
             .ok_or_else(|| format!("unknown value reference {vr}"))?;
-        if v.ty.family() != family {
+        let ty = row.ty.name_in(v);
+        if ty != family {
             return Err(format!(
-                "value reference {vr} ({}) is of type {} but was accessed as {family}",
-                v.name,
-                v.ty.family()
+                "value reference {vr} ({}) is of type {ty} but was accessed as {family}",
+                row.name
             ));
         }
-        Ok(v)
+        Ok(row)
     }
 
     /// The continuous inputs in table order: derivative slot k is row k of this.

@@ -1,5 +1,7 @@
-//! Hand-written FMI 2.0 C types (fmi2TypesPlatform.h / fmi2FunctionTypes.h).
-//! fmi2Boolean is a 4-byte int; callbacks are passed by pointer.
+//! Hand-written FMI 2.0 C types (fmi2TypesPlatform.h / fmi2FunctionTypes.h)
+//! and the status both versions share. fmi2Boolean is a 4-byte int;
+//! callbacks are passed by pointer. The FMI 3.0 types are in
+//! [`crate::fmi3::types`].
 
 use std::ffi::{c_char, c_int, c_uint, c_void};
 
@@ -17,10 +19,11 @@ pub type Fmi2Byte = c_char;
 pub const FMI2_TRUE: Fmi2Boolean = 1;
 pub const FMI2_FALSE: Fmi2Boolean = 0;
 
-/// fmi2Status.
+/// The status of a call: fmi2Status and fmi3Status have the same values
+/// (FMI 3.0 drops Pending, which the shell never returns).
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Fmi2Status {
+pub enum Status {
     Ok = 0,
     Warning = 1,
     Discard = 2,
@@ -28,6 +31,9 @@ pub enum Fmi2Status {
     Fatal = 4,
     Pending = 5,
 }
+
+/// fmi2Status.
+pub use Status as Fmi2Status;
 
 /// fmi2Type.
 pub const FMI2_MODEL_EXCHANGE: c_int = 0;

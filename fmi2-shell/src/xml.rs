@@ -20,6 +20,15 @@ pub static LOG_CATEGORIES: &[(&str, &str)] = &[
     ("logCalls", "Every FMI call (verbose)"),
 ];
 
+/// [`LOG_CATEGORIES`] as the FMI 3.0 description writes them (FMI 3.0
+/// logs a category only when it is on).
+pub static LOG_CATEGORIES_FMI3: &[(&str, &str)] = &[
+    ("logStatusError", "Calls that return fmi3Error or fmi3Fatal"),
+    ("logStatusWarning", "Calls that return fmi3Warning"),
+    ("logEvents", "Position fixes, resets, initialization"),
+    ("logCalls", "Every FMI call (verbose)"),
+];
+
 /// A unit: name, SI base-unit exponents (kg m s A K mol cd rad), factor,
 /// display units (name, factor: display = factor * value).
 pub struct Unit {
@@ -42,7 +51,7 @@ fn start_of<M: Model>(v: &Var<M>) -> Option<Start> {
         .or_else(|| v.start_text().map(Start::Text))
 }
 
-fn esc(s: &str) -> String {
+pub(crate) fn esc(s: &str) -> String {
     s.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")
@@ -60,6 +69,40 @@ pub fn num(x: f64) -> String {
     }
 }
 
+/// ` unit=".." min=".." max=".."` of a row (as both versions write them;
+/// Integer bounds without a decimal point).
+pub(crate) fn value_attrs<M: Model>(v: &Var<M>) -> String {
+    let mut attrs = String::new();
+    if let Some(u) = v.unit {
+        write!(attrs, r#" unit="{}""#, esc(u)).unwrap();
+    }
+    let bound = |m: f64| {
+        if v.ty == Type::Real {
+            num(m)
+        } else {
+            format!("{}", m as i64)
+        }
+    };
+    if let Some(m) = v.min {
+        write!(attrs, r#" min="{}""#, bound(m)).unwrap();
+    }
+    if let Some(m) = v.max {
+        write!(attrs, r#" max="{}""#, bound(m)).unwrap();
+    }
+    attrs
+}
+
+/// The start value of a row as both versions write it (escaped), if any.
+pub(crate) fn start_value<M: Model>(v: &Var<M>) -> Option<String> {
+    Some(match (v.ty, start_of(v)?) {
+        (Type::Real, Start::Num(x)) => num(x),
+        (Type::Integer | Type::Choice(_), Start::Num(x)) => format!("{}", x as i64),
+        (Type::Boolean, Start::Num(x)) => (if x != 0.0 { "true" } else { "false" }).to_string(),
+        (_, Start::Text(t)) => esc(&t),
+        (Type::String, Start::Num(x)) => num(x),
+    })
+}
+
 impl<M: Model> Identity<M> {
     /// The 1-based indices (position in ModelVariables) of the outputs.
     pub fn output_indices(&self) -> Vec<usize> {
@@ -72,9 +115,8 @@ impl<M: Model> Identity<M> {
             .collect()
     }
 
-    fn model_description_with(&self, guid: &str) -> String {
-        let mut x = String::new();
-        let w = &mut x;
+    /// The "generated from" comment both versions' descriptions start with.
+    pub(crate) fn write_generated_comment(&self, w: &mut String) {
         writeln!(w, r#"<?xml version="1.0" encoding="UTF-8"?>"#).unwrap();
         writeln!(
             w,
@@ -82,20 +124,15 @@ impl<M: Model> Identity<M> {
             self.source
         )
         .unwrap();
-        writeln!(
-            w,
-            r#"<fmiModelDescription fmiVersion="2.0" modelName="{}" guid="{guid}" description="{}" generationTool="{}" variableNamingConvention="structured">"#,
-            self.model_name,
-            esc(self.description),
-            esc(&self.generation_tool)
-        )
-        .unwrap();
-        writeln!(
-            w,
-            r#"  <CoSimulation modelIdentifier="{}" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="{}" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>"#,
-            self.model_identifier, self.can_interpolate_inputs
-        )
-        .unwrap();
+    }
+
+    /// UnitDefinitions, LogCategories (`categories`: the model's, or their
+    /// FMI 3.0 wording) and DefaultExperiment (the same in FMI 2.0 and 3.0).
+    pub(crate) fn write_units_categories_experiment(
+        &self,
+        w: &mut String,
+        categories: &[(&str, &str)],
+    ) {
         writeln!(w, "  <UnitDefinitions>").unwrap();
         for u in self.units {
             writeln!(w, r#"    <Unit name="{}">"#, esc(u.name)).unwrap();
@@ -124,7 +161,7 @@ impl<M: Model> Identity<M> {
         }
         writeln!(w, "  </UnitDefinitions>").unwrap();
         writeln!(w, "  <LogCategories>").unwrap();
-        for (n, d) in self.log_categories {
+        for (n, d) in categories {
             writeln!(w, r#"    <Category name="{n}" description="{}"/>"#, esc(d)).unwrap();
         }
         writeln!(w, "  </LogCategories>").unwrap();
@@ -137,50 +174,50 @@ impl<M: Model> Identity<M> {
             num(step)
         )
         .unwrap();
+    }
+
+    /// The attributes of a row both versions write: name, value reference,
+    /// description, causality, variability, initial.
+    pub(crate) fn variable_attrs(&self, index: usize, v: &Var<M>) -> String {
+        let initial = v
+            .initial()
+            .map(|s| format!(r#" initial="{s}""#))
+            .unwrap_or_default();
+        format!(
+            r#"name="{}" valueReference="{}" description="{}" causality="{}" variability="{}"{initial}"#,
+            esc(v.name),
+            v.vr,
+            esc(&self.description_of(index, v)),
+            v.causality().name(),
+            v.variability()
+        )
+    }
+
+    fn model_description_with(&self, guid: &str) -> String {
+        let mut x = String::new();
+        let w = &mut x;
+        self.write_generated_comment(w);
+        writeln!(
+            w,
+            r#"<fmiModelDescription fmiVersion="2.0" modelName="{}" guid="{guid}" description="{}" generationTool="{}" variableNamingConvention="structured">"#,
+            self.model_name,
+            esc(self.description),
+            esc(&self.generation_tool)
+        )
+        .unwrap();
+        writeln!(
+            w,
+            r#"  <CoSimulation modelIdentifier="{}" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="{}" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>"#,
+            self.model_identifier, self.can_interpolate_inputs
+        )
+        .unwrap();
+        self.write_units_categories_experiment(w, self.log_categories);
         writeln!(w, "  <ModelVariables>").unwrap();
         for (i, v) in self.vars.0.iter().enumerate() {
             writeln!(w, "    <!-- index {} -->", i + 1).unwrap();
-            let initial = v
-                .initial()
-                .map(|s| format!(r#" initial="{s}""#))
-                .unwrap_or_default();
-            writeln!(
-                w,
-                r#"    <ScalarVariable name="{}" valueReference="{}" description="{}" causality="{}" variability="{}"{initial}>"#,
-                esc(v.name),
-                v.vr,
-                esc(&self.description_of(i, v)),
-                v.causality().name(),
-                v.variability()
-            )
-            .unwrap();
-            let mut attrs = String::new();
-            if let Some(u) = v.unit {
-                write!(attrs, r#" unit="{}""#, esc(u)).unwrap();
-            }
-            let bound = |m: f64| {
-                if v.ty == Type::Real {
-                    num(m)
-                } else {
-                    format!("{}", m as i64)
-                }
-            };
-            if let Some(m) = v.min {
-                write!(attrs, r#" min="{}""#, bound(m)).unwrap();
-            }
-            if let Some(m) = v.max {
-                write!(attrs, r#" max="{}""#, bound(m)).unwrap();
-            }
-            if let Some(s) = start_of(v) {
-                let s = match (v.ty, s) {
-                    (Type::Real, Start::Num(x)) => num(x),
-                    (Type::Integer | Type::Choice(_), Start::Num(x)) => format!("{}", x as i64),
-                    (Type::Boolean, Start::Num(x)) => {
-                        (if x != 0.0 { "true" } else { "false" }).to_string()
-                    }
-                    (_, Start::Text(t)) => esc(&t),
-                    (Type::String, Start::Num(x)) => num(x),
-                };
+            writeln!(w, r#"    <ScalarVariable {}>"#, self.variable_attrs(i, v)).unwrap();
+            let mut attrs = value_attrs(v);
+            if let Some(s) = start_value(v) {
                 write!(attrs, r#" start="{s}""#).unwrap();
             }
             writeln!(w, "      <{}{attrs}/>", v.ty.family()).unwrap();
@@ -227,7 +264,12 @@ impl<M: Model> Identity<M> {
     /// `documentation/index.html`: the variable table as HTML, the choice
     /// lists and the model's behaviour section.
     pub fn documentation_html(&self) -> String {
-        let guid = self.guid();
+        self.documentation_for("FMI 2.0", &format!("GUID <code>{}</code>", self.guid()), "")
+    }
+
+    /// The documentation of one version: `version` in the title, `id` (the
+    /// GUID or instantiationToken as HTML) and `extra` HTML after the table.
+    pub(crate) fn documentation_for(&self, version: &str, id: &str, extra: &str) -> String {
         let mut h = String::new();
         let w = &mut h;
         let name = self.model_name;
@@ -237,15 +279,16 @@ impl<M: Model> Identity<M> {
         )
         .unwrap();
         writeln!(w, "<style>body{{font-family:sans-serif}}td,th{{border:1px solid #ccc;padding:2px 6px}}table{{border-collapse:collapse}}</style></head><body>").unwrap();
-        writeln!(w, "<h1>{name}.fmu (FMI 2.0 Co-Simulation)</h1>").unwrap();
+        writeln!(w, "<h1>{name}.fmu ({version} Co-Simulation)</h1>").unwrap();
         writeln!(w, "<p>{}</p>", esc(self.description)).unwrap();
         writeln!(
             w,
-            "<p>GUID <code>{guid}</code>. Generated from the variable table in <code>{}</code>.</p>",
+            "<p>{id}. Generated from the variable table in <code>{}</code>.</p>",
             self.source
         )
         .unwrap();
         writeln!(w, "{}", self.table_markup(true)).unwrap();
+        w.push_str(extra);
         let choices: Vec<(&Var<M>, _)> = self
             .vars
             .0
@@ -332,6 +375,29 @@ impl<M: Model> Identity<M> {
         }
         s
     }
+}
+
+/// Compares a committed model description with the generated one (with
+/// `UPDATE_MODEL_DESCRIPTION` set, writes it first): the error names the
+/// file and the first line that differs.
+pub fn check_committed(path: &std::path::Path, generated: &str) -> crate::R {
+    if std::env::var_os("UPDATE_MODEL_DESCRIPTION").is_some() {
+        std::fs::write(path, generated).map_err(|e| format!("{}: {e}", path.display()))?;
+    }
+    let on_disk = std::fs::read_to_string(path).unwrap_or_default();
+    if on_disk == generated {
+        return Ok(());
+    }
+    let line = on_disk
+        .lines()
+        .chain(std::iter::repeat(""))
+        .zip(generated.lines())
+        .position(|(a, b)| a != b)
+        .map_or(on_disk.lines().count(), |i| i + 1);
+    Err(format!(
+        "{} is stale (first differing line {line}); regenerate with cargo xtask fmu or UPDATE_MODEL_DESCRIPTION=1 cargo test",
+        path.display()
+    ))
 }
 
 /// The GUID of a model description body: two FNV-1a-64 hashes with different

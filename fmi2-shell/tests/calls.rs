@@ -625,7 +625,7 @@ fn foreign_pointers_and_bad_bytes_are_refused() {
         b
     };
     refused(&with(0, b'X'), "expected to start with \"DRINSFMU\"");
-    refused(&with(8, 3), "layout version expected 4 but was 3");
+    refused(&with(8, 3), "layout version expected 5 but was 3");
     refused(
         &with(12, 6),
         "FMU state version of Toy expected 7 but was 6",

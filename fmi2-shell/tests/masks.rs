@@ -27,7 +27,7 @@ type Case = (
     fn(&Fmu, Fmi2FmuState) -> Fmi2Status,
 );
 
-const ALL: &[FmiState] = &FmiState::ALL;
+const ALL: &[FmiState] = &FmiState::FMI2_STATES;
 const GET: &[FmiState] = &[
     InitializationMode,
     StepComplete,
@@ -211,7 +211,7 @@ fn every_function_in_every_state_follows_its_mask() {
     );
     let (mut allowed, mut refused) = (0, 0);
     for (name, states, call) in &cases {
-        for s in FmiState::ALL {
+        for s in FmiState::FMI2_STATES {
             let f = Fmu::in_state(s);
             let status = call(&f, st);
             let illegal = format!("{name}: Illegal call sequence");

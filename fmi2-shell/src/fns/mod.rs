@@ -1,20 +1,24 @@
-//! The generic bodies of the 34 functions ([`crate::export_fmi2!`] wraps
-//! them in `extern "C"` functions). Each checks its pointers and delegates
-//! to [`crate::Instance`] through [`call`] (panic boundary, NULL component,
-//! state mask, status and log lines). Tests drive these directly, without a
-//! cdylib.
+//! The generic bodies of the 34 FMI 2.0 functions ([`crate::export_fmi2!`]
+//! wraps them in `extern "C"` functions), and the parts of them the FMI 3.0
+//! bodies ([`crate::fmi3::fns`]) share: the array reads and writes of the
+//! getters and setters and the FMU-state functions. Each checks its pointers
+//! and delegates to [`crate::Instance`] through [`call`] (panic boundary,
+//! NULL component, state mask, status and log lines). Tests drive these
+//! directly, without a cdylib.
 
 mod state;
 
 pub use state::*;
 
-use crate::component::{call, emit, CallResult, Component};
+pub(crate) use crate::component::call;
+use crate::component::{emit, CallResult, Callbacks, Component};
 use crate::ffi::{cstr, parse_resource_uri, slice, slice_mut};
 use crate::instance::Instance;
 use crate::lifecycle::mask;
 use crate::model::Model;
 use crate::types::*;
 use crate::LOG_WARNING;
+use crate::R;
 use std::ffi::{c_char, c_int, CString};
 use std::panic::catch_unwind;
 
@@ -83,7 +87,7 @@ pub unsafe fn instantiate<M: Model>(
         let dir = cstr(resource_location).and_then(|u| parse_resource_uri(&u));
         let comp = Component::new(
             name,
-            cb,
+            Callbacks::Fmi2(cb),
             logging_on != FMI2_FALSE,
             Instance::<M>::with_resource_dir(dir),
         );
@@ -106,8 +110,20 @@ pub unsafe fn set_debug_logging<M: Model>(
     categories: *const Fmi2String,
 ) -> Fmi2Status {
     call::<M>(c, "fmi2SetDebugLogging", mask::ANY, |comp| {
+        debug_logging(comp, logging_on != FMI2_FALSE, n, categories)
+    })
+}
+
+/// The body of fmi2SetDebugLogging / fmi3SetDebugLogging: `on` for the
+/// categories named (all if none).
+pub(crate) unsafe fn debug_logging<M: Model>(
+    comp: &mut Component<M>,
+    on: bool,
+    n: usize,
+    categories: *const *const c_char,
+) -> CallResult {
+    {
         let cats = slice(categories, n, "categories")?;
-        let on = logging_on != FMI2_FALSE;
         let names = M::identity().log_categories;
         let mut new = comp.categories.clone();
         if cats.is_empty() {
@@ -125,8 +141,8 @@ pub unsafe fn set_debug_logging<M: Model>(
         }
         comp.logging_on = new.iter().any(|x| *x);
         comp.categories = new;
-        Ok(Fmi2Status::Ok)
-    })
+        Ok(Status::Ok)
+    }
 }
 
 pub unsafe fn setup_experiment<M: Model>(
@@ -141,9 +157,9 @@ pub unsafe fn setup_experiment<M: Model>(
     })
 }
 
-/// Ok(()) → fmi2OK.
-fn ok(r: Result<(), String>) -> CallResult {
-    r.map(|_| Fmi2Status::Ok)
+/// Ok(()) → OK.
+pub(crate) fn ok(r: Result<(), String>) -> CallResult {
+    r.map(|_| Status::Ok)
 }
 
 pub unsafe fn enter_initialization_mode<M: Model>(c: Fmi2Component) -> Fmi2Status {
@@ -167,7 +183,7 @@ pub unsafe fn terminate<M: Model>(c: Fmi2Component) -> Fmi2Status {
 pub unsafe fn reset<M: Model>(c: Fmi2Component) -> Fmi2Status {
     call::<M>(c, "fmi2Reset", mask::RESET, |comp| {
         comp.inst.reset();
-        Ok(Fmi2Status::Ok)
+        Ok(Status::Ok)
     })
 }
 
@@ -183,14 +199,42 @@ pub unsafe fn get_values<M: Model, T: Copy>(
     conv: fn(f64) -> T,
 ) -> Fmi2Status {
     call::<M>(c, fname, mask::GET, |comp| {
-        let vrs = slice(vr, n, "vr")?;
-        let out = slice_mut(out, n, "value")?;
-        let vals = comp.inst.get_many(vrs, family)?;
-        for (o, v) in out.iter_mut().zip(vals) {
-            *o = conv(v);
-        }
-        Ok(Fmi2Status::Ok)
+        ok(read_values(vr, n, out, conv, |vrs| {
+            comp.inst.get_many(vrs, family)
+        }))
     })
+}
+
+/// The arrays of a getter: `n` value references, `n` values written (only
+/// on success) from what `get` reads for them.
+pub(crate) unsafe fn read_values<T>(
+    vr: *const u32,
+    n: usize,
+    out: *mut T,
+    conv: fn(f64) -> T,
+    get: impl FnOnce(&[u32]) -> R<Vec<f64>>,
+) -> R {
+    let vrs = slice(vr, n, "vr")?;
+    let out = slice_mut(out, n, "value")?;
+    let vals = get(vrs)?;
+    for (o, v) in out.iter_mut().zip(vals) {
+        *o = conv(v);
+    }
+    Ok(())
+}
+
+/// The arrays of a setter: `n` (value reference, value) pairs for `set`.
+pub(crate) unsafe fn write_values<T: Copy>(
+    vr: *const u32,
+    n: usize,
+    vals: *const T,
+    conv: fn(T) -> f64,
+    set: impl FnOnce(&[(u32, f64)]) -> R,
+) -> R {
+    let vrs = slice(vr, n, "vr")?;
+    let vals = slice(vals, n, "value")?;
+    let all: Vec<(u32, f64)> = vrs.iter().zip(vals).map(|(v, x)| (*v, conv(*x))).collect();
+    set(&all)
 }
 
 /// fmi2SetReal / fmi2SetInteger / fmi2SetBoolean: all values checked
@@ -205,10 +249,9 @@ pub unsafe fn set_values<M: Model, T: Copy>(
     conv: fn(T) -> f64,
 ) -> Fmi2Status {
     call::<M>(c, fname, mask::SET, |comp| {
-        let vrs = slice(vr, n, "vr")?;
-        let vals = slice(vals, n, "value")?;
-        let all: Vec<(u32, f64)> = vrs.iter().zip(vals).map(|(v, x)| (*v, conv(*x))).collect();
-        ok(comp.inst.set_many(family, &all))
+        ok(write_values(vr, n, vals, conv, |all| {
+            comp.inst.set_many(family, all)
+        }))
     })
 }
 
@@ -237,21 +280,32 @@ pub unsafe fn get_string<M: Model>(
     value: *mut Fmi2String,
 ) -> Fmi2Status {
     call::<M>(c, "fmi2GetString", mask::GET, |comp| {
-        let vrs = slice(vr, n, "vr")?;
-        let out = slice_mut(value, n, "value")?;
-        let vals = vrs
-            .iter()
-            .map(|v| comp.inst.get_string(*v))
-            .collect::<Result<Vec<String>, String>>()?;
-        comp.strings = vals
-            .into_iter()
-            .map(|s| CString::new(s.replace('\0', "")).unwrap_or_default())
-            .collect();
-        for (o, s) in out.iter_mut().zip(&comp.strings) {
-            *o = s.as_ptr();
-        }
-        Ok(Fmi2Status::Ok)
+        ok(read_strings(comp, vr, n, value))
     })
+}
+
+/// The body of fmi2GetString / fmi3GetString: the strings stay valid until
+/// the next call.
+pub(crate) unsafe fn read_strings<M: Model>(
+    comp: &mut Component<M>,
+    vr: *const u32,
+    n: usize,
+    value: *mut *const c_char,
+) -> R {
+    let vrs = slice(vr, n, "vr")?;
+    let out = slice_mut(value, n, "value")?;
+    let vals = vrs
+        .iter()
+        .map(|v| comp.inst.get_string(*v))
+        .collect::<Result<Vec<String>, String>>()?;
+    comp.strings = vals
+        .into_iter()
+        .map(|s| CString::new(s.replace('\0', "")).unwrap_or_default())
+        .collect();
+    for (o, s) in out.iter_mut().zip(&comp.strings) {
+        *o = s.as_ptr();
+    }
+    Ok(())
 }
 
 pub unsafe fn set_string<M: Model>(
@@ -261,22 +315,32 @@ pub unsafe fn set_string<M: Model>(
     value: *const Fmi2String,
 ) -> Fmi2Status {
     call::<M>(c, "fmi2SetString", mask::SET, |comp| {
-        let vrs = slice(vr, n, "vr")?;
-        let vals = slice(value, n, "value")?;
-        let strings = vrs
-            .iter()
-            .zip(vals)
-            .map(|(v, p)| {
-                cstr(*p).ok_or_else(|| format!("value for vr {v} expected a string but was NULL"))
-            })
-            .collect::<Result<Vec<String>, String>>()?;
-        let all: Vec<(u32, &str)> = vrs
-            .iter()
-            .copied()
-            .zip(strings.iter().map(|s| s.as_str()))
-            .collect();
-        ok(comp.inst.set_strings(&all))
+        ok(write_strings(&mut comp.inst, vr, n, value))
     })
+}
+
+/// The body of fmi2SetString / fmi3SetString (all checked before any is set).
+pub(crate) unsafe fn write_strings<M: Model>(
+    inst: &mut Instance<M>,
+    vr: *const u32,
+    n: usize,
+    value: *const *const c_char,
+) -> R {
+    let vrs = slice(vr, n, "vr")?;
+    let vals = slice(value, n, "value")?;
+    let strings = vrs
+        .iter()
+        .zip(vals)
+        .map(|(v, p)| {
+            cstr(*p).ok_or_else(|| format!("value for vr {v} expected a string but was NULL"))
+        })
+        .collect::<Result<Vec<String>, String>>()?;
+    let all: Vec<(u32, &str)> = vrs
+        .iter()
+        .copied()
+        .zip(strings.iter().map(|s| s.as_str()))
+        .collect();
+    inst.set_strings(&all)
 }
 
 pub unsafe fn get_directional_derivative<M: Model>(c: Fmi2Component) -> Fmi2Status {
@@ -321,7 +385,7 @@ pub unsafe fn get_real_output_derivatives<M: Model>(c: Fmi2Component, n: usize) 
         mask::GET_OUTPUT_DER,
         |_| {
             if n == 0 {
-                Ok(Fmi2Status::Ok)
+                Ok(Status::Ok)
             } else {
                 Err("output derivatives expected maxOutputDerivativeOrder >= 1 but it is 0".into())
             }
@@ -343,11 +407,11 @@ pub unsafe fn cancel_step<M: Model>(c: Fmi2Component) -> Fmi2Status {
 
 fn discard<M: Model>(fname: &str, kind: c_int, comp: &Component<M>) -> CallResult {
     comp.log(
-        Fmi2Status::Discard,
+        Status::Discard,
         LOG_WARNING,
         &format!("{fname}: status kind {kind} is not provided"),
     );
-    Ok(Fmi2Status::Discard)
+    Ok(Status::Discard)
 }
 
 /// fmi2GetStatus / fmi2GetIntegerStatus / fmi2GetStringStatus: nothing to report.
@@ -372,7 +436,7 @@ pub unsafe fn get_real_status<M: Model>(
             return Err("value pointer expected non-NULL but was NULL".into());
         }
         *value = comp.inst.last_successful_time();
-        Ok(Fmi2Status::Ok)
+        Ok(Status::Ok)
     })
 }
 
@@ -390,6 +454,6 @@ pub unsafe fn get_boolean_status<M: Model>(
         }
         // The FMU never asks the master to stop.
         *value = FMI2_FALSE;
-        Ok(Fmi2Status::Ok)
+        Ok(Status::Ok)
     })
 }

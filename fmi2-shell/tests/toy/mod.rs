@@ -1,15 +1,18 @@
 //! A tiny model for the shell's own tests, and a master around the generic
 //! entry-point bodies (`fns`) that captures the log lines. The model is
 //! x' = gain · (u + du/dt) with a parameter of each type; u = 13 panics in
-//! the step, u = 99 fails it, u = 7 warns.
+//! the step, u = 99 fails it, u = 7 warns. It counts the rising edges of
+//! `flag` it sees at its steps (`edges`), with the level `level` at the
+//! last one (`last_level`). For FMI 3.0 it has `time` at vr 99 and an
+//! input clock `tick` (vr 98) that pulses `flag` and clocks `level`.
 
 #![allow(dead_code)]
 
 use drins_fmi2_shell::types::*;
 use drins_fmi2_shell::xml::LOG_CATEGORIES;
 use drins_fmi2_shell::{
-    fns, Access, Component, Ctx, Events, FmiState, GuidCell, Identity, Model, Table, Type, Var,
-    LOG_EVENTS, LOG_WARNING, R,
+    fns, Access, Component, Ctx, Events, Fmi3, FmiState, GuidCell, Identity, InputClock, Model,
+    Table, Type, Var, LOG_EVENTS, LOG_WARNING, R,
 };
 use serde::{Deserialize, Serialize};
 use std::cell::Cell;
@@ -29,6 +32,7 @@ pub struct Params {
 pub struct Inputs {
     pub u: f64,
     pub flag: bool,
+    pub level: f64,
 }
 
 #[derive(Debug, Clone)]
@@ -37,10 +41,17 @@ pub struct Toy {
     pub steps: u32,
     /// The derivative of u the last step was given.
     pub last_der: Option<f64>,
+    /// Rising edges of flag seen at steps, flag at the last step, level at the last edge.
+    pub edges: u32,
+    pub flag_prev: bool,
+    pub last_level: f64,
 }
 
 #[derive(Debug, Serialize, Deserialize)]
 pub struct Saved {
+    edges: u32,
+    flag_prev: bool,
+    last_level: f64,
     x: f64,
     steps: u32,
     last_der: Option<f64>,
@@ -164,7 +175,55 @@ pub static VARS: &[Var<Toy>] = &[
         description: "Steps taken",
         access: Access::Output((|v: &View| v.0.steps as f64) as Getter),
     },
+    Var {
+        name: "edges",
+        vr: 22,
+        ty: Type::Integer,
+        unit: None,
+        min: None,
+        max: None,
+        description: "Rising edges of flag seen at steps",
+        access: Access::Output((|v: &View| v.0.edges as f64) as Getter),
+    },
+    Var {
+        name: "level",
+        vr: 2,
+        ty: Type::Real,
+        unit: None,
+        min: None,
+        max: None,
+        description: "A discrete input read at the edges of flag",
+        access: Access::Input {
+            get: |i| i.level,
+            set: |i, v| i.level = v,
+            discrete: true,
+        },
+    },
+    Var {
+        name: "last_level",
+        vr: 23,
+        ty: Type::Real,
+        unit: None,
+        min: None,
+        max: None,
+        description: "level at the last edge",
+        access: Access::Output((|v: &View| v.0.last_level) as Getter),
+    },
 ];
+
+/// The toy's input clock.
+pub const TICK: InputClock = InputClock {
+    name: "tick",
+    vr: 98,
+    description: "Pulses flag",
+    pulses: "flag",
+    clocked: &["level"],
+};
+
+impl Fmi3 for Toy {
+    const TIME_VR: u32 = 99;
+    const INPUT_CLOCKS: &'static [InputClock] = &[TICK];
+}
 
 impl Model for Toy {
     type Params = Params;
@@ -206,6 +265,9 @@ impl Model for Toy {
             x: ctx.inputs.u,
             steps: 0,
             last_der: None,
+            edges: 0,
+            flag_prev: false,
+            last_level: 0.0,
         })
     }
 
@@ -230,6 +292,11 @@ impl Model for Toy {
         self.last_der = der[0];
         self.x += ctx.params.gain * (u + der[0].unwrap_or(0.0)) * h;
         self.steps += 1;
+        if ctx.inputs.flag && !self.flag_prev {
+            self.edges += 1;
+            self.last_level = ctx.inputs.level;
+        }
+        self.flag_prev = ctx.inputs.flag;
         Ok(())
     }
 
@@ -244,6 +311,9 @@ impl Model for Toy {
 
     fn save(&self) -> Saved {
         Saved {
+            edges: self.edges,
+            flag_prev: self.flag_prev,
+            last_level: self.last_level,
             x: self.x,
             steps: self.steps,
             last_der: self.last_der,
@@ -258,6 +328,9 @@ impl Model for Toy {
         m.x = s.x;
         m.steps = s.steps;
         m.last_der = s.last_der;
+        m.edges = s.edges;
+        m.flag_prev = s.flag_prev;
+        m.last_level = s.last_level;
         Ok(m)
     }
 }
@@ -407,4 +480,210 @@ impl Drop for Fmu {
 
 pub fn no_state() -> Fmi2FmuState {
     null_mut()
+}
+
+// ------------------------------------------------------------------ FMI 3.0
+
+use drins_fmi2_shell::fmi3::fns as fns3;
+use drins_fmi2_shell::fmi3::types::*;
+use std::cell::RefCell;
+
+/// What the FMI 3.0 callbacks see: the log lines and what the intermediate
+/// update does (called with the instance and intermediateUpdateTime).
+#[derive(Default)]
+pub struct Env {
+    pub lines: Mutex<Vec<Line>>,
+    pub instance: Cell<Fmi3Instance>,
+    #[allow(clippy::type_complexity)]
+    pub on_update: RefCell<Option<Box<dyn FnMut(Fmi3Instance, f64)>>>,
+    /// intermediateUpdateTime of every callback.
+    pub updates: RefCell<Vec<f64>>,
+}
+
+unsafe extern "C" fn log3(
+    env: Fmi3InstanceEnvironment,
+    status: Fmi3Status,
+    category: Fmi3String,
+    msg: Fmi3String,
+) {
+    let env = &*(env as *const Env);
+    let s = |p: *const c_char| CStr::from_ptr(p).to_string_lossy().into_owned();
+    env.lines
+        .lock()
+        .unwrap()
+        .push((status as c_int, s(category), s(msg)));
+}
+
+#[allow(clippy::too_many_arguments)]
+unsafe extern "C" fn update3(
+    env: Fmi3InstanceEnvironment,
+    t: f64,
+    set_requested: Fmi3Boolean,
+    get_allowed: Fmi3Boolean,
+    step_finished: Fmi3Boolean,
+    can_return_early: Fmi3Boolean,
+    early_requested: *mut Fmi3Boolean,
+    _early_time: *mut f64,
+) {
+    let env = &*(env as *const Env);
+    assert_eq!(
+        (set_requested, get_allowed, step_finished, can_return_early),
+        (1, 0, 0, 0)
+    );
+    *early_requested = 0;
+    env.updates.borrow_mut().push(t);
+    if let Some(f) = env.on_update.borrow_mut().as_mut() {
+        f(env.instance.get(), t);
+    }
+}
+
+/// A master of one FMI 3.0 Toy instance (loggingOn = true, logCalls off).
+pub struct Fmu3 {
+    pub c: Fmi3Instance,
+    pub env: Box<Env>,
+}
+
+impl Fmu3 {
+    /// `event_mode`: eventModeUsed; `required`: the
+    /// requiredIntermediateVariables (with the update callback if any).
+    pub fn new(event_mode: bool, required: &[u32]) -> Self {
+        let env = Box::<Env>::default();
+        let name = CString::new("toy3").unwrap();
+        let token = CString::new(Toy::identity().instantiation_token()).unwrap();
+        let c = unsafe {
+            fns3::instantiate_co_simulation::<Toy>(
+                name.as_ptr(),
+                token.as_ptr(),
+                null(),
+                1,
+                event_mode as u8,
+                required.as_ptr(),
+                required.len(),
+                &*env as *const Env as *mut c_void,
+                Some(log3),
+                (!required.is_empty()).then_some(update3 as Fmi3IntermediateUpdateCallback),
+            )
+        };
+        assert!(!c.is_null(), "{:?}", env.lines.lock().unwrap());
+        env.instance.set(c);
+        let f = Fmu3 { c, env };
+        let calls = [c"logCalls".as_ptr()];
+        assert_eq!(
+            unsafe { fns3::set_debug_logging::<Toy>(f.c, 0, 1, calls.as_ptr()) },
+            Fmi3Status::Ok
+        );
+        f.clear();
+        f
+    }
+
+    #[allow(clippy::mut_from_ref)]
+    pub fn comp(&self) -> &mut Comp {
+        // SAFETY: a live instance of this master, one borrow at a time.
+        unsafe { &mut *(self.c as *mut Comp) }
+    }
+
+    pub fn state(&self) -> FmiState {
+        self.comp().inst.state()
+    }
+
+    pub fn lines(&self) -> Vec<Line> {
+        self.env.lines.lock().unwrap().clone()
+    }
+
+    pub fn text(&self) -> String {
+        self.lines().iter().map(|l| format!("{}\n", l.2)).collect()
+    }
+
+    pub fn clear(&self) {
+        self.env.lines.lock().unwrap().clear();
+    }
+
+    /// An event-mode instance brought into `s` by calls (the states the toy
+    /// cannot reach by calls are set directly, with a model).
+    pub fn in_state(s: FmiState) -> Self {
+        use FmiState::*;
+        let f = Fmu3::new(true, &[0]);
+        unsafe {
+            if s != Instantiated && s != ConfigurationMode {
+                assert_eq!(
+                    fns3::enter_initialization_mode::<Toy>(f.c, 0.0, 0, 0.0),
+                    Fmi3Status::Ok
+                );
+            }
+            if !matches!(s, Instantiated | ConfigurationMode | InitializationMode) {
+                assert_eq!(fns3::exit_initialization_mode::<Toy>(f.c), Fmi3Status::Ok);
+                assert_eq!(f.state(), EventMode);
+            }
+            if !matches!(
+                s,
+                Instantiated | ConfigurationMode | InitializationMode | EventMode
+            ) {
+                assert_eq!(fns3::enter_step_mode::<Toy>(f.c), Fmi3Status::Ok);
+            }
+            match s {
+                Terminated => assert_eq!(fns3::terminate::<Toy>(f.c), Fmi3Status::Ok),
+                Error => assert_eq!(f.step(0.0, -1.0), Fmi3Status::Error),
+                ConfigurationMode | IntermediateUpdateMode | Fatal => f.comp().inst.set_state(s),
+                _ => {}
+            }
+        }
+        assert_eq!(f.state(), s);
+        f.clear();
+        f
+    }
+
+    pub fn set_f64(&self, vr: u32, x: f64) -> Fmi3Status {
+        unsafe {
+            fns3::set_values::<Toy, f64>(self.c, "fmi3SetFloat64", "Float64", &vr, 1, &x, 1, |x| x)
+        }
+    }
+
+    pub fn get_f64(&self, vr: u32) -> (Fmi3Status, f64) {
+        let mut x = f64::NAN;
+        let s = unsafe {
+            fns3::get_values::<Toy, f64>(
+                self.c,
+                "fmi3GetFloat64",
+                "Float64",
+                &vr,
+                1,
+                &mut x,
+                1,
+                |x| x,
+            )
+        };
+        (s, x)
+    }
+
+    pub fn get_i32(&self, vr: u32) -> (Fmi3Status, i32) {
+        let mut x = -1;
+        let s = unsafe {
+            fns3::get_values::<Toy, i32>(self.c, "fmi3GetInt32", "Int32", &vr, 1, &mut x, 1, |x| {
+                x as i32
+            })
+        };
+        (s, x)
+    }
+
+    /// fmi3DoStep with all out-arguments: (status, eventHandlingNeeded,
+    /// terminateSimulation, earlyReturn, lastSuccessfulTime).
+    pub fn step_out(&self, t: f64, h: f64) -> (Fmi3Status, [u8; 3], f64) {
+        let (mut a, mut b, mut c, mut last) = (7u8, 7u8, 7u8, f64::NAN);
+        let s = unsafe { fns3::do_step::<Toy>(self.c, t, h, &mut a, &mut b, &mut c, &mut last) };
+        (s, [a, b, c], last)
+    }
+
+    pub fn step(&self, t: f64, h: f64) -> Fmi3Status {
+        self.step_out(t, h).0
+    }
+
+    pub fn time(&self) -> f64 {
+        self.comp().inst.last_successful_time()
+    }
+}
+
+impl Drop for Fmu3 {
+    fn drop(&mut self) {
+        unsafe { fns3::free_instance::<Toy>(self.c) };
+    }
 }
