@@ -1,18 +1,36 @@
-//! # drins-fmu — FMI 2.0 Co-Simulation `DualAxisINS.fmu`
+//! # drins-fmu — `DualAxisINS.fmu`, FMI 2.0 and FMI 3.0 Co-Simulation
 //!
-//! The project's one generic FMI shell ([`drins_fmi2_shell`]: the 34
-//! `extern "C"` entry points, lifecycle, variable dispatch, FMU states,
-//! logging, XML) over two files: [`vars`], the variable table and the
-//! model's identity, and [`model`], the INS over the drins core
-//! ([`drins::Simulator`]). There is no physics here and no global mutable
-//! state.
+//! The project's one generic FMI shell ([`drins_fmi2_shell`]: the fmi2* and
+//! fmi3* `extern "C"` entry points, lifecycle, variable dispatch, FMU
+//! states, logging, XML) over two files: [`vars`], the variable table and
+//! the model's identity, and [`model`], the INS over the drins core
+//! ([`drins::Simulator`]). The cdylib exports both versions' functions; the
+//! FMI 2.0 and the FMI 3.0 archive carry the same binary. What FMI 3.0 adds
+//! to the table is here ([`Fmi3`] for [`DualAxisIns`]). There is no physics
+//! here and no global mutable state.
 
 pub mod model;
 pub mod scenario_keys;
 pub mod vars;
 
 pub use drins_fmi2_shell::types;
+use drins_fmi2_shell::{Fmi3, InputClock};
 pub use model::DualAxisIns;
+
+/// The FMI 3.0 input clock of the position fixes.
+pub const FIX_CLOCK: InputClock = InputClock {
+    name: "fix.clock",
+    vr: 16,
+    description: "Position fix clock (FMI 3.0 Event Mode): activating it takes fix.latitude/fix.longitude at this communication point, as a rising edge of fix.valid does",
+    pulses: "fix.valid",
+    clocked: &["fix.latitude", "fix.longitude"],
+};
+
+/// FMI 3.0: `time` at vr 1000 and the fix clock.
+impl Fmi3 for DualAxisIns {
+    const TIME_VR: u32 = 1000;
+    const INPUT_CLOCKS: &'static [InputClock] = &[FIX_CLOCK];
+}
 
 /// One DualAxisINS instance in safe Rust (what fmi2Instantiate wraps).
 pub type Instance = drins_fmi2_shell::Instance<DualAxisIns>;
@@ -58,8 +76,26 @@ pub mod xml {
     pub fn output_indices() -> Vec<usize> {
         identity().output_indices()
     }
+
+    /// The FMI 3.0 instantiationToken.
+    pub fn instantiation_token() -> &'static str {
+        identity().instantiation_token()
+    }
+
+    /// The FMI 3.0 modelDescription.xml.
+    pub fn fmi3_model_description() -> String {
+        identity().fmi3_model_description()
+    }
+
+    /// `documentation/index.html` of the FMI 3.0 archive.
+    pub fn fmi3_documentation_html() -> String {
+        identity().fmi3_documentation_html()
+    }
 }
 
-// The 34 FMI functions (feature `fmi-exports`, on in the packaged FMU).
+// The 34 fmi2* and the fmi3* functions (feature `fmi-exports`, on in the
+// packaged FMU).
 #[cfg(feature = "fmi-exports")]
 drins_fmi2_shell::export_fmi2!(DualAxisIns);
+#[cfg(feature = "fmi-exports")]
+drins_fmi2_shell::export_fmi3!(DualAxisIns);

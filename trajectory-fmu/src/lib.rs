@@ -1,10 +1,11 @@
-//! # drins-trajectory-fmu — `Trajectory.fmu` (FMI 2.0 Co-Simulation)
+//! # drins-trajectory-fmu — `Trajectory.fmu` (FMI 2.0 and FMI 3.0 Co-Simulation)
 //!
 //! A vehicle model for DualAxisINS: the project's one FMI shell
-//! ([`drins_fmi2_shell`]) over two files: [`vars`], the variable table and
-//! the model's identity, and this one, [`TrajectoryModel`], which samples
-//! the core's truth generators ([`drins::truth::routes`] for the named
-//! routes, [`drins::truth::source`] for rest and CSV). No physics lives here.
+//! ([`drins_fmi2_shell`], both versions' exports in one cdylib) over two
+//! files: [`vars`], the variable table and the model's identity, and this
+//! one, [`TrajectoryModel`], which samples the core's truth generators
+//! ([`drins::truth::routes`] for the named routes, [`drins::truth::source`]
+//! for rest and CSV). No physics lives here.
 
 pub mod vars;
 
@@ -15,7 +16,7 @@ use drins::truth::source::{CsvTable, TruthSource, TruthSourceConfig};
 use drins::truth::MAX_ABS_HEADING_DEG;
 use drins::units::{DEG, HOUR_S};
 use drins_fmi2_shell::xml::Fnv1a;
-use drins_fmi2_shell::{Ctx, Events, Identity, Model, LOG_EVENTS, R, TIME_TOL_S};
+use drins_fmi2_shell::{Ctx, Events, Fmi3, Identity, Model, LOG_EVENTS, R, TIME_TOL_S};
 use serde::{Deserialize, Serialize};
 use std::io::Read;
 use std::path::PathBuf;
@@ -343,9 +344,17 @@ impl Model for TrajectoryModel {
     }
 }
 
-// The 34 FMI functions (feature `fmi-exports`, on in the packaged FMU).
+/// FMI 3.0: `time` at vr 1000; no clock (its fixes are the fix.valid pulse).
+impl Fmi3 for TrajectoryModel {
+    const TIME_VR: u32 = 1000;
+}
+
+// The 34 fmi2* and the fmi3* functions (feature `fmi-exports`, on in the
+// packaged FMU).
 #[cfg(feature = "fmi-exports")]
 drins_fmi2_shell::export_fmi2!(TrajectoryModel);
+#[cfg(feature = "fmi-exports")]
+drins_fmi2_shell::export_fmi3!(TrajectoryModel);
 
 #[cfg(test)]
 mod tests {
