@@ -465,6 +465,109 @@ fn pack(spec: &FmuSpec, built: &[Built], platforms_section: &str) -> Result<Path
     Ok(out)
 }
 
+/// The FMI 3.0 archives `target/fmu/fmi3/<id>.fmu` from the binaries already built for FMI 2.0
+/// (each cdylib exports the fmi2* and the fmi3* functions): the FMI 3.0 description and
+/// documentation of the same table, and the binaries in the FMI 3.0 platform folders, the darwin
+/// slices separately (`x86_64-darwin`, `aarch64-darwin`) instead of the universal file. The
+/// committed copies of the descriptions are `modelDescription/fmi3/<id>.xml`.
+fn pack_fmi3(built: &[Built], skipped: &[(&str, String)]) -> Result<Vec<PathBuf>, String> {
+    type Text = fn() -> String;
+    // The FMI 3.0 description and documentation of each FMU of FMUS.
+    let texts: [(&str, Text, Text); 2] = [
+        (
+            drins_fmu::xml::MODEL_IDENTIFIER,
+            drins_fmu::xml::fmi3_model_description,
+            drins_fmu::xml::fmi3_documentation_html,
+        ),
+        (
+            drins_trajectory_fmu::vars::MODEL_IDENTIFIER,
+            || drins_trajectory_fmu::vars::identity().fmi3_model_description(),
+            || drins_trajectory_fmu::vars::identity().fmi3_documentation_html(),
+        ),
+    ];
+    // (FMI 3.0 platform folder, the folder cargo built it in, how) for every built slice.
+    let mut slices = Vec::new();
+    for b in built {
+        let os = match b.platform.os {
+            Os::Linux => "linux",
+            Os::Windows => "windows",
+            Os::Darwin => "darwin",
+        };
+        for t in b.platform.targets {
+            let arch = t.split('-').next().expect("split yields one item");
+            let dir = if b.platform.targets.len() > 1 {
+                out_dir(Some(t))
+            } else {
+                b.dir.clone()
+            };
+            slices.push((format!("{arch}-{os}"), dir, b.platform.os, b.how));
+        }
+    }
+    let mut section =
+        format!(
+        "<h2>Platforms</h2>\n<p>This archive carries binaries for: <b>{}</b> (the binaries of the \
+         FMI 2.0 archive, which export the fmi2* and the fmi3* functions).</p>\n<ul>\n",
+        slices.iter().map(|s| s.0.as_str()).collect::<Vec<_>>().join(", ")
+    );
+    for (folder, _, _, how) in &slices {
+        writeln!(section, "<li><code>binaries/{folder}</code>: {how}.</li>").unwrap();
+    }
+    section.push_str("</ul>\n");
+    for (p, why) in skipped {
+        writeln!(
+            section,
+            "<p>Not included: {p}: {}</p>",
+            why.replace('<', "&lt;")
+        )
+        .unwrap();
+    }
+    let out_dir = target_dir().join("fmu").join("fmi3");
+    std::fs::create_dir_all(&out_dir).map_err(|e| e.to_string())?;
+    std::fs::create_dir_all(root().join("modelDescription/fmi3")).map_err(|e| e.to_string())?;
+    let mut written = Vec::new();
+    for spec in FMUS {
+        let (id, lib_name) = (spec.model_identifier, spec.lib_name);
+        let (_, md, doc) = texts
+            .iter()
+            .find(|t| t.0 == id)
+            .ok_or_else(|| format!("{id}: no FMI 3.0 description"))?;
+        let md = md();
+        let committed = format!("modelDescription/fmi3/{id}.xml");
+        std::fs::write(root().join(&committed), &md).map_err(|e| format!("{committed}: {e}"))?;
+        let out = out_dir.join(format!("{id}.fmu"));
+        let tmp = out_dir.join(format!("{id}.fmu.tmp"));
+        {
+            let f = std::fs::File::create(&tmp).map_err(|e| e.to_string())?;
+            let mut z = zip::ZipWriter::new(f);
+            let opts = zip::write::SimpleFileOptions::default()
+                .compression_method(zip::CompressionMethod::Deflated);
+            let mut entries = vec![
+                ("modelDescription.xml".to_string(), md.into_bytes(), opts),
+                (
+                    "documentation/index.html".to_string(),
+                    with_platforms(doc(), &section).into_bytes(),
+                    opts,
+                ),
+            ];
+            for (folder, dir, os, _) in &slices {
+                let src = dir.join(lib_file(*os, lib_name));
+                let bytes = std::fs::read(&src).map_err(|e| format!("{}: {e}", src.display()))?;
+                let ext = src.extension().and_then(|e| e.to_str()).unwrap_or("");
+                let name = format!("binaries/{folder}/{id}.{ext}");
+                entries.push((name, bytes, opts.unix_permissions(0o755)));
+            }
+            for (name, data, o) in entries {
+                z.start_file(name, o).map_err(|e| e.to_string())?;
+                z.write_all(&data).map_err(|e| e.to_string())?;
+            }
+            z.finish().map_err(|e| e.to_string())?;
+        }
+        std::fs::rename(&tmp, &out).map_err(|e| e.to_string())?;
+        written.push(out);
+    }
+    Ok(written)
+}
+
 /// `target/dist/<platform>/`: the C library (Windows: DLL + MinGW import library), the header
 /// in `target/dist/include/`, and BUILD.txt saying how each was built.
 fn dist(built: &[Built], skipped: &[(&str, String)]) -> Result<PathBuf, String> {
@@ -535,6 +638,7 @@ fn fmu() -> Result<Vec<PathBuf>, String> {
     for spec in FMUS {
         archives.push(pack(spec, &built, &section)?);
     }
+    archives.extend(pack_fmi3(&built, &skipped)?);
     let d = dist(&built, &skipped)?;
     for b in &built {
         eprintln!(
