@@ -3,13 +3,59 @@
 //! read back through the one validated path
 //! ([`Instance::snapshot_from_bytes`]); every state that is accepted is
 //! restored into a fresh instance and handed to the caller's check (step it,
-//! read its outputs).
+//! read its outputs). And what the randomized call-sequence tests of both
+//! versions share: the awkward values ([`value`]) and the budget ([`Budget`]).
 
 use crate::fmu_state::MAGIC;
 use crate::instance::Instance;
 use crate::model::Model;
 use crate::table::Type;
 use drins::rng::SplitMix64;
+
+/// A value of typical size, or one of the awkward ones (NaN, ±inf, ±1e300,
+/// 0, 1e-300, the negated typical value).
+pub fn value(r: &mut SplitMix64, typical: f64) -> f64 {
+    match r.below(12) {
+        0 => f64::NAN,
+        1 => f64::INFINITY,
+        2 => f64::NEG_INFINITY,
+        3 => 1e300,
+        4 => -1e300,
+        5 => 0.0,
+        6 => 1e-300,
+        7 => -typical,
+        _ => typical * (0.5 + r.unit()),
+    }
+}
+
+/// The budget of a randomized call-sequence test: `RANDOM_CALLS_BUDGET_S`
+/// seconds in total (default 8), `RANDOM_CALLS_SEEDS` seeds (default 4),
+/// at most `RANDOM_CALLS_PER_SEED` calls per seed (default 20 000).
+#[derive(Debug, Clone, Copy)]
+pub struct Budget {
+    pub per_seed: std::time::Duration,
+    pub seeds: u64,
+    pub max_calls: u64,
+}
+
+impl Budget {
+    pub fn from_env() -> Self {
+        fn var<T: std::str::FromStr>(name: &str, default: T) -> T {
+            std::env::var(name)
+                .ok()
+                .and_then(|s| s.parse().ok())
+                .unwrap_or(default)
+        }
+        let seeds: u64 = var("RANDOM_CALLS_SEEDS", 4);
+        Budget {
+            per_seed: std::time::Duration::from_secs_f64(
+                var("RANDOM_CALLS_BUDGET_S", 8.0) / seeds.max(1) as f64,
+            ),
+            seeds,
+            max_calls: var("RANDOM_CALLS_PER_SEED", 20_000),
+        }
+    }
+}
 
 /// What the fuzz did.
 #[derive(Debug, Default, Clone, Copy, PartialEq, Eq)]

@@ -12,9 +12,9 @@ mod toy;
 
 use drins_fmi2_shell::types::*;
 use drins_fmi2_shell::{fns, FmiState, Model};
-use std::ffi::{c_void, CString};
+use std::ffi::CString;
 use std::ptr::{null, null_mut};
-use toy::{Fmu, Toy, INITS, VIEWS};
+use toy::{Fmu, Master, Toy, INITS, VIEWS};
 use FmiState::*;
 
 fn ok(s: Fmi2Status) {
@@ -155,13 +155,13 @@ fn a_null_logger_is_never_called_and_instantiate_refuses_bad_arguments() {
     }
     assert!(f.lines().is_empty());
     // Instantiate: NULL callbacks, empty name, Model Exchange, wrong GUID.
-    let log = Box::new(std::sync::Mutex::new(Vec::<toy::Line>::new()));
+    let log = Box::<toy::Env>::default();
     let cb = Fmi2CallbackFunctions {
         logger: Some(toy::logger()),
         allocate_memory: None,
         free_memory: None,
         step_finished: None,
-        component_environment: &*log as *const _ as *mut c_void,
+        component_environment: log.as_ptr(),
     };
     let guid = CString::new(Toy::identity().guid()).unwrap();
     let (name, empty, bad) = (c"toy", c"", c"{not-the-guid}");
@@ -175,7 +175,7 @@ fn a_null_logger_is_never_called_and_instantiate_refuses_bad_arguments() {
         assert!(inst(name, FMI2_CO_SIMULATION, bad.as_ptr(), &cb).is_null());
         assert!(inst(name, FMI2_CO_SIMULATION, null(), &cb).is_null());
     }
-    let text: Vec<String> = log.lock().unwrap().iter().map(|l| l.2.clone()).collect();
+    let text = log.texts();
     assert_eq!(text.len(), 4, "{text:?}");
     assert!(text[0].contains("instanceName expected a non-empty string"));
     assert!(text[1].contains("fmuType expected fmi2CoSimulation (1) but was 0"));

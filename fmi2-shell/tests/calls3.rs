@@ -16,7 +16,7 @@ use drins_fmi2_shell::{fns as fns2, ClockState, FmiState, Model};
 use std::ffi::{c_void, CString};
 use std::path::PathBuf;
 use std::ptr::{null, null_mut};
-use toy::{Env, Fmu, Fmu3, Toy};
+use toy::{Env, Fmu, Fmu3, Master, Toy};
 use FmiState::*;
 
 fn ok(s: Fmi3Status) {
@@ -77,13 +77,7 @@ fn instantiation_checks_its_arguments_and_other_interface_types_are_refused() {
     let c = inst(c"t", token.as_ptr(), &[0], true);
     assert!(!c.is_null());
     unsafe { fns::free_instance::<Toy>(c) };
-    let text: Vec<String> = env
-        .lines
-        .lock()
-        .unwrap()
-        .iter()
-        .map(|l| l.2.clone())
-        .collect();
+    let text = env.texts();
     assert_eq!(
         text.len(),
         6,

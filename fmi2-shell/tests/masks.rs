@@ -9,23 +9,17 @@
 mod toy;
 
 use drins_fmi2_shell::types::*;
-use drins_fmi2_shell::{fns, FmiState, Model};
+use drins_fmi2_shell::{fns, FmiState, FmiVersion, Model};
 use std::ffi::CString;
 use std::ptr::{null, null_mut};
 use std::sync::OnceLock;
-use toy::{Fmu, Toy};
+use toy::{Fmu, Master, Toy};
 use FmiState::*;
 
 /// The serialized state of the donor instance.
 static DONOR_BYTES: OnceLock<Vec<u8>> = OnceLock::new();
 
-/// A function under test: its name, the states it is allowed in, a call
-/// with valid arguments.
-type Case = (
-    &'static str,
-    &'static [FmiState],
-    fn(&Fmu, Fmi2FmuState) -> Fmi2Status,
-);
+type Case = toy::Case<Fmu>;
 
 const ALL: &[FmiState] = &FmiState::FMI2_STATES;
 const GET: &[FmiState] = &[
@@ -214,28 +208,12 @@ fn every_function_in_every_state_follows_its_mask() {
         for s in FmiState::FMI2_STATES {
             let f = Fmu::in_state(s);
             let status = call(&f, st);
-            let illegal = format!("{name}: Illegal call sequence");
-            let logged = f.text();
-            if states.contains(&s) {
+            let ok = states.contains(&s);
+            toy::check_mask(&f, name, s, FmiVersion::Fmi2, ok, status, "", s);
+            if ok {
                 allowed += 1;
-                assert!(!logged.contains(&illegal), "{name} in {s:?}: {logged}");
-                assert_ne!(status, Fmi2Status::Fatal, "{name} in {s:?}");
             } else {
                 refused += 1;
-                assert_eq!(status, Fmi2Status::Error, "{name} in {s:?}");
-                assert_eq!(f.state(), s, "{name} in {s:?} changed the state");
-                let want = format!("{illegal}: expected state ");
-                let lines = f.lines();
-                assert_eq!(lines.len(), 1, "{name} in {s:?}: {lines:?}");
-                let (status, category, msg) = &lines[0];
-                assert!(
-                    msg.starts_with(&want) && msg.ends_with(&format!("but was {}", s.name())),
-                    "{msg}"
-                );
-                assert_eq!(
-                    (*status, category.as_str()),
-                    (Fmi2Status::Error as i32, "logStatusError")
-                );
             }
         }
     }

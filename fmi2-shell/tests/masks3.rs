@@ -16,17 +16,13 @@ use drins_fmi2_shell::{FmiState, FmiVersion};
 use std::ffi::CString;
 use std::ptr::{null, null_mut};
 use std::sync::OnceLock;
-use toy::{Fmu3, Toy};
+use toy::{Fmu3, Master, Toy};
 use FmiState::*;
 
 /// The serialized state of the donor instance.
 static DONOR_BYTES: OnceLock<Vec<u8>> = OnceLock::new();
 
-type Case = (
-    &'static str,
-    &'static [FmiState],
-    fn(&Fmu3, Fmi3FmuState) -> Fmi3Status,
-);
+type Case = toy::Case<Fmu3>;
 
 /// Every state but Fatal (the super state "FMU State Settable").
 const ANY: &[FmiState] = &[
@@ -224,41 +220,19 @@ fn every_function_in_every_state_follows_its_mask() {
         for s in FmiState::FMI3_STATES {
             let f = Fmu3::in_state(s);
             let status = call(&f, st);
-            let illegal = format!("{name}: Illegal call sequence");
-            let logged = f.text();
-            if states.contains(&s) {
+            let ok = states.contains(&s);
+            // An fmi3Error ends in Terminated (the shell's Error); Fatal stays Fatal.
+            let after = if s == Fatal { Fatal } else { Error };
+            let expected = if *name == "fmi3ExitConfigurationMode" {
+                "ConfigurationMode"
+            } else {
+                ""
+            };
+            toy::check_mask(&f, name, s, FmiVersion::Fmi3, ok, status, expected, after);
+            if ok {
                 allowed += 1;
-                assert!(!logged.contains(&illegal), "{name} in {s:?}: {logged}");
-                assert_ne!(status, Fmi3Status::Fatal, "{name} in {s:?}");
             } else {
                 refused += 1;
-                assert_eq!(status, Fmi3Status::Error, "{name} in {s:?}");
-                let after = if s == Fatal { Fatal } else { Error };
-                assert_eq!(
-                    f.state(),
-                    after,
-                    "{name} in {s:?}: an fmi3Error ends in Terminated"
-                );
-                let lines = f.lines();
-                assert_eq!(lines.len(), 1, "{name} in {s:?}: {lines:?}");
-                let (status, category, msg) = &lines[0];
-                let want = format!(
-                    "{illegal}: expected state {}",
-                    if *name == "fmi3ExitConfigurationMode" {
-                        "ConfigurationMode"
-                    } else {
-                        ""
-                    }
-                );
-                assert!(
-                    msg.starts_with(&want)
-                        && msg.ends_with(&format!("but was {}", s.name_in(FmiVersion::Fmi3))),
-                    "{msg}"
-                );
-                assert_eq!(
-                    (*status, category.as_str()),
-                    (Fmi3Status::Error as i32, "logStatusError")
-                );
             }
         }
     }

@@ -25,21 +25,7 @@ use std::ptr::{null, null_mut};
 use std::time::{Duration, Instant};
 
 use drins::rng::SplitMix64;
-
-/// A value of typical size, or one of the awkward ones.
-fn value(r: &mut SplitMix64, typical: f64) -> f64 {
-    match r.below(12) {
-        0 => f64::NAN,
-        1 => f64::INFINITY,
-        2 => f64::NEG_INFINITY,
-        3 => 1e300,
-        4 => -1e300,
-        5 => 0.0,
-        6 => 1e-300,
-        7 => -typical,
-        _ => typical * (0.5 + r.unit()),
-    }
-}
+use drins_fmi2_shell::fuzz::{value, Budget};
 
 fn state_of(c: Fmi2Component) -> FmiState {
     // SAFETY: `c` is a live component from fmi2Instantiate.
@@ -245,19 +231,11 @@ fn run_seed(seed: u64, budget: Duration, max_calls: u64) -> (u64, [u64; 6]) {
 
 #[test]
 fn random_fmi_call_sequences_follow_the_state_machine() {
-    let budget_s: f64 = std::env::var("RANDOM_CALLS_BUDGET_S")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(8.0);
-    let seeds: u64 = std::env::var("RANDOM_CALLS_SEEDS")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(4);
-    let per_seed = Duration::from_secs_f64(budget_s / seeds as f64);
-    let max_calls: u64 = std::env::var("RANDOM_CALLS_PER_SEED")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(20_000);
+    let Budget {
+        per_seed,
+        seeds,
+        max_calls,
+    } = Budget::from_env();
     let mut total = 0;
     for seed in 1..=seeds {
         let (calls, counts) = run_seed(seed, per_seed, max_calls);

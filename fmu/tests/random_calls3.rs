@@ -18,6 +18,7 @@
 use drins::rng::SplitMix64;
 use drins_fmi2_shell::fmi3::mask;
 use drins_fmi2_shell::fmi3::types::*;
+use drins_fmi2_shell::fuzz::{value, Budget};
 use drins_fmi2_shell::FmiState;
 use drins_fmu::{vars, xml, DualAxisIns};
 use std::cell::RefCell;
@@ -34,21 +35,6 @@ use fmi3_exports::*;
 
 const TIME_VR: u32 = 1000;
 const CLOCK_VR: u32 = 16;
-
-/// A value of typical size, or one of the awkward ones.
-fn value(r: &mut SplitMix64, typical: f64) -> f64 {
-    match r.below(12) {
-        0 => f64::NAN,
-        1 => f64::INFINITY,
-        2 => f64::NEG_INFINITY,
-        3 => 1e300,
-        4 => -1e300,
-        5 => 0.0,
-        6 => 1e-300,
-        7 => -typical,
-        _ => typical * (0.5 + r.unit()),
-    }
-}
 
 fn state_of(c: Fmi3Instance) -> FmiState {
     // SAFETY: `c` is a live instance from fmi3InstantiateCoSimulation.
@@ -280,15 +266,13 @@ fn run_seed(seed: u64, budget: Duration, max_calls: u64) -> Outcome {
                             fmi3SerializeFMUState(c, s, buf.as_mut_ptr(), size),
                             Fmi3Status::Ok
                         );
+                        // Half of them corrupted as the state fuzz does.
                         let corrupt = r.below(2) == 0;
                         if corrupt {
-                            for _ in 0..1 + r.below(4) {
-                                let i = r.below(size as u64) as usize;
-                                buf[i] = r.next_u64() as u8;
-                            }
+                            buf = drins_fmi2_shell::fuzz::corrupt(&buf, &mut r);
                         }
                         let mut s2: Fmi3FmuState = null_mut();
-                        let ds = fmi3DeserializeFMUState(c, buf.as_ptr(), size, &mut s2);
+                        let ds = fmi3DeserializeFMUState(c, buf.as_ptr(), buf.len(), &mut s2);
                         assert_ne!(ds, Fmi3Status::Fatal);
                         if ds == Fmi3Status::Ok {
                             let st = fmi3SetFMUState(c, s2);
@@ -386,19 +370,11 @@ fn run_seed(seed: u64, budget: Duration, max_calls: u64) -> Outcome {
 
 #[test]
 fn random_fmi3_call_sequences_follow_the_state_machine() {
-    let budget_s: f64 = std::env::var("RANDOM_CALLS_BUDGET_S")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(8.0);
-    let seeds: u64 = std::env::var("RANDOM_CALLS_SEEDS")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(4);
-    let per_seed = Duration::from_secs_f64(budget_s / seeds as f64);
-    let max_calls: u64 = std::env::var("RANDOM_CALLS_PER_SEED")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(20_000);
+    let Budget {
+        per_seed,
+        seeds,
+        max_calls,
+    } = Budget::from_env();
     let mut total = 0;
     for seed in 1..=seeds {
         let (calls, counts, updates, steps, ticks) = run_seed(seed, per_seed, max_calls);

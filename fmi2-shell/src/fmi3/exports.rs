@@ -100,131 +100,28 @@ macro_rules! export_fmi3 {
             ) -> Fmi3Status {
                 fns::enter_initialization_mode::<M>(c, start_time, stop_time_defined, stop_time)
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3ExitInitializationMode(c: Fmi3Instance) -> Fmi3Status {
-                fns::exit_initialization_mode::<M>(c)
+            $crate::__fmi3_nullary! {
+                fmi3ExitInitializationMode => exit_initialization_mode,
+                fmi3EnterEventMode => enter_event_mode,
+                fmi3Terminate => terminate,
+                fmi3Reset => reset,
+                fmi3EnterConfigurationMode => enter_configuration_mode,
+                fmi3ExitConfigurationMode => exit_configuration_mode,
+                fmi3EvaluateDiscreteStates => evaluate_discrete_states,
+                fmi3EnterStepMode => enter_step_mode
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3EnterEventMode(c: Fmi3Instance) -> Fmi3Status {
-                fns::enter_event_mode::<M>(c)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3Terminate(c: Fmi3Instance) -> Fmi3Status {
-                fns::terminate::<M>(c)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3Reset(c: Fmi3Instance) -> Fmi3Status {
-                fns::reset::<M>(c)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetFloat32(
-                c: Fmi3Instance,
-                vr: Vr,
-                n_vr: usize,
-                values: *mut Fmi3Float32,
-                n_values: usize,
-            ) -> Fmi3Status {
-                fns::get_values::<M, Fmi3Float32>(c, "fmi3GetFloat32", "Float32", vr, n_vr, values, n_values, |x| x as f32)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetFloat64(
-                c: Fmi3Instance,
-                vr: Vr,
-                n_vr: usize,
-                values: *mut Fmi3Float64,
-                n_values: usize,
-            ) -> Fmi3Status {
-                fns::get_values::<M, Fmi3Float64>(c, "fmi3GetFloat64", "Float64", vr, n_vr, values, n_values, |x| x)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetInt8(
-                c: Fmi3Instance,
-                vr: Vr,
-                n_vr: usize,
-                values: *mut Fmi3Int8,
-                n_values: usize,
-            ) -> Fmi3Status {
-                fns::get_values::<M, Fmi3Int8>(c, "fmi3GetInt8", "Int8", vr, n_vr, values, n_values, |x| x as i8)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetUInt8(
-                c: Fmi3Instance,
-                vr: Vr,
-                n_vr: usize,
-                values: *mut Fmi3UInt8,
-                n_values: usize,
-            ) -> Fmi3Status {
-                fns::get_values::<M, Fmi3UInt8>(c, "fmi3GetUInt8", "UInt8", vr, n_vr, values, n_values, |x| x as u8)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetInt16(
-                c: Fmi3Instance,
-                vr: Vr,
-                n_vr: usize,
-                values: *mut Fmi3Int16,
-                n_values: usize,
-            ) -> Fmi3Status {
-                fns::get_values::<M, Fmi3Int16>(c, "fmi3GetInt16", "Int16", vr, n_vr, values, n_values, |x| x as i16)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetUInt16(
-                c: Fmi3Instance,
-                vr: Vr,
-                n_vr: usize,
-                values: *mut Fmi3UInt16,
-                n_values: usize,
-            ) -> Fmi3Status {
-                fns::get_values::<M, Fmi3UInt16>(c, "fmi3GetUInt16", "UInt16", vr, n_vr, values, n_values, |x| x as u16)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetInt32(
-                c: Fmi3Instance,
-                vr: Vr,
-                n_vr: usize,
-                values: *mut Fmi3Int32,
-                n_values: usize,
-            ) -> Fmi3Status {
-                fns::get_values::<M, Fmi3Int32>(c, "fmi3GetInt32", "Int32", vr, n_vr, values, n_values, |x| x as i32)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetUInt32(
-                c: Fmi3Instance,
-                vr: Vr,
-                n_vr: usize,
-                values: *mut Fmi3UInt32,
-                n_values: usize,
-            ) -> Fmi3Status {
-                fns::get_values::<M, Fmi3UInt32>(c, "fmi3GetUInt32", "UInt32", vr, n_vr, values, n_values, |x| x as u32)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetInt64(
-                c: Fmi3Instance,
-                vr: Vr,
-                n_vr: usize,
-                values: *mut Fmi3Int64,
-                n_values: usize,
-            ) -> Fmi3Status {
-                fns::get_values::<M, Fmi3Int64>(c, "fmi3GetInt64", "Int64", vr, n_vr, values, n_values, |x| x as i64)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetUInt64(
-                c: Fmi3Instance,
-                vr: Vr,
-                n_vr: usize,
-                values: *mut Fmi3UInt64,
-                n_values: usize,
-            ) -> Fmi3Status {
-                fns::get_values::<M, Fmi3UInt64>(c, "fmi3GetUInt64", "UInt64", vr, n_vr, values, n_values, |x| x as u64)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetBoolean(
-                c: Fmi3Instance,
-                vr: Vr,
-                n_vr: usize,
-                values: *mut Fmi3Boolean,
-                n_values: usize,
-            ) -> Fmi3Status {
-                fns::get_values::<M, Fmi3Boolean>(c, "fmi3GetBoolean", "Boolean", vr, n_vr, values, n_values, fns::bool_from)
+            $crate::__fmi3_get_set! {
+                (Float32, fmi3GetFloat32, fmi3SetFloat32, Fmi3Float32, |x| x as f32, |x| x as f64),
+                (Float64, fmi3GetFloat64, fmi3SetFloat64, Fmi3Float64, |x| x, |x| x),
+                (Int8, fmi3GetInt8, fmi3SetInt8, Fmi3Int8, |x| x as i8, |x| x as f64),
+                (UInt8, fmi3GetUInt8, fmi3SetUInt8, Fmi3UInt8, |x| x as u8, |x| x as f64),
+                (Int16, fmi3GetInt16, fmi3SetInt16, Fmi3Int16, |x| x as i16, |x| x as f64),
+                (UInt16, fmi3GetUInt16, fmi3SetUInt16, Fmi3UInt16, |x| x as u16, |x| x as f64),
+                (Int32, fmi3GetInt32, fmi3SetInt32, Fmi3Int32, |x| x as i32, |x| x as f64),
+                (UInt32, fmi3GetUInt32, fmi3SetUInt32, Fmi3UInt32, |x| x as u32, |x| x as f64),
+                (Int64, fmi3GetInt64, fmi3SetInt64, Fmi3Int64, |x| x as i64, |x| x as f64),
+                (UInt64, fmi3GetUInt64, fmi3SetUInt64, Fmi3UInt64, |x| x as u64, |x| x as f64),
+                (Boolean, fmi3GetBoolean, fmi3SetBoolean, Fmi3Boolean, fns::bool_from, fns::bool_to)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetString(
@@ -257,116 +154,6 @@ macro_rules! export_fmi3 {
                 fns::get_clock::<M>(c, vr, n_vr, values)
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetFloat32(
-                c: Fmi3Instance,
-                vr: Vr,
-                n_vr: usize,
-                values: *const Fmi3Float32,
-                n_values: usize,
-            ) -> Fmi3Status {
-                fns::set_values::<M, Fmi3Float32>(c, "fmi3SetFloat32", "Float32", vr, n_vr, values, n_values, |x| x as f64)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetFloat64(
-                c: Fmi3Instance,
-                vr: Vr,
-                n_vr: usize,
-                values: *const Fmi3Float64,
-                n_values: usize,
-            ) -> Fmi3Status {
-                fns::set_values::<M, Fmi3Float64>(c, "fmi3SetFloat64", "Float64", vr, n_vr, values, n_values, |x| x as f64)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetInt8(
-                c: Fmi3Instance,
-                vr: Vr,
-                n_vr: usize,
-                values: *const Fmi3Int8,
-                n_values: usize,
-            ) -> Fmi3Status {
-                fns::set_values::<M, Fmi3Int8>(c, "fmi3SetInt8", "Int8", vr, n_vr, values, n_values, |x| x as f64)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetUInt8(
-                c: Fmi3Instance,
-                vr: Vr,
-                n_vr: usize,
-                values: *const Fmi3UInt8,
-                n_values: usize,
-            ) -> Fmi3Status {
-                fns::set_values::<M, Fmi3UInt8>(c, "fmi3SetUInt8", "UInt8", vr, n_vr, values, n_values, |x| x as f64)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetInt16(
-                c: Fmi3Instance,
-                vr: Vr,
-                n_vr: usize,
-                values: *const Fmi3Int16,
-                n_values: usize,
-            ) -> Fmi3Status {
-                fns::set_values::<M, Fmi3Int16>(c, "fmi3SetInt16", "Int16", vr, n_vr, values, n_values, |x| x as f64)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetUInt16(
-                c: Fmi3Instance,
-                vr: Vr,
-                n_vr: usize,
-                values: *const Fmi3UInt16,
-                n_values: usize,
-            ) -> Fmi3Status {
-                fns::set_values::<M, Fmi3UInt16>(c, "fmi3SetUInt16", "UInt16", vr, n_vr, values, n_values, |x| x as f64)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetInt32(
-                c: Fmi3Instance,
-                vr: Vr,
-                n_vr: usize,
-                values: *const Fmi3Int32,
-                n_values: usize,
-            ) -> Fmi3Status {
-                fns::set_values::<M, Fmi3Int32>(c, "fmi3SetInt32", "Int32", vr, n_vr, values, n_values, |x| x as f64)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetUInt32(
-                c: Fmi3Instance,
-                vr: Vr,
-                n_vr: usize,
-                values: *const Fmi3UInt32,
-                n_values: usize,
-            ) -> Fmi3Status {
-                fns::set_values::<M, Fmi3UInt32>(c, "fmi3SetUInt32", "UInt32", vr, n_vr, values, n_values, |x| x as f64)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetInt64(
-                c: Fmi3Instance,
-                vr: Vr,
-                n_vr: usize,
-                values: *const Fmi3Int64,
-                n_values: usize,
-            ) -> Fmi3Status {
-                fns::set_values::<M, Fmi3Int64>(c, "fmi3SetInt64", "Int64", vr, n_vr, values, n_values, |x| x as f64)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetUInt64(
-                c: Fmi3Instance,
-                vr: Vr,
-                n_vr: usize,
-                values: *const Fmi3UInt64,
-                n_values: usize,
-            ) -> Fmi3Status {
-                fns::set_values::<M, Fmi3UInt64>(c, "fmi3SetUInt64", "UInt64", vr, n_vr, values, n_values, |x| x as f64)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetBoolean(
-                c: Fmi3Instance,
-                vr: Vr,
-                n_vr: usize,
-                values: *const Fmi3Boolean,
-                n_values: usize,
-            ) -> Fmi3Status {
-                fns::set_values::<M, Fmi3Boolean>(c, "fmi3SetBoolean", "Boolean", vr, n_vr, values, n_values, fns::bool_to)
-            }
-            #[no_mangle]
             pub unsafe extern "C" fn fmi3SetString(
                 c: Fmi3Instance,
                 vr: Vr,
@@ -396,25 +183,10 @@ macro_rules! export_fmi3 {
             ) -> Fmi3Status {
                 fns::set_clock::<M>(c, vr, n_vr, values)
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(
-                c: Fmi3Instance,
-                _vr: Fmi3ValueReference,
-                _n: *mut usize,
-            ) -> Fmi3Status {
-                fns::not_provided::<M>(c, "fmi3GetNumberOfVariableDependencies", "providesPerElementDependencies = false (the dependencies are in ModelStructure)")
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetVariableDependencies(
-                c: Fmi3Instance,
-                _dependent: Fmi3ValueReference,
-                _element_indices_of_dependent: *mut usize,
-                _independents: *mut Fmi3ValueReference,
-                _element_indices_of_independents: *mut usize,
-                _kinds: *mut Fmi3DependencyKind,
-                _n: usize,
-            ) -> Fmi3Status {
-                fns::not_provided::<M>(c, "fmi3GetVariableDependencies", "providesPerElementDependencies = false (the dependencies are in ModelStructure)")
+            $crate::__fmi3_refused! {
+                "providesPerElementDependencies = false (the dependencies are in ModelStructure)";
+                fmi3GetNumberOfVariableDependencies(_vr: Fmi3ValueReference, _n: *mut usize),
+                fmi3GetVariableDependencies(_dependent: Fmi3ValueReference, _element_indices_of_dependent: *mut usize, _independents: *mut Fmi3ValueReference, _element_indices_of_independents: *mut usize, _kinds: *mut Fmi3DependencyKind, _n: usize)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetFMUState(c: Fmi3Instance, state: *mut Fmi3FmuState) -> Fmi3Status {
@@ -454,77 +226,24 @@ macro_rules! export_fmi3 {
             ) -> Fmi3Status {
                 fns::deserialize_fmu_state::<M>(c, bytes, size, state)
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
-                c: Fmi3Instance,
-                _unknowns: Vr,
-                _n_unknowns: usize,
-                _knowns: Vr,
-                _n_knowns: usize,
-                _seed: *const f64,
-                _n_seed: usize,
-                _sensitivity: *mut f64,
-                _n_sensitivity: usize,
-            ) -> Fmi3Status {
-                fns::not_provided::<M>(c, "fmi3GetDirectionalDerivative", "providesDirectionalDerivatives = false")
+            $crate::__fmi3_refused! {
+                "providesDirectionalDerivatives = false";
+                fmi3GetDirectionalDerivative(_unknowns: Vr, _n_unknowns: usize, _knowns: Vr, _n_knowns: usize, _seed: *const f64, _n_seed: usize, _sensitivity: *mut f64, _n_sensitivity: usize)
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetAdjointDerivative(
-                c: Fmi3Instance,
-                _unknowns: Vr,
-                _n_unknowns: usize,
-                _knowns: Vr,
-                _n_knowns: usize,
-                _seed: *const f64,
-                _n_seed: usize,
-                _sensitivity: *mut f64,
-                _n_sensitivity: usize,
-            ) -> Fmi3Status {
-                fns::not_provided::<M>(c, "fmi3GetAdjointDerivative", "providesAdjointDerivatives = false")
+            $crate::__fmi3_refused! {
+                "providesAdjointDerivatives = false";
+                fmi3GetAdjointDerivative(_unknowns: Vr, _n_unknowns: usize, _knowns: Vr, _n_knowns: usize, _seed: *const f64, _n_seed: usize, _sensitivity: *mut f64, _n_sensitivity: usize)
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3EnterConfigurationMode(c: Fmi3Instance) -> Fmi3Status {
-                fns::enter_configuration_mode::<M>(c)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3ExitConfigurationMode(c: Fmi3Instance) -> Fmi3Status {
-                fns::exit_configuration_mode::<M>(c)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetIntervalDecimal(c: Fmi3Instance, _vr: Vr, _n: usize, _intervals: *mut f64, _qualifiers: *mut Fmi3IntervalQualifier) -> Fmi3Status {
-                fns::not_provided::<M>(c, "fmi3GetIntervalDecimal", "no time-based clock (the input clocks are triggered: no interval or shift)")
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetIntervalFraction(c: Fmi3Instance, _vr: Vr, _n: usize, _counters: *mut u64, _resolutions: *mut u64, _qualifiers: *mut Fmi3IntervalQualifier) -> Fmi3Status {
-                fns::not_provided::<M>(c, "fmi3GetIntervalFraction", "no time-based clock (the input clocks are triggered: no interval or shift)")
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetShiftDecimal(c: Fmi3Instance, _vr: Vr, _n: usize, _shifts: *mut f64) -> Fmi3Status {
-                fns::not_provided::<M>(c, "fmi3GetShiftDecimal", "no time-based clock (the input clocks are triggered: no interval or shift)")
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetShiftFraction(c: Fmi3Instance, _vr: Vr, _n: usize, _counters: *mut u64, _resolutions: *mut u64) -> Fmi3Status {
-                fns::not_provided::<M>(c, "fmi3GetShiftFraction", "no time-based clock (the input clocks are triggered: no interval or shift)")
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetIntervalDecimal(c: Fmi3Instance, _vr: Vr, _n: usize, _intervals: *const f64) -> Fmi3Status {
-                fns::not_provided::<M>(c, "fmi3SetIntervalDecimal", "no time-based clock (the input clocks are triggered: no interval or shift)")
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetIntervalFraction(c: Fmi3Instance, _vr: Vr, _n: usize, _counters: *const u64, _resolutions: *const u64) -> Fmi3Status {
-                fns::not_provided::<M>(c, "fmi3SetIntervalFraction", "no time-based clock (the input clocks are triggered: no interval or shift)")
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetShiftDecimal(c: Fmi3Instance, _vr: Vr, _n: usize, _shifts: *const f64) -> Fmi3Status {
-                fns::not_provided::<M>(c, "fmi3SetShiftDecimal", "no time-based clock (the input clocks are triggered: no interval or shift)")
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetShiftFraction(c: Fmi3Instance, _vr: Vr, _n: usize, _counters: *const u64, _resolutions: *const u64) -> Fmi3Status {
-                fns::not_provided::<M>(c, "fmi3SetShiftFraction", "no time-based clock (the input clocks are triggered: no interval or shift)")
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(c: Fmi3Instance) -> Fmi3Status {
-                fns::evaluate_discrete_states::<M>(c)
+            $crate::__fmi3_refused! {
+                "no time-based clock (the input clocks are triggered: no interval or shift)";
+                fmi3GetIntervalDecimal(_vr: Vr, _n: usize, _intervals: *mut f64, _qualifiers: *mut Fmi3IntervalQualifier),
+                fmi3GetIntervalFraction(_vr: Vr, _n: usize, _counters: *mut u64, _resolutions: *mut u64, _qualifiers: *mut Fmi3IntervalQualifier),
+                fmi3GetShiftDecimal(_vr: Vr, _n: usize, _shifts: *mut f64),
+                fmi3GetShiftFraction(_vr: Vr, _n: usize, _counters: *mut u64, _resolutions: *mut u64),
+                fmi3SetIntervalDecimal(_vr: Vr, _n: usize, _intervals: *const f64),
+                fmi3SetIntervalFraction(_vr: Vr, _n: usize, _counters: *const u64, _resolutions: *const u64),
+                fmi3SetShiftDecimal(_vr: Vr, _n: usize, _shifts: *const f64),
+                fmi3SetShiftFraction(_vr: Vr, _n: usize, _counters: *const u64, _resolutions: *const u64)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
@@ -546,49 +265,18 @@ macro_rules! export_fmi3 {
                     next_event_time,
                 )
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(c: Fmi3Instance) -> Fmi3Status {
-                fns::not_provided::<M>(c, "fmi3EnterContinuousTimeMode", "Model Exchange (this FMU is Co-Simulation only)")
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3CompletedIntegratorStep(c: Fmi3Instance, _no_set_prior: Fmi3Boolean, _enter_event_mode: *mut Fmi3Boolean, _terminate: *mut Fmi3Boolean) -> Fmi3Status {
-                fns::not_provided::<M>(c, "fmi3CompletedIntegratorStep", "Model Exchange (this FMU is Co-Simulation only)")
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetTime(c: Fmi3Instance, _time: f64) -> Fmi3Status {
-                fns::not_provided::<M>(c, "fmi3SetTime", "Model Exchange (this FMU is Co-Simulation only)")
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetContinuousStates(c: Fmi3Instance, _x: *const f64, _n: usize) -> Fmi3Status {
-                fns::not_provided::<M>(c, "fmi3SetContinuousStates", "Model Exchange (this FMU is Co-Simulation only)")
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(c: Fmi3Instance, _dx: *mut f64, _n: usize) -> Fmi3Status {
-                fns::not_provided::<M>(c, "fmi3GetContinuousStateDerivatives", "Model Exchange (this FMU is Co-Simulation only)")
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetEventIndicators(c: Fmi3Instance, _z: *mut f64, _n: usize) -> Fmi3Status {
-                fns::not_provided::<M>(c, "fmi3GetEventIndicators", "Model Exchange (this FMU is Co-Simulation only)")
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetContinuousStates(c: Fmi3Instance, _x: *mut f64, _n: usize) -> Fmi3Status {
-                fns::not_provided::<M>(c, "fmi3GetContinuousStates", "Model Exchange (this FMU is Co-Simulation only)")
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(c: Fmi3Instance, _nominals: *mut f64, _n: usize) -> Fmi3Status {
-                fns::not_provided::<M>(c, "fmi3GetNominalsOfContinuousStates", "Model Exchange (this FMU is Co-Simulation only)")
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(c: Fmi3Instance, _n: *mut usize) -> Fmi3Status {
-                fns::not_provided::<M>(c, "fmi3GetNumberOfEventIndicators", "Model Exchange (this FMU is Co-Simulation only)")
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(c: Fmi3Instance, _n: *mut usize) -> Fmi3Status {
-                fns::not_provided::<M>(c, "fmi3GetNumberOfContinuousStates", "Model Exchange (this FMU is Co-Simulation only)")
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3EnterStepMode(c: Fmi3Instance) -> Fmi3Status {
-                fns::enter_step_mode::<M>(c)
+            $crate::__fmi3_refused! {
+                "Model Exchange (this FMU is Co-Simulation only)";
+                fmi3EnterContinuousTimeMode(),
+                fmi3CompletedIntegratorStep(_no_set_prior: Fmi3Boolean, _enter_event_mode: *mut Fmi3Boolean, _terminate: *mut Fmi3Boolean),
+                fmi3SetTime(_time: f64),
+                fmi3SetContinuousStates(_x: *const f64, _n: usize),
+                fmi3GetContinuousStateDerivatives(_dx: *mut f64, _n: usize),
+                fmi3GetEventIndicators(_z: *mut f64, _n: usize),
+                fmi3GetContinuousStates(_x: *mut f64, _n: usize),
+                fmi3GetNominalsOfContinuousStates(_nominals: *mut f64, _n: usize),
+                fmi3GetNumberOfEventIndicators(_n: *mut usize),
+                fmi3GetNumberOfContinuousStates(_n: *mut usize)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetOutputDerivatives(
@@ -622,14 +310,68 @@ macro_rules! export_fmi3 {
                     last_successful_time,
                 )
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3ActivateModelPartition(
-                c: Fmi3Instance,
-                _clock: Fmi3ValueReference,
-                _time: f64,
-            ) -> Fmi3Status {
-                fns::not_provided::<M>(c, "fmi3ActivateModelPartition", "Scheduled Execution (this FMU is Co-Simulation only)")
+            $crate::__fmi3_refused! {
+                "Scheduled Execution (this FMU is Co-Simulation only)";
+                fmi3ActivateModelPartition(_clock: Fmi3ValueReference, _time: f64)
             }
         }
+    };
+}
+
+/// The fmi3Get{T} and fmi3Set{T} exports of the numeric types (inside [`export_fmi3!`]).
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi3_get_set {
+    ($(($ty:ident, $get:ident, $set:ident, $cty:ty, $from:expr, $to:expr)),* $(,)?) => {
+        $(
+            #[no_mangle]
+            pub unsafe extern "C" fn $get(
+                c: Fmi3Instance,
+                vr: *const Fmi3ValueReference,
+                n_vr: usize,
+                values: *mut $cty,
+                n_values: usize,
+            ) -> Fmi3Status {
+                fns::get_values::<M, $cty>(c, stringify!($get), stringify!($ty), vr, n_vr, values, n_values, $from)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn $set(
+                c: Fmi3Instance,
+                vr: *const Fmi3ValueReference,
+                n_vr: usize,
+                values: *const $cty,
+                n_values: usize,
+            ) -> Fmi3Status {
+                fns::set_values::<M, $cty>(c, stringify!($set), stringify!($ty), vr, n_vr, values, n_values, $to)
+            }
+        )*
+    };
+}
+
+/// Exports that refuse with one log line `<name>: not supported: <why>` (inside [`export_fmi3!`]).
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi3_refused {
+    ($why:expr; $($name:ident($($arg:ident: $ty:ty),*)),* $(,)?) => {
+        $(
+            #[no_mangle]
+            pub unsafe extern "C" fn $name(c: Fmi3Instance, $($arg: $ty),*) -> Fmi3Status {
+                fns::not_provided::<M>(c, stringify!($name), $why)
+            }
+        )*
+    };
+}
+
+/// Exports `name(instance) -> status` calling `fns::body` (inside [`export_fmi3!`]).
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi3_nullary {
+    ($($name:ident => $body:ident),* $(,)?) => {
+        $(
+            #[no_mangle]
+            pub unsafe extern "C" fn $name(c: Fmi3Instance) -> Fmi3Status {
+                fns::$body::<M>(c)
+            }
+        )*
     };
 }

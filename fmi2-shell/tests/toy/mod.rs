@@ -15,7 +15,7 @@ use drins_fmi2_shell::{
     Table, Type, Var, LOG_EVENTS, LOG_WARNING, R,
 };
 use serde::{Deserialize, Serialize};
-use std::cell::Cell;
+use std::cell::{Cell, RefCell};
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::ptr::{null, null_mut};
 use std::sync::{Mutex, OnceLock};
@@ -353,9 +353,7 @@ unsafe extern "C" fn capture(
     _fmt: *const c_char,
     msg: *const c_char,
 ) {
-    let lines = &*(env as *const Mutex<Vec<Line>>);
-    let s = |p: *const c_char| CStr::from_ptr(p).to_string_lossy().into_owned();
-    lines.lock().unwrap().push((status, s(category), s(msg)));
+    (*(env as *const Env)).push(status, category, msg);
 }
 
 pub fn logger() -> Fmi2CallbackLogger {
@@ -363,10 +361,148 @@ pub fn logger() -> Fmi2CallbackLogger {
     unsafe { std::mem::transmute::<*const (), Fmi2CallbackLogger>(capture as *const ()) }
 }
 
-/// A master of one Toy instance.
+/// What the callbacks of either version see: the log lines and (FMI 3.0)
+/// what the intermediate update does (called with the instance and
+/// intermediateUpdateTime).
+#[derive(Default)]
+pub struct Env {
+    pub lines: Mutex<Vec<Line>>,
+    pub instance: Cell<*mut c_void>,
+    #[allow(clippy::type_complexity)]
+    pub on_update: RefCell<Option<Box<dyn FnMut(*mut c_void, f64)>>>,
+    /// intermediateUpdateTime of every callback.
+    pub updates: RefCell<Vec<f64>>,
+}
+
+impl Env {
+    unsafe fn push(&self, status: c_int, category: *const c_char, msg: *const c_char) {
+        let s = |p: *const c_char| CStr::from_ptr(p).to_string_lossy().into_owned();
+        self.lines
+            .lock()
+            .unwrap()
+            .push((status, s(category), s(msg)));
+    }
+
+    pub fn as_ptr(&self) -> *mut c_void {
+        self as *const Env as *mut c_void
+    }
+
+    /// The messages logged so far.
+    pub fn texts(&self) -> Vec<String> {
+        self.lines
+            .lock()
+            .unwrap()
+            .iter()
+            .map(|l| l.2.clone())
+            .collect()
+    }
+}
+
+/// A master of one Toy instance, of either version.
+pub trait Master {
+    fn handle(&self) -> *mut c_void;
+    fn env(&self) -> &Env;
+
+    /// The component behind the handle, as a master holds it (a raw
+    /// pointer): the tests use one such borrow at a time.
+    #[allow(clippy::mut_from_ref)]
+    fn comp(&self) -> &mut Comp {
+        // SAFETY: a live component of this master.
+        unsafe { &mut *(self.handle() as *mut Comp) }
+    }
+
+    fn state(&self) -> FmiState {
+        self.comp().inst.state()
+    }
+
+    fn lines(&self) -> Vec<Line> {
+        self.env().lines.lock().unwrap().clone()
+    }
+
+    /// The messages logged so far, one per line.
+    fn text(&self) -> String {
+        self.env()
+            .texts()
+            .iter()
+            .map(|l| format!("{l}\n"))
+            .collect()
+    }
+
+    fn clear(&self) {
+        self.env().lines.lock().unwrap().clear();
+    }
+
+    fn time(&self) -> f64 {
+        self.comp().inst.last_successful_time()
+    }
+}
+
+/// A function under test in the mask tests: its name, the states it is
+/// allowed in, a call with valid arguments (given a donor FMU state).
+pub type Case<F> = (
+    &'static str,
+    &'static [FmiState],
+    fn(&F, *mut c_void) -> drins_fmi2_shell::types::Status,
+);
+
+/// Checks one call of `name` made in state `s` of version `v` (with the
+/// status it returned): if `allowed`, it was not refused as illegal and did
+/// not panic; else it returned the error status, left the FMU in `after`
+/// and logged one line "<name>: Illegal call sequence: expected state
+/// <expected…> but was <s>" in logStatusError. Returns whether it was allowed.
+#[allow(clippy::too_many_arguments)]
+pub fn check_mask(
+    f: &impl Master,
+    name: &str,
+    s: FmiState,
+    v: drins_fmi2_shell::FmiVersion,
+    allowed: bool,
+    status: drins_fmi2_shell::types::Status,
+    expected: &str,
+    after: FmiState,
+) -> bool {
+    use drins_fmi2_shell::types::Status;
+    let illegal = format!("{name}: Illegal call sequence");
+    if allowed {
+        let logged = f.text();
+        assert!(!logged.contains(&illegal), "{name} in {s:?}: {logged}");
+        assert_ne!(status, Status::Fatal, "{name} in {s:?}");
+        return true;
+    }
+    assert_eq!(status, Status::Error, "{name} in {s:?}");
+    assert_eq!(
+        f.state(),
+        after,
+        "{name} in {s:?}: the state after the refusal"
+    );
+    let lines = f.lines();
+    assert_eq!(lines.len(), 1, "{name} in {s:?}: {lines:?}");
+    let (status, category, msg) = &lines[0];
+    assert!(
+        msg.starts_with(&format!("{illegal}: expected state {expected}"))
+            && msg.ends_with(&format!("but was {}", s.name_in(v))),
+        "{msg}"
+    );
+    assert_eq!(
+        (*status, category.as_str()),
+        (Status::Error as i32, "logStatusError")
+    );
+    false
+}
+
+/// A master of one FMI 2.0 Toy instance.
 pub struct Fmu {
     pub c: Fmi2Component,
-    pub log: Box<Mutex<Vec<Line>>>,
+    pub env: Box<Env>,
+}
+
+impl Master for Fmu {
+    fn handle(&self) -> *mut c_void {
+        self.c
+    }
+    fn env(&self) -> &Env {
+        &self.env
+    }
 }
 
 impl Fmu {
@@ -376,13 +512,13 @@ impl Fmu {
 
     /// `with`: with the capturing logger, else a NULL logger.
     pub fn with_logger(with: bool) -> Self {
-        let log = Box::new(Mutex::new(Vec::new()));
+        let env = Box::<Env>::default();
         let cb = Fmi2CallbackFunctions {
             logger: with.then(logger),
             allocate_memory: None,
             free_memory: None,
             step_finished: None,
-            component_environment: &*log as *const _ as *mut c_void,
+            component_environment: env.as_ptr(),
         };
         let name = CString::new("toy").unwrap();
         let guid = CString::new(Toy::identity().guid()).unwrap();
@@ -398,32 +534,7 @@ impl Fmu {
             )
         };
         assert!(!c.is_null());
-        Fmu { c, log }
-    }
-
-    /// The component behind the handle, as a master holds it (a raw pointer):
-    /// the tests use one such borrow at a time.
-    #[allow(clippy::mut_from_ref)]
-    pub fn comp(&self) -> &mut Comp {
-        // SAFETY: a live component of this master.
-        unsafe { &mut *(self.c as *mut Comp) }
-    }
-
-    pub fn state(&self) -> FmiState {
-        self.comp().inst.state()
-    }
-
-    pub fn lines(&self) -> Vec<Line> {
-        self.log.lock().unwrap().clone()
-    }
-
-    /// The messages logged so far, one per line.
-    pub fn text(&self) -> String {
-        self.lines().iter().map(|l| format!("{}\n", l.2)).collect()
-    }
-
-    pub fn clear(&self) {
-        self.log.lock().unwrap().clear();
+        Fmu { c, env }
     }
 
     /// An instance brought into `s` by calls (StepFailed, which the toy
@@ -466,10 +577,6 @@ impl Fmu {
     pub fn step(&self, t: f64, h: f64) -> Fmi2Status {
         unsafe { fns::do_step::<Toy>(self.c, t, h) }
     }
-
-    pub fn time(&self) -> f64 {
-        self.comp().inst.last_successful_time()
-    }
 }
 
 impl Drop for Fmu {
@@ -486,32 +593,15 @@ pub fn no_state() -> Fmi2FmuState {
 
 use drins_fmi2_shell::fmi3::fns as fns3;
 use drins_fmi2_shell::fmi3::types::*;
-use std::cell::RefCell;
 
-/// What the FMI 3.0 callbacks see: the log lines and what the intermediate
-/// update does (called with the instance and intermediateUpdateTime).
-#[derive(Default)]
-pub struct Env {
-    pub lines: Mutex<Vec<Line>>,
-    pub instance: Cell<Fmi3Instance>,
-    #[allow(clippy::type_complexity)]
-    pub on_update: RefCell<Option<Box<dyn FnMut(Fmi3Instance, f64)>>>,
-    /// intermediateUpdateTime of every callback.
-    pub updates: RefCell<Vec<f64>>,
-}
-
-unsafe extern "C" fn log3(
+/// The FMI 3.0 logMessage callback of the toy masters.
+pub unsafe extern "C" fn log3(
     env: Fmi3InstanceEnvironment,
     status: Fmi3Status,
     category: Fmi3String,
     msg: Fmi3String,
 ) {
-    let env = &*(env as *const Env);
-    let s = |p: *const c_char| CStr::from_ptr(p).to_string_lossy().into_owned();
-    env.lines
-        .lock()
-        .unwrap()
-        .push((status as c_int, s(category), s(msg)));
+    (*(env as *const Env)).push(status as c_int, category, msg);
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -559,7 +649,7 @@ impl Fmu3 {
                 event_mode as u8,
                 required.as_ptr(),
                 required.len(),
-                &*env as *const Env as *mut c_void,
+                env.as_ptr(),
                 Some(log3),
                 (!required.is_empty()).then_some(update3 as Fmi3IntermediateUpdateCallback),
             )
@@ -574,28 +664,6 @@ impl Fmu3 {
         );
         f.clear();
         f
-    }
-
-    #[allow(clippy::mut_from_ref)]
-    pub fn comp(&self) -> &mut Comp {
-        // SAFETY: a live instance of this master, one borrow at a time.
-        unsafe { &mut *(self.c as *mut Comp) }
-    }
-
-    pub fn state(&self) -> FmiState {
-        self.comp().inst.state()
-    }
-
-    pub fn lines(&self) -> Vec<Line> {
-        self.env.lines.lock().unwrap().clone()
-    }
-
-    pub fn text(&self) -> String {
-        self.lines().iter().map(|l| format!("{}\n", l.2)).collect()
-    }
-
-    pub fn clear(&self) {
-        self.env.lines.lock().unwrap().clear();
     }
 
     /// An event-mode instance brought into `s` by calls (the states the toy
@@ -676,9 +744,14 @@ impl Fmu3 {
     pub fn step(&self, t: f64, h: f64) -> Fmi3Status {
         self.step_out(t, h).0
     }
+}
 
-    pub fn time(&self) -> f64 {
-        self.comp().inst.last_successful_time()
+impl Master for Fmu3 {
+    fn handle(&self) -> *mut c_void {
+        self.c
+    }
+    fn env(&self) -> &Env {
+        &self.env
     }
 }
 
