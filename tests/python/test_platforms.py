@@ -9,7 +9,13 @@ C library in target/dist/ exists for the same three (docs/platforms.md).
   tests/fmu/c_master.c, cross-compiled with MinGW-w64, runs each FMU's DLL through a moving 1-h
   scenario and its outputs are compared with the same master and script on the linux64 binary;
 * darwin64 (inspected only: no macOS here): universal dylib with x86_64 and arm64 slices, each
-  exporting every fmi2* function (llvm-objdump, llvm-nm).
+  exporting every fmi2* function (llvm-objdump, llvm-nm);
+* the FMI 3.0 archives target/fmu/fmi3/*.fmu: the same binaries in the FMI 3.0 folders
+  x86_64-linux, x86_64-windows, x86_64-darwin and aarch64-darwin (the darwin slices of the
+  universal file, apart), each exporting every fmi3* function; the win64 DLL's fmi3* entry points
+  run under Wine by tests/fmu/c_master3.c through the same moving 1-h scenario (no input
+  derivatives: FMI 3.0 has none) agree with x86_64-linux, which gives the FMI 2.0 entry points'
+  numbers bit for bit.
 
 Toolchains come from scripts/setup.sh (mingw, wine64, llvm, zig); a missing one fails the test
 with the command that installs it.
@@ -47,6 +53,29 @@ fmi2SerializeFMUstate fmi2DeSerializeFMUstate fmi2GetDirectionalDerivative
 fmi2SetRealInputDerivatives fmi2GetRealOutputDerivatives fmi2DoStep fmi2CancelStep fmi2GetStatus
 fmi2GetRealStatus fmi2GetIntegerStatus fmi2GetBooleanStatus fmi2GetStringStatus
 """.split())
+
+#: Every function of the FMI 3.0 header fmi3Functions.h (3.0.2): all are exported, the ones of
+#: other interface types and capabilities refuse.
+FMI3_FUNCTIONS = {"fmi3" + n for n in """
+GetVersion SetDebugLogging InstantiateModelExchange InstantiateCoSimulation
+InstantiateScheduledExecution FreeInstance EnterInitializationMode ExitInitializationMode
+EnterEventMode Terminate Reset GetFloat32 GetFloat64 GetInt8 GetUInt8 GetInt16 GetUInt16 GetInt32
+GetUInt32 GetInt64 GetUInt64 GetBoolean GetString GetBinary GetClock SetFloat32 SetFloat64 SetInt8
+SetUInt8 SetInt16 SetUInt16 SetInt32 SetUInt32 SetInt64 SetUInt64 SetBoolean SetString SetBinary
+SetClock GetNumberOfVariableDependencies GetVariableDependencies GetFMUState SetFMUState
+FreeFMUState SerializedFMUStateSize SerializeFMUState DeserializeFMUState
+GetDirectionalDerivative GetAdjointDerivative EnterConfigurationMode ExitConfigurationMode
+GetIntervalDecimal GetIntervalFraction GetShiftDecimal GetShiftFraction SetIntervalDecimal
+SetIntervalFraction SetShiftDecimal SetShiftFraction EvaluateDiscreteStates UpdateDiscreteStates
+EnterContinuousTimeMode CompletedIntegratorStep SetTime SetContinuousStates
+GetContinuousStateDerivatives GetEventIndicators GetContinuousStates
+GetNominalsOfContinuousStates GetNumberOfEventIndicators GetNumberOfContinuousStates
+EnterStepMode GetOutputDerivatives DoStep ActivateModelPartition
+""".split()}
+
+#: The FMI 3.0 platform folders and where each binary comes from in the FMI 2.0 archive.
+FMI3_PLATFORMS = {"x86_64-linux": ("linux64", "so"), "x86_64-windows": ("win64", "dll"),
+                  "x86_64-darwin": ("darwin64", "dylib"), "aarch64-darwin": ("darwin64", "dylib")}
 
 #: DLLs that every Windows 10+ system has (what the win64 binaries may import).
 WINDOWS_SYSTEM_DLLS = {"kernel32.dll", "ntdll.dll", "advapi32.dll", "bcryptprimitives.dll",
@@ -260,9 +289,10 @@ def bits(x: float) -> str:
     return "x%016x" % struct.unpack("<Q", struct.pack("<d", float(x)))[0]
 
 
-def write_script(md, path: Path, dt_s: float, n_steps: int) -> list:
-    """The C master's script: parameters, 1 h of moving truth inputs with derivatives, every
-    output after every step. Returns the outputs (name, kind) in printed order."""
+def write_script(md, path: Path, dt_s: float, n_steps: int, derivatives: bool = True) -> list:
+    """The C master's script: parameters, 1 h of moving truth inputs (with derivatives unless
+    `derivatives` is false: the script of c_master3.c too), every output after every step.
+    Returns the outputs (name, kind) in printed order."""
     by_name = {v.name: v for v in md.modelVariables}
     kinds = {"Real": "r", "Integer": "i", "Enumeration": "i", "Boolean": "b"}
     lines = [f"setup 0 {n_steps * dt_s!r}", "enter"]
@@ -280,7 +310,8 @@ def write_script(md, path: Path, dt_s: float, n_steps: int) -> list:
     for k in range(n_steps):
         if inputs:
             lines.append("r " + " ".join(f"{vrs[n]} {bits(x[k])}" for n, (x, _) in inputs.items()))
-            lines.append("d " + " ".join(f"{vrs[n]} {bits(d[k])}" for n, (_, d) in inputs.items()))
+            if derivatives:
+                lines.append("d " + " ".join(f"{vrs[n]} {bits(d[k])}" for n, (_, d) in inputs.items()))
         lines.append(f"step {k * dt_s!r} {dt_s!r}")
     path.write_text("\n".join(lines) + "\n")
     return [(v.name, v.type) for v in outputs]
@@ -303,13 +334,15 @@ def windows_path(p: Path) -> str:
     return "Z:" + str(p.resolve()).replace("/", "\\")
 
 
-def test_win64_dll_under_wine_agrees_with_linux64(fmus, tmp_path, capsys):
+def build_masters(tmp_path: Path, name: str):
+    """tests/fmu/<name>.c built for Linux and (MinGW-w64) Windows in tmp_path, with the Wine
+    fixture DLL next to the .exe; returns a function running the .exe under Wine."""
     gcc_w = tool("x86_64-w64-mingw32-gcc", "gcc-mingw-w64-x86-64")
     wine = tool("wine64", "wine64")
-    src = ROOT / "tests/fmu/c_master.c"
+    src = ROOT / f"tests/fmu/{name}.c"
     flags = ["-std=c99", "-Wall", "-Wextra", "-Werror", "-O1"]
-    run(["gcc", *flags, "-D_GNU_SOURCE", "-o", tmp_path / "c_master", src, "-ldl", "-lm"])
-    run([gcc_w, *flags, "-o", tmp_path / "c_master.exe", src])
+    run(["gcc", *flags, "-D_GNU_SOURCE", "-o", tmp_path / name, src, "-ldl", "-lm"])
+    run([gcc_w, *flags, "-o", tmp_path / f"{name}.exe", src])
     # Test fixture only (Wine 8.0 lacks bcryptprimitives.dll); never in an FMU.
     run([gcc_w, "-O1", "-Wall", "-Wextra", "-Werror", "-shared", "-o",
          tmp_path / "bcryptprimitives.dll", ROOT / "tests/fmu/wine/bcryptprimitives.c", "-ladvapi32"])
@@ -317,7 +350,36 @@ def test_win64_dll_under_wine_agrees_with_linux64(fmus, tmp_path, capsys):
                WINEDLLOVERRIDES="mscoree,mshtml=")  # no Mono/Gecko installer prompts
 
     def wine_run(*args):
-        return run([wine, windows_path(tmp_path / "c_master.exe"), *args], env=env, timeout=600)
+        return run([wine, windows_path(tmp_path / f"{name}.exe"), *args], env=env, timeout=600)
+    return wine_run
+
+
+def compare_runs(mi: str, outputs, lin: str, win: str, n_steps: int) -> tuple[int, tuple]:
+    """Checks the win64 rows against the linux64 rows (Real outputs within MAX_REL_DIFF, others
+    equal); returns (bit-identical outputs, (largest relative difference, its output))."""
+    t_l, y_l = parse_rows(lin, outputs)
+    t_w, y_w = parse_rows(win, outputs)
+    assert len(t_l) == n_steps and np.array_equal(t_l, t_w)
+    worst, identical = (0.0, None), 0
+    for name, ty in outputs:
+        a, b = y_l[name], y_w[name]
+        if ty != "Real":
+            assert np.array_equal(a, b), f"{mi} {name}: {ty} outputs differ"
+            identical += 1
+            continue
+        assert np.all(np.isfinite(a)) and np.all(np.isfinite(b)), name
+        if np.array_equal(a.view(np.uint64), b.view(np.uint64)):
+            identical += 1
+        scale = np.max(np.abs(a))
+        rel = float(np.max(np.abs(a - b)) / scale) if scale > 0 else float(np.max(np.abs(b)))
+        if rel > worst[0]:
+            worst = (rel, name)
+        assert rel <= MAX_REL_DIFF, f"{mi} {name}: win64 vs linux64 relative difference {rel:.3g}"
+    return identical, worst
+
+
+def test_win64_dll_under_wine_agrees_with_linux64(fmus, tmp_path, capsys):
+    wine_run = build_masters(tmp_path, "c_master")
 
     dt_s, n_steps = 1.0, 3600
     report = []
@@ -339,24 +401,8 @@ def test_win64_dll_under_wine_agrees_with_linux64(fmus, tmp_path, capsys):
         lin = run([tmp_path / "c_master", so, md.guid, uri_l, script]).stdout
         win = wine_run(windows_path(dll), md.guid, uri_w, windows_path(script)).stdout
         assert "c_master script OK" in lin and "c_master script OK" in win, win[-2000:]
-        t_l, y_l = parse_rows(lin, outputs)
-        t_w, y_w = parse_rows(win, outputs)
-        assert len(t_l) == n_steps and np.array_equal(t_l, t_w)
-        worst, identical = (0.0, None), 0
-        for name, ty in outputs:
-            a, b = y_l[name], y_w[name]
-            if ty != "Real":
-                assert np.array_equal(a, b), f"{mi} {name}: {ty} outputs differ"
-                identical += 1
-                continue
-            assert np.all(np.isfinite(a)) and np.all(np.isfinite(b)), name
-            if np.array_equal(a.view(np.uint64), b.view(np.uint64)):
-                identical += 1
-            scale = np.max(np.abs(a))
-            rel = float(np.max(np.abs(a - b)) / scale) if scale > 0 else float(np.max(np.abs(b)))
-            if rel > worst[0]:
-                worst = (rel, name)
-            assert rel <= MAX_REL_DIFF, f"{mi} {name}: win64 vs linux64 relative difference {rel:.3g}"
+        identical, worst = compare_runs(mi, outputs, lin, win, n_steps)
+        _, y_l = parse_rows(lin, outputs)
         # the scenario moves, and the INS takes both TPR fixes
         moved = {n: float(np.ptp(y_l[n])) for n in ("ins.latitude", "truth.latitude") if n in y_l}
         assert all(r > 1e-3 for r in moved.values()), moved
@@ -366,3 +412,92 @@ def test_win64_dll_under_wine_agrees_with_linux64(fmus, tmp_path, capsys):
                       f"largest relative difference {worst[0]:.3g} ({worst[1]}); range {moved}")
     with capsys.disabled():
         print("\n[platforms] win64 (Wine) vs linux64: " + "; ".join(report))
+
+
+# ------------------------------------------------------------------------------ FMI 3.0
+
+def fmi3_fmus() -> list[Path]:
+    found = sorted((TARGET / "fmu" / "fmi3").glob("*.fmu"))
+    assert [f.name for f in found] == ["DualAxisINS.fmu", "Trajectory.fmu"], found
+    return found
+
+
+def test_fmi3_archives_carry_the_fmi2_binaries_in_four_platform_folders(fmus, tmp_path):
+    for fmu3 in fmi3_fmus():
+        fmu2 = TARGET / "fmu" / fmu3.name
+        mi = model_identifier(fmu3)
+        with zipfile.ZipFile(fmu3) as z3, zipfile.ZipFile(fmu2) as z2:
+            bins = {n for n in z3.namelist() if n.startswith("binaries/")}
+            assert bins == {f"binaries/{p}/{mi}.{e}" for p, (_, e) in FMI3_PLATFORMS.items()}, bins
+            doc = z3.read("documentation/index.html").decode()
+            listed = re.search(r"binaries for: <b>([^<]*)</b>", doc).group(1).split(", ")
+            assert sorted(listed) == sorted(FMI3_PLATFORMS), listed
+            assert "FALLBACK" not in doc
+            d3 = tmp_path / f"{mi}3"
+            z3.extractall(d3)
+            for p, (p2, e) in FMI3_PLATFORMS.items():
+                b3 = z3.read(f"binaries/{p}/{mi}.{e}")
+                b2 = z2.read(f"binaries/{p2}/{mi}.{e}")
+                if p2 == "darwin64":
+                    assert b3[:4] == bytes([0xcf, 0xfa, 0xed, 0xfe]), f"{p}: a thin Mach-O slice"
+                    assert b3 in b2, f"{p}: a slice of the universal FMI 2.0 binary"
+                else:
+                    assert b3 == b2, f"{p}: the FMI 2.0 archive's {p2} binary"
+        lib = lambda p: d3 / "binaries" / p / f"{mi}.{FMI3_PLATFORMS[p][1]}"  # noqa: E731
+        out = run(["nm", "-D", "--defined-only", lib("x86_64-linux")]).stdout
+        exported = {line.split()[-1] for line in out.splitlines() if line.strip()}
+        assert not FMI3_FUNCTIONS - exported, sorted(FMI3_FUNCTIONS - exported)
+        assert len(FMI3_FUNCTIONS) == 75
+        win_exports, _ = pe_exports_and_imports(lib("x86_64-windows"))
+        assert not FMI3_FUNCTIONS - win_exports, sorted(FMI3_FUNCTIONS - win_exports)
+        # Thin slices, each of its architecture (Mach-O cputype: x86_64 0x01000007, arm64 0x0100000c).
+        for p, cputype in (("x86_64-darwin", 0x01000007), ("aarch64-darwin", 0x0100000C)):
+            with open(lib(p), "rb") as fh:
+                assert struct.unpack("<I", fh.read(8)[4:])[0] == cputype, p
+            o = run([tool("llvm-nm", "llvm"), "-g", "--defined-only", lib(p)]).stdout
+            names = {l.split()[-1].lstrip("_") for l in o.splitlines() if l.strip()}
+            assert not FMI3_FUNCTIONS - names, (p, sorted(FMI3_FUNCTIONS - names))
+            hdr = run([tool("llvm-objdump", "llvm"), "--macho", "--private-header", lib(p)]).stdout
+            assert "DYLIB" in hdr, (p, hdr)
+
+
+def test_win64_fmi3_entry_points_under_wine_agree_with_linux64_and_fmi2(fmus, tmp_path, capsys):
+    """c_master3 (FMI 3.0) runs each FMU's x86_64-windows DLL under Wine and its x86_64-linux
+    library through the same 1-h script without derivatives; c_master (FMI 2.0) runs the FMI 2.0
+    entry points of the same Linux library through it too: FMI 3.0 Linux = FMI 2.0 Linux bit for
+    bit, FMI 3.0 Windows = FMI 3.0 Linux within MAX_REL_DIFF."""
+    wine_run = build_masters(tmp_path, "c_master3")
+    build_masters(tmp_path, "c_master")
+    dt_s, n_steps = 1.0, 3600
+    report = []
+    for fmu3 in fmi3_fmus():
+        md3 = read_model_description(str(fmu3))
+        md2 = read_model_description(str(TARGET / "fmu" / fmu3.name))
+        mi = md3.coSimulation.modelIdentifier
+        d = tmp_path / f"{mi}3"
+        with zipfile.ZipFile(fmu3) as z:
+            z.extractall(d)
+        so = d / "binaries/x86_64-linux" / f"{mi}.so"
+        dll = d / "binaries/x86_64-windows" / f"{mi}.dll"
+        script = tmp_path / f"{mi}3.script"
+        # The FMI 2.0 description names the same variables with the same value references.
+        outputs = write_script(md2, script, dt_s, n_steps, derivatives=False)
+        res_l = str(d / "resources") + os.sep
+        res_w = windows_path(d / "resources") + "\\"
+        lin = run([tmp_path / "c_master3", so, md3.guid, res_l, script]).stdout
+        win = wine_run(windows_path(dll), md3.guid, res_w, windows_path(script)).stdout
+        assert "c_master3 script OK" in lin and "c_master3 script OK" in win, win[-2000:]
+        d2 = extract(TARGET / "fmu" / fmu3.name, tmp_path)
+        two = run([tmp_path / "c_master", binary(d2, mi, "linux64"), md2.guid,
+                   (d2 / "resources").as_uri(), script]).stdout
+        rows = lambda text: [l for l in text.splitlines() if l.startswith("= ")]  # noqa: E731
+        assert rows(lin) == rows(two), f"{mi}: FMI 3.0 and FMI 2.0 entry points differ"
+        identical, worst = compare_runs(mi, outputs, lin, win, n_steps)
+        _, y_l = parse_rows(lin, outputs)
+        if "reset.count" in y_l:
+            assert y_l["reset.count"][-1] == 2, y_l["reset.count"][-1]
+        report.append(f"{mi}: {len(outputs)} outputs x {n_steps} steps, FMI 3.0 = FMI 2.0 on Linux "
+                      f"bit for bit, win64 {identical} bit-identical, largest relative difference "
+                      f"{worst[0]:.3g} ({worst[1]})")
+    with capsys.disabled():
+        print("\n[platforms] FMI 3.0 win64 (Wine) vs x86_64-linux: " + "; ".join(report))
