@@ -56,6 +56,11 @@ struct FmuSpec {
     /// Workspace-relative path of the committed copy of the model description
     /// (`cargo xtask generate` writes it).
     committed_model_description: &'static str,
+    /// The FMI 3.0 description and documentation of the same table.
+    fmi3_model_description: fn() -> String,
+    fmi3_documentation_html: fn() -> String,
+    /// The committed copy of the FMI 3.0 description (`cargo xtask generate` writes it).
+    committed_fmi3_model_description: &'static str,
 }
 
 /// Every FMU of the project. Adding one = one entry (and its package in xtask/Cargo.toml).
@@ -69,6 +74,9 @@ const FMUS: &[FmuSpec] = &[
         model_description: drins_fmu::xml::model_description,
         documentation_html: drins_fmu::xml::documentation_html,
         committed_model_description: "modelDescription/modelDescription.xml",
+        fmi3_model_description: drins_fmu::xml::fmi3_model_description,
+        fmi3_documentation_html: drins_fmu::xml::fmi3_documentation_html,
+        committed_fmi3_model_description: "modelDescription/fmi3/DualAxisINS.xml",
     },
     FmuSpec {
         model_identifier: drins_trajectory_fmu::vars::MODEL_IDENTIFIER,
@@ -77,6 +85,11 @@ const FMUS: &[FmuSpec] = &[
         model_description: drins_trajectory_fmu::vars::model_description,
         documentation_html: drins_trajectory_fmu::vars::documentation_html,
         committed_model_description: "modelDescription/Trajectory.xml",
+        fmi3_model_description: || drins_trajectory_fmu::vars::identity().fmi3_model_description(),
+        fmi3_documentation_html: || {
+            drins_trajectory_fmu::vars::identity().fmi3_documentation_html()
+        },
+        committed_fmi3_model_description: "modelDescription/fmi3/Trajectory.xml",
     },
 ];
 
@@ -458,33 +471,53 @@ fn with_platforms(doc: String, section: &str) -> String {
 }
 
 fn pack(spec: &FmuSpec, built: &[Built], platforms_section: &str) -> Result<PathBuf, String> {
-    let md = (spec.model_description)();
-    let doc = with_platforms((spec.documentation_html)(), platforms_section);
-    let out_dir = target_dir().join("fmu");
-    std::fs::create_dir_all(&out_dir).map_err(|e| e.to_string())?;
-    let out = out_dir.join(format!("{}.fmu", spec.model_identifier));
-    let tmp = out_dir.join(format!("{}.fmu.tmp", spec.model_identifier));
+    let binaries = built
+        .iter()
+        .map(|b| (b.platform.fmi.to_string(), b.dir.clone(), b.platform.os))
+        .collect::<Vec<_>>();
+    write_archive(
+        &target_dir().join("fmu"),
+        spec,
+        (spec.model_description)(),
+        with_platforms((spec.documentation_html)(), platforms_section),
+        &binaries,
+    )
+}
+
+/// Zips `<dir>/<modelIdentifier>.fmu`: the description, the documentation and the
+/// cdylib of `spec` from each (platform folder, build directory, OS) of `binaries`.
+fn write_archive(
+    dir: &Path,
+    spec: &FmuSpec,
+    model_description: String,
+    documentation: String,
+    binaries: &[(String, PathBuf, Os)],
+) -> Result<PathBuf, String> {
+    std::fs::create_dir_all(dir).map_err(|e| e.to_string())?;
+    let out = dir.join(format!("{}.fmu", spec.model_identifier));
+    let tmp = dir.join(format!("{}.fmu.tmp", spec.model_identifier));
     {
         let f = std::fs::File::create(&tmp).map_err(|e| e.to_string())?;
         let mut z = zip::ZipWriter::new(f);
         let opts = zip::write::SimpleFileOptions::default()
             .compression_method(zip::CompressionMethod::Deflated);
         let mut entries = vec![
-            ("modelDescription.xml".to_string(), md.into_bytes(), opts),
+            (
+                "modelDescription.xml".to_string(),
+                model_description.into_bytes(),
+                opts,
+            ),
             (
                 "documentation/index.html".to_string(),
-                doc.into_bytes(),
+                documentation.into_bytes(),
                 opts,
             ),
         ];
-        for b in built {
-            let src = b.dir.join(lib_file(b.platform.os, spec.lib_name));
+        for (folder, build_dir, os) in binaries {
+            let src = build_dir.join(lib_file(*os, spec.lib_name));
             let bytes = std::fs::read(&src).map_err(|e| format!("{}: {e}", src.display()))?;
             let ext = src.extension().and_then(|e| e.to_str()).unwrap_or("");
-            let name = format!(
-                "binaries/{}/{}.{ext}",
-                b.platform.fmi, spec.model_identifier
-            );
+            let name = format!("binaries/{folder}/{}.{ext}", spec.model_identifier);
             entries.push((name, bytes, opts.unix_permissions(0o755)));
         }
         for (name, data, o) in entries {
@@ -496,6 +529,66 @@ fn pack(spec: &FmuSpec, built: &[Built], platforms_section: &str) -> Result<Path
     // Atomic replace: a concurrent reader never sees a half-written archive.
     std::fs::rename(&tmp, &out).map_err(|e| e.to_string())?;
     Ok(out)
+}
+
+/// The FMI 3.0 archives `target/fmu/fmi3/<id>.fmu` from the binaries already built for FMI 2.0
+/// (each cdylib exports the fmi2* and the fmi3* functions): the FMI 3.0 description and
+/// documentation of the same table, and the binaries in the FMI 3.0 platform folders, the darwin
+/// slices separately (`x86_64-darwin`, `aarch64-darwin`) instead of the universal file. The
+/// committed copies of the descriptions, `modelDescription/fmi3/<id>.xml`, are written by
+/// `cargo xtask generate`.
+fn pack_fmi3(built: &[Built], skipped: &[(&str, String)]) -> Result<Vec<PathBuf>, String> {
+    // (FMI 3.0 platform folder, the folder cargo built it in, how) for every built slice.
+    let mut slices = Vec::new();
+    for b in built {
+        let os = match b.platform.os {
+            Os::Linux => "linux",
+            Os::Windows => "windows",
+            Os::Darwin => "darwin",
+        };
+        for t in b.platform.targets {
+            let arch = t.split('-').next().expect("split yields one item");
+            let dir = if b.platform.targets.len() > 1 {
+                out_dir(Some(t))
+            } else {
+                b.dir.clone()
+            };
+            slices.push((format!("{arch}-{os}"), dir, b.platform.os, b.how));
+        }
+    }
+    let mut section =
+        format!(
+        "<h2>Platforms</h2>\n<p>This archive carries binaries for: <b>{}</b> (the binaries of the \
+         FMI 2.0 archive, which export the fmi2* and the fmi3* functions).</p>\n<ul>\n",
+        slices.iter().map(|s| s.0.as_str()).collect::<Vec<_>>().join(", ")
+    );
+    for (folder, _, _, how) in &slices {
+        writeln!(section, "<li><code>binaries/{folder}</code>: {how}.</li>").unwrap();
+    }
+    section.push_str("</ul>\n");
+    for (p, why) in skipped {
+        writeln!(
+            section,
+            "<p>Not included: {p}: {}</p>",
+            why.replace('<', "&lt;")
+        )
+        .unwrap();
+    }
+    let binaries = slices
+        .iter()
+        .map(|(folder, dir, os, _)| (folder.clone(), dir.clone(), *os))
+        .collect::<Vec<_>>();
+    FMUS.iter()
+        .map(|spec| {
+            write_archive(
+                &target_dir().join("fmu").join("fmi3"),
+                spec,
+                (spec.fmi3_model_description)(),
+                with_platforms((spec.fmi3_documentation_html)(), &section),
+                &binaries,
+            )
+        })
+        .collect()
 }
 
 /// `target/dist/<platform>/`: the C library (Windows: DLL + MinGW import library), the header
@@ -598,6 +691,7 @@ fn fmu(selection: Selection) -> Result<Vec<PathBuf>, String> {
     for spec in FMUS {
         archives.push(pack(spec, &built, &section)?);
     }
+    archives.extend(pack_fmi3(&built, &skipped)?);
     let dist_dir = match selection {
         Selection::All => Some(dist(&built, &skipped)?),
         Selection::Host => None,
@@ -635,6 +729,12 @@ fn generated() -> Result<Vec<(&'static str, String)>, String> {
         .iter()
         .map(|s| (s.committed_model_description, (s.model_description)()))
         .collect();
+    files.extend(FMUS.iter().map(|s| {
+        (
+            s.committed_fmi3_model_description,
+            (s.fmi3_model_description)(),
+        )
+    }));
     files.push(("fmu/README.md", fmu_readme()?));
     files.push((CAPI_HEADER, header()?));
     Ok(files)
