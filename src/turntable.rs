@@ -1,6 +1,6 @@
 //! Dual-axis turntable: inner azimuth gimbal (about z_s) and outer roll gimbal
 //! (about the vehicle forward axis y_b), C_s^b = R_y(outer)·R_z(inner), with
-//! angle encoders and rotation schedules (SYSTEM.md §2).
+//! angle encoders and rotation schedules (docs/conventions.md#rotation-schemes).
 //!
 //! A schedule is a cyclic list of steps; each step turns one gimbal by a signed
 //! angle with a trapezoidal rate profile (acceleration ramp, constant rate,
@@ -33,7 +33,7 @@ pub enum Scheme {
     /// Azimuth +180, −180, −180, +180.
     #[serde(rename = "single_axis_4")]
     SingleAxis4,
-    /// The "improved 16-position" dual-axis scheme of SYSTEM.md §2.
+    /// The "improved 16-position" dual-axis scheme of docs/conventions.md#the-16-position-scheme.
     #[serde(rename = "dual_axis_16")]
     DualAxis16,
     /// The user-defined `steps` list.
@@ -201,7 +201,7 @@ pub fn builtin_steps(scheme: Scheme) -> Vec<(Gimbal, f64)> {
     match scheme {
         Scheme::None | Scheme::Custom => vec![],
         Scheme::SingleAxis4 => vec![(I, 180.0), (I, -180.0), (I, -180.0), (I, 180.0)],
-        // Gimbal angles after each step (SYSTEM.md §2 table):
+        // Gimbal angles after each step (docs/conventions.md#the-16-position-scheme):
         // inner 180 180 360 360 360 540 540 720 720 540 540 360 180 180 0 0
         // outer   0 180 180   0 -180 -180 0   0 180 180   0   0   0 -180 -180 0
         Scheme::DualAxis16 => vec![

@@ -96,7 +96,7 @@ fn readme_variable_table_is_up_to_date() {
 
 #[test]
 fn choices_are_integers_with_range_and_value_list() {
-    // libcosim and ecos drop Enumeration variables (SYSTEM.md §3).
+    // libcosim and ecos drop Enumeration variables (docs/fmu-contract.md#build-and-archive).
     let xml = drins_fmu::xml::model_description();
     assert!(!xml.contains("<Enumeration") && !xml.contains("declaredType"));
     for (name, range, item) in [
