@@ -71,6 +71,7 @@ pub(crate) fn ctx<'a, M: Model>(
         params,
         inputs,
         start_time_s: life.start_time_s,
+        stop_time_s: life.stop_time_s,
         resource_dir: resource_dir.as_deref(),
     }
 }

@@ -74,6 +74,8 @@ pub struct Ctx<'a, M: Model> {
     pub params: &'a M::Params,
     pub inputs: &'a M::Inputs,
     pub start_time_s: f64,
+    /// The experiment's stop time (fmi2SetupExperiment), if defined.
+    pub stop_time_s: Option<f64>,
     /// The FMU's resources directory (from fmi2Instantiate), if any.
     pub resource_dir: Option<&'a Path>,
 }

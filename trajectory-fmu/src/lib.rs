@@ -144,9 +144,50 @@ fn open_source(ctx: &Ctx<TrajectoryModel>) -> R<(TruthSource, Option<u64>)> {
     }
 }
 
-/// The truth outputs at `t_s`, heading unwrapped relative to `prev_heading_deg`.
-fn truth_at(src: &TruthSource, t_s: f64, prev_heading_deg: Option<f64>) -> R<[f64; 9]> {
-    let s = src.sample(t_s);
+/// The CSV file of the parameters as messages name it.
+fn file_name(p: &Params) -> String {
+    format!("trajectory.file {:?}", p.file)
+}
+
+/// The start and the stop time of the experiment checked against the time
+/// span of the source (a CSV's rows; the other sources have no end): the
+/// FMU never holds the vehicle at rest outside the rows.
+fn check_experiment(ctx: &Ctx<TrajectoryModel>, src: &TruthSource) -> R {
+    let (a, b) = src.span_s();
+    let covers = |t: f64| t >= a - TIME_TOL_S && t <= b + TIME_TOL_S;
+    let file = file_name(ctx.params);
+    let t0 = ctx.start_time_s;
+    if !covers(t0) {
+        return Err(format!(
+            "{file} covers [{a}, {b}] s but the experiment starts at t = {t0} s: expected a start time within the rows"
+        ));
+    }
+    match ctx.stop_time_s {
+        Some(stop) if !covers(stop) => Err(format!(
+            "{file} covers [{a}, {b}] s but the experiment stops at t = {stop} s: set the stop time <= {b} s or extend the file"
+        )),
+        _ => Ok(()),
+    }
+}
+
+/// The truth outputs at `t_s`, heading unwrapped relative to
+/// `prev_heading_deg`; outside a CSV's rows (beyond [`TIME_TOL_S`]) an error
+/// naming `file` and the rows' span.
+fn truth_at(
+    src: &TruthSource,
+    file: impl Fn() -> String,
+    t_s: f64,
+    prev_heading_deg: Option<f64>,
+) -> R<[f64; 9]> {
+    let (a, b) = src.span_s();
+    if !(t_s >= a - TIME_TOL_S && t_s <= b + TIME_TOL_S) {
+        return Err(format!(
+            "{} has no truth at t = {t_s} s: its rows cover [{a}, {b}] s (extend the file or stop the run at its last row)",
+            file()
+        ));
+    }
+    // A communication point within the tolerance of an end is on it.
+    let s = src.sample(t_s.clamp(a, b));
     s.validate()
         .map_err(|e| format!("trajectory at t = {t_s} s: {e}"))?;
     let h = s.euler.heading_rad / DEG;
@@ -209,8 +250,9 @@ impl Model for TrajectoryModel {
 
     fn init(ctx: &Ctx<Self>, events: &mut Events) -> R<Self> {
         let (source, csv_hash) = open_source(ctx)?;
+        check_experiment(ctx, &source)?;
         let t0 = ctx.start_time_s;
-        let truth = truth_at(&source, t0, None)?;
+        let truth = truth_at(&source, || file_name(ctx.params), t0, None)?;
         events.push(
             LOG_EVENTS,
             format!(
@@ -245,7 +287,8 @@ impl Model for TrajectoryModel {
     ) -> R {
         let p = ctx.params;
         let t_new = t_s + h_s;
-        let truth = truth_at(&self.source, t_new, Some(self.out.truth[8]))?;
+        let file = || file_name(p);
+        let truth = truth_at(&self.source, file, t_new, Some(self.out.truth[8]))?;
         let fix_due = gnss_times_s(p).any(|t| t > t_s + TIME_TOL_S && t <= t_new + TIME_TOL_S);
         if fix_due {
             let (lat, lon) = gnss_fix(&truth, p.gnss_noise_m, gnss_draws(&mut self.gnss_rng));
@@ -296,7 +339,8 @@ impl Model for TrajectoryModel {
                 _ => "CSV content hash expected for trajectory.kind = 3 only".into(),
             });
         }
-        let mut truth = truth_at(&m.source, time_s, None)?;
+        let file = || file_name(ctx.params);
+        let mut truth = truth_at(&m.source, file, time_s, None)?;
         let h = truth[8];
         if !(s.heading_deg.is_finite()
             && s.heading_deg.abs() <= MAX_ABS_HEADING_DEG
@@ -332,7 +376,7 @@ impl Model for TrajectoryModel {
             draws = gnss_draws(&mut m.gnss_rng);
         }
         if let Some(tf) = s.last_fix_s {
-            let at_fix = truth_at(&m.source, tf, None)?;
+            let at_fix = truth_at(&m.source, file, tf, None)?;
             (m.out.fix_lat_deg, m.out.fix_lon_deg) =
                 gnss_fix(&at_fix, ctx.params.gnss_noise_m, draws);
         }

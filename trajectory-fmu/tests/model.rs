@@ -289,3 +289,172 @@ fn state_fuzz_accepts_only_states_that_step() {
     );
     assert!(total.accepted > 0 && total.rejected > 0, "{total:?}");
 }
+
+/// A CSV of `rows` rows every `dt_s` from `t0_s`, heading east at `v_east` m/s.
+fn write_csv_span(path: &std::path::Path, t0_s: f64, dt_s: f64, rows: usize, v_east: f64) {
+    let mut s = String::from("time_s,latitude_deg,longitude_deg,height_m,v_east_mps,v_north_mps,v_up_mps,roll_deg,pitch_deg,heading_deg\n");
+    for k in 0..rows {
+        let t = t0_s + k as f64 * dt_s;
+        let lon = 114.3494 + t * v_east / 96_000.0;
+        s.push_str(&format!("{t},30.3947,{lon},25,{v_east},0,0,0,0,90\n"));
+    }
+    std::fs::write(path, s).unwrap();
+}
+
+/// A CSV instance of `path` for an experiment from `start_s` to `stop_s`,
+/// initialized (or the error of fmi2ExitInitializationMode).
+fn csv_run(
+    path: &std::path::Path,
+    start_s: f64,
+    stop_s: Option<f64>,
+) -> Result<Trajectory, String> {
+    let mut m = Trajectory::default();
+    m.setup_experiment(start_s, stop_s).unwrap();
+    m.enter_initialization_mode().unwrap();
+    m.set(vr("trajectory.kind"), "Integer", 3.0).unwrap();
+    m.set_strings(&[(vr("trajectory.file"), path.to_str().unwrap())])
+        .unwrap();
+    m.exit_initialization_mode()?;
+    Ok(m)
+}
+
+fn temp_dir(tag: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("drins-traj-{tag}-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// M4: a CSV shorter than the run used to hold the vehicle at rest past its
+/// last row (v_east 10 → 0 m/s with fmi2OK, nothing logged) and before a late
+/// first row; the CLI and the C API refuse the same file. Now a time outside
+/// the rows is an error naming trajectory.file and its span: at
+/// initialization for a start or a stop time outside it, at the step that
+/// would leave it otherwise.
+#[test]
+fn csv_outside_its_rows_is_refused_naming_the_file_and_its_span() {
+    let dir = temp_dir("span");
+    let csv = dir.join("short.csv");
+    write_csv_span(&csv, 0.0, 1.0, 101, 10.0);
+    let v_east = vr("truth.v_east");
+    // No stop time: the steps inside the rows run, the one past the last row fails.
+    let mut m = csv_run(&csv, 0.0, None).unwrap();
+    for _ in 0..10 {
+        let t = m.last_successful_time();
+        m.do_step(t, 10.0).unwrap();
+        assert_eq!(m.get(v_east, "Real").unwrap(), 10.0, "t = {}", t + 10.0);
+    }
+    let e = m.do_step(100.0, 1.0).unwrap_err();
+    assert!(
+        e.contains("trajectory.file")
+            && e.contains("short.csv")
+            && e.contains("[0, 100] s")
+            && e.contains("101 s"),
+        "{e}"
+    );
+    assert_eq!(
+        m.get(v_east, "Real").unwrap(),
+        10.0,
+        "a refused step changes nothing"
+    );
+    // A stop time past the last row, a start time before the first: refused at initialization.
+    let e = csv_run(&csv, 0.0, Some(150.0)).err().unwrap();
+    assert!(
+        e.contains("trajectory.file") && e.contains("[0, 100] s") && e.contains("150"),
+        "{e}"
+    );
+    let late = dir.join("late.csv");
+    write_csv_span(&late, 50.0, 1.0, 51, 10.0);
+    let e = csv_run(&late, 0.0, Some(80.0)).err().unwrap();
+    assert!(
+        e.contains("late.csv") && e.contains("[50, 100] s") && e.contains("starts at t = 0 s"),
+        "{e}"
+    );
+    // Inside the rows (ends included) both run, and the last row is reached with its velocity.
+    let mut m = csv_run(&late, 50.0, Some(100.0)).unwrap();
+    steps(&mut m, 5, 10.0);
+    assert_eq!(m.last_successful_time(), 100.0);
+    assert_eq!(m.get(v_east, "Real").unwrap(), 10.0);
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// The M4 generator: CSV spans shorter than the run (late first rows, early
+/// last rows, any row spacing), random start and stop times and step sizes.
+/// Every initialization or step either runs inside the rows with the file's
+/// own velocity (never the vehicle held at rest) or is refused naming the
+/// file and its span; a refusal happens exactly when the start, the stop or
+/// the step's end is outside the rows.
+#[test]
+fn random_csv_spans_shorter_than_the_run_never_hold_the_vehicle() {
+    let t0 = std::time::Instant::now();
+    let dir = temp_dir("spans");
+    let mut r = drins::rng::SplitMix64(25);
+    let mut counts = [0u32; 4]; // start refused, stop refused, ran to the end, step refused
+    let v_east = vr("truth.v_east");
+    for trial in 0..300 {
+        let path = dir.join(format!("span{trial}.csv"));
+        let first = [0.0, 3.0, 50.0][r.below(3) as usize];
+        let dt = [0.5, 1.0, 2.0][r.below(3) as usize];
+        let rows = 2 + r.below(60) as usize;
+        let v = 1.0 + r.below(20) as f64;
+        write_csv_span(&path, first, dt, rows, v);
+        let last = first + (rows - 1) as f64 * dt;
+        let start = [0.0, first, first + dt][r.below(3) as usize];
+        let stop = match r.below(3) {
+            0 => None,
+            1 => Some(start + (last - start).max(0.0) * r.unit()),
+            _ => Some(start + 200.0 * r.unit()),
+        };
+        let h = [0.3, 1.0, 2.5, 7.0][r.below(4) as usize];
+        let inside = |t: f64| t >= first - 1e-6 && t <= last + 1e-6;
+        let named = |e: &str| {
+            e.contains(&format!("span{trial}.csv")) && e.contains(&format!("[{first}, {last}] s"))
+        };
+        let mut m = match csv_run(&path, start, stop) {
+            Err(e) => {
+                assert!(named(&e), "{e}");
+                let start_out = !inside(start);
+                assert!(
+                    start_out || stop.is_some_and(|s| !inside(s)),
+                    "refused inside the rows: {e}"
+                );
+                counts[if start_out { 0 } else { 1 }] += 1;
+                continue;
+            }
+            Ok(m) => {
+                assert!(inside(start) && stop.is_none_or(inside), "trial {trial}");
+                m
+            }
+        };
+        let end = stop.unwrap_or(last + 3.0 * h);
+        loop {
+            let t = m.last_successful_time();
+            let step = h.min(end - t);
+            if step <= 1e-9 {
+                counts[2] += 1;
+                break;
+            }
+            match m.do_step(t, step) {
+                Ok(()) => {
+                    assert!(inside(t + step), "trial {trial}: stepped to {} s", t + step);
+                    assert_eq!(
+                        m.get(v_east, "Real").unwrap(),
+                        v,
+                        "trial {trial}, t = {} s",
+                        t + step
+                    );
+                }
+                Err(e) => {
+                    assert!(named(&e) && !inside(t + step), "trial {trial}: {e}");
+                    counts[3] += 1;
+                    break;
+                }
+            }
+        }
+    }
+    std::fs::remove_dir_all(&dir).ok();
+    println!(
+        "CSV spans: {} starts and {} stops refused at initialization, {} runs to the end, {} refused at the step past the last row, {:.2} s",
+        counts[0], counts[1], counts[2], counts[3], t0.elapsed().as_secs_f64()
+    );
+    assert!(counts.iter().all(|&n| n > 0), "{counts:?}");
+}
