@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from the variable table in trajectory-fmu/src/vars.rs by `cargo xtask fmu`. Do not edit. -->
-<fmiModelDescription fmiVersion="2.0" modelName="Trajectory" guid="{74a487c5-e3e0-f4f1-333c-f23d5c468ec6}" description="Vehicle truth for DualAxisINS: at rest, the Wuhan-Kaifeng field-test route, the ship, or a CSV file; GNSS-like fixes" generationTool="drins-trajectory-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="Trajectory" guid="{66a25c5a-706b-5491-e464-74c670fafb16}" description="Vehicle truth for DualAxisINS: at rest, the Wuhan-Kaifeng field-test route, the ship, or a CSV file; GNSS-like fixes" generationTool="drins-trajectory-fmu 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="Trajectory" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="deg">
@@ -73,7 +73,7 @@
       <Real unit="deg"/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="fix.valid" valueReference="12" description="true at the first communication point at or after gnss.t1 and gnss.t2 (one step long), else false" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="fix.valid" valueReference="12" description="true for one step at the first communication point at or after gnss.t1 and gnss.t2, after at least one step false (a fix due while it is true is raised one step later), else false" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
     <!-- index 13 -->

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from the variable table in trajectory-fmu/src/vars.rs by `cargo xtask fmu`. Do not edit. -->
-<fmiModelDescription fmiVersion="3.0" modelName="Trajectory" instantiationToken="{75831f4c-1f3d-be00-6ee9-38a2e7034823}" description="Vehicle truth for DualAxisINS: at rest, the Wuhan-Kaifeng field-test route, the ship, or a CSV file; GNSS-like fixes" generationTool="drins-trajectory-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="Trajectory" instantiationToken="{53f5a22b-92b4-9b3c-3902-76f508208e03}" description="Vehicle truth for DualAxisINS: at rest, the Wuhan-Kaifeng field-test route, the ship, or a CSV file; GNSS-like fixes" generationTool="drins-trajectory-fmu 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="Trajectory" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="deg">
@@ -40,7 +40,7 @@
     <Float64 name="truth.heading" valueReference="8" description="True heading clockwise from north, unwrapped (continuous across north)" causality="output" variability="continuous" initial="calculated" unit="deg"/>
     <Float64 name="fix.latitude" valueReference="10" description="GNSS-like fix, latitude (truth + gnss.noise; valid while fix.valid)" causality="output" variability="continuous" initial="calculated" unit="deg"/>
     <Float64 name="fix.longitude" valueReference="11" description="GNSS-like fix, longitude" causality="output" variability="continuous" initial="calculated" unit="deg"/>
-    <Boolean name="fix.valid" valueReference="12" description="true at the first communication point at or after gnss.t1 and gnss.t2 (one step long), else false" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="fix.valid" valueReference="12" description="true for one step at the first communication point at or after gnss.t1 and gnss.t2, after at least one step false (a fix due while it is true is raised one step later), else false" causality="output" variability="discrete" initial="calculated"/>
     <Int32 name="trajectory.kind" valueReference="100" description="Trajectory: stationary = 0, wuhan_kaifeng = 1, ship = 2, csv = 3" causality="parameter" variability="fixed" initial="exact" min="0" max="3" start="0"/>
     <String name="trajectory.file" valueReference="101" description="CSV truth file for trajectory.kind = 3 (columns time_s, latitude_deg, longitude_deg, height_m, v_east_mps, v_north_mps, v_up_mps, roll_deg, pitch_deg, heading_deg); a relative path is looked up in the resources directory, then the working directory" causality="parameter" variability="fixed" initial="exact">
       <Start value=""/>

@@ -227,12 +227,17 @@ fn gnss_fix(truth: &[f64; 9], noise_m: f64, (north, east): (f64, f64)) -> (f64, 
     )
 }
 
-/// The GNSS fix times (s) of the parameters.
-fn gnss_times_s(p: &Params) -> impl Iterator<Item = f64> {
-    [p.gnss_t1_h, p.gnss_t2_h]
+/// The GNSS fixes of the parameters after the start time, in time order:
+/// (parameter name, time in s).
+fn gnss_schedule(p: &Params, start_time_s: f64) -> Vec<(&'static str, f64)> {
+    let mut fixes: Vec<_> = [("gnss.t1", p.gnss_t1_h), ("gnss.t2", p.gnss_t2_h)]
         .into_iter()
-        .filter(|t| *t > 0.0)
-        .map(|t| t * HOUR_S)
+        .filter(|(_, t)| *t > 0.0)
+        .map(|(name, t)| (name, t * HOUR_S))
+        .filter(|(_, t)| *t > start_time_s + TIME_TOL_S)
+        .collect();
+    fixes.sort_by(|a, b| a.1.total_cmp(&b.1));
+    fixes
 }
 
 impl Model for TrajectoryModel {
@@ -275,8 +280,11 @@ impl Model for TrajectoryModel {
         })
     }
 
-    /// The trajectory at t + h; a GNSS fix time inside (t, t + h] raises
-    /// fix.valid at t + h for one step.
+    /// The trajectory at t + h; a GNSS fix due by t + h raises fix.valid at
+    /// t + h for one step, unless fix.valid is true at t: a fix needs
+    /// fix.valid low for one step before it (the INS takes a fix on the
+    /// rising edge), so a fix in the step after another one, or in the
+    /// same step, is raised one step later, and the delay is logged.
     fn step(
         &mut self,
         ctx: &Ctx<Self>,
@@ -289,19 +297,32 @@ impl Model for TrajectoryModel {
         let t_new = t_s + h_s;
         let file = || file_name(p);
         let truth = truth_at(&self.source, file, t_new, Some(self.out.truth[8]))?;
-        let fix_due = gnss_times_s(p).any(|t| t > t_s + TIME_TOL_S && t <= t_new + TIME_TOL_S);
-        if fix_due {
+        let schedule = gnss_schedule(p, ctx.start_time_s);
+        let next = schedule
+            .get(usize::from(self.fixes))
+            .filter(|(_, t)| *t <= t_new + TIME_TOL_S);
+        let fix_now = next.is_some() && !self.out.fix_valid;
+        if let (Some(&(name, t_fix)), true) = (next, fix_now) {
             let (lat, lon) = gnss_fix(&truth, p.gnss_noise_m, gnss_draws(&mut self.gnss_rng));
             self.out.fix_lat_deg = lat;
             self.out.fix_lon_deg = lon;
-            self.fixes = self.fixes.saturating_add(1);
+            self.fixes += 1;
             self.last_fix_s = Some(t_new);
+            if t_fix <= t_s + TIME_TOL_S {
+                events.push(
+                    LOG_EVENTS,
+                    format!(
+                        "GNSS fix {name} = {} h (t = {t_fix} s) delayed to t = {t_new} s: fix.valid must be low for one step between two fixes",
+                        t_fix / HOUR_S
+                    ),
+                );
+            }
             events.push(
                 LOG_EVENTS,
-                format!("GNSS fix ({lat}, {lon}) deg valid at t = {t_new} s"),
+                format!("GNSS fix ({lat}, {lon}) deg valid at t = {t_new} s ({name})"),
             );
         }
-        self.out.fix_valid = fix_due;
+        self.out.fix_valid = fix_now;
         self.out.truth = truth;
         Ok(())
     }
@@ -352,16 +373,18 @@ impl Model for TrajectoryModel {
             ));
         }
         truth[8] = s.heading_deg;
-        let fix_times = gnss_times_s(ctx.params).count();
+        // The fixes taken are the first ones of the schedule, each at or
+        // after its time, the last one at `last_fix_s`.
+        let schedule = gnss_schedule(ctx.params, ctx.start_time_s);
         let last_ok = match s.last_fix_s {
             None => s.fixes == 0 && !s.fix_valid,
             Some(tf) => {
                 s.fixes > 0
-                    && usize::from(s.fixes) <= 2 * fix_times
+                    && usize::from(s.fixes) <= schedule.len()
                     && tf.is_finite()
                     && tf >= ctx.start_time_s - TIME_TOL_S
                     && tf <= time_s
-                    && gnss_times_s(ctx.params).any(|t| t <= tf + TIME_TOL_S)
+                    && schedule[usize::from(s.fixes) - 1].1 <= tf + TIME_TOL_S
                     && (!s.fix_valid || tf == time_s)
             }
         };

@@ -179,7 +179,7 @@ pub static VARS: &[Var] = &[
         unit: None,
         min: None,
         max: None,
-        description: "true at the first communication point at or after gnss.t1 and gnss.t2 (one step long), else false",
+        description: "true for one step at the first communication point at or after gnss.t1 and gnss.t2, after at least one step false (a fix due while it is true is raised one step later), else false",
         access: Access::Output(fix_valid as Getter),
     },
     Var {
@@ -308,7 +308,7 @@ pub fn by_name(name: &str) -> Option<&'static Var> {
     identity().vars.by_name(name)
 }
 
-const BEHAVIOUR: &str = "<p>A thin shell over the drins core's truth generators (drins::truth::routes and drins::truth::source): no physics here. The outputs at a communication point t are the trajectory sampled at t (after fmi2ExitInitializationMode: at the start time; after fmi2DoStep(t, h): at t + h). truth.heading is unwrapped so that an interpolating master never sweeps through a 360 to 0 jump. fix.valid is true at the first communication point at or after each of gnss.t1 and gnss.t2 and false at the next one, so DualAxisINS (which takes an external fix on the rising edge of its fix.valid input) applies each fix once; fix.latitude/longitude are the truth at that point plus gnss.noise (1 sigma north and east, seeded by trajectory.seed). Connect truth.* and fix.* to DualAxisINS's inputs of the same names.</p>";
+const BEHAVIOUR: &str = "<p>A thin shell over the drins core's truth generators (drins::truth::routes and drins::truth::source): no physics here. The outputs at a communication point t are the trajectory sampled at t (after fmi2ExitInitializationMode: at the start time; after fmi2DoStep(t, h): at t + h). truth.heading is unwrapped so that an interpolating master never sweeps through a 360 to 0 jump. fix.valid is true at the first communication point at or after each of gnss.t1 and gnss.t2 and false at the next one, so DualAxisINS (which takes an external fix on the rising edge of its fix.valid input) applies each fix once; a fix needs fix.valid false for one step before it, so a second fix due in the same or the next step is raised one step later (logged in logEvents); fix.latitude/longitude are the truth at that point plus gnss.noise (1 sigma north and east, seeded by trajectory.seed). Connect truth.* and fix.* to DualAxisINS's inputs of the same names.</p>";
 
 /// The model's identity and table, as the shell and its generators see them.
 pub fn identity() -> &'static Identity<TrajectoryModel> {

@@ -155,6 +155,23 @@ fn state_bytes_round_trip_bit_identical_through_both_fixes() {
     assert_eq!(outputs(&m), at_pulse);
     assert_eq!(a, steps(&mut m, 2, 100.0));
     assert!(m.snapshot_from_bytes(&b[..10]).is_err());
+    // Between two fixes of one step, the second one pending (L5): restored,
+    // it is raised at the same point with the same noise.
+    let mut m = started(0, &[("gnss.t1", 0.05), ("gnss.t2", 0.0501)]);
+    steps(&mut m, 2, 100.0);
+    let b = m.state_bytes().unwrap();
+    let a = steps(&mut m, 3, 100.0);
+    let pulse = vars::VARS
+        .iter()
+        .filter(|v| matches!(v.access, Access::Output(_)))
+        .position(|v| v.name == "fix.valid")
+        .unwrap();
+    assert_eq!(
+        a.iter().map(|o| o[pulse]).collect::<Vec<_>>(),
+        [0, 1f64.to_bits(), 0]
+    );
+    m.restore_bytes(&b).unwrap();
+    assert_eq!(a, steps(&mut m, 3, 100.0));
 }
 
 /// A CSV trajectory of `rows` rows at 1 Hz heading east out of Wuhan.
@@ -248,29 +265,44 @@ fn steps_and_reads_cleanly(m: &mut Trajectory) {
 /// M6: of 7 983 byte-overwritten states 7 136 used to be accepted, 3 then
 /// gave NaN outputs and 67 could never step again; trailing bytes were
 /// accepted. Now every accepted state steps and reads without NaN, and no
-/// truncated or extended state is accepted.
+/// truncated or extended state is accepted: states of a route, of the
+/// vehicle at rest, of two fixes in one step (the second one pending, L5)
+/// and of a CSV trajectory (the file read again on restore).
 #[test]
 fn state_fuzz_accepts_only_states_that_step() {
     let t0 = std::time::Instant::now();
+    let dir = temp_dir("fuzz");
+    let csv = dir.join("fuzz.csv");
+    write_csv_span(&csv, 0.0, 1.0, 2000, 12.0);
+    let mut csv_m = Trajectory::default();
+    csv_m.setup_experiment(0.0, Some(1500.0)).unwrap();
+    csv_m.enter_initialization_mode().unwrap();
+    csv_m.set(vr("trajectory.kind"), "Integer", 3.0).unwrap();
+    csv_m.set(vr("gnss.t1"), "Real", 0.05).unwrap();
+    csv_m
+        .set_strings(&[(vr("trajectory.file"), csv.to_str().unwrap())])
+        .unwrap();
+    csv_m.exit_initialization_mode().unwrap();
     let mut total = fuzz::Counts::default();
-    for (kind, extra) in [
-        (
+    for mut m in [
+        started(
             2,
-            vec![
+            &[
                 ("trajectory.duration", 1.0),
                 ("gnss.t1", 0.05),
                 ("gnss.t2", 0.1),
             ],
         ),
-        (0, vec![("gnss.t1", 0.05), ("stationary.heading", 359.0)]),
+        started(0, &[("gnss.t1", 0.05), ("stationary.heading", 359.0)]),
+        started(0, &[("gnss.t1", 0.05), ("gnss.t2", 0.0501)]),
+        csv_m,
     ] {
-        let mut m = started(kind, &extra);
         steps(&mut m, 2, 100.0);
         for good in [m.state_bytes().unwrap(), {
             steps(&mut m, 3, 77.0);
             m.state_bytes().unwrap()
         }] {
-            let c = fuzz::states(&m, &good, 6, 2000, steps_and_reads_cleanly);
+            let c = fuzz::states(&m, &good, 6, 1000, steps_and_reads_cleanly);
             total.accepted += c.accepted;
             total.rejected += c.rejected;
             let accepted = fuzz::truncated_or_extended_accepted(&m, &good, 1);
@@ -281,6 +313,7 @@ fn state_fuzz_accepts_only_states_that_step() {
             );
         }
     }
+    std::fs::remove_dir_all(&dir).ok();
     println!(
         "Trajectory state fuzz: {} accepted (stepped and read), {} rejected, {:.2} s",
         total.accepted,
