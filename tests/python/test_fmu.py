@@ -471,3 +471,148 @@ def test_trajectory_fmu_state_errors_and_fixes(fmu_path, fmu_log):
         s.freeInstance()
     finally:
         shutil.rmtree(d, ignore_errors=True)
+
+
+class TrajSlave:
+    """Trajectory.fmu through FMU2Slave, initialized with `params` (a CSV path as `file`)."""
+
+    def __init__(self, sink, params, file=None, stop=None):
+        self.md = read_model_description(str(TRAJ_FMU))
+        self.v = {x.name: x for x in self.md.modelVariables}
+        self.dir = extract(str(TRAJ_FMU))
+        self.f = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir, modelIdentifier="Trajectory",
+                           instanceName="traj")
+        self.f.instantiate(callbacks=sink.register())
+        self.f.setupExperiment(startTime=0.0, stopTime=stop)
+        self.f.enterInitializationMode()
+        for k, x in params.items():
+            (self.f.setInteger if self.v[k].type == "Integer" else self.f.setReal)([self.vr(k)], [x])
+        if file is not None:
+            self.f.setString([self.vr("trajectory.file")], [str(file)])
+
+    def vr(self, name):
+        return self.v[name].valueReference
+
+    def close(self):
+        try:
+            self.f.freeInstance()
+        finally:
+            shutil.rmtree(self.dir, ignore_errors=True)
+
+
+def write_east_csv(path, rows, v_east=10.0):
+    lines = ["time_s,latitude_deg,longitude_deg,height_m,v_east_mps,v_north_mps,v_up_mps,roll_deg,pitch_deg,heading_deg"]
+    lines += [f"{k},30.3947,{114.3494 + k * v_east / 96000.0},25,{v_east},0,0,0,0,90" for k in range(rows)]
+    path.write_text("\n".join(lines) + "\n")
+
+
+def test_trajectory_csv_past_its_rows_is_refused_as_by_the_cli(fmu_log, tmp_path):
+    """M4: the CLI refuses a run longer than its CSV; Trajectory.fmu refuses the same file for the
+    same run (stop time past the last row) instead of holding the vehicle at rest with fmi2OK."""
+    csv = tmp_path / "short.csv"
+    write_east_csv(csv, 101)
+    scen = tmp_path / "s.toml"
+    scen.write_text(f'[truth]\nkind = "csv"\npath = "{csv}"\n[run]\nduration_h = {150 / 3600}\ncomm_step_s = 1.0\n')
+    cli = subprocess.run([str(ROOT / "target" / "release" / "drins"), "run", str(scen),
+                          "--out", str(tmp_path / "o.csv")], capture_output=True, text=True)
+    if cli.returncode == 127 or "No such file" in cli.stderr:
+        pytest.skip("target/release/drins is not built")
+    assert cli.returncode != 0 and "the CSV ends at t = 100 s" in cli.stderr, cli.stderr
+    fmu_log.clear()
+    s = TrajSlave(fmu_log, {"trajectory.kind": 3}, file=csv, stop=150.0)
+    try:
+        with pytest.raises(FMICallException):
+            s.f.exitInitializationMode()
+        assert "trajectory.file" in fmu_log.text() and "[0, 100] s" in fmu_log.text(), fmu_log.text()
+    finally:
+        s.close()
+    # Without a stop time the steps inside the rows run and the one past the last row fails.
+    s = TrajSlave(fmu_log, {"trajectory.kind": 3}, file=csv)
+    try:
+        s.f.exitInitializationMode()
+        for k in range(100):
+            s.f.doStep(float(k), 1.0)
+        assert s.f.getReal([s.vr("truth.v_east")]) == [10.0]
+        fmu_log.clear()
+        with pytest.raises(FMICallException):
+            s.f.doStep(100.0, 1.0)
+        assert "has no truth at t = 101 s" in fmu_log.text(), fmu_log.text()
+    finally:
+        s.close()
+
+
+def test_trajectory_state_bytes_are_validated_and_small(fmu_log, tmp_path):
+    """M6: Trajectory.fmu's fmi2DeSerializeFMUstate accepted 7 136 of 7 983 byte-overwritten states
+    (3 then gave NaN outputs with fmi2OK, 67 could never step again), trailing bytes, and a 162-MB
+    state for a 200-MB CSV. Through fmpy: trailing bytes and a truncation are refused; every
+    byte-overwritten state that is accepted steps and reads finite outputs; a CSV trajectory's
+    state does not grow with the file."""
+    s = TrajSlave(fmu_log, {"trajectory.kind": 2, "trajectory.duration": 1.0, "gnss.t1": 0.05,
+                            "gnss.t2": 0.1})
+    outs = [x.valueReference for x in s.md.modelVariables if x.causality == "output" and x.type == "Real"]
+    try:
+        s.f.exitInitializationMode()
+        for k in range(3):
+            s.f.doStep(k * 100.0, 100.0)
+        good = s.f.serializeFMUstate(s.f.getFMUstate())
+        for bad in (good + b"\0", good[:-1]):
+            with pytest.raises(FMICallException):
+                s.f.deSerializeFMUstate(bad)
+            s.f.reset()
+        rng = np.random.default_rng(6)
+        accepted = rejected = 0
+        for _ in range(400):
+            b = bytearray(good)
+            for i in rng.integers(len(b) // 2, len(b), size=rng.integers(1, 8)):
+                b[i] = int(rng.integers(0, 256))
+            try:
+                st = s.f.deSerializeFMUstate(bytes(b))
+            except FMICallException:
+                rejected += 1
+                s.f.reset()
+                continue
+            accepted += 1
+            s.f.setFMUstate(st)
+            fmu_log.clear()
+            try:
+                t = s.f.getRealStatus(2)  # fmi2LastSuccessfulTime
+                for k in range(3):
+                    s.f.doStep(t + 10.0 * k, 10.0)
+            except FMICallException:
+                # A state that may not step (Terminated, Error) or not by 10 s (its stop time).
+                assert "Illegal call sequence" in fmu_log.text() or "stopTime" in fmu_log.text(), \
+                    fmu_log.text()
+            assert all(math.isfinite(x) for x in s.f.getReal(outs))
+            s.f.freeFMUstate(st)
+        print(f"Trajectory state bytes through fmpy: {accepted} accepted and stepped, {rejected} rejected")
+        assert accepted > 0 and rejected > 0
+    finally:
+        s.close()
+    sizes = []
+    for rows in (100, 200_000):
+        csv = tmp_path / f"east{rows}.csv"
+        write_east_csv(csv, rows)
+        s = TrajSlave(fmu_log, {"trajectory.kind": 3}, file=csv)
+        try:
+            s.f.exitInitializationMode()
+            s.f.doStep(0.0, 10.0)
+            sizes.append(len(s.f.serializeFMUstate(s.f.getFMUstate())) - len(str(csv)))
+        finally:
+            s.close()
+    print(f"Trajectory state of a {csv.stat().st_size / 1e6:.1f}-MB CSV: {sizes[1]} bytes")
+    assert sizes[0] == sizes[1] < 1000, sizes
+
+
+def test_trajectory_set_real_arrays_are_atomic(fmu_log):
+    """L4: fmi2SetReal of Trajectory.fmu applied the elements before a bad one. Now the array is
+    checked whole: nothing of it is applied."""
+    s = TrajSlave(fmu_log, {})
+    try:
+        noise, dur = s.vr("gnss.noise"), s.vr("trajectory.duration")
+        fmu_log.clear()
+        with pytest.raises(FMICallException):
+            s.f.setReal([noise, dur], [7.0, -1.0])
+        assert "trajectory.duration" in fmu_log.text() and "-1" in fmu_log.text()
+        assert s.f.getReal([noise]) == [3.0]
+    finally:
+        s.close()
