@@ -139,7 +139,10 @@ impl SimConfig {
     /// turntable steps ([`TurntableConfig::check_steps`]) and the reset's fix
     /// times ([`ResetConfig::check_fix_times`]).
     pub fn validate(&self) -> Result<()> {
-        for row in Self::table() {
+        // The rows are built here rather than read from the cached table: a
+        // static's heap memory is never freed when a host unloads the FMU
+        // binary, so the cache cost 27 kB per dlopen/dlclose cycle.
+        for row in params::rows::<params::Id<SimConfig>>() {
             row.check(self)?;
         }
         self.turntable.check_steps()?;

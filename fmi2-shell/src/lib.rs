@@ -49,7 +49,7 @@ pub use fmi3::{Fmi3, InputClock};
 pub use fmu_state::Snapshot;
 pub use instance::Instance;
 pub use lifecycle::{mask, ClockState, FmiState, FmiVersion, Lifecycle, TIME_TOL_S};
-pub use model::{Ctx, Events, GuidCell, Identity, Model};
+pub use model::{Ctx, Events, GuidCell, GuidText, Identity, Model, StaticRows};
 pub use table::{Access, Causality, Choices, Table, Type, Var};
 
 /// Indices of the log categories every model declares first

@@ -96,7 +96,7 @@ pub struct Identity<M: Model> {
     pub model_name: &'static str,
     pub model_identifier: &'static str,
     pub description: &'static str,
-    pub generation_tool: String,
+    pub generation_tool: &'static str,
     /// Where the table lives, for the "generated from" comments.
     pub source: &'static str,
     pub can_interpolate_inputs: bool,
@@ -119,9 +119,73 @@ pub struct Identity<M: Model> {
 }
 
 /// Where an [`Identity`] keeps its GUID and its FMI 3.0 instantiationToken
-/// (`GuidCell::default()`).
+/// (`GuidCell::default()`), each computed once. Inline bytes, not a
+/// `String`: a static's heap memory is never freed when a host unloads the
+/// binary (dlclose, FreeLibrary), so every load would keep it.
 #[derive(Default)]
-pub struct GuidCell(pub(crate) OnceLock<String>, pub(crate) OnceLock<String>);
+pub struct GuidCell(pub(crate) OnceLock<GuidText>, pub(crate) OnceLock<GuidText>);
+
+/// A GUID as `{8-4-4-4-12}` hex digits ([`crate::xml::guid_of`]), inline.
+#[derive(Debug, Clone, Copy)]
+pub struct GuidText([u8; 38]);
+
+impl GuidText {
+    /// The text of a GUID written by [`crate::xml::guid_of`].
+    pub(crate) fn new(guid: &str) -> Self {
+        GuidText(
+            guid.as_bytes()
+                .try_into()
+                .expect("guid_of writes 38 ASCII characters"),
+        )
+    }
+
+    pub fn as_str(&self) -> &str {
+        std::str::from_utf8(&self.0).expect("guid_of writes ASCII")
+    }
+}
+
+/// A model's table built at run time (from tables of the core that are
+/// themselves built at run time) and kept in static memory, not on the
+/// heap: a static's heap memory is never freed when a host unloads the
+/// binary, so a table kept in a `Vec` grew the process by its size at every
+/// dlopen/dlclose cycle. `N` is the room: building more rows is a panic
+/// naming both numbers (a test of the model catches it).
+pub struct StaticRows<M: Model, const N: usize> {
+    rows: OnceLock<([Var<M>; N], usize)>,
+    build: fn() -> Vec<Var<M>>,
+}
+
+impl<M: Model, const N: usize> StaticRows<M, N> {
+    /// Rows that `build` makes on first use (its `Vec` is dropped then).
+    pub const fn new(build: fn() -> Vec<Var<M>>) -> Self {
+        StaticRows {
+            rows: OnceLock::new(),
+            build,
+        }
+    }
+
+    pub fn as_slice(&self) -> &[Var<M>] {
+        let (rows, n) = self.rows.get_or_init(|| {
+            let built = (self.build)();
+            assert!(
+                !built.is_empty() && built.len() <= N,
+                "{} rows expected 1 to {N} (the room of the table)",
+                built.len()
+            );
+            let mut rows = [built[0]; N];
+            rows[..built.len()].copy_from_slice(&built);
+            (rows, built.len())
+        });
+        &rows[..*n]
+    }
+}
+
+impl<M: Model, const N: usize> std::ops::Deref for StaticRows<M, N> {
+    type Target = [Var<M>];
+    fn deref(&self) -> &[Var<M>] {
+        self.as_slice()
+    }
+}
 
 impl<M: Model> Identity<M> {
     /// The row's description as written: the table's text, the annotation,

@@ -3,7 +3,7 @@
 //! variable table ([`crate::table`]). The GUID is a hash of the XML written
 //! with a placeholder GUID, so it changes whenever anything in it changes.
 
-use crate::model::{Identity, Model};
+use crate::model::{GuidText, Identity, Model};
 use crate::table::{Causality, Type, Var};
 use std::fmt::Write;
 
@@ -202,7 +202,7 @@ impl<M: Model> Identity<M> {
             r#"<fmiModelDescription fmiVersion="2.0" modelName="{}" guid="{guid}" description="{}" generationTool="{}" variableNamingConvention="structured">"#,
             self.model_name,
             esc(self.description),
-            esc(&self.generation_tool)
+            esc(self.generation_tool)
         )
         .unwrap();
         writeln!(
@@ -247,7 +247,8 @@ impl<M: Model> Identity<M> {
     pub fn guid(&self) -> &str {
         self.guid
             .0
-            .get_or_init(|| guid_of(&self.model_description_unhashed()))
+            .get_or_init(|| GuidText::new(&guid_of(&self.model_description_unhashed())))
+            .as_str()
     }
 
     /// The model description written with the GUID placeholder (what

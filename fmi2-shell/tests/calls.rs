@@ -675,7 +675,7 @@ fn identity_check_finds_inconsistent_tables() {
             model_name: "Toy",
             model_identifier: "Toy",
             description: "",
-            generation_tool: String::new(),
+            generation_tool: "",
             source: "",
             can_interpolate_inputs: false,
             units: &[],

@@ -32,10 +32,10 @@ use drins::truth::{
 };
 use drins::units::{ARCMIN, DEG, DEG_PER_H};
 use drins::SimConfig;
-use drins_fmi2_shell::{GuidCell, Identity, Table};
+use drins_fmi2_shell::{GuidCell, Identity, StaticRows, Table};
 use serde::{Deserialize, Serialize};
 use std::cell::OnceCell;
-use std::sync::{LazyLock, OnceLock};
+use std::sync::OnceLock;
 
 pub use drins_fmi2_shell::{Access, Causality, Type};
 
@@ -765,7 +765,7 @@ static INPUTS: &[Var] = &[
 /// = the output's id), then [`FMU_OUTPUTS`]; and the scenario key of each.
 /// Order = order in ModelVariables (index = position + 1); value references
 /// are unique across all types.
-static LAYOUT: LazyLock<(Vec<Var>, Vec<Option<String>>)> = LazyLock::new(|| {
+fn layout() -> (Vec<Var>, Vec<Option<String>>) {
     INPUTS
         .iter()
         .map(|v| (*v, None))
@@ -773,16 +773,22 @@ static LAYOUT: LazyLock<(Vec<Var>, Vec<Option<String>>)> = LazyLock::new(|| {
         .chain(OUTPUTS.iter().map(|o| (output_var(o), None)))
         .chain(FMU_OUTPUTS.iter().map(|v| (*v, None)))
         .unzip()
-});
+}
 
-/// The variables, in the order of ModelVariables (`LAYOUT`).
-pub static VARS: LazyLock<Vec<Var>> = LazyLock::new(|| LAYOUT.0.clone());
+/// Room for the variables of [`VARS`].
+pub const MAX_VARS: usize = 256;
+
+/// The variables, in the order of ModelVariables (`layout`), built once in
+/// static memory ([`StaticRows`]: nothing of the table stays on the heap
+/// when a host unloads the binary).
+pub static VARS: StaticRows<DualAxisIns, MAX_VARS> = StaticRows::new(|| layout().0);
 
 /// The scenario key of the variable at `index` of [`VARS`]: the path below
 /// the scenario's `[sim]` where its value lands unchanged (none for inputs,
-/// outputs and `metrics.*`).
-pub fn scenario_key(index: usize) -> Option<&'static str> {
-    LAYOUT.1.get(index)?.as_deref()
+/// outputs and `metrics.*`). Built on each call (for the generators and
+/// tests).
+pub fn scenario_key(index: usize) -> Option<String> {
+    layout().1.into_iter().nth(index).flatten()
 }
 
 /// The FMU variable of a core output. One row differs: `truth.tracking_error`
@@ -839,7 +845,7 @@ pub fn identity() -> &'static Identity<DualAxisIns> {
         model_name: MODEL_NAME,
         model_identifier: MODEL_IDENTIFIER,
         description: "Dual-axis rotational INS simulator (Zheng et al. 2015): turntable, IMU errors, damped strapdown, TPR resets",
-        generation_tool: format!("drins-fmu {}", env!("CARGO_PKG_VERSION")),
+        generation_tool: concat!("drins-fmu ", env!("CARGO_PKG_VERSION")),
         source: "fmu/src/vars.rs",
         can_interpolate_inputs: true,
         units: UNITS,

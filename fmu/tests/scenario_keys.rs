@@ -68,7 +68,7 @@ fn every_parameter_lands_unchanged_on_its_own_key() {
             continue;
         }
         let key = key.unwrap_or_else(|| panic!("{} has no scenario key", v.name));
-        assert!(seen.insert(key), "{} shares the key {key}", v.name);
+        assert!(seen.insert(key.clone()), "{} shares the key {key}", v.name);
         let b = base();
         let x = get(&b);
         let probe = match v.ty {
@@ -139,7 +139,7 @@ fn known_keys() {
         ("fix.noise", "reset.fix_noise_m"),
         ("plausibility.jump_max", "plausibility.jump_max_m"),
     ] {
-        assert_eq!(key(name), Some(k), "{name}");
+        assert_eq!(key(name).as_deref(), Some(k), "{name}");
     }
     assert_eq!(key("truth.latitude"), None);
     assert_eq!(key("error.radial"), None);

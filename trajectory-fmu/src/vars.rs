@@ -317,7 +317,7 @@ pub fn identity() -> &'static Identity<TrajectoryModel> {
         model_name: MODEL_NAME,
         model_identifier: MODEL_IDENTIFIER,
         description: "Vehicle truth for DualAxisINS: at rest, the Wuhan-Kaifeng field-test route, the ship, or a CSV file; GNSS-like fixes",
-        generation_tool: format!("drins-trajectory-fmu {}", env!("CARGO_PKG_VERSION")),
+        generation_tool: concat!("drins-trajectory-fmu ", env!("CARGO_PKG_VERSION")),
         source: "trajectory-fmu/src/vars.rs",
         can_interpolate_inputs: false,
         units: UNITS,

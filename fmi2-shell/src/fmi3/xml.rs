@@ -16,7 +16,7 @@
 //! depend on every parameter and input at initialization).
 
 use super::Fmi3;
-use crate::model::Identity;
+use crate::model::{GuidText, Identity};
 use crate::table::{Causality, Type};
 use crate::xml::{esc, guid_of, start_value, value_attrs, LOG_CATEGORIES, LOG_CATEGORIES_FMI3};
 use std::fmt::Write;
@@ -29,7 +29,8 @@ impl<M: Fmi3> Identity<M> {
     pub fn instantiation_token(&self) -> &str {
         self.guid
             .1
-            .get_or_init(|| guid_of(&self.fmi3_model_description_unhashed()))
+            .get_or_init(|| GuidText::new(&guid_of(&self.fmi3_model_description_unhashed())))
+            .as_str()
     }
 
     /// The FMI 3.0 description with the token placeholder (what the token hashes).
@@ -61,7 +62,7 @@ impl<M: Fmi3> Identity<M> {
             r#"<fmiModelDescription fmiVersion="3.0" modelName="{}" instantiationToken="{token}" description="{}" generationTool="{}" variableNamingConvention="structured">"#,
             self.model_name,
             esc(self.description),
-            esc(&self.generation_tool)
+            esc(self.generation_tool)
         )
         .unwrap();
         writeln!(

@@ -239,7 +239,7 @@ impl Model for Toy {
             model_name: "Toy",
             model_identifier: "Toy",
             description: "A toy model of the shell's tests",
-            generation_tool: "tests".into(),
+            generation_tool: "tests",
             source: "fmi2-shell/tests/toy/mod.rs",
             can_interpolate_inputs: true,
             units: &[],
