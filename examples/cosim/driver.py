@@ -67,8 +67,9 @@ def default_fmu_path() -> Path:
 def output_names(md):
     """(Real, Integer) output names of a model description, in its order: the FMU's outputs
     are the core's output table (drins::outputs) plus its metrics.* outputs, so this list is
-    never written here."""
-    outs = [v for v in md.modelVariables if v.causality == "output"]
+    never written here. The health output `status` is left out: fmpy raises on the error
+    it reports."""
+    outs = [v for v in md.modelVariables if v.causality == "output" and v.name != "status"]
     return (tuple(v.name for v in outs if v.type == "Real"),
             tuple(v.name for v in outs if v.type == "Integer"))
 

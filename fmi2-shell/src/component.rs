@@ -94,6 +94,7 @@ impl<M: Model> Component<M> {
         for (cat, msg) in self.inst.take_events() {
             let status = if cat == LOG_WARNING {
                 warned = true;
+                self.inst.warned(&msg);
                 Status::Warning
             } else {
                 Status::Ok
@@ -159,7 +160,7 @@ pub(crate) fn call<M: Model>(
             );
             comp.log(Status::Error, LOG_ERROR, &m);
             if version == FmiVersion::Fmi3 && state != FmiState::Fatal {
-                comp.inst.set_state(FmiState::Error);
+                comp.inst.fail(FmiState::Error, &m);
             }
             return Status::Error;
         }
@@ -176,8 +177,9 @@ pub(crate) fn call<M: Model>(
             }
             Err(msg) => {
                 let _ = comp.inst.take_events();
-                comp.inst.set_state(FmiState::Error);
-                comp.log(Status::Error, LOG_ERROR, &format!("{fname}: {msg}"));
+                let m = format!("{fname}: {msg}");
+                comp.inst.fail(FmiState::Error, &m);
+                comp.log(Status::Error, LOG_ERROR, &m);
                 Status::Error
             }
         }
@@ -189,15 +191,13 @@ pub(crate) fn call<M: Model>(
             .or_else(|| p.downcast_ref::<String>().cloned())
             .unwrap_or_default();
         let _ = catch_unwind(AssertUnwindSafe(|| {
-            comp.inst.set_state(match version {
+            let m = format!("{fname}: internal error (panic): {what}");
+            let to = match version {
                 FmiVersion::Fmi2 => FmiState::Error,
                 FmiVersion::Fmi3 => FmiState::Fatal,
-            });
-            comp.log(
-                Status::Fatal,
-                LOG_ERROR,
-                &format!("{fname}: internal error (panic): {what}"),
-            );
+            };
+            comp.inst.fail(to, &m);
+            comp.log(Status::Fatal, LOG_ERROR, &m);
         }));
         Status::Fatal
     })

@@ -38,6 +38,11 @@ pub struct Instance<M: Model> {
     /// requiredIntermediateVariables (with an intermediateUpdate callback),
     /// and the value it set in the current IntermediateUpdateMode.
     pub(crate) intermediate: Vec<(bool, Option<f64>)>,
+    /// The message of the call that put the instance in Error, kept until
+    /// the next error after it left Error (fmi2Reset clears it).
+    pub(crate) error: Option<String>,
+    /// The message of the last call that returned a warning.
+    pub(crate) warning: Option<String>,
 }
 
 impl<M: Model> Default for Instance<M> {
@@ -55,6 +60,8 @@ impl<M: Model> Default for Instance<M> {
             state_id: M::identity().guid(),
             event_mode_used: false,
             intermediate: vec![(false, None); n],
+            error: None,
+            warning: None,
         }
     }
 }
@@ -103,6 +110,39 @@ impl<M: Model> Instance<M> {
     /// StepFailed, which these models never enter themselves).
     pub fn set_state(&mut self, s: FmiState) {
         self.life.state = s;
+    }
+
+    /// A call failed with `msg`: the instance moves to `to` (Error, or
+    /// Fatal after a panic of an FMI 3.0 call); `msg` becomes the health's
+    /// message unless the instance already was in Error or Fatal (the
+    /// first error is the cause, the later ones its consequences).
+    pub fn fail(&mut self, to: FmiState, msg: &str) {
+        if !matches!(self.life.state, FmiState::Error | FmiState::Fatal) {
+            self.error = Some(msg.to_string());
+        }
+        self.life.state = to;
+    }
+
+    /// A call returned a warning with `msg`.
+    pub fn warned(&mut self, msg: &str) {
+        self.warning = Some(msg.to_string());
+    }
+
+    /// The instance's health, what the `status` and `status.message` rows
+    /// read ([`crate::table::health_rows`]): 2 and the error that put it
+    /// there while the instance is in Error (or Fatal); else 1 and the last
+    /// warning if a call returned one since instantiation or reset; else 0.
+    pub fn health(&self) -> (i32, String) {
+        match (self.life.state, &self.warning) {
+            (FmiState::Error | FmiState::Fatal, _) => (
+                2,
+                self.error.clone().unwrap_or_else(|| {
+                    "in Error since an FMU state taken in Error was restored".into()
+                }),
+            ),
+            (_, Some(w)) => (1, w.clone()),
+            (_, None) => (0, String::new()),
+        }
     }
 
     pub fn lifecycle(&self) -> &Lifecycle {
@@ -192,8 +232,17 @@ impl<M: Model> Instance<M> {
     /// Reads several variables of one family (one fmi2Get* call). The
     /// outputs of one call share one view of the model; in
     /// InitializationMode the view is of the model as it would be built now
-    /// (built once per call).
+    /// (built once per call). In Error, an output that cannot be computed
+    /// (no model, and the parameters do not build one) reads NaN (Integer
+    /// and Boolean: 0) so that the call still answers for the others,
+    /// `status` first ([`get_many_noted`](Self::get_many_noted) says so).
     pub fn get_many(&self, vrs: &[u32], family: &str) -> R<Vec<f64>> {
+        self.get_many_noted(vrs, family).map(|(values, _)| values)
+    }
+
+    /// [`get_many`](Self::get_many) and, in Error, the note on the outputs
+    /// that could not be computed, for the log.
+    pub fn get_many_noted(&self, vrs: &[u32], family: &str) -> R<(Vec<f64>, Option<String>)> {
         let built: OnceCell<R<M>> = OnceCell::new();
         let view_cell: OnceCell<R<M::View<'_>>> = OnceCell::new();
         let view = || {
@@ -208,20 +257,36 @@ impl<M: Model> Instance<M> {
                 }
             })
         };
-        vrs.iter()
-            .map(|&vr| {
-                let v = self.table().get_in(vr, family, self.version)?;
-                match v.access {
-                    Access::Param { get, .. } => Ok(get(&self.params)),
-                    Access::Input { get, .. } => Ok(get(&self.inputs)),
-                    Access::Output(get) => match view() {
-                        Ok(view) => Ok(M::output(view, get)),
-                        Err(e) => Err(format!("{} (vr {vr}) cannot be computed yet: {e}", v.name)),
-                    },
-                    Access::Text { .. } => unreachable!("a String row is not of a numeric family"),
-                }
-            })
-            .collect()
+        let failed = matches!(self.life.state, FmiState::Error | FmiState::Fatal);
+        let mut note = None;
+        let mut values = Vec::with_capacity(vrs.len());
+        for &vr in vrs {
+            let v = self.table().get_in(vr, family, self.version)?;
+            values.push(match v.access {
+                Access::Param { get, .. } => get(&self.params),
+                Access::Input { get, .. } => get(&self.inputs),
+                Access::Health(_) => self.health().0 as f64,
+                Access::Output(get) => match view() {
+                    Ok(view) => M::output(view, get),
+                    Err(e) if failed => {
+                        note.get_or_insert_with(|| format!(
+                            "{} (vr {vr}) and the other outputs of the model cannot be computed in state Error ({e}): they read NaN (Integers and Booleans 0); status and status.message say why",
+                            v.name
+                        ));
+                        if v.ty == crate::table::Type::Real {
+                            f64::NAN
+                        } else {
+                            0.0
+                        }
+                    }
+                    Err(e) => {
+                        return Err(format!("{} (vr {vr}) cannot be computed yet: {e}", v.name))
+                    }
+                },
+                Access::Text { .. } => unreachable!("a String row is not of a numeric family"),
+            });
+        }
+        Ok((values, note))
     }
 
     /// Writes one variable; the value is checked against the table first.
@@ -256,7 +321,9 @@ impl<M: Model> Instance<M> {
             match v.access {
                 Access::Param { set, .. } => set(&mut self.params, x),
                 Access::Input { set, .. } => set(&mut self.inputs, x),
-                Access::Text { .. } | Access::Output(_) => unreachable!("rejected by settable"),
+                Access::Text { .. } | Access::Output(_) | Access::Health(_) => {
+                    unreachable!("rejected by settable")
+                }
             }
         }
         Ok(())
@@ -281,6 +348,7 @@ impl<M: Model> Instance<M> {
     pub fn get_string(&self, vr: u32) -> R<String> {
         match self.table().get_in(vr, "String", self.version)?.access {
             Access::Text { get, .. } => Ok(get(&self.params).to_string()),
+            Access::Health(_) => Ok(self.health().1),
             _ => Err(format!(
                 "value reference {vr} expected a String parameter but is not one"
             )),
@@ -306,7 +374,9 @@ impl<M: Model> Instance<M> {
     fn settable(&self, vr: u32, family: &str) -> R<&'static Var<M>> {
         let v = self.table().get_in(vr, family, self.version)?;
         match v.access {
-            Access::Output(_) => Err(format!("{} (vr {vr}) is an output and cannot be set", v.name)),
+            Access::Output(_) | Access::Health(_) => {
+                Err(format!("{} (vr {vr}) is an output and cannot be set", v.name))
+            }
             Access::Param { .. } | Access::Text { .. }
                 if !matches!(self.life.state, FmiState::Instantiated | FmiState::InitializationMode) =>
             {

@@ -6,7 +6,7 @@
 //! Everything else — the FMI state machine, times, the variable dispatch, the
 //! FMU-state bytes, logging and the C entry points — is the shell's.
 
-use crate::table::{choice_list, choice_range, Access, Table, Type, Var};
+use crate::table::{choice_list, choice_range, Access, Health, Table, Type, Var};
 use crate::xml::Unit;
 use crate::R;
 use serde::de::DeserializeOwned;
@@ -216,8 +216,15 @@ impl<M: Model> Identity<M> {
             if let Some(u) = v.unit.filter(|u| !self.units.iter().any(|d| d.name == *u)) {
                 return bad(&format!("unit {u} is not declared"));
             }
-            if matches!(v.access, Access::Text { .. }) != (v.ty == Type::String) {
+            let text = matches!(
+                v.access,
+                Access::Text { .. } | Access::Health(Health::Message)
+            );
+            if text != (v.ty == Type::String) {
                 return bad("a String row needs a String accessor and only it");
+            }
+            if matches!(v.access, Access::Health(Health::Status)) && v.ty != Type::Integer {
+                return bad("status must be an Integer");
             }
             if v.is_continuous_input() && v.ty != Type::Real {
                 return bad("a continuous input must be Real");

@@ -97,6 +97,51 @@ pub enum Access<M: Model> {
     },
     /// A calculated output, read from the model's view ([`Model::output`]).
     Output(M::Getter),
+    /// An output the shell keeps for every model: the instance's health
+    /// ([`health_rows`]), readable in every state a get is allowed in.
+    Health(Health),
+}
+
+/// What the rows of [`health_rows`] read: the shell's record of the calls
+/// that failed or warned ([`crate::Instance::health`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Health {
+    /// `status`: 0 ok, 1 a call returned a warning since instantiation or
+    /// reset, 2 the instance is in Error (a call failed).
+    Status,
+    /// `status.message`: the error that put the instance in Error, else the
+    /// last warning, else empty.
+    Message,
+}
+
+/// The two rows of the instance's health, the same in every model: `status`
+/// (Integer) and `status.message` (String) at value references `status_vr`
+/// and `message_vr`. Engines that ignore the statuses of the calls (ecos
+/// does) and engines that log only at a debug level show them like any
+/// output.
+pub const fn health_rows<M: Model>(status_vr: u32, message_vr: u32) -> [Var<M>; 2] {
+    [
+        Var {
+            name: "status",
+            vr: status_vr,
+            ty: Type::Integer,
+            unit: None,
+            min: Some(0.0),
+            max: Some(2.0),
+            description: "Health of the instance, readable in every state (Error included): 0 ok, 1 a call returned a warning since instantiation or reset (the last one in status.message), 2 a call failed and the instance is in Error (why in status.message)",
+            access: Access::Health(Health::Status),
+        },
+        Var {
+            name: "status.message",
+            vr: message_vr,
+            ty: Type::String,
+            unit: None,
+            min: None,
+            max: None,
+            description: "The message of the call that put the instance in Error (status 2), else of the last warning (status 1), else empty",
+            access: Access::Health(Health::Message),
+        },
+    ]
 }
 
 impl<M: Model> Clone for Access<M> {
@@ -131,7 +176,7 @@ impl<M: Model> Var<M> {
         match self.access {
             Access::Param { .. } | Access::Text { .. } => Causality::Parameter,
             Access::Input { .. } => Causality::Input,
-            Access::Output(_) => Causality::Output,
+            Access::Output(_) | Access::Health(_) => Causality::Output,
         }
     }
 
@@ -144,7 +189,7 @@ impl<M: Model> Var<M> {
             } => "continuous",
             Access::Input { discrete: true, .. } => "discrete",
             Access::Output(_) if self.ty == Type::Real => "continuous",
-            Access::Output(_) => "discrete",
+            Access::Output(_) | Access::Health(_) => "discrete",
         }
     }
 
@@ -174,7 +219,7 @@ impl<M: Model> Var<M> {
         match self.access {
             Access::Param { get, .. } => Some(get(&M::Params::default())),
             Access::Input { get, .. } => Some(get(&M::Inputs::default())),
-            Access::Text { .. } | Access::Output(_) => None,
+            Access::Text { .. } | Access::Output(_) | Access::Health(_) => None,
         }
     }
 
@@ -296,7 +341,7 @@ impl<M: Model> Table<M> {
             let x = match v.access {
                 Access::Param { get, .. } => get(params),
                 Access::Input { get, .. } => get(inputs),
-                Access::Text { .. } | Access::Output(_) => continue,
+                Access::Text { .. } | Access::Output(_) | Access::Health(_) => continue,
             };
             v.check_value(x)?;
         }

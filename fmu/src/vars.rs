@@ -32,6 +32,7 @@ use drins::truth::{
 };
 use drins::units::{ARCMIN, DEG, DEG_PER_H};
 use drins::SimConfig;
+use drins_fmi2_shell::table::health_rows;
 use drins_fmi2_shell::{GuidCell, Identity, StaticRows, Table};
 use serde::{Deserialize, Serialize};
 use std::cell::OnceCell;
@@ -762,7 +763,8 @@ static INPUTS: &[Var] = &[
 /// The table: the inputs ([`INPUTS`]), the parameters ([`SimConfig::table`]'s
 /// rows with an FMU variable and the FMU's own, by [`Group`]), then every
 /// output of the core's table ([`drins::outputs::OUTPUTS`], value reference
-/// = the output's id), then [`FMU_OUTPUTS`]; and the scenario key of each.
+/// = the output's id), then [`FMU_OUTPUTS`], then the shell's `status` and
+/// `status.message` ([`health_rows`]); and the scenario key of each.
 /// Order = order in ModelVariables (index = position + 1); value references
 /// are unique across all types.
 fn layout() -> (Vec<Var>, Vec<Option<String>>) {
@@ -772,8 +774,13 @@ fn layout() -> (Vec<Var>, Vec<Option<String>>) {
         .chain(parameters())
         .chain(OUTPUTS.iter().map(|o| (output_var(o), None)))
         .chain(FMU_OUTPUTS.iter().map(|v| (*v, None)))
+        .chain(health_rows(STATUS_VR, STATUS_VR + 1).map(|v| (v, None)))
         .unzip()
 }
+
+/// The value reference of `status`, `status.message` the next one (the
+/// shell's health rows, [`health_rows`]).
+pub const STATUS_VR: u32 = 990;
 
 /// Room for the variables of [`VARS`].
 pub const MAX_VARS: usize = 256;
@@ -887,7 +894,7 @@ mod tests {
                 Type::Boolean => 1.0,
                 Type::Integer => 7.0,
                 Type::Choice(items) => items[1].1 as f64,
-                Type::String => unreachable!("DualAxisINS has no String variable"),
+                Type::String => continue, // status.message, an output
             };
             match v.access {
                 Access::Param { get, set } => {
@@ -898,7 +905,7 @@ mod tests {
                     set(&mut i, x);
                     assert_eq!(get(&i), x, "{}", v.name);
                 }
-                Access::Output(_) | Access::Text { .. } => {}
+                Access::Output(_) | Access::Text { .. } | Access::Health(_) => {}
             }
         }
     }

@@ -5,7 +5,7 @@ use drins::outputs::OUTPUTS;
 use drins::runner::{run, Record};
 use drins::truth::source::TruthSourceConfig;
 use drins::Scenario;
-use drins_fmu::vars::{self, Access, Causality};
+use drins_fmu::vars::{self, Access};
 use drins_fmu::Instance;
 
 const LAT_DEG: f64 = 30.3947;
@@ -89,7 +89,8 @@ fn fmu_rows(r: &Run, extra: &[(&str, f64)]) -> Vec<Vec<(&'static str, f64)>> {
     let read = |i: &Instance| {
         let outs: Vec<_> = vars::VARS
             .iter()
-            .filter(|v| v.causality() == Causality::Output)
+            // The model's outputs (not the shell's status rows, tests/status.rs).
+            .filter(|v| matches!(v.access, Access::Output(_)))
             .collect();
         for family in ["Real", "Integer", "Boolean"] {
             let of: Vec<_> = outs.iter().filter(|v| v.ty.family() == family).collect();

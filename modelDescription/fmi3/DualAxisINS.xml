@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from the variable table in fmu/src/vars.rs by `cargo xtask fmu`. Do not edit. -->
-<fmiModelDescription fmiVersion="3.0" modelName="DualAxisINS" instantiationToken="{64402e09-a0f2-791f-02da-0616bbf7d946}" description="Dual-axis rotational INS simulator (Zheng et al. 2015): turntable, IMU errors, damped strapdown, TPR resets" generationTool="drins-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="DualAxisINS" instantiationToken="{e8f6bddb-1506-c968-1a6b-a3f2943f7725}" description="Dual-axis rotational INS simulator (Zheng et al. 2015): turntable, IMU errors, damped strapdown, TPR resets" generationTool="drins-fmu 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="DualAxisINS" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="deg">
@@ -218,6 +218,8 @@
     <Float64 name="metrics.max_radial_window" valueReference="302" description="Max radial error over t2 &lt;= t &lt;= t2 + metrics.window" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="metrics.max_radial_after_t2" valueReference="303" description="Max radial error over t &gt;= t2" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="metrics.rms_radial_after_t2" valueReference="304" description="RMS radial error over the communication points t &gt;= t2 (0 before)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Int32 name="status" valueReference="990" description="Health of the instance, readable in every state (Error included): 0 ok, 1 a call returned a warning since instantiation or reset (the last one in status.message), 2 a call failed and the instance is in Error (why in status.message)" causality="output" variability="discrete" initial="calculated" min="0" max="2"/>
+    <String name="status.message" valueReference="991" description="The message of the call that put the instance in Error (status 2), else of the last warning (status 1), else empty" causality="output" variability="discrete" initial="calculated"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="200" dependencies=""/>
@@ -265,6 +267,8 @@
     <Output valueReference="302" dependencies=""/>
     <Output valueReference="303" dependencies=""/>
     <Output valueReference="304" dependencies=""/>
+    <Output valueReference="990" dependencies=""/>
+    <Output valueReference="991" dependencies=""/>
     <InitialUnknown valueReference="200"/>
     <InitialUnknown valueReference="201"/>
     <InitialUnknown valueReference="202"/>
@@ -310,5 +314,7 @@
     <InitialUnknown valueReference="302"/>
     <InitialUnknown valueReference="303"/>
     <InitialUnknown valueReference="304"/>
+    <InitialUnknown valueReference="990"/>
+    <InitialUnknown valueReference="991"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -274,6 +274,34 @@ def test_tpr_through_the_engine_differs_from_no_reset(fmus, start, fmpy_result):
     assert r["error.radial"] != fmpy_result["error.radial"]
 
 
+def test_ecos_run_with_a_refused_parameter_shows_status_2_and_the_message(fmus, start):
+    """ecos ignores the FMU's errors (init and step return normally, the outputs read 0.0 or stale,
+    the message only at its debug log level); the FMU's `status` and `status.message` outputs are
+    what its user sees: 2 and the refusal, naming the parameter and the value. The trajectory,
+    whose parameters were accepted, reads 0 and an empty message."""
+    ecospy = load_ecospy()
+    from ecospy import EcosSimulation, EcosSimulationStructure
+
+    ss = EcosSimulationStructure()
+    ss.add_model("traj", str(fmus["traj"]))
+    ss.add_model("ins", str(fmus["ins"]))
+    for n in TRUTH:
+        ss.make_real_connection(f"traj::{n}", f"ins::{n}")
+    params = {f"traj::{k}": v for k, v in TRAJ_PARAMS.items()}
+    params.update({f"ins::{k}": v for k, v in {**INS_PARAMS, **start, "imu.rate": -5.0}.items()})
+    ss.add_parameter_set("initial", params)
+    with EcosSimulation(structure=ss, step_size=STEP_S) as sim:
+        sim.init(parameter_set="initial")
+        sim.step(10)
+        status, message = sim.get_integer("ins::status"), sim.get_string("ins::status.message")
+        traj = sim.get_integer("traj::status"), sim.get_string("traj::status.message")
+        sim.terminate()
+    del ecospy
+    assert status == 2, (status, message)
+    assert "imu.rate" in message and "-5" in message, message
+    assert traj == (0, ""), traj
+
+
 # ------------------------------------------------------------------ the SSP package in each engine
 #
 # target/ssp/WuhanKaifeng.ssp is the full 133-h system; the tests shorten it through the engines'

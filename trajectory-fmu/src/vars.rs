@@ -301,7 +301,12 @@ pub static VARS: &[Var] = &[
         |p| p.gnss_noise_m,
         |p, v| p.gnss_noise_m = v,
     ),
+    HEALTH[0],
+    HEALTH[1],
 ];
+
+/// The shell's `status` (vr 990) and `status.message` (vr 991), as in DualAxisINS.
+const HEALTH: [Var; 2] = drins_fmi2_shell::table::health_rows(990, 991);
 
 /// Looks a variable up by name.
 pub fn by_name(name: &str) -> Option<&'static Var> {

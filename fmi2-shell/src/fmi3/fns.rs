@@ -14,7 +14,7 @@ use super::Fmi3;
 use crate::component::{Callbacks, Component};
 use crate::ffi::{cstr, parse_resource_uri, slice, slice_mut};
 use crate::fns::{
-    call, debug_logging, deserialize_fmu_state_as, free_fmu_state_as, get_fmu_state_as, ok,
+    call, debug_logging, deserialize_fmu_state_as, free_fmu_state_as, get_fmu_state_as, noted, ok,
     read_strings, read_values, serialize_fmu_state_as, serialized_fmu_state_size_as,
     set_fmu_state_as, write_strings, write_values, StateFns,
 };
@@ -218,9 +218,10 @@ pub unsafe fn get_values<M: Fmi3, T: Copy>(
 ) -> Fmi3Status {
     call::<M>(c, fname, mask::GET, |comp| {
         check_n_values(n_vr, n_values)?;
-        ok(read_values(vr, n_vr, values, conv, |vrs| {
-            comp.inst.get3(vrs, family)
-        }))
+        let note = read_values(vr, n_vr, values, conv, |vrs| {
+            comp.inst.get3_noted(vrs, family)
+        })?;
+        Ok(noted(comp, fname, note))
     })
 }
 

@@ -192,20 +192,27 @@ impl<M: Fmi3> Instance<M> {
     /// fmi3Get{Float64, Int32, Boolean, …}: [`Instance::get_many`] with
     /// `time` read from the clock.
     pub fn get3(&self, vrs: &[u32], family: &str) -> R<Vec<f64>> {
+        self.get3_noted(vrs, family).map(|(values, _)| values)
+    }
+
+    /// [`get3`](Self::get3) with the note of [`Instance::get_many_noted`].
+    pub fn get3_noted(&self, vrs: &[u32], family: &str) -> R<(Vec<f64>, Option<String>)> {
         self.refuse_extras(vrs, family)?;
         let rows: Vec<u32> = vrs
             .iter()
             .copied()
             .filter(|vr| extra::<M>(*vr).is_none())
             .collect();
-        let mut table = self.get_many(&rows, family)?.into_iter();
-        Ok(vrs
+        let (values, note) = self.get_many_noted(&rows, family)?;
+        let mut table = values.into_iter();
+        let values = vrs
             .iter()
             .map(|&vr| match extra::<M>(vr) {
                 Some(_) => self.life.time_s,
                 None => table.next().expect("one value per row"),
             })
-            .collect())
+            .collect();
+        Ok((values, note))
     }
 
     /// fmi3Set{Float64, …}: [`Instance::set_many`]; `time` and clocks are refused.

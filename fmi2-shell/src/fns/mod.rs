@@ -199,28 +199,41 @@ pub unsafe fn get_values<M: Model, T: Copy>(
     conv: fn(f64) -> T,
 ) -> Fmi2Status {
     call::<M>(c, fname, mask::GET, |comp| {
-        ok(read_values(vr, n, out, conv, |vrs| {
-            comp.inst.get_many(vrs, family)
-        }))
+        let note = read_values(vr, n, out, conv, |vrs| {
+            comp.inst.get_many_noted(vrs, family)
+        })?;
+        Ok(noted(comp, fname, note))
     })
 }
 
+/// The status of a getter that read outputs it could not compute (in
+/// Error, [`Instance::get_many_noted`]): a warning with the note logged.
+pub(crate) fn noted<M: Model>(comp: &Component<M>, fname: &str, note: Option<String>) -> Status {
+    match note {
+        Some(n) => {
+            comp.log(Status::Warning, LOG_WARNING, &format!("{fname}: {n}"));
+            Status::Warning
+        }
+        None => Status::Ok,
+    }
+}
+
 /// The arrays of a getter: `n` value references, `n` values written (only
-/// on success) from what `get` reads for them.
+/// on success) from what `get` reads for them; the note of `get`.
 pub(crate) unsafe fn read_values<T>(
     vr: *const u32,
     n: usize,
     out: *mut T,
     conv: fn(f64) -> T,
-    get: impl FnOnce(&[u32]) -> R<Vec<f64>>,
-) -> R {
+    get: impl FnOnce(&[u32]) -> R<(Vec<f64>, Option<String>)>,
+) -> R<Option<String>> {
     let vrs = slice(vr, n, "vr")?;
     let out = slice_mut(out, n, "value")?;
-    let vals = get(vrs)?;
+    let (vals, note) = get(vrs)?;
     for (o, v) in out.iter_mut().zip(vals) {
         *o = conv(v);
     }
-    Ok(())
+    Ok(note)
 }
 
 /// The arrays of a setter: `n` (value reference, value) pairs for `set`.
