@@ -11,6 +11,7 @@
 
 pub mod model;
 pub mod vars;
+pub mod watch;
 
 pub use drins_fmi2_shell::types;
 use drins_fmi2_shell::{Fmi3, InputClock};

@@ -4,6 +4,7 @@
 //! call, its state and the communication point before [`Model::step`] runs.
 
 use crate::vars::{self, Getter, Inputs, OutputCtx, Params};
+use crate::watch::InputWatch;
 use drins::metrics::TprMetricsBuilder;
 use drins::truth::InputDerivatives;
 use drins::units::{DEG, HOUR_S};
@@ -25,6 +26,9 @@ pub struct DualAxisIns {
     /// by `metrics`: it is at the start of the next step, after an external
     /// fix taken there (or by an output read before that).
     pub metrics_pending: bool,
+    /// The truth inputs from one communication point to the next
+    /// (unconnected or held inputs, [`crate::watch`]).
+    pub watch: InputWatch,
 }
 
 /// The reset metrics the parameters ask for (None: no t₂).
@@ -76,9 +80,10 @@ impl Model for DualAxisIns {
     type Getter = Getter;
     type View<'a> = OutputCtx<'a>;
     type Saved = DualAxisIns;
-    /// 1: the evolving part of the generic shell's state (the layout of the
-    /// simulator's serde form included: bump with it).
-    const STATE_VERSION: u32 = 1;
+    /// 2: the evolving part of the generic shell's state (the layout of the
+    /// simulator's serde form included: bump with it); 2 added the input
+    /// watch.
+    const STATE_VERSION: u32 = 2;
 
     fn identity() -> &'static Identity<Self> {
         vars::identity()
@@ -103,11 +108,13 @@ impl Model for DualAxisIns {
             tracking_error_m: 0.0,
             metrics: metrics_for(ctx.params, ctx.start_time_s),
             metrics_pending: true,
+            watch: InputWatch::new(&sample),
         })
     }
 
-    /// fmi2DoStep(t, h): see fmu/README.md. A truth plausibility warning is
-    /// a [`LOG_WARNING`] event (the call returns fmi2Warning).
+    /// fmi2DoStep(t, h): see fmu/README.md. A truth plausibility warning and
+    /// a warning of the input watch ([`crate::watch`]) are [`LOG_WARNING`]
+    /// events (the call returns fmi2Warning).
     fn step(
         &mut self,
         ctx: &Ctx<Self>,
@@ -137,6 +144,8 @@ impl Model for DualAxisIns {
                 t_s + h_s
             )
         })?;
+        let mut watch = self.watch;
+        let held = watch.observe(&sample);
         let mut fix_event = None;
         if inputs.fix_valid && !self.fix_valid_prev {
             sim.apply_fix(inputs.fix_lat_deg * DEG, inputs.fix_lon_deg * DEG)
@@ -164,7 +173,8 @@ impl Model for DualAxisIns {
         if let Some(m) = fix_event {
             events.push(LOG_EVENTS, m);
         }
-        for w in warnings {
+        self.watch = watch;
+        for w in warnings.into_iter().chain(held) {
             events.push(LOG_WARNING, format!("fmi2DoStep: at t = {t_s} s: {w}"));
         }
         Ok(())
@@ -209,6 +219,7 @@ impl Model for DualAxisIns {
             ));
         }
         s.check_metrics(ctx.params, ctx.start_time_s)?;
+        s.watch.check()?;
         Ok(s)
     }
 }

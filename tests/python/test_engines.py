@@ -302,6 +302,53 @@ def test_ecos_run_with_a_refused_parameter_shows_status_2_and_the_message(fmus, 
     assert traj == (0, ""), traj
 
 
+def run_libcosim_osp_steps(paths, start, tmp_path, traj_step_s, seconds):
+    """The API system as an OSP configuration (libcosim's way to give an FMU its own step): the INS
+    at 0.5 s, the trajectory at `traj_step_s`; the INS status and message after `seconds`."""
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimObserver import CosimObserver
+
+    def values(params):
+        out = []
+        for k, v in params.items():
+            kind = "Boolean" if isinstance(v, bool) else "Integer" if isinstance(v, int) else "Real"
+            val = str(v).lower() if kind == "Boolean" else repr(v)
+            out.append(f'<InitialValue variable="{k}"><{kind} value="{val}"/></InitialValue>')
+        return "".join(out)
+
+    links = "".join(f'<VariableConnection><Variable simulator="traj" name="{n}"/>'
+                    f'<Variable simulator="ins" name="{n}"/></VariableConnection>' for n in TRUTH)
+    (tmp_path / "OspSystemStructure.xml").write_text(
+        '<?xml version="1.0" encoding="UTF-8"?>\n'
+        '<OspSystemStructure xmlns="http://opensimulationplatform.com/MSMI/OSPSystemStructure" version="0.1">'
+        "<StartTime>0.0</StartTime><BaseStepSize>0.5</BaseStepSize><Algorithm>fixedStep</Algorithm><Simulators>"
+        f'<Simulator name="traj" source="{paths["traj"]}" stepSize="{traj_step_s}">'
+        f"<InitialValues>{values(TRAJ_PARAMS)}</InitialValues></Simulator>"
+        f'<Simulator name="ins" source="{paths["ins"]}" stepSize="0.5">'
+        f"<InitialValues>{values({**INS_PARAMS, **start})}</InitialValues></Simulator>"
+        f"</Simulators><Connections>{links}</Connections></OspSystemStructure>\n")
+    ex = CosimExecution.from_osp_config_file(osp_path=str(tmp_path))
+    idx = {i.name.decode(): i.index for i in ex.slave_infos()}
+    vr = {v.name.decode(): v.reference for v in ex.slave_variables(idx["ins"])}
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(obs)
+    assert ex.simulate_until(target_time=int(seconds * 1e9))
+    status = obs.last_integer_values(idx["ins"], [vr["status"]])[0]
+    message = obs.last_string_values(idx["ins"], [vr["status.message"]])[0]
+    return status, message.decode() if isinstance(message, bytes) else message
+
+
+def test_libcosim_trajectory_slower_than_the_ins_warns_that_inputs_are_held(fmus, start, tmp_path):
+    """INS 0.5 s, trajectory 1 s in libcosim: the engine holds the trajectory's outputs for two INS
+    steps (8 m of tracking error over 12 h, no warning before); the INS now warns, status = 1 with
+    the message. Both at 0.5 s: status 0."""
+    seconds = 1200.0  # the route leaves the start within the first minutes
+    status, message = run_libcosim_osp_steps(fmus, start, tmp_path, 1.0, seconds)
+    assert status == 1 and "held while the INS steps faster" in message, (status, message)
+    (tmp_path / "same").mkdir()
+    assert run_libcosim_osp_steps(fmus, start, tmp_path / "same", 0.5, seconds) == (0, "")
+
+
 # ------------------------------------------------------------------ the SSP package in each engine
 #
 # target/ssp/WuhanKaifeng.ssp is the full 133-h system; the tests shorten it through the engines'
