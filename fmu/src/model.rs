@@ -7,7 +7,7 @@ use crate::vars::{self, Getter, Inputs, OutputCtx, Params};
 use crate::watch::InputWatch;
 use drins::metrics::TprMetricsBuilder;
 use drins::truth::InputDerivatives;
-use drins::units::{DEG, HOUR_S};
+use drins::units::{ARCMIN, ARCSEC, DEG, HOUR_S};
 use drins::Simulator;
 use drins_fmi2_shell::{Ctx, Events, Identity, Model, LOG_EVENTS, LOG_WARNING, R, TIME_TOL_S};
 use serde::{Deserialize, Serialize};
@@ -36,6 +36,32 @@ fn metrics_for(p: &Params, start_time_s: f64) -> Option<TprMetricsBuilder> {
     let t2_h = p.metrics_t2_h();
     (t2_h > 0.0)
         .then(|| TprMetricsBuilder::new(start_time_s + t2_h * HOUR_S, &[p.metrics_window_h]))
+}
+
+/// The [`LOG_EVENTS`] line of the scheduled fixes the core applied in a
+/// step (its reset state after the step, and the reset count before it;
+/// the external fix, applied before the step runs, is logged on its own):
+/// the count, and the time, the INS − fix offset and the azimuth estimate of
+/// the last one.
+fn scheduled_resets(r: &drins::reset::ResetState, count_before: u32) -> Option<String> {
+    let n = r.count.checked_sub(count_before).filter(|n| *n > 0)?;
+    let e = r.last_event.as_ref()?;
+    let what = if n == 1 {
+        "scheduled fix applied".to_string()
+    } else {
+        format!("{n} scheduled fixes applied in the step, the last")
+    };
+    let azimuth = e
+        .azimuth_estimate_rad
+        .map(|a| format!(", azimuth estimate {:.4} arcmin", a / ARCMIN))
+        .unwrap_or_default();
+    Some(format!(
+        "{what} at t = {} s: INS - fix latitude {:.3} arcsec, longitude {:.3} arcsec{azimuth} (reset count {})",
+        e.t_s,
+        e.dlat_rad / ARCSEC,
+        e.dlon_rad / ARCSEC,
+        r.count
+    ))
 }
 
 impl DualAxisIns {
@@ -168,9 +194,13 @@ impl Model for DualAxisIns {
         }
         self.metrics_pending = true;
         sim.set_target(&target).map_err(|e| e.to_string())?;
+        let resets_before = sim.reset_state().count;
         sim.run_until(t_s + h_s).map_err(|e| e.to_string())?;
         self.fix_valid_prev = inputs.fix_valid;
         if let Some(m) = fix_event {
+            events.push(LOG_EVENTS, m);
+        }
+        if let Some(m) = scheduled_resets(sim.reset_state(), resets_before) {
             events.push(LOG_EVENTS, m);
         }
         self.watch = watch;
