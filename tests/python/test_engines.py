@@ -631,3 +631,62 @@ def test_main_job_and_the_ssp_package_agree_bit_for_bit(ssp_dir, fmu_log, tmp_pa
     ssp = {m: obs.last_real_values(idx["ins"], [vr["ins"][m].reference])[0] for m in COMPARE}
     for m in COMPARE:
         assert ssp[m] == job[m], f"{m}: SSP {ssp[m]!r} main job {job[m]!r}"
+
+
+# ------------------------------------------------------------------ libcosim and initialization errors
+
+LIBCOSIM_CHILD = """
+import sys
+from libcosimpy.CosimExecution import CosimExecution
+from libcosimpy.CosimSlave import CosimLocalSlave
+ex = CosimExecution.from_step_size(step_size=int(1e9))
+i = ex.add_local_slave(CosimLocalSlave(fmu_path=sys.argv[1], instance_name="ins"))
+vr = {v.name.decode(): v.reference for v in ex.slave_variables(i)}
+ex.real_initial_value(i, vr[sys.argv[2]], float(sys.argv[3]))
+print("simulating", flush=True)
+print("simulate_until:", ex.simulate_until(target_time=int(10e9)), flush=True)
+"""
+
+
+def validate_with_fmpy(fmu, params):
+    """The advice of docs/cosimulation.md for libcosim users: set the parameters through fmpy and
+    initialize once; the FMU's message (status.message) for the first one refused, else None."""
+    md = read_model_description(str(fmu))
+    vs = typed(md)
+    d = extract(str(fmu))
+    s = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier=md.coSimulation.modelIdentifier,
+                  instanceName="check")
+    try:
+        s.instantiate()
+        s.setupExperiment(startTime=0.0)
+        s.enterInitializationMode()
+        try:
+            for k, v in params.items():
+                setter = {"Integer": s.setInteger, "Boolean": s.setBoolean}.get(vs[k].type, s.setReal)
+                setter([vs[k].valueReference], [v])
+            s.exitInitializationMode()
+            return None
+        except Exception:
+            return s.getString([vs["status.message"].valueReference])[0].decode()
+        finally:
+            s.freeInstance()
+    finally:
+        shutil.rmtree(d, ignore_errors=True)
+
+
+def test_libcosim_init_error_aborts_only_a_subprocess_and_fmpy_names_it_first(fmus):
+    """libcosim aborts the process (SIGABRT, not catchable from Python) on an FMU error during
+    initialization: run in a subprocess, the parent survives and sees the signal; validated through
+    fmpy first, the same parameter gives the FMU's message and a valid one gives none."""
+    import signal
+
+    r = subprocess.run([sys.executable, "-c", LIBCOSIM_CHILD, str(fmus["ins"]), "imu.rate", "-5"],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == -signal.SIGABRT, (r.returncode, r.stdout, r.stderr[-2000:])
+    assert "simulating" in r.stdout and "simulate_until" not in r.stdout, r.stdout
+    msg = validate_with_fmpy(fmus["ins"], {"imu.rate": -5.0})
+    assert msg and "imu.rate" in msg and "-5" in msg, msg
+    assert validate_with_fmpy(fmus["ins"], {"imu.rate": 50.0}) is None
+    ok = subprocess.run([sys.executable, "-c", LIBCOSIM_CHILD, str(fmus["ins"]), "imu.rate", "50"],
+                        capture_output=True, text=True, timeout=300)
+    assert ok.returncode == 0 and "simulate_until: True" in ok.stdout, (ok.returncode, ok.stdout, ok.stderr[-2000:])
