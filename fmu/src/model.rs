@@ -4,9 +4,10 @@
 //! call, its state and the communication point before [`Model::step`] runs.
 
 use crate::vars::{self, Getter, Inputs, OutputCtx, Params};
+use crate::watch::InputWatch;
 use drins::metrics::TprMetricsBuilder;
 use drins::truth::InputDerivatives;
-use drins::units::{DEG, HOUR_S};
+use drins::units::{ARCMIN, ARCSEC, DEG, HOUR_S};
 use drins::Simulator;
 use drins_fmi2_shell::{Ctx, Events, Identity, Model, LOG_EVENTS, LOG_WARNING, R, TIME_TOL_S};
 use serde::{Deserialize, Serialize};
@@ -25,6 +26,9 @@ pub struct DualAxisIns {
     /// by `metrics`: it is at the start of the next step, after an external
     /// fix taken there (or by an output read before that).
     pub metrics_pending: bool,
+    /// The truth inputs from one communication point to the next
+    /// (unconnected or held inputs, [`crate::watch`]).
+    pub watch: InputWatch,
 }
 
 /// The reset metrics the parameters ask for (None: no t₂).
@@ -32,6 +36,32 @@ fn metrics_for(p: &Params, start_time_s: f64) -> Option<TprMetricsBuilder> {
     let t2_h = p.metrics_t2_h();
     (t2_h > 0.0)
         .then(|| TprMetricsBuilder::new(start_time_s + t2_h * HOUR_S, &[p.metrics_window_h]))
+}
+
+/// The [`LOG_EVENTS`] line of the scheduled fixes the core applied in a
+/// step (its reset state after the step, and the reset count before it;
+/// the external fix, applied before the step runs, is logged on its own):
+/// the count, and the time, the INS − fix offset and the azimuth estimate of
+/// the last one.
+fn scheduled_resets(r: &drins::reset::ResetState, count_before: u32) -> Option<String> {
+    let n = r.count.checked_sub(count_before).filter(|n| *n > 0)?;
+    let e = r.last_event.as_ref()?;
+    let what = if n == 1 {
+        "scheduled fix applied".to_string()
+    } else {
+        format!("{n} scheduled fixes applied in the step, the last")
+    };
+    let azimuth = e
+        .azimuth_estimate_rad
+        .map(|a| format!(", azimuth estimate {:.4} arcmin", a / ARCMIN))
+        .unwrap_or_default();
+    Some(format!(
+        "{what} at t = {} s: INS - fix latitude {:.3} arcsec, longitude {:.3} arcsec{azimuth} (reset count {})",
+        e.t_s,
+        e.dlat_rad / ARCSEC,
+        e.dlon_rad / ARCSEC,
+        r.count
+    ))
 }
 
 impl DualAxisIns {
@@ -76,9 +106,10 @@ impl Model for DualAxisIns {
     type Getter = Getter;
     type View<'a> = OutputCtx<'a>;
     type Saved = DualAxisIns;
-    /// 1: the evolving part of the generic shell's state (the layout of the
-    /// simulator's serde form included: bump with it).
-    const STATE_VERSION: u32 = 1;
+    /// 2: the evolving part of the generic shell's state (the layout of the
+    /// simulator's serde form included: bump with it); 2 added the input
+    /// watch.
+    const STATE_VERSION: u32 = 2;
 
     fn identity() -> &'static Identity<Self> {
         vars::identity()
@@ -103,11 +134,13 @@ impl Model for DualAxisIns {
             tracking_error_m: 0.0,
             metrics: metrics_for(ctx.params, ctx.start_time_s),
             metrics_pending: true,
+            watch: InputWatch::new(&sample),
         })
     }
 
-    /// fmi2DoStep(t, h): see fmu/README.md. A truth plausibility warning is
-    /// a [`LOG_WARNING`] event (the call returns fmi2Warning).
+    /// fmi2DoStep(t, h): see fmu/README.md. A truth plausibility warning and
+    /// a warning of the input watch ([`crate::watch`]) are [`LOG_WARNING`]
+    /// events (the call returns fmi2Warning).
     fn step(
         &mut self,
         ctx: &Ctx<Self>,
@@ -137,6 +170,8 @@ impl Model for DualAxisIns {
                 t_s + h_s
             )
         })?;
+        let mut watch = self.watch;
+        let held = watch.observe(&sample);
         let mut fix_event = None;
         if inputs.fix_valid && !self.fix_valid_prev {
             sim.apply_fix(inputs.fix_lat_deg * DEG, inputs.fix_lon_deg * DEG)
@@ -159,12 +194,17 @@ impl Model for DualAxisIns {
         }
         self.metrics_pending = true;
         sim.set_target(&target).map_err(|e| e.to_string())?;
+        let resets_before = sim.reset_state().count;
         sim.run_until(t_s + h_s).map_err(|e| e.to_string())?;
         self.fix_valid_prev = inputs.fix_valid;
         if let Some(m) = fix_event {
             events.push(LOG_EVENTS, m);
         }
-        for w in warnings {
+        if let Some(m) = scheduled_resets(sim.reset_state(), resets_before) {
+            events.push(LOG_EVENTS, m);
+        }
+        self.watch = watch;
+        for w in warnings.into_iter().chain(held) {
             events.push(LOG_WARNING, format!("fmi2DoStep: at t = {t_s} s: {w}"));
         }
         Ok(())
@@ -209,6 +249,7 @@ impl Model for DualAxisIns {
             ));
         }
         s.check_metrics(ctx.params, ctx.start_time_s)?;
+        s.watch.check()?;
         Ok(s)
     }
 }

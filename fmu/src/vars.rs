@@ -32,10 +32,11 @@ use drins::truth::{
 };
 use drins::units::{ARCMIN, DEG, DEG_PER_H};
 use drins::SimConfig;
-use drins_fmi2_shell::{GuidCell, Identity, Table};
+use drins_fmi2_shell::table::health_rows;
+use drins_fmi2_shell::{GuidCell, Identity, StaticRows, Table};
 use serde::{Deserialize, Serialize};
 use std::cell::OnceCell;
-use std::sync::{LazyLock, OnceLock};
+use std::sync::OnceLock;
 
 pub use drins_fmi2_shell::{Access, Causality, Type};
 
@@ -762,27 +763,39 @@ static INPUTS: &[Var] = &[
 /// The table: the inputs ([`INPUTS`]), the parameters ([`SimConfig::table`]'s
 /// rows with an FMU variable and the FMU's own, by [`Group`]), then every
 /// output of the core's table ([`drins::outputs::OUTPUTS`], value reference
-/// = the output's id), then [`FMU_OUTPUTS`]; and the scenario key of each.
+/// = the output's id), then [`FMU_OUTPUTS`], then the shell's `status` and
+/// `status.message` ([`health_rows`]); and the scenario key of each.
 /// Order = order in ModelVariables (index = position + 1); value references
 /// are unique across all types.
-static LAYOUT: LazyLock<(Vec<Var>, Vec<Option<String>>)> = LazyLock::new(|| {
+fn layout() -> (Vec<Var>, Vec<Option<String>>) {
     INPUTS
         .iter()
         .map(|v| (*v, None))
         .chain(parameters())
         .chain(OUTPUTS.iter().map(|o| (output_var(o), None)))
         .chain(FMU_OUTPUTS.iter().map(|v| (*v, None)))
+        .chain(health_rows(STATUS_VR, STATUS_VR + 1).map(|v| (v, None)))
         .unzip()
-});
+}
 
-/// The variables, in the order of ModelVariables (`LAYOUT`).
-pub static VARS: LazyLock<Vec<Var>> = LazyLock::new(|| LAYOUT.0.clone());
+/// The value reference of `status`, `status.message` the next one (the
+/// shell's health rows, [`health_rows`]).
+pub const STATUS_VR: u32 = 990;
+
+/// Room for the variables of [`VARS`].
+pub const MAX_VARS: usize = 256;
+
+/// The variables, in the order of ModelVariables (`layout`), built once in
+/// static memory ([`StaticRows`]: nothing of the table stays on the heap
+/// when a host unloads the binary).
+pub static VARS: StaticRows<DualAxisIns, MAX_VARS> = StaticRows::new(|| layout().0);
 
 /// The scenario key of the variable at `index` of [`VARS`]: the path below
 /// the scenario's `[sim]` where its value lands unchanged (none for inputs,
-/// outputs and `metrics.*`).
-pub fn scenario_key(index: usize) -> Option<&'static str> {
-    LAYOUT.1.get(index)?.as_deref()
+/// outputs and `metrics.*`). Built on each call (for the generators and
+/// tests).
+pub fn scenario_key(index: usize) -> Option<String> {
+    layout().1.into_iter().nth(index).flatten()
 }
 
 /// The FMU variable of a core output. One row differs: `truth.tracking_error`
@@ -839,7 +852,7 @@ pub fn identity() -> &'static Identity<DualAxisIns> {
         model_name: MODEL_NAME,
         model_identifier: MODEL_IDENTIFIER,
         description: "Dual-axis rotational INS simulator (Zheng et al. 2015): turntable, IMU errors, damped strapdown, TPR resets",
-        generation_tool: format!("drins-fmu {}", env!("CARGO_PKG_VERSION")),
+        generation_tool: concat!("drins-fmu ", env!("CARGO_PKG_VERSION")),
         source: "fmu/src/vars.rs",
         can_interpolate_inputs: true,
         units: UNITS,
@@ -881,7 +894,7 @@ mod tests {
                 Type::Boolean => 1.0,
                 Type::Integer => 7.0,
                 Type::Choice(items) => items[1].1 as f64,
-                Type::String => unreachable!("DualAxisINS has no String variable"),
+                Type::String => continue, // status.message, an output
             };
             match v.access {
                 Access::Param { get, set } => {
@@ -892,7 +905,7 @@ mod tests {
                     set(&mut i, x);
                     assert_eq!(get(&i), x, "{}", v.name);
                 }
-                Access::Output(_) | Access::Text { .. } => {}
+                Access::Output(_) | Access::Text { .. } | Access::Health(_) => {}
             }
         }
     }

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from the variable table in trajectory-fmu/src/vars.rs by `cargo xtask fmu`. Do not edit. -->
-<fmiModelDescription fmiVersion="3.0" modelName="Trajectory" instantiationToken="{75831f4c-1f3d-be00-6ee9-38a2e7034823}" description="Vehicle truth for DualAxisINS: at rest, the Wuhan-Kaifeng field-test route, the ship, or a CSV file; GNSS-like fixes" generationTool="drins-trajectory-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="Trajectory" instantiationToken="{b1b08bcc-7f3a-412b-53a0-d4857165eb90}" description="Vehicle truth for DualAxisINS: at rest, the Wuhan-Kaifeng field-test route, the ship, or a CSV file; GNSS-like fixes" generationTool="drins-trajectory-fmu 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="Trajectory" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="deg">
@@ -40,7 +40,7 @@
     <Float64 name="truth.heading" valueReference="8" description="True heading clockwise from north, unwrapped (continuous across north)" causality="output" variability="continuous" initial="calculated" unit="deg"/>
     <Float64 name="fix.latitude" valueReference="10" description="GNSS-like fix, latitude (truth + gnss.noise; valid while fix.valid)" causality="output" variability="continuous" initial="calculated" unit="deg"/>
     <Float64 name="fix.longitude" valueReference="11" description="GNSS-like fix, longitude" causality="output" variability="continuous" initial="calculated" unit="deg"/>
-    <Boolean name="fix.valid" valueReference="12" description="true at the first communication point at or after gnss.t1 and gnss.t2 (one step long), else false" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="fix.valid" valueReference="12" description="true for one step at the first communication point at or after gnss.t1 and gnss.t2, after at least one step false (a fix due while it is true is raised one step later), else false" causality="output" variability="discrete" initial="calculated"/>
     <Int32 name="trajectory.kind" valueReference="100" description="Trajectory: stationary = 0, wuhan_kaifeng = 1, ship = 2, csv = 3" causality="parameter" variability="fixed" initial="exact" min="0" max="3" start="0"/>
     <String name="trajectory.file" valueReference="101" description="CSV truth file for trajectory.kind = 3 (columns time_s, latitude_deg, longitude_deg, height_m, v_east_mps, v_north_mps, v_up_mps, roll_deg, pitch_deg, heading_deg); a relative path is looked up in the resources directory, then the working directory" causality="parameter" variability="fixed" initial="exact">
       <Start value=""/>
@@ -54,6 +54,8 @@
     <Float64 name="gnss.t1" valueReference="108" description="First GNSS fix (0 = none)" causality="parameter" variability="fixed" initial="exact" unit="h" min="0" start="0"/>
     <Float64 name="gnss.t2" valueReference="109" description="Second GNSS fix (0 = none)" causality="parameter" variability="fixed" initial="exact" unit="h" min="0" start="0"/>
     <Float64 name="gnss.noise" valueReference="110" description="GNSS fix noise, 1 sigma north and east" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" max="100000" start="3"/>
+    <Int32 name="status" valueReference="990" description="Health of the instance, readable in every state (Error included): 0 ok, 1 a call returned a warning since instantiation or reset (the last one in status.message), 2 a call failed and the instance is in Error (why in status.message)" causality="output" variability="discrete" initial="calculated" min="0" max="2"/>
+    <String name="status.message" valueReference="991" description="The message of the call that put the instance in Error (status 2), else of the last warning (status 1), else empty" causality="output" variability="discrete" initial="calculated"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="0" dependencies=""/>
@@ -68,6 +70,8 @@
     <Output valueReference="10" dependencies=""/>
     <Output valueReference="11" dependencies=""/>
     <Output valueReference="12" dependencies=""/>
+    <Output valueReference="990" dependencies=""/>
+    <Output valueReference="991" dependencies=""/>
     <InitialUnknown valueReference="0"/>
     <InitialUnknown valueReference="1"/>
     <InitialUnknown valueReference="2"/>
@@ -80,5 +84,7 @@
     <InitialUnknown valueReference="10"/>
     <InitialUnknown valueReference="11"/>
     <InitialUnknown valueReference="12"/>
+    <InitialUnknown valueReference="990"/>
+    <InitialUnknown valueReference="991"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -274,6 +274,81 @@ def test_tpr_through_the_engine_differs_from_no_reset(fmus, start, fmpy_result):
     assert r["error.radial"] != fmpy_result["error.radial"]
 
 
+def test_ecos_run_with_a_refused_parameter_shows_status_2_and_the_message(fmus, start):
+    """ecos ignores the FMU's errors (init and step return normally, the outputs read 0.0 or stale,
+    the message only at its debug log level); the FMU's `status` and `status.message` outputs are
+    what its user sees: 2 and the refusal, naming the parameter and the value. The trajectory,
+    whose parameters were accepted, reads 0 and an empty message."""
+    ecospy = load_ecospy()
+    from ecospy import EcosSimulation, EcosSimulationStructure
+
+    ss = EcosSimulationStructure()
+    ss.add_model("traj", str(fmus["traj"]))
+    ss.add_model("ins", str(fmus["ins"]))
+    for n in TRUTH:
+        ss.make_real_connection(f"traj::{n}", f"ins::{n}")
+    params = {f"traj::{k}": v for k, v in TRAJ_PARAMS.items()}
+    params.update({f"ins::{k}": v for k, v in {**INS_PARAMS, **start, "imu.rate": -5.0}.items()})
+    ss.add_parameter_set("initial", params)
+    with EcosSimulation(structure=ss, step_size=STEP_S) as sim:
+        sim.init(parameter_set="initial")
+        sim.step(10)
+        status, message = sim.get_integer("ins::status"), sim.get_string("ins::status.message")
+        traj = sim.get_integer("traj::status"), sim.get_string("traj::status.message")
+        sim.terminate()
+    del ecospy
+    assert status == 2, (status, message)
+    assert "imu.rate" in message and "-5" in message, message
+    assert traj == (0, ""), traj
+
+
+def run_libcosim_osp_steps(paths, start, tmp_path, traj_step_s, seconds):
+    """The API system as an OSP configuration (libcosim's way to give an FMU its own step): the INS
+    at 0.5 s, the trajectory at `traj_step_s`; the INS status and message after `seconds`."""
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimObserver import CosimObserver
+
+    def values(params):
+        out = []
+        for k, v in params.items():
+            kind = "Boolean" if isinstance(v, bool) else "Integer" if isinstance(v, int) else "Real"
+            val = str(v).lower() if kind == "Boolean" else repr(v)
+            out.append(f'<InitialValue variable="{k}"><{kind} value="{val}"/></InitialValue>')
+        return "".join(out)
+
+    links = "".join(f'<VariableConnection><Variable simulator="traj" name="{n}"/>'
+                    f'<Variable simulator="ins" name="{n}"/></VariableConnection>' for n in TRUTH)
+    (tmp_path / "OspSystemStructure.xml").write_text(
+        '<?xml version="1.0" encoding="UTF-8"?>\n'
+        '<OspSystemStructure xmlns="http://opensimulationplatform.com/MSMI/OSPSystemStructure" version="0.1">'
+        "<StartTime>0.0</StartTime><BaseStepSize>0.5</BaseStepSize><Algorithm>fixedStep</Algorithm><Simulators>"
+        f'<Simulator name="traj" source="{paths["traj"]}" stepSize="{traj_step_s}">'
+        f"<InitialValues>{values(TRAJ_PARAMS)}</InitialValues></Simulator>"
+        f'<Simulator name="ins" source="{paths["ins"]}" stepSize="0.5">'
+        f"<InitialValues>{values({**INS_PARAMS, **start})}</InitialValues></Simulator>"
+        f"</Simulators><Connections>{links}</Connections></OspSystemStructure>\n")
+    ex = CosimExecution.from_osp_config_file(osp_path=str(tmp_path))
+    idx = {i.name.decode(): i.index for i in ex.slave_infos()}
+    vr = {v.name.decode(): v.reference for v in ex.slave_variables(idx["ins"])}
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(obs)
+    assert ex.simulate_until(target_time=int(seconds * 1e9))
+    status = obs.last_integer_values(idx["ins"], [vr["status"]])[0]
+    message = obs.last_string_values(idx["ins"], [vr["status.message"]])[0]
+    return status, message.decode() if isinstance(message, bytes) else message
+
+
+def test_libcosim_trajectory_slower_than_the_ins_warns_that_inputs_are_held(fmus, start, tmp_path):
+    """INS 0.5 s, trajectory 1 s in libcosim: the engine holds the trajectory's outputs for two INS
+    steps (8 m of tracking error over 12 h, no warning before); the INS now warns, status = 1 with
+    the message. Both at 0.5 s: status 0."""
+    seconds = 1200.0  # the route leaves the start within the first minutes
+    status, message = run_libcosim_osp_steps(fmus, start, tmp_path, 1.0, seconds)
+    assert status == 1 and "held while the INS steps faster" in message, (status, message)
+    (tmp_path / "same").mkdir()
+    assert run_libcosim_osp_steps(fmus, start, tmp_path / "same", 0.5, seconds) == (0, "")
+
+
 # ------------------------------------------------------------------ the SSP package in each engine
 #
 # target/ssp/WuhanKaifeng.ssp is the full 133-h system; the tests shorten it through the engines'
@@ -556,3 +631,62 @@ def test_main_job_and_the_ssp_package_agree_bit_for_bit(ssp_dir, fmu_log, tmp_pa
     ssp = {m: obs.last_real_values(idx["ins"], [vr["ins"][m].reference])[0] for m in COMPARE}
     for m in COMPARE:
         assert ssp[m] == job[m], f"{m}: SSP {ssp[m]!r} main job {job[m]!r}"
+
+
+# ------------------------------------------------------------------ libcosim and initialization errors
+
+LIBCOSIM_CHILD = """
+import sys
+from libcosimpy.CosimExecution import CosimExecution
+from libcosimpy.CosimSlave import CosimLocalSlave
+ex = CosimExecution.from_step_size(step_size=int(1e9))
+i = ex.add_local_slave(CosimLocalSlave(fmu_path=sys.argv[1], instance_name="ins"))
+vr = {v.name.decode(): v.reference for v in ex.slave_variables(i)}
+ex.real_initial_value(i, vr[sys.argv[2]], float(sys.argv[3]))
+print("simulating", flush=True)
+print("simulate_until:", ex.simulate_until(target_time=int(10e9)), flush=True)
+"""
+
+
+def validate_with_fmpy(fmu, params):
+    """The advice of docs/cosimulation.md for libcosim users: set the parameters through fmpy and
+    initialize once; the FMU's message (status.message) for the first one refused, else None."""
+    md = read_model_description(str(fmu))
+    vs = typed(md)
+    d = extract(str(fmu))
+    s = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier=md.coSimulation.modelIdentifier,
+                  instanceName="check")
+    try:
+        s.instantiate()
+        s.setupExperiment(startTime=0.0)
+        s.enterInitializationMode()
+        try:
+            for k, v in params.items():
+                setter = {"Integer": s.setInteger, "Boolean": s.setBoolean}.get(vs[k].type, s.setReal)
+                setter([vs[k].valueReference], [v])
+            s.exitInitializationMode()
+            return None
+        except Exception:
+            return s.getString([vs["status.message"].valueReference])[0].decode()
+        finally:
+            s.freeInstance()
+    finally:
+        shutil.rmtree(d, ignore_errors=True)
+
+
+def test_libcosim_init_error_aborts_only_a_subprocess_and_fmpy_names_it_first(fmus):
+    """libcosim aborts the process (SIGABRT, not catchable from Python) on an FMU error during
+    initialization: run in a subprocess, the parent survives and sees the signal; validated through
+    fmpy first, the same parameter gives the FMU's message and a valid one gives none."""
+    import signal
+
+    r = subprocess.run([sys.executable, "-c", LIBCOSIM_CHILD, str(fmus["ins"]), "imu.rate", "-5"],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == -signal.SIGABRT, (r.returncode, r.stdout, r.stderr[-2000:])
+    assert "simulating" in r.stdout and "simulate_until" not in r.stdout, r.stdout
+    msg = validate_with_fmpy(fmus["ins"], {"imu.rate": -5.0})
+    assert msg and "imu.rate" in msg and "-5" in msg, msg
+    assert validate_with_fmpy(fmus["ins"], {"imu.rate": 50.0}) is None
+    ok = subprocess.run([sys.executable, "-c", LIBCOSIM_CHILD, str(fmus["ins"]), "imu.rate", "50"],
+                        capture_output=True, text=True, timeout=300)
+    assert ok.returncode == 0 and "simulate_until: True" in ok.stdout, (ok.returncode, ok.stdout, ok.stderr[-2000:])

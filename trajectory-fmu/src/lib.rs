@@ -144,9 +144,50 @@ fn open_source(ctx: &Ctx<TrajectoryModel>) -> R<(TruthSource, Option<u64>)> {
     }
 }
 
-/// The truth outputs at `t_s`, heading unwrapped relative to `prev_heading_deg`.
-fn truth_at(src: &TruthSource, t_s: f64, prev_heading_deg: Option<f64>) -> R<[f64; 9]> {
-    let s = src.sample(t_s);
+/// The CSV file of the parameters as messages name it.
+fn file_name(p: &Params) -> String {
+    format!("trajectory.file {:?}", p.file)
+}
+
+/// The start and the stop time of the experiment checked against the time
+/// span of the source (a CSV's rows; the other sources have no end): the
+/// FMU never holds the vehicle at rest outside the rows.
+fn check_experiment(ctx: &Ctx<TrajectoryModel>, src: &TruthSource) -> R {
+    let (a, b) = src.span_s();
+    let covers = |t: f64| t >= a - TIME_TOL_S && t <= b + TIME_TOL_S;
+    let file = file_name(ctx.params);
+    let t0 = ctx.start_time_s;
+    if !covers(t0) {
+        return Err(format!(
+            "{file} covers [{a}, {b}] s but the experiment starts at t = {t0} s: expected a start time within the rows"
+        ));
+    }
+    match ctx.stop_time_s {
+        Some(stop) if !covers(stop) => Err(format!(
+            "{file} covers [{a}, {b}] s but the experiment stops at t = {stop} s: set the stop time <= {b} s or extend the file"
+        )),
+        _ => Ok(()),
+    }
+}
+
+/// The truth outputs at `t_s`, heading unwrapped relative to
+/// `prev_heading_deg`; outside a CSV's rows (beyond [`TIME_TOL_S`]) an error
+/// naming `file` and the rows' span.
+fn truth_at(
+    src: &TruthSource,
+    file: impl Fn() -> String,
+    t_s: f64,
+    prev_heading_deg: Option<f64>,
+) -> R<[f64; 9]> {
+    let (a, b) = src.span_s();
+    if !(t_s >= a - TIME_TOL_S && t_s <= b + TIME_TOL_S) {
+        return Err(format!(
+            "{} has no truth at t = {t_s} s: its rows cover [{a}, {b}] s (extend the file or stop the run at its last row)",
+            file()
+        ));
+    }
+    // A communication point within the tolerance of an end is on it.
+    let s = src.sample(t_s.clamp(a, b));
     s.validate()
         .map_err(|e| format!("trajectory at t = {t_s} s: {e}"))?;
     let h = s.euler.heading_rad / DEG;
@@ -186,12 +227,17 @@ fn gnss_fix(truth: &[f64; 9], noise_m: f64, (north, east): (f64, f64)) -> (f64, 
     )
 }
 
-/// The GNSS fix times (s) of the parameters.
-fn gnss_times_s(p: &Params) -> impl Iterator<Item = f64> {
-    [p.gnss_t1_h, p.gnss_t2_h]
+/// The GNSS fixes of the parameters after the start time, in time order:
+/// (parameter name, time in s).
+fn gnss_schedule(p: &Params, start_time_s: f64) -> Vec<(&'static str, f64)> {
+    let mut fixes: Vec<_> = [("gnss.t1", p.gnss_t1_h), ("gnss.t2", p.gnss_t2_h)]
         .into_iter()
-        .filter(|t| *t > 0.0)
-        .map(|t| t * HOUR_S)
+        .filter(|(_, t)| *t > 0.0)
+        .map(|(name, t)| (name, t * HOUR_S))
+        .filter(|(_, t)| *t > start_time_s + TIME_TOL_S)
+        .collect();
+    fixes.sort_by(|a, b| a.1.total_cmp(&b.1));
+    fixes
 }
 
 impl Model for TrajectoryModel {
@@ -209,8 +255,9 @@ impl Model for TrajectoryModel {
 
     fn init(ctx: &Ctx<Self>, events: &mut Events) -> R<Self> {
         let (source, csv_hash) = open_source(ctx)?;
+        check_experiment(ctx, &source)?;
         let t0 = ctx.start_time_s;
-        let truth = truth_at(&source, t0, None)?;
+        let truth = truth_at(&source, || file_name(ctx.params), t0, None)?;
         events.push(
             LOG_EVENTS,
             format!(
@@ -233,8 +280,11 @@ impl Model for TrajectoryModel {
         })
     }
 
-    /// The trajectory at t + h; a GNSS fix time inside (t, t + h] raises
-    /// fix.valid at t + h for one step.
+    /// The trajectory at t + h; a GNSS fix due by t + h raises fix.valid at
+    /// t + h for one step, unless fix.valid is true at t: a fix needs
+    /// fix.valid low for one step before it (the INS takes a fix on the
+    /// rising edge), so a fix in the step after another one, or in the
+    /// same step, is raised one step later, and the delay is logged.
     fn step(
         &mut self,
         ctx: &Ctx<Self>,
@@ -245,20 +295,34 @@ impl Model for TrajectoryModel {
     ) -> R {
         let p = ctx.params;
         let t_new = t_s + h_s;
-        let truth = truth_at(&self.source, t_new, Some(self.out.truth[8]))?;
-        let fix_due = gnss_times_s(p).any(|t| t > t_s + TIME_TOL_S && t <= t_new + TIME_TOL_S);
-        if fix_due {
+        let file = || file_name(p);
+        let truth = truth_at(&self.source, file, t_new, Some(self.out.truth[8]))?;
+        let schedule = gnss_schedule(p, ctx.start_time_s);
+        let next = schedule
+            .get(usize::from(self.fixes))
+            .filter(|(_, t)| *t <= t_new + TIME_TOL_S);
+        let fix_now = next.is_some() && !self.out.fix_valid;
+        if let (Some(&(name, t_fix)), true) = (next, fix_now) {
             let (lat, lon) = gnss_fix(&truth, p.gnss_noise_m, gnss_draws(&mut self.gnss_rng));
             self.out.fix_lat_deg = lat;
             self.out.fix_lon_deg = lon;
-            self.fixes = self.fixes.saturating_add(1);
+            self.fixes += 1;
             self.last_fix_s = Some(t_new);
+            if t_fix <= t_s + TIME_TOL_S {
+                events.push(
+                    LOG_EVENTS,
+                    format!(
+                        "GNSS fix {name} = {} h (t = {t_fix} s) delayed to t = {t_new} s: fix.valid must be low for one step between two fixes",
+                        t_fix / HOUR_S
+                    ),
+                );
+            }
             events.push(
                 LOG_EVENTS,
-                format!("GNSS fix ({lat}, {lon}) deg valid at t = {t_new} s"),
+                format!("GNSS fix ({lat}, {lon}) deg valid at t = {t_new} s ({name})"),
             );
         }
-        self.out.fix_valid = fix_due;
+        self.out.fix_valid = fix_now;
         self.out.truth = truth;
         Ok(())
     }
@@ -296,7 +360,8 @@ impl Model for TrajectoryModel {
                 _ => "CSV content hash expected for trajectory.kind = 3 only".into(),
             });
         }
-        let mut truth = truth_at(&m.source, time_s, None)?;
+        let file = || file_name(ctx.params);
+        let mut truth = truth_at(&m.source, file, time_s, None)?;
         let h = truth[8];
         if !(s.heading_deg.is_finite()
             && s.heading_deg.abs() <= MAX_ABS_HEADING_DEG
@@ -308,16 +373,18 @@ impl Model for TrajectoryModel {
             ));
         }
         truth[8] = s.heading_deg;
-        let fix_times = gnss_times_s(ctx.params).count();
+        // The fixes taken are the first ones of the schedule, each at or
+        // after its time, the last one at `last_fix_s`.
+        let schedule = gnss_schedule(ctx.params, ctx.start_time_s);
         let last_ok = match s.last_fix_s {
             None => s.fixes == 0 && !s.fix_valid,
             Some(tf) => {
                 s.fixes > 0
-                    && usize::from(s.fixes) <= 2 * fix_times
+                    && usize::from(s.fixes) <= schedule.len()
                     && tf.is_finite()
                     && tf >= ctx.start_time_s - TIME_TOL_S
                     && tf <= time_s
-                    && gnss_times_s(ctx.params).any(|t| t <= tf + TIME_TOL_S)
+                    && schedule[usize::from(s.fixes) - 1].1 <= tf + TIME_TOL_S
                     && (!s.fix_valid || tf == time_s)
             }
         };
@@ -332,7 +399,7 @@ impl Model for TrajectoryModel {
             draws = gnss_draws(&mut m.gnss_rng);
         }
         if let Some(tf) = s.last_fix_s {
-            let at_fix = truth_at(&m.source, tf, None)?;
+            let at_fix = truth_at(&m.source, file, tf, None)?;
             (m.out.fix_lat_deg, m.out.fix_lon_deg) =
                 gnss_fix(&at_fix, ctx.params.gnss_noise_m, draws);
         }

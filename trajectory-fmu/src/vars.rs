@@ -179,7 +179,7 @@ pub static VARS: &[Var] = &[
         unit: None,
         min: None,
         max: None,
-        description: "true at the first communication point at or after gnss.t1 and gnss.t2 (one step long), else false",
+        description: "true for one step at the first communication point at or after gnss.t1 and gnss.t2, after at least one step false (a fix due while it is true is raised one step later), else false",
         access: Access::Output(fix_valid as Getter),
     },
     Var {
@@ -301,14 +301,19 @@ pub static VARS: &[Var] = &[
         |p| p.gnss_noise_m,
         |p, v| p.gnss_noise_m = v,
     ),
+    HEALTH[0],
+    HEALTH[1],
 ];
+
+/// The shell's `status` (vr 990) and `status.message` (vr 991), as in DualAxisINS.
+const HEALTH: [Var; 2] = drins_fmi2_shell::table::health_rows(990, 991);
 
 /// Looks a variable up by name.
 pub fn by_name(name: &str) -> Option<&'static Var> {
     identity().vars.by_name(name)
 }
 
-const BEHAVIOUR: &str = "<p>A thin shell over the drins core's truth generators (drins::truth::routes and drins::truth::source): no physics here. The outputs at a communication point t are the trajectory sampled at t (after fmi2ExitInitializationMode: at the start time; after fmi2DoStep(t, h): at t + h). truth.heading is unwrapped so that an interpolating master never sweeps through a 360 to 0 jump. fix.valid is true at the first communication point at or after each of gnss.t1 and gnss.t2 and false at the next one, so DualAxisINS (which takes an external fix on the rising edge of its fix.valid input) applies each fix once; fix.latitude/longitude are the truth at that point plus gnss.noise (1 sigma north and east, seeded by trajectory.seed). Connect truth.* and fix.* to DualAxisINS's inputs of the same names.</p>";
+const BEHAVIOUR: &str = "<p>A thin shell over the drins core's truth generators (drins::truth::routes and drins::truth::source): no physics here. The outputs at a communication point t are the trajectory sampled at t (after fmi2ExitInitializationMode: at the start time; after fmi2DoStep(t, h): at t + h). truth.heading is unwrapped so that an interpolating master never sweeps through a 360 to 0 jump. fix.valid is true at the first communication point at or after each of gnss.t1 and gnss.t2 and false at the next one, so DualAxisINS (which takes an external fix on the rising edge of its fix.valid input) applies each fix once; a fix needs fix.valid false for one step before it, so a second fix due in the same or the next step is raised one step later (logged in logEvents); fix.latitude/longitude are the truth at that point plus gnss.noise (1 sigma north and east, seeded by trajectory.seed). Connect truth.* and fix.* to DualAxisINS's inputs of the same names.</p>";
 
 /// The model's identity and table, as the shell and its generators see them.
 pub fn identity() -> &'static Identity<TrajectoryModel> {
@@ -317,7 +322,7 @@ pub fn identity() -> &'static Identity<TrajectoryModel> {
         model_name: MODEL_NAME,
         model_identifier: MODEL_IDENTIFIER,
         description: "Vehicle truth for DualAxisINS: at rest, the Wuhan-Kaifeng field-test route, the ship, or a CSV file; GNSS-like fixes",
-        generation_tool: format!("drins-trajectory-fmu {}", env!("CARGO_PKG_VERSION")),
+        generation_tool: concat!("drins-trajectory-fmu ", env!("CARGO_PKG_VERSION")),
         source: "trajectory-fmu/src/vars.rs",
         can_interpolate_inputs: false,
         units: UNITS,
