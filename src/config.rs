@@ -9,6 +9,7 @@ use crate::imu::{AccelConfig, GyroConfig};
 use crate::params::{self, params, Param, Range};
 use crate::reset::ResetConfig;
 use crate::truth::plausibility::PlausibilityConfig;
+use crate::truth::FrameConfig;
 use crate::turntable::TurntableConfig;
 use crate::units::{ARCMIN, PPM};
 use std::sync::LazyLock;
@@ -111,6 +112,9 @@ params! {
         reset: ResetConfig = ResetConfig::default() => reset, nested {};
         /// Limits on the truth inputs (FMU and C API).
         plausibility: PlausibilityConfig = PlausibilityConfig::default() => plausibility, nested {};
+        /// The frame of the truth and the origin of the local frames (in a
+        /// scenario file: keys of `[truth]`, see [`crate::scenario`]).
+        truth: FrameConfig = FrameConfig::default() => truth, nested {};
     }
 }
 

@@ -17,6 +17,7 @@
 
 use crate::errors::NavErrors;
 use crate::sim::{NavSolution, Simulator};
+use crate::truth::LocalInputs;
 use crate::units::{ARCMIN, DEG, DEG_PER_H};
 use std::cell::OnceCell;
 
@@ -51,6 +52,7 @@ pub struct View<'a> {
     sim: &'a Simulator,
     nav: OnceCell<NavSolution>,
     errors: OnceCell<NavErrors>,
+    local: OnceCell<LocalInputs>,
 }
 
 impl<'a> View<'a> {
@@ -59,6 +61,7 @@ impl<'a> View<'a> {
             sim,
             nav: OnceCell::new(),
             errors: OnceCell::new(),
+            local: OnceCell::new(),
         }
     }
     pub fn sim(&self) -> &'a Simulator {
@@ -67,6 +70,10 @@ impl<'a> View<'a> {
     /// [`Simulator::nav`], computed on first use.
     pub fn nav(&self) -> &NavSolution {
         self.nav.get_or_init(|| self.sim.nav())
+    }
+    /// [`Simulator::local_nav`] of the same [`nav`](Self::nav), computed on first use.
+    pub fn local(&self) -> &LocalInputs {
+        self.local.get_or_init(|| self.sim.local_nav(self.nav()))
     }
     /// [`Simulator::errors`], computed on first use (from the same [`nav`](Self::nav)).
     pub fn errors(&self) -> &NavErrors {
@@ -398,6 +405,73 @@ pub const IMU_ACCEL_Z: Output = real(
     |v| v.sim().imu_means().1.z,
 );
 
+// The navigation solution in the local frame of `truth.frame` (NED or ENU
+// axes from `origin.*`; the geodetic frame: ENU at the start point), for a
+// controller that feeds it back instead of the true position.
+pub const NAV_X: Output = real(
+    "nav.x",
+    250,
+    "m",
+    "INS position in the local frame of truth.frame: local_ned north; local_enu and geodetic east (from origin.*; geodetic: from the start point)",
+    |v| v.local().x_m,
+);
+pub const NAV_Y: Output = real(
+    "nav.y",
+    251,
+    "m",
+    "INS position in the local frame: local_ned east; local_enu and geodetic north",
+    |v| v.local().y_m,
+);
+pub const NAV_Z: Output = real(
+    "nav.z",
+    252,
+    "m",
+    "INS position in the local frame: local_ned down; local_enu and geodetic up",
+    |v| v.local().z_m,
+);
+pub const NAV_ROLL: Output = real(
+    "nav.roll",
+    253,
+    "rad",
+    "INS roll in the local frame (Z-Y-X Euler angles of an FRD body in NED, of an FLU body in ENU)",
+    |v| v.local().roll_rad,
+);
+pub const NAV_PITCH: Output = real(
+    "nav.pitch",
+    254,
+    "rad",
+    "INS pitch in the local frame (NED: nose up positive; ENU, FLU body: nose down positive)",
+    |v| v.local().pitch_rad,
+);
+pub const NAV_YAW: Output = real(
+    "nav.yaw",
+    255,
+    "rad",
+    "INS yaw in the local frame in (-pi, pi] (NED: clockwise from north; ENU: counter-clockwise from east)",
+    |v| v.local().yaw_rad,
+);
+pub const NAV_VX: Output = real(
+    "nav.vx",
+    256,
+    "m/s",
+    "INS velocity along the local x axis",
+    |v| v.local().vx_mps,
+);
+pub const NAV_VY: Output = real(
+    "nav.vy",
+    257,
+    "m/s",
+    "INS velocity along the local y axis",
+    |v| v.local().vy_mps,
+);
+pub const NAV_VZ: Output = real(
+    "nav.vz",
+    258,
+    "m/s",
+    "INS velocity along the local z axis",
+    |v| v.local().vz_mps,
+);
+
 /// The table, in the order of the FMU's ModelVariables and the CSV columns.
 pub static OUTPUTS: &[Output] = &[
     INS_LATITUDE,
@@ -440,6 +514,15 @@ pub static OUTPUTS: &[Output] = &[
     IMU_ACCEL_X,
     IMU_ACCEL_Y,
     IMU_ACCEL_Z,
+    NAV_X,
+    NAV_Y,
+    NAV_Z,
+    NAV_ROLL,
+    NAV_PITCH,
+    NAV_YAW,
+    NAV_VX,
+    NAV_VY,
+    NAV_VZ,
 ];
 
 /// Looks an output up by name.

@@ -279,6 +279,8 @@ impl Range {
 /// table (the core's, then the FMU's own).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Group {
+    /// The frame of the truth inputs and the origin of the local frames.
+    Frame,
     /// The Table 1 values as 1σ draws, the fixed biases, the Gauss-Markov terms.
     Sensors,
     /// The fixed calibration residuals (scale factors, misalignments, K_g).

@@ -255,7 +255,7 @@ pub fn run_together(
 /// The scenario's truth source and the run's end (s), checked against each other.
 fn truth_of(scenario: &Scenario) -> Result<(TruthSource, f64)> {
     scenario.validate()?;
-    let source = TruthSource::new(&scenario.truth)?;
+    let source = scenario.truth_source()?;
     let end_s = scenario.run.duration_h * HOUR_S;
     let (_, t_last) = source.span_s();
     if end_s > t_last + 1e-9 {

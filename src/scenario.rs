@@ -13,6 +13,9 @@
 //!                            # (duration_h = its default, seed = 1)
 //! latitude_deg = 30.3947
 //! longitude_deg = 114.3494
+//! # frame = "local_ned"      # the frame of a CSV table's columns and of the nav.* outputs
+//! # origin_latitude_deg = 63.43   (also origin_longitude_deg, origin_height_m, derive_velocity:
+//! #                                truth::FrameConfig)
 //!
 //! [sim]
 //! seed = 1
@@ -23,7 +26,9 @@
 use crate::config::SimConfig;
 use crate::error::{Error, Result};
 use crate::limits;
-use crate::truth::source::TruthSourceConfig;
+use crate::params;
+use crate::truth::source::{TruthSource, TruthSourceConfig};
+use crate::truth::FrameConfig;
 use serde::{Deserialize, Serialize};
 
 fn d_duration() -> f64 {
@@ -62,8 +67,14 @@ impl Default for RunConfig {
 }
 
 /// A whole scenario.
-#[derive(Debug, Clone, Serialize, Deserialize, Default)]
-#[serde(deny_unknown_fields)]
+///
+/// The truth frame (`frame`, `origin_latitude_deg`, `origin_longitude_deg`,
+/// `origin_height_m`, `derive_velocity`: the rows of [`FrameConfig`]) is
+/// written in `[truth]`, next to the source it describes, and kept in the
+/// simulator configuration (`sim.truth`, where the output table and the FMU
+/// read it); a scenario written back has it as `[sim.truth]`, which is read
+/// too. Given in both places it is refused.
+#[derive(Debug, Clone, Serialize, Default)]
 pub struct Scenario {
     #[serde(default)]
     pub run: RunConfig,
@@ -73,7 +84,78 @@ pub struct Scenario {
     pub sim: SimConfig,
 }
 
+impl<'de> Deserialize<'de> for Scenario {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        use crate::truth::routes::buffer::Value;
+        use serde::de::{Error as _, IntoDeserializer};
+        #[derive(Deserialize)]
+        #[serde(deny_unknown_fields)]
+        struct Raw {
+            #[serde(default)]
+            run: RunConfig,
+            truth: Option<Value>,
+            #[serde(default)]
+            sim: SimConfig,
+        }
+        let Raw {
+            run,
+            truth,
+            mut sim,
+        } = Raw::deserialize(d)?;
+        let keys: Vec<String> = params::rows::<params::Id<FrameConfig>>()
+            .into_iter()
+            .map(|r| r.key)
+            .collect();
+        let keys: Vec<&str> = keys.iter().map(String::as_str).collect();
+        let truth = match truth {
+            None => TruthSourceConfig::default(),
+            Some(table) => {
+                let (frame, rest) = table.split(&keys);
+                if !frame.is_empty() {
+                    if sim.truth != FrameConfig::default() {
+                        return Err(D::Error::custom(
+                            "the truth frame is given twice, in [truth] and in [sim.truth]: keep the one in [truth]",
+                        ));
+                    }
+                    sim.truth = FrameConfig::deserialize(Value::Map(frame).into_deserializer())?;
+                }
+                if rest.is_empty_map() {
+                    Self::default_truth(&sim.truth)
+                } else {
+                    // The trait's (the registry's names too), not the derive's inherent one.
+                    <TruthSourceConfig as Deserialize>::deserialize(rest.into_deserializer())?
+                }
+            }
+        };
+        Ok(Scenario { run, truth, sim })
+    }
+}
+
 impl Scenario {
+    /// The truth source of a `[truth]` table that has only frame keys: at
+    /// rest at the origin of a local frame, the default otherwise.
+    fn default_truth(frame: &FrameConfig) -> TruthSourceConfig {
+        if frame.frame.is_local() {
+            TruthSourceConfig::Stationary {
+                latitude_deg: frame.origin_latitude_deg,
+                longitude_deg: frame.origin_longitude_deg,
+                height_m: frame.origin_height_m,
+                roll_deg: 0.0,
+                pitch_deg: 0.0,
+                heading_deg: 0.0,
+            }
+        } else {
+            TruthSourceConfig::default()
+        }
+    }
+
+    /// The scenario's truth source, in its frame (a CSV table's columns are
+    /// those of `[truth] frame`): what the runner, the C API and the
+    /// covariance analysis sample.
+    pub fn truth_source(&self) -> Result<TruthSource> {
+        TruthSource::in_frame(&self.truth, &self.sim.truth)
+    }
+
     /// Parses TOML.
     pub fn from_toml(text: &str, source_name: &str) -> Result<Self> {
         let s: Scenario = toml::from_str(text).map_err(|e| Error::Parse {
@@ -249,6 +331,61 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(e.contains("speed"), "{e}");
+    }
+
+    #[test]
+    fn the_truth_frame_is_read_from_truth_and_kept_in_sim() {
+        use crate::truth::Frame;
+        let text = "[truth]\nkind = \"csv\"\npath = \"v.csv\"\nframe = \"local_ned\"\n\
+                    origin_latitude_deg = 63.4\norigin_longitude_deg = 10.4\nderive_velocity = true\n";
+        let s = Scenario::from_toml(text, "s.toml").unwrap();
+        assert_eq!(s.sim.truth.frame, Frame::LocalNed);
+        assert_eq!(
+            (s.sim.truth.origin_latitude_deg, s.sim.truth.derive_velocity),
+            (63.4, true)
+        );
+        assert_eq!(
+            s.truth,
+            TruthSourceConfig::Csv {
+                path: "v.csv".into()
+            }
+        );
+        // Written back it is [sim.truth], which reads the same.
+        let back = Scenario::from_toml(&toml::to_string(&s).unwrap(), "w").unwrap();
+        assert_eq!(back.sim, s.sim);
+        // Given twice: refused; an unknown frame: named.
+        let twice = format!("{text}[sim.truth]\nframe = \"local_enu\"\n");
+        let e = Scenario::from_toml(&twice, "s.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("[truth]") && e.contains("[sim.truth]"), "{e}");
+        let e = Scenario::from_json(r#"{"truth": {"frame": "ecef"}}"#, "s.json")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("ecef") && e.contains("local_ned"), "{e}");
+        let e = Scenario::from_json(
+            r#"{"truth": {"frame": "local_ned", "origin_latitude_deg": 95}}"#,
+            "s.json",
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(
+            e.contains("truth.origin_latitude_deg") && e.contains("95"),
+            "{e}"
+        );
+        // Frame keys alone: a local frame's default source is at rest at its origin.
+        let s = Scenario::from_json(
+            r#"{"truth": {"frame": "local_enu", "origin_latitude_deg": 1.5, "origin_longitude_deg": 2.5}}"#,
+            "s.json",
+        )
+        .unwrap();
+        assert!(matches!(
+            s.truth,
+            TruthSourceConfig::Stationary { latitude_deg, longitude_deg, .. }
+                if latitude_deg == 1.5 && longitude_deg == 2.5
+        ));
+        let s = Scenario::from_json(r#"{"truth": {}}"#, "s.json").unwrap();
+        assert_eq!(s.truth, TruthSourceConfig::default());
     }
 
     #[test]

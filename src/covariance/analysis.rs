@@ -59,7 +59,7 @@ impl Analysis {
     pub(super) fn new(s: &Scenario) -> Result<Self> {
         let si = s.sim.si()?;
         let cfg = &si;
-        let source = TruthSource::new(&s.truth)?;
+        let source = s.truth_source()?;
         let stationary = matches!(s.truth, TruthSourceConfig::Stationary { .. });
         let turntable = Turntable::new(&cfg.turntable, cfg.seed)?;
         let t0 = source.sample(0.0);

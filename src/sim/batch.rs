@@ -38,8 +38,8 @@ struct Members<'a> {
 
 impl Batch {
     /// The simulators of `cfgs`, each as [`Simulator::new`]`(cfg, initial)`
-    /// builds it, on one truth: they must have the same IMU rate and
-    /// turntable (seeds, sensor errors, damping, alignment, resets and fix
+    /// builds it, on one truth: they must have the same IMU rate, turntable
+    /// and truth frame (seeds, sensor errors, damping, alignment, resets and fix
     /// times may differ); anything else is an error naming the field.
     pub fn new<'a>(
         cfgs: impl IntoIterator<Item = &'a SimConfig>,
@@ -62,6 +62,12 @@ impl Batch {
                         "simulator {k} of a batch runs at {} Hz, simulator 0 at {} Hz: a batch shares one truth",
                         cfg.imu_rate_hz, first.imu_rate_hz
                     ),
+                ));
+            }
+            if cfg.truth != first.truth {
+                return Err(Error::config(
+                    "truth",
+                    format!("simulator {k} of a batch has another truth frame or origin than simulator 0: a batch shares one truth"),
                 ));
             }
             if cfg.turntable != first.turntable {
@@ -144,6 +150,7 @@ impl Batch {
                 ins: m.ins,
                 tracking_error_m: sim.tracking_error_m,
                 episodes: sim.episodes,
+                inputs_prev: sim.inputs_prev,
             })
             .collect();
         std::iter::once(sim).chain(others).collect()

@@ -13,6 +13,7 @@ use crate::errors::{nav_errors, vehicle_euler, NavErrors};
 use crate::imu::ImuErrors;
 use crate::mechanization::Kinematics;
 use crate::reset::{Fix, ResetState};
+use crate::truth::frames::{self, Anchor, Given, InputPoint, LocalInputs, Resolved};
 use crate::truth::{target_rates, tracking_error_m, TruthSample, TruthState};
 use crate::turntable::{GimbalAngles, Turntable};
 use nalgebra::Vector3;
@@ -58,6 +59,9 @@ pub struct Simulator {
     tracking_error_m: f64,
     /// Soft-bound plausibility episodes in progress.
     episodes: crate::truth::plausibility::Episodes,
+    /// The inputs of the last communication point taken through
+    /// [`accept`](Self::accept), for `derive_velocity` (None without it).
+    inputs_prev: Option<InputPoint>,
 }
 
 impl Simulator {
@@ -77,7 +81,8 @@ impl Simulator {
         }
         let dt_s = 1.0 / si.imu_rate_hz;
         let turntable = Turntable::new(&si.turntable, si.seed)?;
-        let truth = Truth::new(turntable.clone(), dt_s, initial);
+        let anchor = Anchor::start(&cfg.truth, initial.lat_rad, initial.lon_rad, initial.h_m);
+        let truth = Truth::new(turntable.clone(), dt_s, initial, anchor);
         let ins = Ins::new(&si, dt_s, initial, &truth.now.kin, turntable);
         Ok(Simulator {
             cfg: cfg.clone(),
@@ -86,7 +91,74 @@ impl Simulator {
             ins,
             tracking_error_m: 0.0,
             episodes: Default::default(),
+            inputs_prev: None,
         })
+    }
+
+    /// The simulator of the truth inputs at the start time `t0_s`, in the
+    /// configured frame (`cfg.truth`): the inputs resolved from the origin
+    /// ([`frames::resolve`]), the internal truth started at them
+    /// ([`new`](Self::new)) and the point accepted ([`accept`](Self::accept)).
+    pub fn start(cfg: &SimConfig, t0_s: f64, given: Given) -> Result<Self> {
+        let r = frames::resolve(
+            &cfg.truth,
+            &Anchor::origin(&cfg.truth),
+            None,
+            t0_s,
+            given,
+            &[],
+        )?;
+        let mut sim = Simulator::new(cfg, &r.inputs.to_sample(t0_s, None))?;
+        sim.accept(&r);
+        Ok(sim)
+    }
+
+    /// The truth inputs of the communication point at `t_s` in the
+    /// configured frame, with their derivatives (`der`, in the order of the
+    /// input struct), resolved to geodetic inputs from the map's anchor and
+    /// the last accepted point ([`frames::resolve`]). Nothing changes: take
+    /// the point with [`accept`](Self::accept) once it is used.
+    pub fn resolve(&self, t_s: f64, given: Given, der: &[Option<f64>]) -> Result<Resolved> {
+        frames::resolve(
+            &self.cfg.truth,
+            &self.truth.now.anchor,
+            self.inputs_prev.as_ref(),
+            t_s,
+            given,
+            der,
+        )
+    }
+
+    /// Keeps the point of `r` for the velocity derivation of the next
+    /// communication point (with `derive_velocity`; otherwise nothing).
+    pub fn accept(&mut self, r: &Resolved) {
+        if self.cfg.truth.derive_velocity {
+            self.inputs_prev = Some(r.point);
+        }
+    }
+
+    /// The local frame's anchor: the local and geodetic coordinates of the
+    /// last truth sample handed in.
+    pub fn anchor(&self) -> &Anchor {
+        &self.truth.now.anchor
+    }
+
+    /// A navigation solution in the local frame of the configuration
+    /// (`truth.frame`; the geodetic frame: ENU at the start point), the yaw
+    /// wrapped to (−π, π].
+    pub fn local_nav(&self, nav: &NavSolution) -> LocalInputs {
+        let v = nav.v_eb_n;
+        let mut l = frames::local_state(
+            self.cfg.truth.frame,
+            &self.truth.now.anchor,
+            nav.lat_rad,
+            nav.lon_rad,
+            nav.h_m,
+            [v.x, v.y, v.z],
+            &nav.euler,
+        );
+        l.yaw_rad = crate::attitude::wrap_pi(l.yaw_rad);
+        l
     }
 
     pub fn config(&self) -> &SimConfig {

@@ -16,6 +16,7 @@ use crate::imu::NoiseStreams;
 use crate::mechanization::{EarthNode, EarthTerms, Increments, Kinematics};
 use crate::reset::{ResetProgress, ResetState};
 use crate::rng::Rng;
+use crate::truth::frames::{Anchor, InputPoint};
 use crate::truth::plausibility::Episodes;
 use crate::truth::{Segment, TruthSample};
 use crate::turntable::GimbalAngles;
@@ -27,7 +28,8 @@ use std::borrow::Cow;
 const STATE_MAGIC: &[u8; 8] = b"DRINSST\0";
 /// 6: the configuration, the start sample and the evolving fields only (the
 /// reset's evolving part, [`ResetProgress`], included).
-const STATE_VERSION: u32 = 6;
+/// 7: the local frame's anchor and the last input point (`derive_velocity`).
+const STATE_VERSION: u32 = 7;
 
 #[derive(Serialize, Deserialize)]
 struct Saved<'a> {
@@ -37,6 +39,7 @@ struct Saved<'a> {
     ins: SavedIns,
     tracking_error_m: f64,
     episodes: Episodes,
+    inputs_prev: Option<InputPoint>,
 }
 
 /// [`Increments`] without its tick count per Earth interval (from the tick length).
@@ -60,6 +63,7 @@ struct SavedTruth {
     euler_rate_rad_s: [f64; 3],
     q_b_n: UnitQuaternion<f64>,
     gimbals: GimbalAngles,
+    anchor: Anchor,
 }
 
 #[derive(Serialize, Deserialize)]
@@ -131,6 +135,7 @@ impl<'a> Saved<'a> {
                 euler_rate_rad_s: t.euler_rate_rad_s,
                 q_b_n: t.q_b_n,
                 gimbals: t.gimbals,
+                anchor: t.anchor,
             },
             ins: SavedIns {
                 kin: i.kin,
@@ -150,6 +155,7 @@ impl<'a> Saved<'a> {
             },
             tracking_error_m: sim.tracking_error_m,
             episodes: sim.episodes,
+            inputs_prev: sim.inputs_prev,
         }
     }
 
@@ -173,6 +179,7 @@ impl<'a> Saved<'a> {
             q_b_n: t.q_b_n,
             gimbals,
             q_s_b: crate::attitude::q_s_b_from_gimbals(gimbals.inner_rad, gimbals.outer_rad),
+            anchor: t.anchor,
         });
         let ins = &mut sim.ins;
         ins.kin = i.kin;
@@ -191,6 +198,7 @@ impl<'a> Saved<'a> {
         ins.reset = restore_reset(&self.cfg, &self.start, i.reset)?;
         sim.tracking_error_m = self.tracking_error_m;
         sim.episodes = self.episodes;
+        sim.inputs_prev = self.inputs_prev;
         sim.check_state()?;
         Ok(sim)
     }
@@ -306,6 +314,15 @@ impl Simulator {
                     p.earth_ticks_left, p.earth_interval_ticks, self.cfg.imu_rate_hz
                 ));
             }
+        }
+        if !t.anchor.is_sane() || self.inputs_prev.is_some_and(|p| !p.is_sane()) {
+            return bad(format!(
+                "local frame anchor {:?} or last input point {:?} is not finite",
+                t.anchor, self.inputs_prev
+            ));
+        }
+        if self.inputs_prev.is_some() && !self.cfg.truth.derive_velocity {
+            return bad("a last input point without truth.derive_velocity".into());
         }
         if let Some(r) = self.ins.external_ref {
             if !(r[0].is_finite() && r[1].is_finite()) {

@@ -7,6 +7,7 @@ use crate::attitude::{q_b_n_from_euler_memo, q_s_b_from_gimbals, Euler, SinCosMe
 use crate::earth::LatMemo;
 use crate::error::{Error, Result};
 use crate::mechanization::{invert, Increments, Kinematics};
+use crate::truth::frames::Anchor;
 use crate::truth::{tracking_error_with_rates, Segment, TruthSample, TruthState};
 use crate::turntable::{GimbalAngles, Turntable};
 use nalgebra::{UnitQuaternion, Vector3};
@@ -54,6 +55,10 @@ pub(crate) struct TruthNow {
     pub gimbals: GimbalAngles,
     /// C_s^b of `gimbals` (a function of them: not saved).
     pub q_s_b: UnitQuaternion<f64>,
+    /// The local and geodetic coordinates of the latest target sample: the
+    /// map of the local frame follows the truth samples
+    /// ([`crate::truth::frames`]).
+    pub anchor: Anchor,
 }
 
 /// The memos of the truth half: sin/cos of the half Euler angles, the
@@ -82,8 +87,13 @@ pub(crate) struct Truth {
 
 impl Truth {
     /// The truth at `initial` (checked by the caller), the gimbals at their
-    /// start angles.
-    pub(crate) fn new(turntable: Turntable, dt_s: f64, initial: &TruthSample) -> Self {
+    /// start angles, the local frame's map at `anchor`.
+    pub(crate) fn new(
+        turntable: Turntable,
+        dt_s: f64,
+        initial: &TruthSample,
+        anchor: Anchor,
+    ) -> Self {
         let att = TruthState::from_sample(initial);
         let gimbals = turntable.angles(0.0);
         let q_s_b = q_s_b_from_gimbals(gimbals.inner_rad, gimbals.outer_rad);
@@ -108,6 +118,7 @@ impl Truth {
                 q_b_n: att.q_b_n,
                 gimbals,
                 q_s_b,
+                anchor,
             },
             memo: Memo::default(),
         }
@@ -155,7 +166,8 @@ impl Truth {
     }
 
     /// A new C¹ segment from the current state toward `target` (`rates`: its
-    /// geodetic rates); a target at the current time leaves the segment as is.
+    /// geodetic rates); a target at the current time leaves the segment as
+    /// is. The local frame's anchor moves to the target.
     #[inline]
     pub(crate) fn set_target(&mut self, target: &TruthSample, rates: (f64, f64)) -> Result<()> {
         target.validate()?;
@@ -175,6 +187,10 @@ impl Truth {
             let state = self.state();
             self.now.segment = Some(Segment::build(t_now, &state, target, rates));
         }
+        self.now.anchor = self
+            .now
+            .anchor
+            .follow(target.lat_rad, target.lon_rad, target.h_m);
         Ok(())
     }
 

@@ -13,6 +13,7 @@
 //! from it are exactly consistent with the strapdown equations. The distance
 //! between the internal truth and the inputs is reported as the tracking error.
 
+pub mod frames;
 pub mod inputs;
 pub mod plausibility;
 pub mod routes;
@@ -24,6 +25,7 @@ use crate::error::{finite, Error, Result};
 use nalgebra::{UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 
+pub use frames::{Frame, FrameConfig, LocalInputs};
 pub use inputs::{InputDerivatives, TruthInputs};
 
 /// Largest |latitude| the local-level (ENU) mechanization accepts (rad):

@@ -393,7 +393,7 @@ impl<'de> Deserialize<'de> for TruthSourceConfig {
 /// looked up, then the table deserialized from here (as serde's internally
 /// tagged enums do with their private buffer). Every value of TOML and JSON
 /// keeps its type (u64 seeds, non-finite floats, null).
-mod buffer {
+pub(crate) mod buffer {
     use serde::de::{self, Deserialize, Deserializer, IntoDeserializer, Visitor};
     use std::marker::PhantomData;
 
@@ -419,6 +419,25 @@ mod buffer {
                     .map(|(_, v)| v),
                 _ => None,
             }
+        }
+
+        /// The entries of a map whose keys are in `keys`, and the map of
+        /// the others (anything but a map: nothing, and itself).
+        pub fn split(self, keys: &[&str]) -> (Vec<(Value, Value)>, Value) {
+            match self {
+                Value::Map(m) => {
+                    let (a, b) = m.into_iter().partition(
+                        |(k, _)| matches!(k, Value::Str(s) if keys.contains(&s.as_str())),
+                    );
+                    (a, Value::Map(b))
+                }
+                v => (Vec::new(), v),
+            }
+        }
+
+        /// True for a map without entries.
+        pub fn is_empty_map(&self) -> bool {
+            matches!(self, Value::Map(m) if m.is_empty())
         }
 
         /// A map without the entry `key` (anything else unchanged).

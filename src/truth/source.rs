@@ -2,6 +2,7 @@
 //! route generator for land vehicles and ships. Each yields [`TruthSample`]s
 //! at any time; the core's internal truth ([`super::Segment`]) tracks them.
 
+use super::frames::{self, FrameConfig, Given, LocalInputs};
 use super::{TruthInputs, TruthSample};
 use crate::attitude::{wrap_pi, Euler};
 use crate::earth::{radii, Radii};
@@ -838,64 +839,180 @@ struct CsvRow {
     heading_deg: f64,
 }
 
+impl CsvRow {
+    fn inputs(&self) -> TruthInputs {
+        TruthInputs {
+            lat_deg: self.latitude_deg,
+            lon_deg: self.longitude_deg,
+            h_m: self.height_m,
+            v_east_mps: self.v_east_mps,
+            v_north_mps: self.v_north_mps,
+            v_up_mps: self.v_up_mps,
+            roll_deg: self.roll_deg,
+            pitch_deg: self.pitch_deg,
+            heading_deg: self.heading_deg,
+        }
+    }
+}
+
+/// A row of a local truth table: position and yaw at least (a 3-DOF
+/// model), z, roll and pitch 0 when absent, the velocity needed unless it
+/// is derived.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct LocalCsvRow {
+    time_s: f64,
+    x_m: f64,
+    y_m: f64,
+    #[serde(default)]
+    z_m: f64,
+    #[serde(default)]
+    roll_rad: f64,
+    #[serde(default)]
+    pitch_rad: f64,
+    yaw_rad: f64,
+    vx_mps: Option<f64>,
+    vy_mps: Option<f64>,
+    vz_mps: Option<f64>,
+}
+
+impl LocalCsvRow {
+    fn inputs(&self, derive_velocity: bool) -> std::result::Result<LocalInputs, String> {
+        let v = |name: &str, x: Option<f64>, required: bool| match x {
+            Some(v) => Ok(v),
+            None if required && !derive_velocity => Err(format!(
+                "column {name} is empty or missing (or set [truth] derive_velocity = true)"
+            )),
+            None => Ok(0.0),
+        };
+        Ok(LocalInputs {
+            x_m: self.x_m,
+            y_m: self.y_m,
+            z_m: self.z_m,
+            roll_rad: self.roll_rad,
+            pitch_rad: self.pitch_rad,
+            yaw_rad: self.yaw_rad,
+            vx_mps: v("vx_mps", self.vx_mps, true)?,
+            vy_mps: v("vy_mps", self.vy_mps, true)?,
+            vz_mps: v("vz_mps", self.vz_mps, false)?,
+        })
+    }
+}
+
+/// The inputs of a row, in its frame.
+enum RowInputs {
+    Geodetic(TruthInputs),
+    Local(LocalInputs),
+}
+
 impl CsvTable {
+    /// A geodetic truth table (columns of [`TruthSourceConfig::Csv`]).
     pub fn from_reader<R: std::io::Read>(reader: R, source_name: &str) -> Result<Self> {
+        Self::from_reader_in(reader, source_name, &FrameConfig::default())
+    }
+
+    /// A truth table in the frame of `frame`: geodetic columns (`time_s,
+    /// latitude_deg, longitude_deg, height_m, v_east_mps, v_north_mps,
+    /// v_up_mps, roll_deg, pitch_deg, heading_deg`) for the geodetic frame;
+    /// local columns (`time_s, x_m, y_m, yaw_rad`, optionally `z_m,
+    /// roll_rad, pitch_rad`, and `vx_mps, vy_mps` (`vz_mps` optional) unless
+    /// `derive_velocity`) for the local frames, each row mapped to geodetic
+    /// coordinates by [`frames::resolve`] along the rows from the origin.
+    pub fn from_reader_in<R: std::io::Read>(
+        reader: R,
+        source_name: &str,
+        frame: &FrameConfig,
+    ) -> Result<Self> {
         let mut rdr = csv::ReaderBuilder::new()
             .trim(csv::Trim::All)
             .comment(Some(b'#'))
             .from_reader(reader);
+        let parse = |reason: String| Error::Parse {
+            source_name: source_name.into(),
+            reason,
+        };
+        let local_header = rdr
+            .headers()
+            .map_err(|e| parse(e.to_string()))?
+            .iter()
+            .any(|h| h == "x_m");
+        if local_header != frame.frame.is_local() {
+            return Err(parse(format!(
+                "the columns are {} but the truth frame is {} (set [truth] frame, or write the columns of that frame)",
+                if local_header {
+                    "local (x_m, y_m, ...)"
+                } else {
+                    "geodetic (latitude_deg, ...)"
+                },
+                frame.frame.name()
+            )));
+        }
+        let derive = frame.derive_velocity;
+        let read: Box<dyn Iterator<Item = std::result::Result<(f64, RowInputs), String>>> =
+            if local_header {
+                Box::new(rdr.deserialize::<LocalCsvRow>().map(move |rec| {
+                    let r = rec.map_err(|e| e.to_string())?;
+                    Ok((r.time_s, RowInputs::Local(r.inputs(derive)?)))
+                }))
+            } else {
+                Box::new(rdr.deserialize::<CsvRow>().map(|rec| {
+                    rec.map(|r| (r.time_s, RowInputs::Geodetic(r.inputs())))
+                        .map_err(|e| e.to_string())
+                }))
+            };
+        // The local rows are mapped along the path from the origin, as the
+        // simulator maps inputs: the anchor follows each row.
         let mut rows: Vec<TruthSample> = Vec::new();
-        for (i, rec) in rdr.deserialize::<CsvRow>().enumerate() {
-            let r = rec.map_err(|e| Error::Parse {
-                source_name: source_name.into(),
-                reason: format!("row {}: {e}", i + 1),
-            })?;
-            let s = TruthInputs {
-                lat_deg: r.latitude_deg,
-                lon_deg: r.longitude_deg,
-                h_m: r.height_m,
-                v_east_mps: r.v_east_mps,
-                v_north_mps: r.v_north_mps,
-                v_up_mps: r.v_up_mps,
-                roll_deg: r.roll_deg,
-                pitch_deg: r.pitch_deg,
-                heading_deg: r.heading_deg,
-            }
-            .to_sample(r.time_s, None);
-            s.validate().map_err(|e| Error::Parse {
-                source_name: source_name.into(),
-                reason: format!("row {}: {e}", i + 1),
-            })?;
-            if let Some(prev) = rows.last() {
-                if !(s.t_s > prev.t_s) {
-                    return Err(Error::Parse {
-                        source_name: source_name.into(),
-                        reason: format!(
-                            "row {}: time_s = {} is not after {}",
-                            i + 1,
-                            s.t_s,
-                            prev.t_s
-                        ),
-                    });
+        let mut anchor = frames::Anchor::origin(frame);
+        let mut prev: Option<frames::InputPoint> = None;
+        for (k, item) in read.enumerate() {
+            let (t, inputs) = &item.map_err(|e| parse(format!("row {}: {e}", k + 1)))?;
+            let row = |e: Error| parse(format!("row {}: {e}", k + 1));
+            let given = match inputs {
+                RowInputs::Geodetic(x) => Given::Geodetic(x),
+                RowInputs::Local(x) => Given::Local(x),
+            };
+            let r = frames::resolve(frame, &anchor, prev.as_ref(), *t, given, &[]).map_err(row)?;
+            // A geodetic table keeps its rows' samples as they were (no rates).
+            let s = if local_header {
+                r.sample(*t)
+            } else {
+                r.inputs.to_sample(*t, None)
+            };
+            s.validate().map_err(row)?;
+            if let Some(p) = rows.last() {
+                if !(s.t_s > p.t_s) {
+                    return Err(parse(format!(
+                        "row {}: time_s = {} is not after {}",
+                        k + 1,
+                        s.t_s,
+                        p.t_s
+                    )));
                 }
+            }
+            anchor = anchor.follow(s.lat_rad, s.lon_rad, s.h_m);
+            if frame.derive_velocity {
+                prev = Some(r.point);
             }
             rows.push(s);
         }
         if rows.len() < 2 {
-            return Err(Error::Parse {
-                source_name: source_name.into(),
-                reason: "needs at least two rows".into(),
-            });
+            return Err(parse("needs at least two rows".into()));
         }
         Ok(CsvTable { rows })
     }
 
     pub fn from_path(path: &str) -> Result<Self> {
+        Self::from_path_in(path, &FrameConfig::default())
+    }
+
+    /// [`from_reader_in`](Self::from_reader_in) of a file.
+    pub fn from_path_in(path: &str, frame: &FrameConfig) -> Result<Self> {
         let f = std::fs::File::open(path).map_err(|e| Error::Parse {
             source_name: path.into(),
             reason: e.to_string(),
         })?;
-        Self::from_reader(f, path)
+        Self::from_reader_in(f, path, frame)
     }
 
     pub fn duration_s(&self) -> f64 {
@@ -963,7 +1080,15 @@ pub enum TruthSource {
 }
 
 impl TruthSource {
+    /// The source of `cfg` in the geodetic frame ([`in_frame`](Self::in_frame)).
     pub fn new(cfg: &TruthSourceConfig) -> Result<Self> {
+        Self::in_frame(cfg, &FrameConfig::default())
+    }
+
+    /// The source of `cfg`, a CSV table read in the frame of `frame`
+    /// ([`CsvTable::from_reader_in`]; the other sources are geodetic
+    /// whatever the frame).
+    pub fn in_frame(cfg: &TruthSourceConfig, frame: &FrameConfig) -> Result<Self> {
         Ok(match cfg {
             TruthSourceConfig::Stationary {
                 latitude_deg,
@@ -989,7 +1114,9 @@ impl TruthSource {
                     .map_err(|e| Error::config("truth", e.to_string()))?;
                 TruthSource::Stationary(s)
             }
-            TruthSourceConfig::Csv { path } => TruthSource::Csv(CsvTable::from_path(path)?),
+            TruthSourceConfig::Csv { path } => {
+                TruthSource::Csv(CsvTable::from_path_in(path, frame)?)
+            }
             TruthSourceConfig::Route(r) => TruthSource::Route(Route::new(r)?),
             TruthSourceConfig::Named {
                 generator,
@@ -1236,5 +1363,79 @@ pub(super) mod tests {
             .unwrap_err()
             .to_string();
         assert!(e.contains("row 2") && e.contains("time_s"), "{e}");
+    }
+
+    #[test]
+    fn a_local_csv_is_the_geodetic_path_it_was_written_from() {
+        use crate::truth::frames::{local_state, Anchor, Frame};
+        // The route sampled at 1 s, written in local NED coordinates from an
+        // origin near its start (the inverse map following the rows), read
+        // back: the rows are the route's, to well under a millimetre.
+        let route = Route::new(&route_cfg()).unwrap();
+        let frame = FrameConfig {
+            frame: Frame::LocalNed,
+            origin_latitude_deg: 30.001,
+            origin_longitude_deg: 113.999,
+            origin_height_m: 15.0,
+            derive_velocity: false,
+        };
+        let s0 = route.sample(0.0);
+        let mut a = Anchor::start(&frame, s0.lat_rad, s0.lon_rad, s0.h_m);
+        let mut csv =
+            String::from("time_s,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad,vx_mps,vy_mps,vz_mps\n");
+        let n = 600;
+        for k in 0..=n {
+            let s = route.sample(k as f64);
+            a = a.follow(s.lat_rad, s.lon_rad, s.h_m);
+            let l = local_state(
+                Frame::LocalNed,
+                &a,
+                s.lat_rad,
+                s.lon_rad,
+                s.h_m,
+                s.v_eb_n,
+                &s.euler,
+            );
+            let v = l.to_array().map(|x| format!("{x:.17e}")).join(",");
+            csv.push_str(&format!("{k},{v}\n"));
+        }
+        let t = CsvTable::from_reader_in(csv.as_bytes(), "ned.csv", &frame).unwrap();
+        for k in [0, 1, 300, n] {
+            let (got, want) = (&t.rows[k], route.sample(k as f64));
+            let d = Anchor {
+                ned_m: [0.0; 3],
+                lat_rad: want.lat_rad,
+                lon_rad: want.lon_rad,
+                h_m: want.h_m,
+            }
+            .increment_to(got.lat_rad, got.lon_rad, got.h_m);
+            assert!(d.iter().all(|x| x.abs() < 1e-6), "row {k}: {d:?}");
+            for i in 0..3 {
+                assert!((got.v_eb_n[i] - want.v_eb_n[i]).abs() < 1e-9, "row {k}");
+            }
+            let dh = crate::attitude::wrap_pi(got.euler.heading_rad - want.euler.heading_rad);
+            assert!(dh.abs() < 1e-12, "row {k}: {dh}");
+        }
+        // Columns of the other frame are refused, naming both.
+        let e = CsvTable::from_reader(csv.as_bytes(), "ned.csv")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("local (x_m") && e.contains("geodetic"), "{e}");
+        // A 3-DOF table: x, y, yaw; the velocity derived from the rows.
+        let three = "time_s,x_m,y_m,yaw_rad\n0,0,0,0\n1,1,2,0.1\n2,2,4,0.2\n";
+        let e = CsvTable::from_reader_in(three.as_bytes(), "3dof.csv", &frame)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("vx_mps") && e.contains("derive_velocity"), "{e}");
+        let derive = FrameConfig {
+            derive_velocity: true,
+            ..frame
+        };
+        let t = CsvTable::from_reader_in(three.as_bytes(), "3dof.csv", &derive).unwrap();
+        assert_eq!(t.rows[0].v_eb_n, [0.0; 3]);
+        assert!(
+            (t.rows[2].v_eb_n[0] - 2.0).abs() < 1e-6 && (t.rows[2].v_eb_n[1] - 1.0).abs() < 1e-6
+        );
+        assert!((t.rows[2].euler_rate_rad_s.unwrap()[2] - 0.1).abs() < 1e-12);
     }
 }
