@@ -1,11 +1,15 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from the variable table in trajectory-fmu/src/vars.rs by `cargo xtask fmu`. Do not edit. -->
-<fmiModelDescription fmiVersion="2.0" modelName="Trajectory" guid="{74a487c5-e3e0-f4f1-333c-f23d5c468ec6}" description="Vehicle truth for DualAxisINS: at rest, the Wuhan-Kaifeng field-test route, the ship, or a CSV file; GNSS-like fixes" generationTool="drins-trajectory-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="Trajectory" guid="{60f48a04-8d5a-9313-9260-ee1d1f373b68}" description="Vehicle truth for DualAxisINS: at rest, the Wuhan-Kaifeng field-test route, the ship, or a CSV file; GNSS-like fixes" generationTool="drins-trajectory-fmu 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="Trajectory" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="deg">
       <BaseUnit rad="1" factor="1.7453292519943295e-2"/>
       <DisplayUnit name="rad" factor="1.7453292519943295e-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
     </Unit>
     <Unit name="m">
       <BaseUnit m="1"/>
@@ -120,6 +124,58 @@
     <ScalarVariable name="gnss.noise" valueReference="110" description="GNSS fix noise, 1 sigma north and east" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="100000" start="3"/>
     </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="local.x" valueReference="20" description="Position x in the local frame of truth.frame (local_ned: north; local_enu and geodetic: east) from origin.* (geodetic: from the start point)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="local.y" valueReference="21" description="Position y (local_ned: east; local_enu and geodetic: north)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="local.z" valueReference="22" description="Position z (local_ned: down; local_enu and geodetic: up)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="local.roll" valueReference="23" description="Roll, Z-Y-X Euler (NED: FRD body; ENU: FLU body)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="local.pitch" valueReference="24" description="Pitch (NED, FRD: nose up positive; ENU, FLU: nose down positive)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="local.yaw" valueReference="25" description="Yaw (NED: clockwise from north; ENU: counter-clockwise from east), unwrapped like truth.heading" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="local.vx" valueReference="26" description="Velocity along local x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="local.vy" valueReference="27" description="Velocity along local y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="local.vz" valueReference="28" description="Velocity along local z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="truth.frame" valueReference="150" description="Frame of the local.* outputs (geodetic: ENU at the start point); the truth.* outputs are geodetic in every frame: geodetic = 0, local_ned = 1, local_enu = 2" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="0"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="origin.latitude" valueReference="151" description="Geodetic latitude of the origin of the local frame (local_ned, local_enu)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="deg" min="-89.5" max="89.5" start="0"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="origin.longitude" valueReference="152" description="Longitude of the origin of the local frame" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="deg" min="-180" max="180" start="0"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="origin.height" valueReference="153" description="Height of the origin above the WGS-84 ellipsoid (local z = 0 there)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-100000" max="100000" start="0"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -135,6 +191,15 @@
       <Unknown index="10" dependencies=""/>
       <Unknown index="11" dependencies=""/>
       <Unknown index="12" dependencies=""/>
+      <Unknown index="24" dependencies=""/>
+      <Unknown index="25" dependencies=""/>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
+      <Unknown index="28" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="1" dependencies=""/>
@@ -149,6 +214,15 @@
       <Unknown index="10" dependencies=""/>
       <Unknown index="11" dependencies=""/>
       <Unknown index="12" dependencies=""/>
+      <Unknown index="24" dependencies=""/>
+      <Unknown index="25" dependencies=""/>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
+      <Unknown index="28" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -5,7 +5,6 @@
 
 use crate::vars::{self, Getter, Inputs, OutputCtx, Params};
 use drins::metrics::TprMetricsBuilder;
-use drins::truth::InputDerivatives;
 use drins::units::{DEG, HOUR_S};
 use drins::Simulator;
 use drins_fmi2_shell::{Ctx, Events, Identity, Model, LOG_EVENTS, LOG_WARNING, R, TIME_TOL_S};
@@ -25,6 +24,9 @@ pub struct DualAxisIns {
     /// by `metrics`: it is at the start of the next step, after an external
     /// fix taken there (or by an output read before that).
     pub metrics_pending: bool,
+    /// An input of the frame `truth.frame` does not read was found set (the
+    /// warning is given once).
+    pub other_frame_warned: bool,
 }
 
 /// The reset metrics the parameters ask for (None: no t₂).
@@ -76,22 +78,37 @@ impl Model for DualAxisIns {
     type Getter = Getter;
     type View<'a> = OutputCtx<'a>;
     type Saved = DualAxisIns;
-    /// 1: the evolving part of the generic shell's state (the layout of the
-    /// simulator's serde form included: bump with it).
-    const STATE_VERSION: u32 = 1;
+    /// 2: the evolving part of the generic shell's state (the layout of the
+    /// simulator's serde form included: bump with it); 2: the local frame's
+    /// anchor and input point, the other-frame warning.
+    const STATE_VERSION: u32 = 2;
 
     fn identity() -> &'static Identity<Self> {
         vars::identity()
     }
 
-    /// The simulator from the parameters and the truth inputs at the start time.
+    /// The simulator from the parameters and the truth inputs at the start
+    /// time, in the frame of `truth.frame`.
     fn init(ctx: &Ctx<Self>, events: &mut Events) -> R<Self> {
-        let sample = ctx.inputs.truth.to_sample(ctx.start_time_s, None);
-        let sim = Simulator::new(&ctx.params.sim_config(), &sample).map_err(|e| e.to_string())?;
+        let frame = &ctx.params.cfg.truth;
+        let (given, _) = ctx.inputs.given(frame.frame, &[]);
+        let sim = Simulator::start(&ctx.params.sim_config(), ctx.start_time_s, given)
+            .map_err(|e| e.to_string())?;
+        let place = if frame.frame.is_local() {
+            format!(
+                ", truth.frame {} at origin ({}, {}) deg, {} m",
+                frame.frame.name(),
+                frame.origin_latitude_deg,
+                frame.origin_longitude_deg,
+                frame.origin_height_m
+            )
+        } else {
+            String::new()
+        };
         events.push(
             LOG_EVENTS,
             format!(
-                "initialized at t = {} s (seed {})",
+                "initialized at t = {} s (seed {}{place})",
                 ctx.start_time_s, ctx.params.cfg.seed
             ),
         );
@@ -103,6 +120,7 @@ impl Model for DualAxisIns {
             tracking_error_m: 0.0,
             metrics: metrics_for(ctx.params, ctx.start_time_s),
             metrics_pending: true,
+            other_frame_warned: false,
         })
     }
 
@@ -117,12 +135,24 @@ impl Model for DualAxisIns {
         events: &mut Events,
     ) -> R {
         let inputs = ctx.inputs;
-        let sample = inputs.truth.to_sample(t_s, None);
-        sample.validate().map_err(|e| e.to_string())?;
-        // The continuous inputs of the table are the fields of TruthInputs in array order.
-        let der: InputDerivatives = std::array::from_fn(|k| derivatives.get(k).copied().flatten());
-        let target = inputs.truth.extrapolate(&der, t_s, h_s);
+        let frame = ctx.params.cfg.truth.frame;
+        // The continuous inputs of the table: truth.* then local.*, each in array order.
+        let (given, der) = inputs.given(frame, derivatives);
         let sim = &mut self.sim;
+        let resolved = sim.resolve(t_s, given, der).map_err(|e| e.to_string())?;
+        let mapped = |e: drins::Error| {
+            if frame.is_local() {
+                format!(
+                    "{e} (the local.* inputs of {} mapped to geodetic truth)",
+                    frame.name()
+                )
+            } else {
+                e.to_string()
+            }
+        };
+        let sample = resolved.inputs.to_sample(t_s, None);
+        sample.validate().map_err(mapped)?;
+        let target = resolved.inputs.extrapolate(&resolved.derivatives, t_s, h_s);
         let ticks = h_s / sim.dt_s();
         if ticks > drins::limits::MAX_TICKS_PER_CALL as f64 {
             return Err(format!(
@@ -131,9 +161,10 @@ impl Model for DualAxisIns {
                 drins::limits::MAX_TICKS_PER_CALL
             ));
         }
-        let warnings = sim.check_inputs(Some(&sample), &target).map_err(|e| {
+        let mut warnings = sim.check_inputs(Some(&sample), &target).map_err(|e| {
             format!(
-                "{e} (inputs at t = {t_s} s extrapolated to t + h = {} s)",
+                "{} (inputs at t = {t_s} s extrapolated to t + h = {} s)",
+                mapped(e),
                 t_s + h_s
             )
         })?;
@@ -158,9 +189,21 @@ impl Model for DualAxisIns {
             m.observe(sim);
         }
         self.metrics_pending = true;
+        sim.accept(&resolved);
         sim.set_target(&target).map_err(|e| e.to_string())?;
         sim.run_until(t_s + h_s).map_err(|e| e.to_string())?;
         self.fix_valid_prev = inputs.fix_valid;
+        if !self.other_frame_warned {
+            if let Some((name, value)) = inputs.other_frame_input(frame) {
+                self.other_frame_warned = true;
+                warnings.push(format!(
+                    "{name} = {value} is set but truth.frame = {} ({}) reads the {} inputs: {name} is ignored (a wiring for another truth.frame?)",
+                    frame.name(),
+                    frame.spec().value,
+                    if frame.is_local() { "local.*" } else { "truth.*" }
+                ));
+            }
+        }
         if let Some(m) = fix_event {
             events.push(LOG_EVENTS, m);
         }

@@ -25,7 +25,8 @@ use crate::model::DualAxisIns;
 use drins::metrics::{TprMetrics, TprMetricsBuilder, PAPER_WINDOW_H};
 use drins::outputs::{self, Kind, Output, OUTPUTS};
 use drins::params::{self, Group, Lens};
-use drins::truth::TruthInputs;
+use drins::truth::frames::{Given, LOCAL_NAMES, MAX_ABS_LOCAL_M};
+use drins::truth::{Frame, LocalInputs, TruthInputs};
 use drins::truth::{
     MAX_ABS_HEADING_DEG, MAX_ABS_HEIGHT_M, MAX_ABS_LAT_DEG, MAX_ABS_LON_DEG, MAX_ABS_PITCH_DEG,
     MAX_ABS_ROLL_DEG,
@@ -81,6 +82,11 @@ pub static UNITS: &[Unit] = &[
         name: "arcsec",
         base: Some((exps(0, 0, 1), drins::units::ARCSEC)),
         display: &[],
+    },
+    Unit {
+        name: "rad",
+        base: Some((exps(0, 0, 1), 1.0)),
+        display: &[("deg", 1.0 / DEG)],
     },
     Unit {
         name: "m",
@@ -202,15 +208,18 @@ impl Params {
     }
 }
 
-/// Number of continuous truth inputs (they take input derivatives), in the
-/// order of [`TruthInputs::to_array`].
-pub const N_TRUTH: usize = TruthInputs::N;
+/// Number of continuous truth inputs (they take input derivatives): the
+/// nine `truth.*` in the order of [`TruthInputs::to_array`], then the nine
+/// `local.*` in the order of [`LocalInputs::to_array`].
+pub const N_TRUTH: usize = TruthInputs::N + LocalInputs::N;
 
-/// Input values in FMU units (deg, m, m/s).
+/// Input values in FMU units (deg, m, m/s; rad for the local attitude).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Inputs {
-    /// The nine `truth.*` inputs.
+    /// The nine `truth.*` inputs (read when `truth.frame` = geodetic).
     pub truth: TruthInputs,
+    /// The nine `local.*` inputs (read when `truth.frame` is local).
+    pub local: LocalInputs,
     pub fix_lat_deg: f64,
     pub fix_lon_deg: f64,
     pub fix_valid: bool,
@@ -218,6 +227,58 @@ pub struct Inputs {
     pub ref_v_north_mps: f64,
     pub ref_valid: bool,
 }
+
+impl Inputs {
+    /// The truth inputs the frame of `frame` reads, and their derivative
+    /// slots among `derivatives` (the continuous inputs in table order).
+    pub fn given<'a>(
+        &'a self,
+        frame: Frame,
+        derivatives: &'a [Option<f64>],
+    ) -> (Given<'a>, &'a [Option<f64>]) {
+        let n = TruthInputs::N.min(derivatives.len());
+        if frame.is_local() {
+            (Given::Local(&self.local), &derivatives[n..])
+        } else {
+            (Given::Geodetic(&self.truth), &derivatives[..n])
+        }
+    }
+
+    /// The first input of the frame `frame` does not read that holds
+    /// another value than its start value: (name, value).
+    pub fn other_frame_input(&self, frame: Frame) -> Option<(&'static str, f64)> {
+        let d = Inputs::default();
+        let (names, now, start): (&[&'static str], Vec<f64>, Vec<f64>) = if frame.is_local() {
+            (
+                &TRUTH_NAMES,
+                self.truth.to_array().to_vec(),
+                d.truth.to_array().to_vec(),
+            )
+        } else {
+            (
+                &LOCAL_NAMES,
+                self.local.to_array().to_vec(),
+                d.local.to_array().to_vec(),
+            )
+        };
+        (0..names.len())
+            .find(|&k| now[k].to_bits() != start[k].to_bits())
+            .map(|k| (names[k], now[k]))
+    }
+}
+
+/// The names of the `truth.*` inputs, in the order of [`TruthInputs::to_array`].
+pub const TRUTH_NAMES: [&str; TruthInputs::N] = [
+    "truth.latitude",
+    "truth.longitude",
+    "truth.height",
+    "truth.v_east",
+    "truth.v_north",
+    "truth.v_up",
+    "truth.roll",
+    "truth.pitch",
+    "truth.heading",
+];
 
 impl Default for Inputs {
     fn default() -> Self {
@@ -233,6 +294,7 @@ impl Default for Inputs {
                 pitch_deg: 0.0,
                 heading_deg: 0.0,
             },
+            local: LocalInputs::default(),
             fix_lat_deg: 0.0,
             fix_lon_deg: 0.0,
             fix_valid: false,
@@ -588,6 +650,29 @@ macro_rules! truth_in {
     };
 }
 
+/// A continuous Real local truth input (a field of [`LocalInputs`]).
+macro_rules! local_in {
+    ($name:literal, $vr:literal, $unit:literal, $lim:expr, $field:ident, $desc:literal $(,)?) => {
+        Var {
+            name: $name,
+            vr: $vr,
+            ty: Type::Real,
+            unit: Some($unit),
+            min: match $lim {
+                Some(l) => Some(-l),
+                None => None,
+            },
+            max: $lim,
+            description: $desc,
+            access: Access::Input {
+                get: |x| x.local.$field,
+                set: |x, v| x.local.$field = v,
+                discrete: false,
+            },
+        }
+    };
+}
+
 /// The inputs, in the order of ModelVariables.
 static INPUTS: &[Var] = &[
     // ---- inputs: truth (continuous, take input derivatives) ----
@@ -671,6 +756,79 @@ static INPUTS: &[Var] = &[
         Some(MAX_ABS_HEADING_DEG),
         heading_deg,
         "True heading, clockwise from north; may be unwrapped (taken modulo 360)",
+    ),
+    // ---- inputs: truth in a local frame (continuous; truth.frame = local_ned / local_enu) ----
+    local_in!(
+        "local.x",
+        20,
+        "m",
+        Some(MAX_ABS_LOCAL_M),
+        x_m,
+        "Local position x from origin.* (local_ned: north; local_enu: east)",
+    ),
+    local_in!(
+        "local.y",
+        21,
+        "m",
+        Some(MAX_ABS_LOCAL_M),
+        y_m,
+        "Local position y (local_ned: east; local_enu: north)",
+    ),
+    local_in!(
+        "local.z",
+        22,
+        "m",
+        Some(MAX_ABS_HEIGHT_M),
+        z_m,
+        "Local position z (local_ned: down; local_enu: up); 0 = the height of origin.height",
+    ),
+    local_in!(
+        "local.roll",
+        23,
+        "rad",
+        Some(MAX_ABS_ROLL_DEG * DEG),
+        roll_rad,
+        "Roll, Z-Y-X Euler (local_ned: FRD body; local_enu: FLU body), right side down positive",
+    ),
+    local_in!(
+        "local.pitch",
+        24,
+        "rad",
+        Some(MAX_ABS_PITCH_DEG * DEG),
+        pitch_rad,
+        "Pitch, Z-Y-X Euler (local_ned, FRD: nose up positive; local_enu, FLU: nose down positive)",
+    ),
+    local_in!(
+        "local.yaw",
+        25,
+        "rad",
+        Some(MAX_ABS_HEADING_DEG * DEG),
+        yaw_rad,
+        "Yaw (local_ned: clockwise from north; local_enu: counter-clockwise from east); may be unwrapped",
+    ),
+    local_in!(
+        "local.vx",
+        26,
+        "m/s",
+        None::<f64>,
+        vx_mps,
+        "Velocity along local x (ignored when truth.derive_velocity)",
+    ),
+    local_in!(
+        "local.vy",
+        27,
+        "m/s",
+        None::<f64>,
+        vy_mps,
+        "Velocity along local y (ignored when truth.derive_velocity)",
+    ),
+    local_in!(
+        "local.vz",
+        28,
+        "m/s",
+        None::<f64>,
+        vz_mps,
+        "Velocity along local z (ignored when truth.derive_velocity)",
     ),
     // ---- inputs: external fix and damping reference (discrete) ----
     Var {
@@ -827,7 +985,17 @@ pub const DEFAULT_START_S: f64 = 0.0;
 pub const DEFAULT_STOP_S: f64 = 3600.0;
 pub const DEFAULT_STEP_S: f64 = 1.0;
 
-const BEHAVIOUR: &str = "<p>At fmi2DoStep(t, h) the FMU applies an external fix on a rising edge of fix.valid, sets the damping reference from ref.v_* while ref.valid, reports the distance between its internal truth and the truth inputs at t as truth.tracking_error, extrapolates the inputs to t + h (with the input derivatives of fmi2SetRealInputDerivatives when given, else position along the input velocity with velocity and attitude held) and runs every IMU tick up to t + h. No direct feedthrough.</p>";
+const BEHAVIOUR: &str = "<p>At fmi2DoStep(t, h) the FMU applies an external fix on a rising edge of fix.valid, sets the damping reference from ref.v_* while ref.valid, reports the distance between its internal truth and the truth inputs at t as truth.tracking_error, extrapolates the inputs to t + h (with the input derivatives of fmi2SetRealInputDerivatives when given, else position along the input velocity with velocity and attitude held) and runs every IMU tick up to t + h. No direct feedthrough.</p><p>truth.frame selects the truth inputs: geodetic (truth.*) or a flat local frame at origin.* (local.*: local_ned north/east/down with an FRD body and yaw clockwise from north, local_enu east/north/up with an FLU body and yaw counter-clockwise from east, metres and radians), mapped to geodetic coordinates along the path (the model's down stays on the local vertical). With truth.derive_velocity the velocity comes from the position inputs and the attitude rates from the attitude inputs (the difference over the last step, or their input derivatives): a model that gives x, y and yaw only can be connected as it is. nav.* is the navigation solution in the same local frame (geodetic: ENU at the start point). An input of the frame not selected that is set away from its start value gives one fmi2Warning.</p>";
+
+/// Where a scenario key is written in a scenario file: the truth frame's
+/// keys (`truth.frame`, `truth.origin_latitude_deg`, …) in `[truth]`, every
+/// other in `[sim]` (drins::scenario).
+fn scenario_place(key: &str) -> String {
+    match key.strip_prefix("truth.") {
+        Some(k) => format!("[truth] {k}"),
+        None => format!("[sim] {key}"),
+    }
+}
 
 /// The model's identity and table, as the shell and its generators see them.
 /// Each parameter's description ends with its scenario key
@@ -847,7 +1015,7 @@ pub fn identity() -> &'static Identity<DualAxisIns> {
         default_experiment: (DEFAULT_START_S, DEFAULT_STOP_S, DEFAULT_STEP_S),
         behaviour_html: BEHAVIOUR,
         vars: Table(VARS.as_slice()),
-        annotate: |i| scenario_key(i).map(|k| format!("[sim] {k}")),
+        annotate: |i| scenario_key(i).map(scenario_place),
         guid: GuidCell::default(),
     })
 }
@@ -862,8 +1030,9 @@ mod tests {
     }
 
     #[test]
-    fn exactly_nine_continuous_inputs() {
-        // fmpy 0.3.32 allocates exactly 9 input derivatives.
+    fn nine_geodetic_and_nine_local_continuous_inputs() {
+        // fmpy 0.3.32 allocates exactly 9 input derivatives: a master that
+        // feeds one frame's nine inputs with derivatives fits that buffer.
         let n = VARS
             .iter()
             .filter(|v| v.variability() == "continuous" && v.causality() == Causality::Input)

@@ -203,7 +203,8 @@ fn fix_is_taken_on_the_rising_edge_only() {
 #[test]
 fn derivatives_extrapolate_linearly_and_are_cleared() {
     // The continuous inputs, in table order, are the fields of
-    // TruthInputs in array order: derivative i belongs to field i.
+    // TruthInputs, then those of LocalInputs, in array order: derivative i
+    // belongs to field i.
     let mut inputs = Inputs::default();
     let continuous: Vec<_> = vars::VARS
         .iter()
@@ -216,7 +217,9 @@ fn derivatives_extrapolate_linearly_and_are_cleared() {
         }
     }
     let expect: Vec<f64> = (0..N_TRUTH).map(|k| k as f64).collect();
-    assert_eq!(inputs.truth.to_array().to_vec(), expect);
+    let mut got = inputs.truth.to_array().to_vec();
+    got.extend(inputs.local.to_array());
+    assert_eq!(got, expect);
     let mut i = ready();
     i.set_input_derivative(vr("truth.heading"), 1, 0.0).unwrap();
     assert!(i.set_input_derivative(vr("fix.latitude"), 1, 0.0).is_err());

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from the variable table in fmu/src/vars.rs by `cargo xtask fmu`. Do not edit. -->
-<fmiModelDescription fmiVersion="3.0" modelName="DualAxisINS" instantiationToken="{64402e09-a0f2-791f-02da-0616bbf7d946}" description="Dual-axis rotational INS simulator (Zheng et al. 2015): turntable, IMU errors, damped strapdown, TPR resets" generationTool="drins-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="DualAxisINS" instantiationToken="{147c585e-36d8-35b3-5801-7b8d30f59388}" description="Dual-axis rotational INS simulator (Zheng et al. 2015): turntable, IMU errors, damped strapdown, TPR resets" generationTool="drins-fmu 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="DualAxisINS" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="deg">
@@ -14,6 +14,10 @@
     </Unit>
     <Unit name="arcsec">
       <BaseUnit rad="1" factor="4.84813681109536e-6"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
     </Unit>
     <Unit name="m">
       <BaseUnit m="1"/>
@@ -80,12 +84,26 @@
     <Float64 name="truth.roll" valueReference="6" description="True roll (right side down positive)" causality="input" variability="continuous" intermediateUpdate="true" unit="deg" min="-180" max="180" start="0"/>
     <Float64 name="truth.pitch" valueReference="7" description="True pitch (nose up positive)" causality="input" variability="continuous" intermediateUpdate="true" unit="deg" min="-89" max="89" start="0"/>
     <Float64 name="truth.heading" valueReference="8" description="True heading, clockwise from north; may be unwrapped (taken modulo 360)" causality="input" variability="continuous" intermediateUpdate="true" unit="deg" min="-3600000" max="3600000" start="0"/>
+    <Float64 name="local.x" valueReference="20" description="Local position x from origin.* (local_ned: north; local_enu: east)" causality="input" variability="continuous" intermediateUpdate="true" unit="m" min="-1000000" max="1000000" start="0"/>
+    <Float64 name="local.y" valueReference="21" description="Local position y (local_ned: east; local_enu: north)" causality="input" variability="continuous" intermediateUpdate="true" unit="m" min="-1000000" max="1000000" start="0"/>
+    <Float64 name="local.z" valueReference="22" description="Local position z (local_ned: down; local_enu: up); 0 = the height of origin.height" causality="input" variability="continuous" intermediateUpdate="true" unit="m" min="-100000" max="100000" start="0"/>
+    <Float64 name="local.roll" valueReference="23" description="Roll, Z-Y-X Euler (local_ned: FRD body; local_enu: FLU body), right side down positive" causality="input" variability="continuous" intermediateUpdate="true" unit="rad" min="-3.141592653589793" max="3.141592653589793" start="0"/>
+    <Float64 name="local.pitch" valueReference="24" description="Pitch, Z-Y-X Euler (local_ned, FRD: nose up positive; local_enu, FLU: nose down positive)" causality="input" variability="continuous" intermediateUpdate="true" unit="rad" min="-1.5533430342749532e0" max="1.5533430342749532" start="0"/>
+    <Float64 name="local.yaw" valueReference="25" description="Yaw (local_ned: clockwise from north; local_enu: counter-clockwise from east); may be unwrapped" causality="input" variability="continuous" intermediateUpdate="true" unit="rad" min="-6.2831853071795864e4" max="62831.853071795864" start="0"/>
+    <Float64 name="local.vx" valueReference="26" description="Velocity along local x (ignored when truth.derive_velocity)" causality="input" variability="continuous" intermediateUpdate="true" unit="m/s" start="0"/>
+    <Float64 name="local.vy" valueReference="27" description="Velocity along local y (ignored when truth.derive_velocity)" causality="input" variability="continuous" intermediateUpdate="true" unit="m/s" start="0"/>
+    <Float64 name="local.vz" valueReference="28" description="Velocity along local z (ignored when truth.derive_velocity)" causality="input" variability="continuous" intermediateUpdate="true" unit="m/s" start="0"/>
     <Float64 name="fix.latitude" valueReference="10" description="External position fix, latitude (taken on the rising edge of fix.valid)" causality="input" variability="discrete" clocks="16" unit="deg" min="-89.5" max="89.5" start="0"/>
     <Float64 name="fix.longitude" valueReference="11" description="External position fix, longitude" causality="input" variability="discrete" clocks="16" unit="deg" start="0"/>
     <Boolean name="fix.valid" valueReference="12" description="The fix is applied at the communication point where this turns true" causality="input" variability="discrete" start="false"/>
     <Float64 name="ref.v_east" valueReference="13" description="External damping reference velocity, east (used while ref.valid)" causality="input" variability="discrete" unit="m/s" start="0"/>
     <Float64 name="ref.v_north" valueReference="14" description="External damping reference velocity, north (used while ref.valid)" causality="input" variability="discrete" unit="m/s" start="0"/>
     <Boolean name="ref.valid" valueReference="15" description="true: damp against ref.v_*; false: internal reference (truth + log error)" causality="input" variability="discrete" start="false"/>
+    <Int32 name="truth.frame" valueReference="150" description="Frame of the truth inputs [truth] frame: geodetic = 0, local_ned = 1, local_enu = 2" causality="parameter" variability="fixed" initial="exact" min="0" max="2" start="0"/>
+    <Float64 name="origin.latitude" valueReference="151" description="Geodetic latitude of the origin of the local frame (local_ned, local_enu) [truth] origin_latitude_deg" causality="parameter" variability="fixed" initial="exact" unit="deg" min="-89.5" max="89.5" start="0"/>
+    <Float64 name="origin.longitude" valueReference="152" description="Longitude of the origin of the local frame [truth] origin_longitude_deg" causality="parameter" variability="fixed" initial="exact" unit="deg" min="-180" max="180" start="0"/>
+    <Float64 name="origin.height" valueReference="153" description="Height of the origin above the WGS-84 ellipsoid (local z = 0 there) [truth] origin_height_m" causality="parameter" variability="fixed" initial="exact" unit="m" min="-100000" max="100000" start="0"/>
+    <Boolean name="truth.derive_velocity" valueReference="154" description="true: the truth velocity is derived from the position inputs and the attitude rates from the attitude inputs (velocity inputs ignored) [truth] derive_velocity" causality="parameter" variability="fixed" initial="exact" start="false"/>
     <Float64 name="gyro.bias_sigma" valueReference="100" description="Gyro constant bias, 1 sigma per axis (drawn per run) [sim] gyro.bias_sigma_deg_per_h" causality="parameter" variability="fixed" initial="exact" unit="deg/h" min="0" start="0.005"/>
     <Float64 name="gyro.arw" valueReference="101" description="Gyro angle random walk [sim] gyro.arw_deg_per_sqrt_h" causality="parameter" variability="fixed" initial="exact" unit="deg/h0.5" min="0" start="0.0007"/>
     <Float64 name="gyro.scale_factor_sigma" valueReference="102" description="Gyro scale factor error, 1 sigma [sim] gyro.scale_factor_sigma_ppm" causality="parameter" variability="fixed" initial="exact" unit="ppm" min="0" start="30"/>
@@ -213,6 +231,15 @@
     <Float64 name="imu.accel_x" valueReference="230" description="Mean measured specific force over the last step, sensor x" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
     <Float64 name="imu.accel_y" valueReference="231" description="Mean measured specific force over the last step, sensor y" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
     <Float64 name="imu.accel_z" valueReference="232" description="Mean measured specific force over the last step, sensor z" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="nav.x" valueReference="250" description="INS position in the local frame of truth.frame: local_ned north; local_enu and geodetic east (from origin.*; geodetic: from the start point)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="nav.y" valueReference="251" description="INS position in the local frame: local_ned east; local_enu and geodetic north" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="nav.z" valueReference="252" description="INS position in the local frame: local_ned down; local_enu and geodetic up" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="nav.roll" valueReference="253" description="INS roll in the local frame (Z-Y-X Euler angles of an FRD body in NED, of an FLU body in ENU)" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="nav.pitch" valueReference="254" description="INS pitch in the local frame (NED: nose up positive; ENU, FLU body: nose down positive)" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="nav.yaw" valueReference="255" description="INS yaw in the local frame in (-pi, pi] (NED: clockwise from north; ENU: counter-clockwise from east)" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="nav.vx" valueReference="256" description="INS velocity along the local x axis" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="nav.vy" valueReference="257" description="INS velocity along the local y axis" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="nav.vz" valueReference="258" description="INS velocity along the local z axis" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
     <Float64 name="metrics.phi_up_before_t2" valueReference="300" description="phi_U at the last communication point before t2 (drins::metrics)" causality="output" variability="continuous" initial="calculated" unit="arcmin"/>
     <Float64 name="metrics.phi_up_after_t2" valueReference="301" description="phi_U at the first communication point at or after t2: the residual azimuth error (0 before)" causality="output" variability="continuous" initial="calculated" unit="arcmin"/>
     <Float64 name="metrics.max_radial_window" valueReference="302" description="Max radial error over t2 &lt;= t &lt;= t2 + metrics.window" causality="output" variability="continuous" initial="calculated" unit="m"/>
@@ -260,6 +287,15 @@
     <Output valueReference="230" dependencies=""/>
     <Output valueReference="231" dependencies=""/>
     <Output valueReference="232" dependencies=""/>
+    <Output valueReference="250" dependencies=""/>
+    <Output valueReference="251" dependencies=""/>
+    <Output valueReference="252" dependencies=""/>
+    <Output valueReference="253" dependencies=""/>
+    <Output valueReference="254" dependencies=""/>
+    <Output valueReference="255" dependencies=""/>
+    <Output valueReference="256" dependencies=""/>
+    <Output valueReference="257" dependencies=""/>
+    <Output valueReference="258" dependencies=""/>
     <Output valueReference="300" dependencies=""/>
     <Output valueReference="301" dependencies=""/>
     <Output valueReference="302" dependencies=""/>
@@ -305,6 +341,15 @@
     <InitialUnknown valueReference="230"/>
     <InitialUnknown valueReference="231"/>
     <InitialUnknown valueReference="232"/>
+    <InitialUnknown valueReference="250"/>
+    <InitialUnknown valueReference="251"/>
+    <InitialUnknown valueReference="252"/>
+    <InitialUnknown valueReference="253"/>
+    <InitialUnknown valueReference="254"/>
+    <InitialUnknown valueReference="255"/>
+    <InitialUnknown valueReference="256"/>
+    <InitialUnknown valueReference="257"/>
+    <InitialUnknown valueReference="258"/>
     <InitialUnknown valueReference="300"/>
     <InitialUnknown valueReference="301"/>
     <InitialUnknown valueReference="302"/>

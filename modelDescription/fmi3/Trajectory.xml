@@ -1,11 +1,15 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from the variable table in trajectory-fmu/src/vars.rs by `cargo xtask fmu`. Do not edit. -->
-<fmiModelDescription fmiVersion="3.0" modelName="Trajectory" instantiationToken="{75831f4c-1f3d-be00-6ee9-38a2e7034823}" description="Vehicle truth for DualAxisINS: at rest, the Wuhan-Kaifeng field-test route, the ship, or a CSV file; GNSS-like fixes" generationTool="drins-trajectory-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="Trajectory" instantiationToken="{928d458d-adf3-94f4-2ed2-d8bf0d9ead01}" description="Vehicle truth for DualAxisINS: at rest, the Wuhan-Kaifeng field-test route, the ship, or a CSV file; GNSS-like fixes" generationTool="drins-trajectory-fmu 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="Trajectory" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="deg">
       <BaseUnit rad="1" factor="1.7453292519943295e-2"/>
       <DisplayUnit name="rad" factor="1.7453292519943295e-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
     </Unit>
     <Unit name="m">
       <BaseUnit m="1"/>
@@ -54,6 +58,19 @@
     <Float64 name="gnss.t1" valueReference="108" description="First GNSS fix (0 = none)" causality="parameter" variability="fixed" initial="exact" unit="h" min="0" start="0"/>
     <Float64 name="gnss.t2" valueReference="109" description="Second GNSS fix (0 = none)" causality="parameter" variability="fixed" initial="exact" unit="h" min="0" start="0"/>
     <Float64 name="gnss.noise" valueReference="110" description="GNSS fix noise, 1 sigma north and east" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" max="100000" start="3"/>
+    <Float64 name="local.x" valueReference="20" description="Position x in the local frame of truth.frame (local_ned: north; local_enu and geodetic: east) from origin.* (geodetic: from the start point)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="local.y" valueReference="21" description="Position y (local_ned: east; local_enu and geodetic: north)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="local.z" valueReference="22" description="Position z (local_ned: down; local_enu and geodetic: up)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="local.roll" valueReference="23" description="Roll, Z-Y-X Euler (NED: FRD body; ENU: FLU body)" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="local.pitch" valueReference="24" description="Pitch (NED, FRD: nose up positive; ENU, FLU: nose down positive)" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="local.yaw" valueReference="25" description="Yaw (NED: clockwise from north; ENU: counter-clockwise from east), unwrapped like truth.heading" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="local.vx" valueReference="26" description="Velocity along local x" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="local.vy" valueReference="27" description="Velocity along local y" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="local.vz" valueReference="28" description="Velocity along local z" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Int32 name="truth.frame" valueReference="150" description="Frame of the local.* outputs (geodetic: ENU at the start point); the truth.* outputs are geodetic in every frame: geodetic = 0, local_ned = 1, local_enu = 2" causality="parameter" variability="fixed" initial="exact" min="0" max="2" start="0"/>
+    <Float64 name="origin.latitude" valueReference="151" description="Geodetic latitude of the origin of the local frame (local_ned, local_enu)" causality="parameter" variability="fixed" initial="exact" unit="deg" min="-89.5" max="89.5" start="0"/>
+    <Float64 name="origin.longitude" valueReference="152" description="Longitude of the origin of the local frame" causality="parameter" variability="fixed" initial="exact" unit="deg" min="-180" max="180" start="0"/>
+    <Float64 name="origin.height" valueReference="153" description="Height of the origin above the WGS-84 ellipsoid (local z = 0 there)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-100000" max="100000" start="0"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="0" dependencies=""/>
@@ -68,6 +85,15 @@
     <Output valueReference="10" dependencies=""/>
     <Output valueReference="11" dependencies=""/>
     <Output valueReference="12" dependencies=""/>
+    <Output valueReference="20" dependencies=""/>
+    <Output valueReference="21" dependencies=""/>
+    <Output valueReference="22" dependencies=""/>
+    <Output valueReference="23" dependencies=""/>
+    <Output valueReference="24" dependencies=""/>
+    <Output valueReference="25" dependencies=""/>
+    <Output valueReference="26" dependencies=""/>
+    <Output valueReference="27" dependencies=""/>
+    <Output valueReference="28" dependencies=""/>
     <InitialUnknown valueReference="0"/>
     <InitialUnknown valueReference="1"/>
     <InitialUnknown valueReference="2"/>
@@ -80,5 +106,14 @@
     <InitialUnknown valueReference="10"/>
     <InitialUnknown valueReference="11"/>
     <InitialUnknown valueReference="12"/>
+    <InitialUnknown valueReference="20"/>
+    <InitialUnknown valueReference="21"/>
+    <InitialUnknown valueReference="22"/>
+    <InitialUnknown valueReference="23"/>
+    <InitialUnknown valueReference="24"/>
+    <InitialUnknown valueReference="25"/>
+    <InitialUnknown valueReference="26"/>
+    <InitialUnknown valueReference="27"/>
+    <InitialUnknown valueReference="28"/>
   </ModelStructure>
 </fmiModelDescription>

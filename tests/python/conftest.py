@@ -3,8 +3,8 @@
 * ``fmu_path`` (session): runs ``cargo xtask fmu`` once (incremental, ~0.3 s when up to date) and
   returns ``target/fmu/DualAxisINS.fmu``.
 * fmpy 0.3.32 workaround: ``Input.__init__`` allocates exactly 9 input derivatives; we resize the
-  buffer to the real number of continuous inputs (DualAxisINS has exactly 9, so this is a no-op
-  today and a guard if inputs are added).
+  buffer to the real number of continuous inputs in the signal table (DualAxisINS has 9 per truth
+  frame, truth.* or local.*, so this is a no-op for one frame's inputs and a guard for more).
 * ``fmu_log`` (session): ONE logger callback for the whole process. fmpy's native logger proxy keeps a
   single process-global target; every test that instantiates registers this same object, so no
   callback is ever garbage-collected while an instance might still log through it.

@@ -82,7 +82,9 @@ def test_archive_layout_and_guid(fmu_path):
               "reset.count", "truth.tracking_error", "imu.gyro_z", "imu.accel_z"]:
         assert n in names
     cont_inputs = [v for v in md.modelVariables if v.causality == "input" and v.variability == "continuous"]
-    assert len(cont_inputs) == 9
+    # fmpy 0.3.32 allocates 9 input derivatives per type for the inputs in its signal table: the
+    # nine truth.* (geodetic) or the nine local.* (truth.frame local_ned / local_enu), one frame at a time.
+    assert sorted(v.name.split(".")[0] for v in cont_inputs) == ["local"] * 9 + ["truth"] * 9
 
 
 # ------------------------------------------------------------------ gate 2: simulate_fmu

@@ -9,11 +9,13 @@
 
 pub mod vars;
 
+use drins::attitude::Euler;
 use drins::earth::Radii;
 use drins::rng::{Rng, Stream};
+use drins::truth::frames::{self, Anchor};
 use drins::truth::routes::{self, KindTruth};
 use drins::truth::source::{CsvTable, TruthSource, TruthSourceConfig};
-use drins::truth::MAX_ABS_HEADING_DEG;
+use drins::truth::{FrameConfig, LocalInputs, MAX_ABS_HEADING_DEG};
 use drins::units::{DEG, HOUR_S};
 use drins_fmi2_shell::xml::Fnv1a;
 use drins_fmi2_shell::{Ctx, Events, Fmi3, Identity, Model, LOG_EVENTS, R, TIME_TOL_S};
@@ -40,6 +42,8 @@ pub struct TrajectoryModel {
     fixes: u8,
     /// The communication point of the last GNSS fix.
     last_fix_s: Option<f64>,
+    /// The local frame's map at the current communication point.
+    anchor: Anchor,
 }
 
 /// What an FMU state holds of a trajectory: only what evolves (plus the CSV
@@ -53,6 +57,8 @@ pub struct Saved {
     pub last_fix_s: Option<f64>,
     pub fix_valid: bool,
     pub csv_hash: Option<u64>,
+    /// The local frame's map at the communication point.
+    pub anchor: Anchor,
 }
 
 /// The truth source configuration the parameters select: the kind
@@ -167,6 +173,30 @@ fn truth_at(src: &TruthSource, t_s: f64, prev_heading_deg: Option<f64>) -> R<[f6
     ])
 }
 
+/// The truth outputs' position (rad, m).
+fn geodetic(truth: &[f64; 9]) -> (f64, f64, f64) {
+    (truth[0] * DEG, truth[1] * DEG, truth[2])
+}
+
+/// The truth outputs in the local frame of `anchor` (which stands at them).
+fn local_of(frame: &FrameConfig, anchor: &Anchor, truth: &[f64; 9]) -> LocalInputs {
+    let (lat, lon, h) = geodetic(truth);
+    let euler = Euler {
+        roll_rad: truth[6] * DEG,
+        pitch_rad: truth[7] * DEG,
+        heading_rad: truth[8] * DEG,
+    };
+    frames::local_state(
+        frame.frame,
+        anchor,
+        lat,
+        lon,
+        h,
+        [truth[3], truth[4], truth[5]],
+        &euler,
+    )
+}
+
 /// Two draws of the GNSS generator: the normals of one fix, north then east.
 fn gnss_draws(rng: &mut Rng) -> (f64, f64) {
     let north = rng.normal();
@@ -200,8 +230,9 @@ impl Model for TrajectoryModel {
     type Getter = vars::Getter;
     type View<'a> = &'a Outputs;
     type Saved = Saved;
-    /// 1: the evolving part of the generic shell's state.
-    const STATE_VERSION: u32 = 1;
+    /// 2: the evolving part of the generic shell's state (2: the local
+    /// frame's anchor).
+    const STATE_VERSION: u32 = 2;
 
     fn identity() -> &'static Identity<Self> {
         vars::identity()
@@ -211,6 +242,9 @@ impl Model for TrajectoryModel {
         let (source, csv_hash) = open_source(ctx)?;
         let t0 = ctx.start_time_s;
         let truth = truth_at(&source, t0, None)?;
+        let frame = &ctx.params.frame;
+        let (lat, lon, h) = geodetic(&truth);
+        let anchor = Anchor::start(frame, lat, lon, h);
         events.push(
             LOG_EVENTS,
             format!(
@@ -226,10 +260,12 @@ impl Model for TrajectoryModel {
                 fix_lat_deg: truth[0],
                 fix_lon_deg: truth[1],
                 fix_valid: false,
+                local: local_of(frame, &anchor, &truth),
             },
             gnss_rng: Rng::new(ctx.params.seed, Stream::Gnss),
             fixes: 0,
             last_fix_s: None,
+            anchor,
         })
     }
 
@@ -260,6 +296,9 @@ impl Model for TrajectoryModel {
         }
         self.out.fix_valid = fix_due;
         self.out.truth = truth;
+        let (lat, lon, h) = geodetic(&truth);
+        self.anchor = self.anchor.follow(lat, lon, h);
+        self.out.local = local_of(&p.frame, &self.anchor, &truth);
         Ok(())
     }
 
@@ -278,6 +317,7 @@ impl Model for TrajectoryModel {
             last_fix_s: self.last_fix_s,
             fix_valid: self.out.fix_valid,
             csv_hash: self.csv_hash,
+            anchor: self.anchor,
         }
     }
 
@@ -308,6 +348,17 @@ impl Model for TrajectoryModel {
             ));
         }
         truth[8] = s.heading_deg;
+        let (lat, lon, h) = geodetic(&truth);
+        let a = &s.anchor;
+        if !(a.is_sane()
+            && a.lat_rad.to_bits() == lat.to_bits()
+            && a.lon_rad.to_bits() == lon.to_bits()
+            && a.h_m.to_bits() == h.to_bits())
+        {
+            return Err(format!(
+                "local frame anchor {a:?} expected finite and at the trajectory at t = {time_s} s ({lat}, {lon}) rad, {h} m"
+            ));
+        }
         let fix_times = gnss_times_s(ctx.params).count();
         let last_ok = match s.last_fix_s {
             None => s.fixes == 0 && !s.fix_valid,
@@ -337,6 +388,8 @@ impl Model for TrajectoryModel {
                 gnss_fix(&at_fix, ctx.params.gnss_noise_m, draws);
         }
         m.out.truth = truth;
+        m.out.local = local_of(&ctx.params.frame, &s.anchor, &truth);
+        m.anchor = s.anchor;
         m.out.fix_valid = s.fix_valid;
         m.fixes = s.fixes;
         m.last_fix_s = s.last_fix_s;

@@ -5,11 +5,13 @@
 //! values are read through the getters from [`Params::default`].
 
 use crate::TrajectoryModel;
+use drins::params::{self, Lens};
+use drins::truth::{FrameConfig, LocalInputs};
 use drins::units::DEG;
 use drins_fmi2_shell::xml::{self, Unit};
 use drins_fmi2_shell::{Access, Choices, GuidCell, Identity, Table, Type};
 use serde::{Deserialize, Serialize};
-use std::sync::OnceLock;
+use std::sync::{LazyLock, OnceLock};
 
 /// A row of the table.
 pub type Var = drins_fmi2_shell::Var<TrajectoryModel>;
@@ -38,6 +40,9 @@ pub struct Params {
     pub gnss_t1_h: f64,
     pub gnss_t2_h: f64,
     pub gnss_noise_m: f64,
+    /// The frame and origin of the `local.*` outputs (`truth.frame`,
+    /// `origin.*`: the core's rows, as DualAxisINS has them).
+    pub frame: FrameConfig,
 }
 
 impl Default for Params {
@@ -55,6 +60,7 @@ impl Default for Params {
             gnss_t1_h: 0.0,
             gnss_t2_h: 0.0,
             gnss_noise_m: 3.0,
+            frame: FrameConfig::default(),
         }
     }
 }
@@ -68,6 +74,9 @@ pub struct Outputs {
     pub fix_lat_deg: f64,
     pub fix_lon_deg: f64,
     pub fix_valid: bool,
+    /// The trajectory in the local frame of `truth.frame` (geodetic: ENU at
+    /// the start point), the yaw unwrapped like truth.heading.
+    pub local: LocalInputs,
 }
 
 pub static UNITS: &[Unit] = &[
@@ -75,6 +84,11 @@ pub static UNITS: &[Unit] = &[
         name: "deg",
         base: Some(([0, 0, 0, 0, 0, 0, 0, 1], DEG)),
         display: &[("rad", DEG)],
+    },
+    Unit {
+        name: "rad",
+        base: Some(([0, 0, 0, 0, 0, 0, 0, 1], 1.0)),
+        display: &[("deg", 1.0 / DEG)],
     },
     Unit {
         name: "m",
@@ -146,9 +160,89 @@ const fn real_param(
     }
 }
 
-/// The table. Order = order in ModelVariables. Output names equal
-/// DualAxisINS's input names, so a master connects them one to one.
-pub static VARS: &[Var] = &[
+/// The table. Order = order in ModelVariables: [`OWN`], the `local.*`
+/// outputs ([`LOCAL_OUT`]), then the frame parameters of the core's table
+/// ([`frame_params`]).
+pub static VARS: LazyLock<Vec<Var>> = LazyLock::new(|| {
+    OWN.iter()
+        .chain(LOCAL_OUT.iter())
+        .copied()
+        .chain(frame_params())
+        .collect()
+});
+
+/// The trajectory in a local frame: outputs named like DualAxisINS's
+/// `local.*` inputs, so a master connects them one to one.
+static LOCAL_OUT: [Var; LocalInputs::N] = [
+    truth_out("local.x", 20, "m", "Position x in the local frame of truth.frame (local_ned: north; local_enu and geodetic: east) from origin.* (geodetic: from the start point)", |o| o.local.x_m),
+    truth_out("local.y", 21, "m", "Position y (local_ned: east; local_enu and geodetic: north)", |o| o.local.y_m),
+    truth_out("local.z", 22, "m", "Position z (local_ned: down; local_enu and geodetic: up)", |o| o.local.z_m),
+    truth_out("local.roll", 23, "rad", "Roll, Z-Y-X Euler (NED: FRD body; ENU: FLU body)", |o| o.local.roll_rad),
+    truth_out("local.pitch", 24, "rad", "Pitch (NED, FRD: nose up positive; ENU, FLU: nose down positive)", |o| o.local.pitch_rad),
+    truth_out("local.yaw", 25, "rad", "Yaw (NED: clockwise from north; ENU: counter-clockwise from east), unwrapped like truth.heading", |o| o.local.yaw_rad),
+    truth_out("local.vx", 26, "m/s", "Velocity along local x", |o| o.local.vx_mps),
+    truth_out("local.vy", 27, "m/s", "Velocity along local y", |o| o.local.vy_mps),
+    truth_out("local.vz", 28, "m/s", "Velocity along local z", |o| o.local.vz_mps),
+];
+
+/// The frame configuration in the parameters.
+struct Frame;
+
+impl Lens for Frame {
+    type Root = Params;
+    type Target = FrameConfig;
+    fn get(p: &Params) -> &FrameConfig {
+        &p.frame
+    }
+    fn get_mut(p: &mut Params) -> &mut FrameConfig {
+        &mut p.frame
+    }
+}
+
+/// `truth.frame` and `origin.*`: the core's rows ([`FrameConfig`]) with an
+/// FMU variable, but `truth.derive_velocity` (Trajectory has no inputs).
+fn frame_params() -> Vec<Var> {
+    params::rows::<Frame>()
+        .into_iter()
+        .filter_map(|row| {
+            let f = row.fmu?;
+            let params::Access::Value { kind, get, set } = row.access else {
+                return None;
+            };
+            let (min, max) = row.range.fmi_bounds();
+            let ty = match kind {
+                params::Kind::Real => Type::Real,
+                params::Kind::Choice(items) => Type::Choice(items),
+                _ => return None,
+            };
+            let (min, max) = match ty.choices() {
+                Some(items) => {
+                    let (lo, hi) = drins_fmi2_shell::table::choice_range(items);
+                    (Some(lo), Some(hi))
+                }
+                None => (min, max),
+            };
+            let description = match f.name {
+                "truth.frame" => "Frame of the local.* outputs (geodetic: ENU at the start point); the truth.* outputs are geodetic in every frame",
+                _ => f.description,
+            };
+            Some(Var {
+                name: f.name,
+                vr: f.vr,
+                ty,
+                unit: f.unit,
+                min,
+                max,
+                description,
+                access: Access::Param { get, set },
+            })
+        })
+        .collect()
+}
+
+/// Trajectory's own rows. Output names equal DualAxisINS's input names, so
+/// a master connects them one to one.
+static OWN: &[Var] = &[
     truth_out("truth.latitude", 0, "deg", "True geodetic latitude", |o| o.truth[0]),
     truth_out("truth.longitude", 1, "deg", "True longitude", |o| o.truth[1]),
     truth_out("truth.height", 2, "m", "True height above the WGS-84 ellipsoid", |o| o.truth[2]),
@@ -308,7 +402,7 @@ pub fn by_name(name: &str) -> Option<&'static Var> {
     identity().vars.by_name(name)
 }
 
-const BEHAVIOUR: &str = "<p>A thin shell over the drins core's truth generators (drins::truth::routes and drins::truth::source): no physics here. The outputs at a communication point t are the trajectory sampled at t (after fmi2ExitInitializationMode: at the start time; after fmi2DoStep(t, h): at t + h). truth.heading is unwrapped so that an interpolating master never sweeps through a 360 to 0 jump. fix.valid is true at the first communication point at or after each of gnss.t1 and gnss.t2 and false at the next one, so DualAxisINS (which takes an external fix on the rising edge of its fix.valid input) applies each fix once; fix.latitude/longitude are the truth at that point plus gnss.noise (1 sigma north and east, seeded by trajectory.seed). Connect truth.* and fix.* to DualAxisINS's inputs of the same names.</p>";
+const BEHAVIOUR: &str = "<p>A thin shell over the drins core's truth generators (drins::truth::routes and drins::truth::source): no physics here. The outputs at a communication point t are the trajectory sampled at t (after fmi2ExitInitializationMode: at the start time; after fmi2DoStep(t, h): at t + h). truth.heading is unwrapped so that an interpolating master never sweeps through a 360 to 0 jump. fix.valid is true at the first communication point at or after each of gnss.t1 and gnss.t2 and false at the next one, so DualAxisINS (which takes an external fix on the rising edge of its fix.valid input) applies each fix once; fix.latitude/longitude are the truth at that point plus gnss.noise (1 sigma north and east, seeded by trajectory.seed). Connect truth.* and fix.* to DualAxisINS's inputs of the same names. local.* is the same trajectory in the local frame of truth.frame and origin.* (mapped along the path, as DualAxisINS maps its local.* inputs; geodetic: ENU at the start point): connect local.* to DualAxisINS with the same truth.frame and origin.* instead of truth.*.</p>";
 
 /// The model's identity and table, as the shell and its generators see them.
 pub fn identity() -> &'static Identity<TrajectoryModel> {
@@ -324,7 +418,7 @@ pub fn identity() -> &'static Identity<TrajectoryModel> {
         log_categories: xml::LOG_CATEGORIES,
         default_experiment: (0.0, 3600.0, 1.0),
         behaviour_html: BEHAVIOUR,
-        vars: Table(VARS),
+        vars: Table(VARS.as_slice()),
         annotate: |_| None,
         guid: GuidCell::default(),
     })
