@@ -128,6 +128,59 @@ typedef struct drins_truth_sample {
 } drins_truth_sample;
 
 /**
+ * One truth sample in the local frame of the scenario's `truth.frame`
+ * (`"local_ned"` or `"local_enu"` in the scenario JSON's `truth` object,
+ * with `origin_latitude_deg`, `origin_longitude_deg`, `origin_height_m`),
+ * in metres and radians (docs/conventions.md "Local frames"). The core maps
+ * it to geodetic truth along the path, as DualAxisINS.fmu maps its
+ * `local.*` inputs. Also the navigation solution in that frame
+ * (`drins_sim_get_local_nav`).
+ */
+typedef struct drins_local_sample {
+  /**
+   * Time of the sample (s), on the simulator's time axis.
+   */
+  double time_s;
+  /**
+   * Position x (m) from the origin: local_ned north, local_enu east.
+   */
+  double x_m;
+  /**
+   * Position y (m): local_ned east, local_enu north.
+   */
+  double y_m;
+  /**
+   * Position z (m): local_ned down, local_enu up; 0 = the origin's height.
+   */
+  double z_m;
+  /**
+   * Roll (rad), Z-Y-X Euler angles of an FRD body (NED) or an FLU body (ENU).
+   */
+  double roll_rad;
+  /**
+   * Pitch (rad): NED nose up positive, ENU (FLU body) nose down positive.
+   */
+  double pitch_rad;
+  /**
+   * Yaw (rad): NED clockwise from north, ENU counter-clockwise from east;
+   * may be unwrapped.
+   */
+  double yaw_rad;
+  /**
+   * Velocity along x (m/s); ignored with `truth.derive_velocity`.
+   */
+  double vx_mps;
+  /**
+   * Velocity along y (m/s); ignored with `truth.derive_velocity`.
+   */
+  double vy_mps;
+  /**
+   * Velocity along z (m/s); ignored with `truth.derive_velocity`.
+   */
+  double vz_mps;
+} drins_local_sample;
+
+/**
  * The navigation solution and the simulator's bookkeeping at the current tick.
  */
 typedef struct drins_nav {
@@ -319,6 +372,23 @@ enum drins_status drins_sim_new_with_truth(const char *json,
                                            struct drins_sim **out);
 
 /**
+ * Like `drins_sim_new_with_truth`, with the initial truth in the local
+ * frame of the scenario's `truth.frame` (`local_ned` or `local_enu`, at
+ * `truth.origin_*`): mapped to geodetic truth by the core.
+ *
+ * Errors as `drins_sim_new`, plus `DRINS_NULL_POINTER` (initial),
+ * `DRINS_INVALID_ARGUMENT` (non-finite or out-of-range sample, a position
+ * that maps beyond the latitude limit) and `DRINS_INVALID_CONFIG` (the
+ * scenario's `truth.frame` is geodetic).
+ *
+ * # Safety
+ * As `drins_sim_new`; `initial` points to a readable sample.
+ */
+enum drins_status drins_sim_new_with_local_truth(const char *json,
+                                                 const struct drins_local_sample *initial,
+                                                 struct drins_sim **out);
+
+/**
  * Frees a handle. NULL is allowed (no-op). Always returns `DRINS_OK`
  * (or `DRINS_PANIC` if dropping failed, which would be a bug).
  *
@@ -393,6 +463,35 @@ enum drins_status drins_sim_set_truth(struct drins_sim *sim,
  * As `drins_sim_set_truth`.
  */
 enum drins_status drins_sim_advance(struct drins_sim *sim, const struct drins_truth_sample *sample);
+
+/**
+ * `drins_sim_advance` with a sample in the local frame of the scenario's
+ * `truth.frame`: the core maps it to geodetic truth along the path (with
+ * `truth.derive_velocity`, the velocity from the difference to the
+ * previous local sample and the velocity fields ignored), then steps to
+ * `sample->time_s`.
+ *
+ * Errors as `drins_sim_advance`, plus `DRINS_INVALID_CONFIG` (the
+ * scenario's `truth.frame` is geodetic) and `DRINS_INVALID_ARGUMENT` (a
+ * position that maps beyond the latitude limit).
+ *
+ * # Safety
+ * `sim` is a live handle; `sample` points to a readable sample.
+ */
+enum drins_status drins_sim_advance_local(struct drins_sim *sim,
+                                          const struct drins_local_sample *sample);
+
+/**
+ * Writes the navigation solution in the local frame of the scenario's
+ * `truth.frame` (the geodetic frame: ENU at the start point) at the
+ * current tick, the yaw in (-pi, pi]: the `nav.*` outputs.
+ *
+ * Errors: `DRINS_NULL_POINTER`.
+ *
+ * # Safety
+ * `sim` is a live handle; `out` is writable.
+ */
+enum drins_status drins_sim_get_local_nav(struct drins_sim *sim, struct drins_local_sample *out);
 
 /**
  * Runs the IMU ticks in the next `seconds` (>= 0) toward the truth sample

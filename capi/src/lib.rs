@@ -27,8 +27,9 @@
 
 use drins_core::outputs::{self as out, Output, OUTPUTS};
 use drins_core::stepper::{self, SourceStepper};
+use drins_core::truth::frames::Given;
 use drins_core::truth::source::TruthSource;
-use drins_core::truth::TruthInputs;
+use drins_core::truth::{LocalInputs, TruthInputs};
 use drins_core::units::DEG;
 use drins_core::{Error, Scenario, Simulator, TruthSample};
 use std::cell::RefCell;
@@ -115,6 +116,39 @@ pub struct drins_truth_sample {
     pub pitch_rate_deg_s: f64,
     /// d(heading)/dt (deg/s), read only if `has_rates`.
     pub heading_rate_deg_s: f64,
+}
+
+/// One truth sample in the local frame of the scenario's `truth.frame`
+/// (`"local_ned"` or `"local_enu"` in the scenario JSON's `truth` object,
+/// with `origin_latitude_deg`, `origin_longitude_deg`, `origin_height_m`),
+/// in metres and radians (docs/conventions.md "Local frames"). The core maps
+/// it to geodetic truth along the path, as DualAxisINS.fmu maps its
+/// `local.*` inputs. Also the navigation solution in that frame
+/// (`drins_sim_get_local_nav`).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct drins_local_sample {
+    /// Time of the sample (s), on the simulator's time axis.
+    pub time_s: f64,
+    /// Position x (m) from the origin: local_ned north, local_enu east.
+    pub x_m: f64,
+    /// Position y (m): local_ned east, local_enu north.
+    pub y_m: f64,
+    /// Position z (m): local_ned down, local_enu up; 0 = the origin's height.
+    pub z_m: f64,
+    /// Roll (rad), Z-Y-X Euler angles of an FRD body (NED) or an FLU body (ENU).
+    pub roll_rad: f64,
+    /// Pitch (rad): NED nose up positive, ENU (FLU body) nose down positive.
+    pub pitch_rad: f64,
+    /// Yaw (rad): NED clockwise from north, ENU counter-clockwise from east;
+    /// may be unwrapped.
+    pub yaw_rad: f64,
+    /// Velocity along x (m/s); ignored with `truth.derive_velocity`.
+    pub vx_mps: f64,
+    /// Velocity along y (m/s); ignored with `truth.derive_velocity`.
+    pub vy_mps: f64,
+    /// Velocity along z (m/s); ignored with `truth.derive_velocity`.
+    pub vz_mps: f64,
 }
 
 /// The navigation solution and the simulator's bookkeeping at the current tick.
@@ -392,22 +426,61 @@ unsafe fn read_sample(p: *const drins_truth_sample, name: &str) -> Result<TruthS
 }
 
 /// # Safety
+/// `p` is NULL or points to a readable `drins_local_sample`.
+unsafe fn read_local(p: *const drins_local_sample, name: &str) -> Result<(f64, LocalInputs), Fail> {
+    // SAFETY: the caller guarantees `p` is NULL or valid.
+    let s = unsafe { p.as_ref() }.ok_or_else(|| Fail::null(name))?;
+    if !s.time_s.is_finite() {
+        return Err(Fail::new(
+            drins_status::DRINS_INVALID_ARGUMENT,
+            format!(
+                "invalid argument `{name}.time_s`: must be finite, got {}",
+                s.time_s
+            ),
+        ));
+    }
+    let l = LocalInputs {
+        x_m: s.x_m,
+        y_m: s.y_m,
+        z_m: s.z_m,
+        roll_rad: s.roll_rad,
+        pitch_rad: s.pitch_rad,
+        yaw_rad: s.yaw_rad,
+        vx_mps: s.vx_mps,
+        vy_mps: s.vy_mps,
+        vz_mps: s.vz_mps,
+    };
+    l.validate()?;
+    Ok((s.time_s, l))
+}
+
+/// Where a new simulator's internal truth starts.
+enum Initial {
+    /// The scenario's truth source at t = 0.
+    Source,
+    /// A geodetic sample.
+    Sample(TruthSample),
+    /// A sample in the scenario's local frame, at a time.
+    Local(f64, LocalInputs),
+}
+
+/// # Safety
 /// `out` must be NULL or a valid, writable `drins_sim *` location.
 unsafe fn create(
     scenario: Scenario,
-    initial: Option<TruthSample>,
+    initial: Initial,
     out: *mut *mut drins_sim,
 ) -> Result<(), Fail> {
     if out.is_null() {
         return Err(Fail::null("out"));
     }
-    let source = TruthSource::new(&scenario.truth)?;
-    let from_source = initial.is_none();
-    let initial = match initial {
-        Some(s) => s,
-        None => source.try_sample(0.0)?,
+    let source = scenario.truth_source()?;
+    let from_source = matches!(initial, Initial::Source);
+    let sim = match initial {
+        Initial::Source => Simulator::new(&scenario.sim, &source.try_sample(0.0)?)?,
+        Initial::Sample(s) => Simulator::new(&scenario.sim, &s)?,
+        Initial::Local(t_s, l) => Simulator::start(&scenario.sim, t_s, Given::Local(&l))?,
     };
-    let sim = Simulator::new(&scenario.sim, &initial)?;
     let mut stepper = SourceStepper::new(scenario.run.comm_step_s, None)?;
     if !from_source {
         stepper.detach();
@@ -447,7 +520,7 @@ pub unsafe extern "C" fn drins_sim_new(
     out: *mut *mut drins_sim,
 ) -> drins_status {
     // SAFETY: forwarded caller guarantees.
-    guard(|| unsafe { create(parse_scenario(json)?, None, out) })
+    guard(|| unsafe { create(parse_scenario(json)?, Initial::Source, out) })
 }
 
 /// Like `drins_sim_new`, but the internal truth starts at `initial` (the
@@ -468,7 +541,31 @@ pub unsafe extern "C" fn drins_sim_new_with_truth(
     guard(|| {
         // SAFETY: forwarded caller guarantees.
         let initial = unsafe { read_sample(initial, "initial") }?;
-        unsafe { create(parse_scenario(json)?, Some(initial), out) }
+        unsafe { create(parse_scenario(json)?, Initial::Sample(initial), out) }
+    })
+}
+
+/// Like `drins_sim_new_with_truth`, with the initial truth in the local
+/// frame of the scenario's `truth.frame` (`local_ned` or `local_enu`, at
+/// `truth.origin_*`): mapped to geodetic truth by the core.
+///
+/// Errors as `drins_sim_new`, plus `DRINS_NULL_POINTER` (initial),
+/// `DRINS_INVALID_ARGUMENT` (non-finite or out-of-range sample, a position
+/// that maps beyond the latitude limit) and `DRINS_INVALID_CONFIG` (the
+/// scenario's `truth.frame` is geodetic).
+///
+/// # Safety
+/// As `drins_sim_new`; `initial` points to a readable sample.
+#[no_mangle]
+pub unsafe extern "C" fn drins_sim_new_with_local_truth(
+    json: *const c_char,
+    initial: *const drins_local_sample,
+    out: *mut *mut drins_sim,
+) -> drins_status {
+    guard(|| {
+        // SAFETY: forwarded caller guarantees.
+        let (t_s, l) = unsafe { read_local(initial, "initial") }?;
+        unsafe { create(parse_scenario(json)?, Initial::Local(t_s, l), out) }
     })
 }
 
@@ -624,6 +721,80 @@ pub unsafe extern "C" fn drins_sim_advance(
             h.stepper.detach();
             h.last_warning = to_cstring(&w.join("; "));
             Ok(h.sim.advance_to(&s)?)
+        })
+    }
+}
+
+/// `drins_sim_advance` with a sample in the local frame of the scenario's
+/// `truth.frame`: the core maps it to geodetic truth along the path (with
+/// `truth.derive_velocity`, the velocity from the difference to the
+/// previous local sample and the velocity fields ignored), then steps to
+/// `sample->time_s`.
+///
+/// Errors as `drins_sim_advance`, plus `DRINS_INVALID_CONFIG` (the
+/// scenario's `truth.frame` is geodetic) and `DRINS_INVALID_ARGUMENT` (a
+/// position that maps beyond the latitude limit).
+///
+/// # Safety
+/// `sim` is a live handle; `sample` points to a readable sample.
+#[no_mangle]
+pub unsafe extern "C" fn drins_sim_advance_local(
+    sim: *mut drins_sim,
+    sample: *const drins_local_sample,
+) -> drins_status {
+    // SAFETY: forwarded caller guarantees.
+    unsafe {
+        with_sim(sim, |h| {
+            let (t_s, l) = read_local(sample, "sample")?;
+            let r = h.sim.resolve(t_s, Given::Local(&l), &[])?;
+            let s = r.sample(t_s);
+            s.validate()?;
+            let w = h.sim.check_inputs(None, &s)?;
+            h.stepper.detach();
+            h.last_warning = to_cstring(&w.join("; "));
+            h.sim.advance_to(&s)?;
+            h.sim.accept(&r);
+            Ok(())
+        })
+    }
+}
+
+/// Writes the navigation solution in the local frame of the scenario's
+/// `truth.frame` (the geodetic frame: ENU at the start point) at the
+/// current tick, the yaw in (-pi, pi]: the `nav.*` outputs.
+///
+/// Errors: `DRINS_NULL_POINTER`.
+///
+/// # Safety
+/// `sim` is a live handle; `out` is writable.
+#[no_mangle]
+pub unsafe extern "C" fn drins_sim_get_local_nav(
+    sim: *mut drins_sim,
+    out: *mut drins_local_sample,
+) -> drins_status {
+    // SAFETY: forwarded caller guarantees.
+    unsafe {
+        with_sim(sim, |h| {
+            if out.is_null() {
+                return Err(Fail::null("out"));
+            }
+            let view = out::View::new(&h.sim);
+            let v = |o: &Output| o.in_view(&view);
+            let nav = drins_local_sample {
+                time_s: h.sim.time_s(),
+                x_m: v(&out::NAV_X),
+                y_m: v(&out::NAV_Y),
+                z_m: v(&out::NAV_Z),
+                roll_rad: v(&out::NAV_ROLL),
+                pitch_rad: v(&out::NAV_PITCH),
+                yaw_rad: v(&out::NAV_YAW),
+                vx_mps: v(&out::NAV_VX),
+                vy_mps: v(&out::NAV_VY),
+                vz_mps: v(&out::NAV_VZ),
+            };
+            // SAFETY: checked non-NULL; the caller guarantees it is writable.
+            *out = nav;
+            Ok(())
         })
     }
 }
@@ -1043,3 +1214,5 @@ pub unsafe extern "C" fn drins_sim_restore_state(
 
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod tests_frames;
