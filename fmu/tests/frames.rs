@@ -123,6 +123,8 @@ fn a_3dof_vessel_with_x_y_yaw_only_is_tracked_within_half_a_metre() {
     let (mut worst_pos, mut worst_yaw, mut worst_v, mut worst_track) =
         (0.0f64, 0.0f64, 0.0f64, 0.0f64);
     let mut a_max = 0.0f64;
+    const LAGS: [f64; 7] = [0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0];
+    let mut probe = [0.0f64; LAGS.len()];
     for k in 0..steps {
         let t = k as f64 * h;
         i.set_many(
@@ -147,6 +149,11 @@ fn a_3dof_vessel_with_x_y_yaw_only_is_tracked_within_half_a_metre() {
         worst_pos = worst_pos.max((got[0] - n[0]).hypot(got[1] - e[0]));
         worst_yaw = worst_yaw.max(wrap(got[2] - y[0]).abs());
         worst_v = worst_v.max((got[3] - n[1]).hypot(got[4] - e[1]));
+        // The model's velocity some quarter steps earlier: the lag of the derived velocity.
+        for (j, f) in LAGS.iter().enumerate() {
+            let (nl, el) = (Vessel::north(t1 - f * h), Vessel::east(t1 - f * h));
+            probe[j] = probe[j].max((got[3] - nl[1]).hypot(got[4] - el[1]));
+        }
         a_max = a_max.max(n[2].hypot(e[2]));
         if k > 0 {
             worst_track = worst_track.max(i.get(vr("truth.tracking_error"), "Real").unwrap());
@@ -154,7 +161,8 @@ fn a_3dof_vessel_with_x_y_yaw_only_is_tracked_within_half_a_metre() {
     }
     eprintln!(
         "3-DOF, 1 h at 25 Hz: INS - model position max {worst_pos:.3e} m, heading max {:.3e} deg, \
-         velocity max {worst_v:.3e} m/s (max |a| {a_max:.3} m/s2), tracking error max {worst_track:.3e} m",
+         velocity max {worst_v:.3e} m/s (max |a| {a_max:.3} m/s2), against the model's delayed \
+         by {LAGS:?} steps {probe:?} m/s, tracking error max {worst_track:.3e} m",
         worst_yaw / DEG
     );
     assert!(worst_pos < 0.5, "position {worst_pos} m");
@@ -164,6 +172,20 @@ fn a_3dof_vessel_with_x_y_yaw_only_is_tracked_within_half_a_metre() {
     assert!(
         worst_v <= 1.5 * h * a_max * 1.05 + 1e-4,
         "velocity {worst_v} m/s"
+    );
+    // And that is a lag of between one and one and a half steps: delayed
+    // by it, the velocities agree several times better.
+    let best = (0..LAGS.len())
+        .min_by(|&a, &b| probe[a].total_cmp(&probe[b]))
+        .unwrap();
+    assert!(
+        (1.0..=1.5).contains(&LAGS[best]),
+        "lag {} steps",
+        LAGS[best]
+    );
+    assert!(
+        probe[best] < 0.25 * worst_v,
+        "delayed {probe:?} vs {worst_v} m/s"
     );
     assert!(worst_track < 0.01, "tracking error {worst_track} m");
 }
