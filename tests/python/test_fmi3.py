@@ -95,7 +95,9 @@ def test_same_variables_as_fmi2_plus_time_and_the_clock(fmus, key):
         with zipfile.ZipFile(fmus[key]) as z:
             root = ET.fromstring(z.read("modelDescription.xml"))
         upd = {e.get("name") for e in root.find("ModelVariables") if e.get("intermediateUpdate") == "true"}
-        assert upd == set(TRUTH), upd
+        # Every continuous input: the nine truth.* and the nine local.* (truth.frame local_ned/local_enu).
+        local = {"local." + a for a in ("x", "y", "z", "roll", "pitch", "yaw", "vx", "vy", "vz")}
+        assert upd == set(TRUTH) | local, upd
     committed = (ROOT / f"modelDescription/fmi3/{MI[key]}.xml").read_text()
     assert f'instantiationToken="{md3.guid}"' in committed
     # The very binaries of the FMI 2.0 archive: fmi3's x86_64-linux is fmi2's linux64.
