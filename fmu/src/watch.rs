@@ -82,11 +82,12 @@ fn norm(v: &[f64; 3]) -> f64 {
 }
 
 impl InputWatch {
-    /// The watch from the inputs at initialization.
-    pub fn new(s: &TruthSample) -> Self {
+    /// The watch of an instance initialized at `t0_s`: the first
+    /// communication point (at `t0_s`, where nothing has elapsed) takes the
+    /// inputs.
+    pub fn new(t0_s: f64) -> Self {
         InputWatch {
-            t_s: s.t_s,
-            last: values(s),
+            t_s: t0_s,
             ..Default::default()
         }
     }

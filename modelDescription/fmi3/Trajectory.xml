@@ -1,11 +1,15 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from the variable table in trajectory-fmu/src/vars.rs by `cargo xtask fmu`. Do not edit. -->
-<fmiModelDescription fmiVersion="3.0" modelName="Trajectory" instantiationToken="{b1b08bcc-7f3a-412b-53a0-d4857165eb90}" description="Vehicle truth for DualAxisINS: at rest, the Wuhan-Kaifeng field-test route, the ship, or a CSV file; GNSS-like fixes" generationTool="drins-trajectory-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="Trajectory" instantiationToken="{9fe61544-a530-f79b-4f7a-731889f716ea}" description="Vehicle truth for DualAxisINS: at rest, the Wuhan-Kaifeng field-test route, the ship, or a CSV file; GNSS-like fixes" generationTool="drins-trajectory-fmu 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="Trajectory" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="deg">
       <BaseUnit rad="1" factor="1.7453292519943295e-2"/>
       <DisplayUnit name="rad" factor="1.7453292519943295e-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
     </Unit>
     <Unit name="m">
       <BaseUnit m="1"/>
@@ -56,6 +60,19 @@
     <Float64 name="gnss.noise" valueReference="110" description="GNSS fix noise, 1 sigma north and east" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" max="100000" start="3"/>
     <Int32 name="status" valueReference="990" description="Health of the instance, readable in every state (Error included): 0 ok, 1 a call returned a warning since instantiation or reset (the last one in status.message), 2 a call failed and the instance is in Error (why in status.message)" causality="output" variability="discrete" initial="calculated" min="0" max="2"/>
     <String name="status.message" valueReference="991" description="The message of the call that put the instance in Error (status 2), else of the last warning (status 1), else empty" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="local.x" valueReference="20" description="Position x in the local frame of truth.frame (local_ned: north; local_enu and geodetic: east) from origin.* (geodetic: from the start point)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="local.y" valueReference="21" description="Position y (local_ned: east; local_enu and geodetic: north)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="local.z" valueReference="22" description="Position z (local_ned: down; local_enu and geodetic: up)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="local.roll" valueReference="23" description="Roll, Z-Y-X Euler (NED: FRD body; ENU: FLU body)" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="local.pitch" valueReference="24" description="Pitch (NED, FRD: nose up positive; ENU, FLU: nose down positive)" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="local.yaw" valueReference="25" description="Yaw (NED: clockwise from north; ENU: counter-clockwise from east), unwrapped like truth.heading" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="local.vx" valueReference="26" description="Velocity along local x" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="local.vy" valueReference="27" description="Velocity along local y" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="local.vz" valueReference="28" description="Velocity along local z" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Int32 name="truth.frame" valueReference="150" description="Frame of the local.* outputs (geodetic: ENU at the start point); the truth.* outputs are geodetic in every frame: geodetic = 0, local_ned = 1, local_enu = 2" causality="parameter" variability="fixed" initial="exact" min="0" max="2" start="0"/>
+    <Float64 name="origin.latitude" valueReference="151" description="Geodetic latitude of the origin of the local frame (local_ned, local_enu)" causality="parameter" variability="fixed" initial="exact" unit="deg" min="-89.5" max="89.5" start="0"/>
+    <Float64 name="origin.longitude" valueReference="152" description="Longitude of the origin of the local frame" causality="parameter" variability="fixed" initial="exact" unit="deg" min="-180" max="180" start="0"/>
+    <Float64 name="origin.height" valueReference="153" description="Height of the origin above the WGS-84 ellipsoid (local z = 0 there)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-100000" max="100000" start="0"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="0" dependencies=""/>
@@ -72,6 +89,15 @@
     <Output valueReference="12" dependencies=""/>
     <Output valueReference="990" dependencies=""/>
     <Output valueReference="991" dependencies=""/>
+    <Output valueReference="20" dependencies=""/>
+    <Output valueReference="21" dependencies=""/>
+    <Output valueReference="22" dependencies=""/>
+    <Output valueReference="23" dependencies=""/>
+    <Output valueReference="24" dependencies=""/>
+    <Output valueReference="25" dependencies=""/>
+    <Output valueReference="26" dependencies=""/>
+    <Output valueReference="27" dependencies=""/>
+    <Output valueReference="28" dependencies=""/>
     <InitialUnknown valueReference="0"/>
     <InitialUnknown valueReference="1"/>
     <InitialUnknown valueReference="2"/>
@@ -86,5 +112,14 @@
     <InitialUnknown valueReference="12"/>
     <InitialUnknown valueReference="990"/>
     <InitialUnknown valueReference="991"/>
+    <InitialUnknown valueReference="20"/>
+    <InitialUnknown valueReference="21"/>
+    <InitialUnknown valueReference="22"/>
+    <InitialUnknown valueReference="23"/>
+    <InitialUnknown valueReference="24"/>
+    <InitialUnknown valueReference="25"/>
+    <InitialUnknown valueReference="26"/>
+    <InitialUnknown valueReference="27"/>
+    <InitialUnknown valueReference="28"/>
   </ModelStructure>
 </fmiModelDescription>
