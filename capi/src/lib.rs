@@ -439,17 +439,17 @@ unsafe fn read_local(p: *const drins_local_sample, name: &str) -> Result<(f64, L
             ),
         ));
     }
-    let l = LocalInputs {
-        x_m: s.x_m,
-        y_m: s.y_m,
-        z_m: s.z_m,
-        roll_rad: s.roll_rad,
-        pitch_rad: s.pitch_rad,
-        yaw_rad: s.yaw_rad,
-        vx_mps: s.vx_mps,
-        vy_mps: s.vy_mps,
-        vz_mps: s.vz_mps,
-    };
+    let l = LocalInputs::from_array([
+        s.x_m,
+        s.y_m,
+        s.z_m,
+        s.roll_rad,
+        s.pitch_rad,
+        s.yaw_rad,
+        s.vx_mps,
+        s.vy_mps,
+        s.vz_mps,
+    ]);
     l.validate()?;
     Ok((s.time_s, l))
 }

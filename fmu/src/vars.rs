@@ -268,17 +268,7 @@ impl Inputs {
 }
 
 /// The names of the `truth.*` inputs, in the order of [`TruthInputs::to_array`].
-pub const TRUTH_NAMES: [&str; TruthInputs::N] = [
-    "truth.latitude",
-    "truth.longitude",
-    "truth.height",
-    "truth.v_east",
-    "truth.v_north",
-    "truth.v_up",
-    "truth.roll",
-    "truth.pitch",
-    "truth.heading",
-];
+pub use drins::truth::frames::TRUTH_NAMES;
 
 impl Default for Inputs {
     fn default() -> Self {

@@ -230,6 +230,20 @@ pub struct LocalInputs {
     pub vz_mps: f64,
 }
 
+/// The names of the geodetic truth inputs (the FMU's `truth.*`), in the
+/// order of [`TruthInputs::to_array`].
+pub const TRUTH_NAMES: [&str; TruthInputs::N] = [
+    "truth.latitude",
+    "truth.longitude",
+    "truth.height",
+    "truth.v_east",
+    "truth.v_north",
+    "truth.v_up",
+    "truth.roll",
+    "truth.pitch",
+    "truth.heading",
+];
+
 /// The names of the local inputs, in the order of [`LocalInputs::to_array`].
 pub const LOCAL_NAMES: [&str; LocalInputs::N] = [
     "local.x",
@@ -733,17 +747,9 @@ pub fn local_state(
     let [ve, vn, vu] = v_enu_mps;
     let [vx_mps, vy_mps, vz_mps] = axes.axes_of([vn, ve, -vu]);
     let [roll_rad, pitch_rad, yaw_rad] = axes.angles_of(euler);
-    LocalInputs {
-        x_m,
-        y_m,
-        z_m,
-        roll_rad,
-        pitch_rad,
-        yaw_rad,
-        vx_mps,
-        vy_mps,
-        vz_mps,
-    }
+    LocalInputs::from_array([
+        x_m, y_m, z_m, roll_rad, pitch_rad, yaw_rad, vx_mps, vy_mps, vz_mps,
+    ])
 }
 
 #[cfg(test)]
