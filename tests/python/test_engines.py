@@ -573,7 +573,10 @@ def test_ship_ssp_runs_with_external_gnss_fixes(ssp_dir, tmp_path_factory):
         z.extractall(d)
     ssd = (d / "SystemStructure.ssd").read_text()
     assert 'endConnector="fix.valid"' in ssd and "ssv:Enumeration" not in ssd
-    ex = CosimExecution.from_ssp_file(ssp_path=str(d), step_size=int(STEP_S * 1e9))
+    # The ship's step (its OSP file's BaseStepSize; an SSD carries none).
+    osp = (ROOT / "target" / "ssp" / "Ship" / "OspSystemStructure.xml").read_text()
+    assert "<BaseStepSize>0.5</BaseStepSize>" in osp
+    ex = CosimExecution.from_ssp_file(ssp_path=str(d), step_size=int(0.5e9))
     idx = {i.name.decode(): i.index for i in ex.slave_infos()}
     vr = {k: {v.name.decode(): v for v in ex.slave_variables(i)} for k, i in idx.items()}
     over = {"trajectory": {"trajectory.duration": 1.0, "gnss.t1": 0.3, "gnss.t2": 0.75},

@@ -149,7 +149,9 @@ pub fn ship() -> System {
         name: "Ship",
         description: "Ship at sea for 72 h: Trajectory (route ship) drives DualAxisINS and gives it GNSS fixes at 36 h and 40 h (fix.* connected, 3 m noise); log-referenced damping (0.5 % scale, current 0.05/0.03 m/s), TPR",
         stop_s: routes::SHIP.default_duration_h * 3600.0,
-        step_s: 1.0,
+        // The ship's waves need <= 0.5 s without input derivatives
+        // (docs/cosimulation.md: step sizes).
+        step_s: 0.5,
         traj,
         ins,
         real_links,
