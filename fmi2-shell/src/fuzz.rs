@@ -154,3 +154,65 @@ pub fn truncated_or_extended_accepted<M: Model>(
         .map(|b| b.len())
         .collect()
 }
+
+/// An FMI 2.0 Co-Simulation instance of `M` through the shell's
+/// fmi2Instantiate, without callbacks: what the models' C-level tests start
+/// from (free it with fmi2FreeInstance).
+pub fn instantiate_fmi2<M: Model>(name: &str) -> crate::types::Fmi2Component {
+    use crate::types::{Fmi2CallbackFunctions, FMI2_CO_SIMULATION};
+    use std::ffi::CString;
+    let cb = Fmi2CallbackFunctions {
+        logger: None,
+        allocate_memory: None,
+        free_memory: None,
+        step_finished: None,
+        component_environment: std::ptr::null_mut(),
+    };
+    let name = CString::new(name).unwrap_or_default();
+    let guid = CString::new(M::identity().guid()).unwrap_or_default();
+    // SAFETY: valid strings and callbacks, read during the call only.
+    unsafe {
+        crate::fns::instantiate::<M>(
+            name.as_ptr(),
+            FMI2_CO_SIMULATION,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &cb,
+            0,
+        )
+    }
+}
+
+/// The health rows of an FMI 2.0 instance of `M` (`status`,
+/// `status.message`), each read alone through the shell's getters; None if
+/// a getter did not return fmi2OK.
+///
+/// # Safety
+/// `c` is a live instance of `M` from [`instantiate_fmi2`] (or fmi2Instantiate).
+pub unsafe fn health_fmi2<M: Model>(c: crate::types::Fmi2Component) -> Option<(i32, String)> {
+    use crate::types::{Fmi2Integer, Status};
+    let vars = &M::identity().vars;
+    let (s, m) = (
+        vars.by_name("status")?.vr,
+        vars.by_name("status.message")?.vr,
+    );
+    let mut level: Fmi2Integer = -1;
+    let mut text: *const std::ffi::c_char = std::ptr::null();
+    let a = crate::fns::get_values::<M, Fmi2Integer>(
+        c,
+        "fmi2GetInteger",
+        "Integer",
+        &s,
+        1,
+        &mut level,
+        crate::fns::int_from,
+    );
+    let b = crate::fns::get_string::<M>(c, &m, 1, &mut text);
+    (a == Status::Ok && b == Status::Ok && !text.is_null()).then(|| {
+        // SAFETY: the shell's string, valid until the next call on `c`.
+        let msg = std::ffi::CStr::from_ptr(text)
+            .to_string_lossy()
+            .into_owned();
+        (level, msg)
+    })
+}

@@ -5,6 +5,7 @@
 //! outputs 0.0, stale or plausible, the message only at its debug log
 //! level); an engine's user sees these like any output.
 
+use drins_fmi2_shell::fuzz;
 use drins_fmi2_shell::types::*;
 use drins_fmu::{vars, xml, DualAxisIns};
 use std::ffi::{c_char, CStr, CString};
@@ -21,45 +22,20 @@ fn vr(name: &str) -> u32 {
 
 /// An FMI 2.0 instance in InitializationMode (no logger).
 fn instance() -> Fmi2Component {
-    let cb = Fmi2CallbackFunctions {
-        logger: None,
-        allocate_memory: None,
-        free_memory: None,
-        step_finished: None,
-        component_environment: null_mut(),
-    };
-    let name = CString::new("status").unwrap();
-    let guid = CString::new(xml::guid()).unwrap();
-    // SAFETY: valid strings and callbacks; the instance is freed by the test.
+    let c = fuzz::instantiate_fmi2::<DualAxisIns>("status");
+    assert!(!c.is_null());
+    // SAFETY: a live instance; the test frees it.
     unsafe {
-        let c = fmi2Instantiate(
-            name.as_ptr(),
-            FMI2_CO_SIMULATION,
-            guid.as_ptr(),
-            null(),
-            &cb,
-            0,
-            0,
-        );
-        assert!(!c.is_null());
         assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Status::Ok);
         assert_eq!(fmi2EnterInitializationMode(c), Status::Ok);
-        c
     }
+    c
 }
 
 /// `status` and `status.message` of an FMI 2.0 instance, each read alone.
 fn health(c: Fmi2Component) -> (i32, String) {
-    let (s, m) = (vr("status"), vr("status.message"));
-    let mut level = -1;
-    let mut text: *const c_char = null();
-    // SAFETY: one value reference and one value each; the string is read
-    // before the next call.
-    unsafe {
-        assert_eq!(fmi2GetInteger(c, &s, 1, &mut level), Status::Ok);
-        assert_eq!(fmi2GetString(c, &m, 1, &mut text), Status::Ok);
-        (level, CStr::from_ptr(text).to_string_lossy().into_owned())
-    }
+    // SAFETY: a live instance of DualAxisINS.
+    unsafe { fuzz::health_fmi2::<DualAxisIns>(c) }.expect("status and status.message read")
 }
 
 fn set_real(c: Fmi2Component, name: &str, x: f64) -> Status {

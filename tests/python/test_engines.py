@@ -201,9 +201,9 @@ def load_ecospy():
     return ecospy
 
 
-def run_ecos(paths, start):
-    ecospy = load_ecospy()
-    from ecospy import EcosSimulation, EcosSimulationStructure
+def ecos_structure(paths, ins_params):
+    """The pair in ecos: both models, the nine truth connections, the parameter set "initial"."""
+    from ecospy import EcosSimulationStructure
 
     ss = EcosSimulationStructure()
     ss.add_model("traj", str(paths["traj"]))
@@ -211,8 +211,16 @@ def run_ecos(paths, start):
     for n in TRUTH:
         ss.make_real_connection(f"traj::{n}", f"ins::{n}")
     params = {f"traj::{k}": v for k, v in TRAJ_PARAMS.items()}
-    params.update({f"ins::{k}": v for k, v in {**INS_PARAMS, **start}.items()})
+    params.update({f"ins::{k}": v for k, v in ins_params.items()})
     ss.add_parameter_set("initial", params)
+    return ss
+
+
+def run_ecos(paths, start):
+    ecospy = load_ecospy()
+    from ecospy import EcosSimulation
+
+    ss = ecos_structure(paths, {**INS_PARAMS, **start})
     with EcosSimulation(structure=ss, step_size=STEP_S) as sim:
         sim.init(parameter_set="initial")
         # Through the engine: the Integer parameters are there and hold the value we set.
@@ -280,16 +288,9 @@ def test_ecos_run_with_a_refused_parameter_shows_status_2_and_the_message(fmus, 
     what its user sees: 2 and the refusal, naming the parameter and the value. The trajectory,
     whose parameters were accepted, reads 0 and an empty message."""
     ecospy = load_ecospy()
-    from ecospy import EcosSimulation, EcosSimulationStructure
+    from ecospy import EcosSimulation
 
-    ss = EcosSimulationStructure()
-    ss.add_model("traj", str(fmus["traj"]))
-    ss.add_model("ins", str(fmus["ins"]))
-    for n in TRUTH:
-        ss.make_real_connection(f"traj::{n}", f"ins::{n}")
-    params = {f"traj::{k}": v for k, v in TRAJ_PARAMS.items()}
-    params.update({f"ins::{k}": v for k, v in {**INS_PARAMS, **start, "imu.rate": -5.0}.items()})
-    ss.add_parameter_set("initial", params)
+    ss = ecos_structure(fmus, {**INS_PARAMS, **start, "imu.rate": -5.0})
     with EcosSimulation(structure=ss, step_size=STEP_S) as sim:
         sim.init(parameter_set="initial")
         sim.step(10)

@@ -3,10 +3,10 @@
 //! engine that ignores the call's status (ecos does) reads status 2 and the
 //! refusal, and the truth outputs keep their last values.
 
+use drins_fmi2_shell::fuzz;
 use drins_fmi2_shell::types::*;
 use drins_trajectory_fmu::{vars, TrajectoryModel};
-use std::ffi::{c_char, CStr, CString};
-use std::ptr::{null, null_mut};
+use std::ffi::CString;
 
 drins_fmi2_shell::export_fmi2!(TrajectoryModel);
 use fmi2_exports::*;
@@ -17,16 +17,8 @@ fn vr(name: &str) -> u32 {
 
 /// `status` and `status.message`, each read alone.
 fn health(c: Fmi2Component) -> (i32, String) {
-    let (s, m) = (vr("status"), vr("status.message"));
-    let mut level = -1;
-    let mut text: *const c_char = null();
-    // SAFETY: one value reference and one value each; the string is read
-    // before the next call.
-    unsafe {
-        assert_eq!(fmi2GetInteger(c, &s, 1, &mut level), Status::Ok);
-        assert_eq!(fmi2GetString(c, &m, 1, &mut text), Status::Ok);
-        (level, CStr::from_ptr(text).to_string_lossy().into_owned())
-    }
+    // SAFETY: a live instance of Trajectory.
+    unsafe { fuzz::health_fmi2::<TrajectoryModel>(c) }.expect("status and status.message read")
 }
 
 #[test]
@@ -42,29 +34,12 @@ fn a_step_past_the_csv_reads_status_2_and_names_the_file() {
         ));
     }
     std::fs::write(&csv, s).unwrap();
-    let cb = Fmi2CallbackFunctions {
-        logger: None,
-        allocate_memory: None,
-        free_memory: None,
-        step_finished: None,
-        component_environment: null_mut(),
-    };
-    let name = CString::new("traj").unwrap();
-    let guid = CString::new(vars::guid()).unwrap();
     let path = CString::new(csv.to_str().unwrap()).unwrap();
-    // SAFETY: valid strings and callbacks; arrays of the stated lengths;
-    // the instance is freed here.
+    let c = fuzz::instantiate_fmi2::<TrajectoryModel>("traj");
+    assert!(!c.is_null());
+    // SAFETY: a live instance; arrays of the stated lengths; the instance is
+    // freed here.
     unsafe {
-        let c = fmi2Instantiate(
-            name.as_ptr(),
-            FMI2_CO_SIMULATION,
-            guid.as_ptr(),
-            null(),
-            &cb,
-            0,
-            0,
-        );
-        assert!(!c.is_null());
         assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Status::Ok);
         assert_eq!(fmi2EnterInitializationMode(c), Status::Ok);
         assert_eq!(health(c), (0, String::new()));

@@ -28,3 +28,28 @@ pub fn packaged_fmu() -> PathBuf {
     assert!(fmu.exists(), "{} missing", fmu.display());
     fmu
 }
+
+/// Compiles the C program `src` into `exe` with gcc (C99, every warning an
+/// error, `libs` such as `-ldl` last); panics with gcc's message if it fails.
+pub fn compile_c(src: &Path, exe: &Path, libs: &[&str]) {
+    let out = Command::new("gcc")
+        .args([
+            "-std=c99",
+            "-Wall",
+            "-Wextra",
+            "-Werror",
+            "-O1",
+            "-D_GNU_SOURCE",
+            "-o",
+        ])
+        .arg(exe)
+        .arg(src)
+        .args(libs)
+        .output()
+        .expect("gcc");
+    assert!(
+        out.status.success(),
+        "gcc: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}

@@ -3,7 +3,7 @@
 //! crate (0.8) and by a C master compiled with gcc. Both first run
 //! `cargo xtask fmu` (incremental; DRINS_SKIP_XTASK=1 uses an existing archive).
 
-use drins_fmu_import_test::{packaged_fmu, root};
+use drins_fmu_import_test::{compile_c, packaged_fmu, root};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::traits::{FmiImport, FmiStatus};
@@ -84,26 +84,7 @@ fn c_master_runs_a_few_steps() {
     assert!(st.success());
     let exe = work.join("c_master");
     let src = root().join("tests/fmu/c_master.c");
-    let out = Command::new("gcc")
-        .args([
-            "-std=c99",
-            "-Wall",
-            "-Wextra",
-            "-Werror",
-            "-O1",
-            "-D_GNU_SOURCE",
-            "-o",
-        ])
-        .arg(&exe)
-        .arg(&src)
-        .args(["-ldl", "-lm"])
-        .output()
-        .expect("gcc");
-    assert!(
-        out.status.success(),
-        "gcc: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    compile_c(&src, &exe, &["-ldl", "-lm"]);
     let guid = drins_fmu_guid(&work.join("modelDescription.xml"));
     let uri = format!("file://{}/resources", work.display());
     let out = Command::new(&exe)

@@ -7,7 +7,7 @@
 //! heap per cycle, 75 kB with a step: its variable table and the core's
 //! parameter table, built once per load and never freed at dlclose).
 
-use drins_fmu_import_test::{packaged_fmu, root};
+use drins_fmu_import_test::{compile_c, packaged_fmu, root};
 use std::path::Path;
 use std::process::Command;
 
@@ -29,26 +29,7 @@ fn reloading_either_fmu_does_not_grow_the_process() {
     let work = std::env::temp_dir().join(format!("drins-c-reload-{}", std::process::id()));
     std::fs::create_dir_all(&work).unwrap();
     let exe = work.join("c_reload");
-    let out = Command::new("gcc")
-        .args([
-            "-std=c99",
-            "-Wall",
-            "-Wextra",
-            "-Werror",
-            "-O1",
-            "-D_GNU_SOURCE",
-            "-o",
-        ])
-        .arg(&exe)
-        .arg(root().join("tests/fmu/c_reload.c"))
-        .arg("-ldl")
-        .output()
-        .expect("gcc");
-    assert!(
-        out.status.success(),
-        "gcc: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    compile_c(&root().join("tests/fmu/c_reload.c"), &exe, &["-ldl"]);
     for id in ["DualAxisINS", "Trajectory"] {
         let dir = work.join(id);
         let st = Command::new("unzip")
