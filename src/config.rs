@@ -137,13 +137,13 @@ impl SimConfig {
     /// The one validation of a configuration: every row's range
     /// ([`table`](Self::table)), then the rules across fields: the custom
     /// turntable steps ([`TurntableConfig::check_steps`]) and the reset's fix
-    /// times ([`ResetConfig::check_fix_times`]).
+    /// times at the IMU rate ([`ResetConfig::check_fix_times`]).
     pub fn validate(&self) -> Result<()> {
         for row in Self::table() {
             row.check(self)?;
         }
         self.turntable.check_steps()?;
-        self.reset.check_fix_times()
+        self.reset.check_fix_times(self.imu_rate_hz)
     }
 
     /// The configuration in SI, validated: what every consumer of a

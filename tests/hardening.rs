@@ -407,3 +407,154 @@ fn random_mutated_scenarios_parse_or_fail_cleanly() {
     println!("mutated scenarios: {ok} accepted, {bad} rejected");
     assert!(bad > 0 && ok > 0);
 }
+
+// ---- second round: H1, scheduled fixes that share an IMU tick ----
+
+/// The run of `cfg` at Wuhan over `ticks` ticks, and the restore of its own
+/// saved state at the end.
+fn run_fixes(cfg: &SimConfig, ticks: u64) -> drins::Result<Simulator> {
+    let mut sim = Simulator::new(cfg, &wuhan_at_rest())?;
+    sim.set_target(&TruthSample {
+        t_s: ticks as f64 / cfg.imu_rate_hz + 1.0,
+        ..wuhan_at_rest()
+    })?;
+    sim.run_ticks(ticks)?;
+    Simulator::from_bytes(&sim.to_bytes())?;
+    Ok(sim)
+}
+
+/// Two scheduled fixes that round to one IMU tick (less than half a tick
+/// apart, or both before the first tick) are refused, naming both, whatever
+/// the method; before, the second and every later fix were silently lost
+/// ("resets 1" of 4) and the run's own saved state could not be restored.
+#[test]
+fn h1_fixes_on_one_tick_are_refused_naming_both() {
+    use drins::reset::ResetMethod;
+    for (rate, times, i) in [
+        (200.0, vec![0.001, 0.0010001, 0.002, 0.003], 1),
+        // 1 Hz: 0.4 s apart.
+        (1.0, vec![0.5, 1.0, 1.0 + 0.4 / HOUR_S], 2),
+        // Both before the first tick: each a fix at tick 1.
+        (10.0, vec![0.01 / HOUR_S, 0.12 / HOUR_S], 1),
+    ] {
+        for method in [
+            ResetMethod::None,
+            ResetMethod::Conventional,
+            ResetMethod::Kalman,
+            ResetMethod::Tpr,
+        ] {
+            let mut cfg = SimConfig {
+                imu_rate_hz: rate,
+                ..SimConfig::default()
+            };
+            cfg.reset.method = method;
+            cfg.reset.fix_times_h = times.clone();
+            let m = err(cfg.validate());
+            assert!(
+                m.contains(&format!("`reset.fix_times_h[{i}]`"))
+                    && m.contains(&format!("`reset.fix_times_h[{}]`", i - 1))
+                    && m.contains("tick"),
+                "{rate} Hz {method:?}: {m}"
+            );
+            let m = err(Simulator::new(&cfg, &wuhan_at_rest()));
+            assert!(m.contains("same IMU tick"), "{m}");
+        }
+    }
+    // Half a tick and more apart: every fix is taken.
+    let mut cfg = SimConfig {
+        imu_rate_hz: 200.0,
+        ..SimConfig::default()
+    };
+    cfg.reset.method = ResetMethod::Conventional;
+    cfg.reset.fix_times_h = vec![0.001, 0.001 + 0.0026 / HOUR_S, 0.002, 0.003];
+    let sim = run_fixes(&cfg, 3000).unwrap();
+    assert_eq!(sim.reset_state().count, 4);
+    // Through the CLI: exit 1 naming both fixes, nothing written.
+    let dir = std::env::temp_dir().join(format!("drins-h1-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(
+        dir.join("h1.toml"),
+        "[run]\nduration_h = 0.01\n[sim.reset]\nmethod = \"conventional\"\n\
+         fix_times_h = [0.001, 0.0010001, 0.002, 0.003]\n",
+    )
+    .unwrap();
+    let (code, e) = drins(&["run", "h1.toml", "--out", "h1.csv", "--quiet"], &dir);
+    assert!(
+        code == 1 && e.contains("reset.fix_times_h[1]") && e.contains("reset.fix_times_h[0]"),
+        "{code} {e}"
+    );
+    assert!(!dir.join("h1.csv").exists());
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// Randomized (seed 25, 400 draws): scheduled fix times drawn close
+/// together — within half a tick, around one tick, a few ticks apart, the
+/// first inside the first tick — at 1, 10 and 200 Hz with none,
+/// conventional and kalman. Each schedule is refused naming two neighbours
+/// that share a tick, or every fix is taken (the reset count, or the time
+/// of the last fix for `none`) and the run's saved state restores.
+#[test]
+fn random_close_fix_times_each_fire_or_are_refused_by_name() {
+    use drins::reset::ResetMethod;
+    let mut r = SplitMix64(25);
+    let (mut refused, mut taken) = (0, 0);
+    for _ in 0..400 {
+        let rate = [1.0, 10.0, 200.0][r.below(3) as usize];
+        let method = [
+            ResetMethod::None,
+            ResetMethod::Conventional,
+            ResetMethod::Kalman,
+        ][r.below(3) as usize];
+        let n = 2 + r.below(4) as usize;
+        // Gaps in ticks: within half a tick, around one, or a few.
+        let mut t_ticks = if r.below(4) == 0 {
+            r.unit().max(1e-6)
+        } else {
+            1.0 + r.below(20) as f64 + r.unit()
+        };
+        let mut times = Vec::new();
+        for _ in 0..n {
+            times.push(t_ticks / rate / HOUR_S);
+            t_ticks += match r.below(3) {
+                0 => 0.5 * r.unit() + 1e-9,
+                1 => 0.4 + 1.2 * r.unit(),
+                _ => 1.0 + 5.0 * r.unit(),
+            };
+        }
+        let mut cfg = SimConfig {
+            imu_rate_hz: rate,
+            ..SimConfig::default()
+        };
+        cfg.reset.method = method;
+        cfg.reset.fix_times_h = times.clone();
+        match cfg.validate() {
+            Err(e) => {
+                refused += 1;
+                let m = e.to_string();
+                let named = (1..n).any(|i| {
+                    m.contains(&format!("`reset.fix_times_h[{i}]`"))
+                        && m.contains(&format!("`reset.fix_times_h[{}]`", i - 1))
+                });
+                assert!(named && m.contains("same IMU tick"), "{times:?}: {m}");
+            }
+            Ok(()) => {
+                taken += 1;
+                let sim = run_fixes(&cfg, t_ticks.ceil() as u64 + 2)
+                    .unwrap_or_else(|e| panic!("{rate} Hz {method:?} {times:?}: {e}"));
+                let rs = sim.reset_state();
+                if method == ResetMethod::None {
+                    let last = rs.last_event.expect("the last fix was recorded").t_s;
+                    let want = ((times[n - 1] * HOUR_S * rate).round()).max(1.0) / rate;
+                    assert!(
+                        (last - want).abs() < 1e-9,
+                        "{times:?}: last fix at {last} s"
+                    );
+                } else {
+                    assert_eq!(rs.count as usize, n, "{rate} Hz {method:?} {times:?}");
+                }
+            }
+        }
+    }
+    println!("close fix times: {refused} refused, {taken} run with every fix");
+    assert!(refused > 50 && taken > 50, "{refused} {taken}");
+}

@@ -679,3 +679,23 @@ fn output_table_queries_and_structs_agree_with_the_core_table() {
         drins_sim_free(h);
     }
 }
+
+// ---- second round ----
+
+/// H1 through the C API: two scheduled fixes on one IMU tick are refused at
+/// creation naming both (before, the handle ran with one reset of four and
+/// could not restore its own saved state).
+#[test]
+fn h1_fixes_on_one_tick_are_refused_at_creation() {
+    for method in ["none", "conventional", "kalman"] {
+        let (st, h) = new(Some(&format!(
+            r#"{{"sim": {{"reset": {{"method": "{method}", "fix_times_h": [0.001, 0.0010001, 0.002, 0.003]}}}}}}"#
+        )));
+        assert_eq!((st, h), (DRINS_INVALID_CONFIG, null_mut()), "{method}");
+        let m = msg(null());
+        assert!(
+            m.contains("`reset.fix_times_h[1]`") && m.contains("`reset.fix_times_h[0]`"),
+            "{m}"
+        );
+    }
+}

@@ -87,7 +87,8 @@ impl Model for DualAxisIns {
     /// The simulator from the parameters and the truth inputs at the start time.
     fn init(ctx: &Ctx<Self>, events: &mut Events) -> R<Self> {
         let sample = ctx.inputs.truth.to_sample(ctx.start_time_s, None);
-        let sim = Simulator::new(&ctx.params.sim_config(), &sample).map_err(|e| e.to_string())?;
+        let sim = Simulator::new(&ctx.params.sim_config(), &sample)
+            .map_err(|e| ctx.params.interface_names(&e.to_string()))?;
         events.push(
             LOG_EVENTS,
             format!(

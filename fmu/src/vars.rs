@@ -200,6 +200,44 @@ impl Params {
         fixes.sort_by(f64::total_cmp);
         fixes.get(1).copied().unwrap_or(0.0)
     }
+
+    /// A message of the core in the FMU's names: each backquoted scenario key
+    /// of a parameter becomes its FMU variable (`gyro.arw_deg_per_sqrt_h` →
+    /// `gyro.arw`), and `reset.fix_times_h[k]` the slot `reset.tN` that holds
+    /// the k-th nonzero time ([`sim_config`](Self::sim_config)).
+    pub fn interface_names(&self, msg: &str) -> String {
+        let slot = |key: &str| {
+            let k: usize = key
+                .strip_prefix("reset.fix_times_h[")?
+                .strip_suffix(']')?
+                .parse()
+                .ok()?;
+            let n = self
+                .reset_t_h
+                .iter()
+                .enumerate()
+                .filter(|(_, t)| **t != 0.0);
+            n.map(|(i, _)| FIX_SLOT_VARS[i].name).nth(k)
+        };
+        let name = |key: &str| {
+            slot(key).or_else(|| {
+                SimConfig::table()
+                    .iter()
+                    .find(|r| r.key == key)
+                    .and_then(|r| r.fmu)
+                    .map(|f| f.name)
+            })
+        };
+        // Backquoted segments are the odd pieces of a split on '`'.
+        msg.split('`')
+            .enumerate()
+            .map(|(i, piece)| match (i % 2, name(piece)) {
+                (1, Some(n)) => n,
+                _ => piece,
+            })
+            .collect::<Vec<_>>()
+            .join("`")
+    }
 }
 
 /// Number of continuous truth inputs (they take input derivatives), in the

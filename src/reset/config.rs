@@ -48,18 +48,53 @@ params! {
     }
 }
 
+/// The IMU tick a scheduled fix at `t_s` (s since the start) is taken at,
+/// with ticks of `dt_s`: the nearest one, and at least tick 1 (the first
+/// tick must run before a fix).
+pub(crate) fn fix_tick(t_s: f64, dt_s: f64) -> u64 {
+    ((t_s / dt_s).round() as u64).max(1)
+}
+
 impl ResetConfig {
     /// The rules on the fix times across fields (each time's range is the
-    /// table's): each after the one before it, and the method's rules
-    /// ([`MethodSpec::check_fix_times`](super::MethodSpec::check_fix_times)).
-    pub fn check_fix_times(&self) -> Result<()> {
+    /// table's): each after the one before it and on a later IMU tick at
+    /// `imu_rate_hz` ([`fix_tick`]: one fix per tick), and the method's
+    /// rules ([`MethodSpec::check_fix_times`](super::MethodSpec::check_fix_times)).
+    pub fn check_fix_times(&self, imu_rate_hz: f64) -> Result<()> {
+        let key = |i: usize| format!("reset.fix_times_h[{i}]");
         for (i, w) in self.fix_times_h.windows(2).enumerate() {
             if !(w[1] > w[0]) {
                 return Err(Error::config(
-                    format!("reset.fix_times_h[{}]", i + 1),
+                    key(i + 1),
                     format!(
                         "{} h is not after the previous fix at {} h (a second fix before a first)",
                         w[1], w[0]
+                    ),
+                ));
+            }
+        }
+        // Two fixes on one tick: only one can be taken there, and the
+        // schedule would never reach the later ones. Almost certainly a
+        // duplicate or a units slip, so refused rather than merged.
+        let dt_s = 1.0 / imu_rate_hz;
+        let ticks: Vec<u64> = self
+            .fix_times_h
+            .iter()
+            .map(|t| fix_tick(t * HOUR_S, dt_s))
+            .collect();
+        for (i, w) in ticks.windows(2).enumerate() {
+            if w[1] == w[0] {
+                return Err(Error::config(
+                    key(i + 1),
+                    format!(
+                        "{} h falls on the same IMU tick ({} at {imu_rate_hz} Hz) as `{}` = {} h: \
+                         one fix per tick, so scheduled fixes must be at least half a tick \
+                         ({} s) apart and after the first tick (a duplicate, or a units slip?)",
+                        self.fix_times_h[i + 1],
+                        w[1],
+                        key(i),
+                        self.fix_times_h[i],
+                        0.5 * dt_s
                     ),
                 ));
             }

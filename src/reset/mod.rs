@@ -69,6 +69,7 @@ mod progress_tests;
 mod state;
 pub(crate) mod window;
 
+pub(crate) use config::fix_tick;
 pub use config::{KalmanConfig, KalmanSi, ResetConfig, ResetSi};
 pub use estimators::{tpr_estimate, window_estimate, MIN_SIN_OMEGA_DELTA};
 pub use kalman::Kalman;

@@ -51,7 +51,10 @@ pub(crate) fn loops(cfg: &SimSi, lat_rad: f64, h_m: f64) -> (Damping, ResetConte
 }
 
 /// The scheduled fixes: their ticks (from `reset.fix_times_h`, each at least
-/// tick 1) and the next one to take.
+/// tick 1 and each after the one before: [`ResetConfig::check_fix_times`]
+/// refuses two on one tick) and the next one to take.
+///
+/// [`ResetConfig::check_fix_times`]: crate::reset::ResetConfig::check_fix_times
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct FixSchedule {
     ticks: Vec<u64>,
@@ -64,7 +67,7 @@ impl FixSchedule {
             .reset
             .fix_times_s
             .iter()
-            .map(|t| ((t / dt_s).round() as u64).max(1))
+            .map(|t| crate::reset::fix_tick(*t, dt_s))
             .collect();
         FixSchedule { ticks, next: 0 }
     }
