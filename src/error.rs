@@ -59,11 +59,53 @@ impl std::error::Error for Error {}
 
 pub type Result<T> = std::result::Result<T, Error>;
 
+/// A number for a message: as `{}` prints it where that is short, in
+/// exponent form where it is not (`1e308`, not 309 digits; `1e-300`, not
+/// 300 zeros).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Num(pub f64);
+
+impl fmt::Display for Num {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let (x, a) = (self.0, self.0.abs());
+        if x.is_finite() && a != 0.0 && !(1e-5..1e16).contains(&a) {
+            write!(f, "{x:e}")
+        } else {
+            write!(f, "{x}")
+        }
+    }
+}
+
 /// Checks that `value` is finite, naming `field` otherwise.
 pub fn finite(field: &str, value: f64) -> Result<f64> {
     if value.is_finite() {
         Ok(value)
     } else {
-        Err(Error::input(field, format!("must be finite, got {value}")))
+        Err(Error::input(
+            field,
+            format!("must be finite, got {}", Num(value)),
+        ))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Num;
+
+    #[test]
+    fn numbers_in_messages_are_short() {
+        for (x, want) in [
+            (1e308, "1e308"),
+            (-6e197, "-6e197"),
+            (1e-300, "1e-300"),
+            (12.5, "12.5"),
+            (3600.0, "3600"),
+            (0.0, "0"),
+            (1e15, "1000000000000000"),
+            (f64::NAN, "NaN"),
+            (f64::NEG_INFINITY, "-inf"),
+        ] {
+            assert_eq!(Num(x).to_string(), want);
+        }
     }
 }

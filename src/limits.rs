@@ -36,3 +36,15 @@ pub const MAX_ABS_TIME_S: f64 = 1.0e10;
 
 /// Largest saved state the decoders accept (bytes); a real one is ~4 kB.
 pub const MAX_STATE_BYTES: u64 = 16 << 20;
+
+/// Largest speed (m/s) of an evolving velocity a restored state may hold
+/// (the internal truth, the INS, their Earth nodes), or ten times
+/// `plausibility.speed_max` if that is more: 100 km/s is far beyond any
+/// vehicle and any INS velocity error, and far below the ~1e150 m/s at
+/// which the mechanization's products overflow.
+pub const MAX_STATE_SPEED_MPS: f64 = 1.0e5;
+
+/// Largest specific force or acceleration (m/s²) a restored state may hold
+/// in its increments (per tick), Earth terms and means, or ten times
+/// `plausibility.accel_max` if that is more (1000 g).
+pub const MAX_STATE_ACCEL_MPS2: f64 = 1.0e4;

@@ -38,10 +38,46 @@ pub enum Stream {
     HeightNoise = 11,
 }
 
-/// A seeded normal generator (xoshiro256++ with a ziggurat normal).
+/// A seeded normal generator (xoshiro256++ with a ziggurat normal). A
+/// decoded one is checked ([`SavedRng`]): never the all-zero state.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(try_from = "SavedRng")]
 pub struct Rng {
     inner: Xoshiro256PlusPlus,
+}
+
+/// The saved form of an [`Rng`] (the serde form of the generator: its four
+/// state words). The all-zero state is refused: xoshiro gives zeros for ever
+/// from it (no seed reaches it) and the ziggurat normal sampler never
+/// returns on them.
+#[derive(Deserialize)]
+#[serde(rename = "Rng")]
+struct SavedRng {
+    inner: SavedXoshiro,
+}
+
+#[derive(Deserialize)]
+#[serde(rename = "Xoshiro256PlusPlus")]
+struct SavedXoshiro {
+    s: [u64; 4],
+}
+
+impl TryFrom<SavedRng> for Rng {
+    type Error = String;
+    fn try_from(saved: SavedRng) -> std::result::Result<Self, String> {
+        let s = saved.inner.s;
+        if s == [0; 4] {
+            return Err("random generator state is all zero (no seed gives it)".into());
+        }
+        let mut seed = [0u8; 32];
+        for (chunk, word) in seed.chunks_exact_mut(8).zip(s) {
+            chunk.copy_from_slice(&word.to_le_bytes());
+        }
+        // from_seed reads the words back little-endian (a nonzero seed as is).
+        Ok(Rng {
+            inner: Xoshiro256PlusPlus::from_seed(seed),
+        })
+    }
 }
 
 impl Rng {
@@ -143,5 +179,29 @@ mod tests {
             mean.abs() < 0.01 && (var - 1.0).abs() < 0.02,
             "mean {mean} var {var}"
         );
+    }
+}
+
+#[cfg(test)]
+mod state_tests {
+    use super::*;
+
+    /// A decoded all-zero xoshiro state (which gives zeros for ever, and a
+    /// ziggurat normal sampler that loops for ever on them) is refused; any
+    /// other state decodes to the generator that was saved.
+    #[test]
+    fn an_all_zero_generator_state_is_refused() {
+        let mut r = Rng::new(3, Stream::Fix);
+        r.normal();
+        let bytes = bincode::serialize(&r).unwrap();
+        assert_eq!(bytes.len(), 32);
+        let back: Rng = bincode::deserialize(&bytes).unwrap();
+        assert_eq!(back, r);
+        let e = bincode::deserialize::<Rng>(&[0u8; 32])
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("all zero"), "{e}");
+        let one = [&[1u8][..], &[0u8; 31]].concat();
+        assert!(bincode::deserialize::<Rng>(&one).is_ok());
     }
 }

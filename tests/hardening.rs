@@ -283,7 +283,10 @@ use drins::rng::SplitMix64;
 
 /// Random overwrites, bit flips, truncations and extensions of simulator
 /// state bytes: each is rejected, or decodes to a state that steps 200
-/// ticks (no hang). 3000 trials, seed 12.
+/// ticks like a freshly built simulator of its configuration (no hang; no
+/// finite but absurd evolving number that passes the state check and then
+/// breaks the first ticks; a decoded configuration whose sensor errors
+/// overflow fails as a new simulator of it does). 3000 trials, seed 12.
 #[test]
 fn random_corrupted_state_bytes_never_hang() {
     let mut r = SplitMix64(12);
@@ -295,8 +298,9 @@ fn random_corrupted_state_bytes_never_hang() {
     .unwrap();
     let good = sim.to_bytes();
     let (mut rejected, mut accepted) = (0, 0);
+    let mut broken = Vec::new();
     let start = std::time::Instant::now();
-    for _ in 0..3000 {
+    for trial in 0..3000 {
         let mut b = good.clone();
         match r.below(4) {
             0 => {
@@ -321,7 +325,18 @@ fn random_corrupted_state_bytes_never_hang() {
                     t_s: t + 1.0,
                     ..wuhan_at_rest()
                 };
-                let _ = s.set_target(&target).and_then(|_| s.run_ticks(200));
+                if let Err(e) = s.set_target(&target).and_then(|_| s.run_ticks(200)) {
+                    let mut fresh = Simulator::new(s.config(), &wuhan_at_rest()).unwrap();
+                    let same = fresh
+                        .set_target(&TruthSample {
+                            t_s: 1.0,
+                            ..wuhan_at_rest()
+                        })
+                        .and_then(|_| fresh.run_ticks(200));
+                    if same.is_ok() {
+                        broken.push(format!("trial {trial}: {e}"));
+                    }
+                }
             }
         }
     }
@@ -330,6 +345,10 @@ fn random_corrupted_state_bytes_never_hang() {
         start.elapsed().as_secs_f64()
     );
     assert!(rejected > 0);
+    assert!(
+        broken.is_empty(),
+        "accepted states that do not step: {broken:#?}"
+    );
 }
 
 /// Mutated scenario text through the TOML and JSON parsers: every mutation
@@ -557,4 +576,30 @@ fn random_close_fix_times_each_fire_or_are_refused_by_name() {
     }
     println!("close fix times: {refused} refused, {taken} run with every fix");
     assert!(refused > 50 && taken > 50, "{refused} {taken}");
+}
+
+// ---- second round: L13, the time limit holds for the time reached ----
+
+/// |t| <= 1e10 s is a limit on the time reached, not only on the start
+/// time: running past it is refused by name (it was accepted).
+#[test]
+fn l13_running_past_the_time_limit_is_refused() {
+    let t0 = drins::limits::MAX_ABS_TIME_S - 0.5;
+    let s0 = TruthSample {
+        t_s: t0,
+        ..wuhan_at_rest()
+    };
+    let mut sim = Simulator::new(&SimConfig::default(), &s0).unwrap();
+    let m = err(sim.advance_to(&TruthSample {
+        t_s: t0 + 1.0,
+        ..s0
+    }));
+    assert!(m.contains("1e10") && m.contains("time"), "{m}");
+    assert_eq!(sim.tick(), 0, "nothing ran");
+    // Up to the limit it runs.
+    sim.advance_to(&TruthSample {
+        t_s: drins::limits::MAX_ABS_TIME_S,
+        ..s0
+    })
+    .unwrap();
 }

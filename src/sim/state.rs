@@ -11,7 +11,7 @@ use super::truth::TruthNow;
 use super::Simulator;
 use crate::attitude::Euler;
 use crate::config::SimConfig;
-use crate::error::{Error, Result};
+use crate::error::{Error, Num, Result};
 use crate::imu::NoiseStreams;
 use crate::mechanization::{EarthNode, EarthTerms, Increments, Kinematics};
 use crate::reset::{ResetProgress, ResetState};
@@ -256,11 +256,12 @@ impl Simulator {
         let dt = self.dt_s();
         let max_tick = (2.0 * crate::limits::MAX_ABS_TIME_S / dt) as u64;
         let t = &self.truth.now;
-        if t.tick > max_tick || !self.time_s().is_finite() {
+        if t.tick > max_tick || !(self.time_s().abs() <= crate::limits::MAX_ABS_TIME_S) {
             return bad(format!(
-                "tick count {} is beyond {max_tick} (time {} s)",
+                "tick count {} is beyond {max_tick} or its time {} s beyond ±{:e} s",
                 t.tick,
-                self.time_s()
+                Num(self.time_s()),
+                crate::limits::MAX_ABS_TIME_S
             ));
         }
         for (what, k) in [("internal truth", &t.kin), ("INS", &self.ins.kin)] {
@@ -307,11 +308,7 @@ impl Simulator {
                 ));
             }
         }
-        if let Some(r) = self.ins.external_ref {
-            if !(r[0].is_finite() && r[1].is_finite()) {
-                return bad(format!("external reference velocity {r:?} is not finite"));
-            }
-        }
+        self.check_bounds()?;
         if let Some(seg) = &t.segment {
             let now = self.time_s();
             if !(seg.t_start_s.is_finite()
@@ -338,6 +335,129 @@ impl Simulator {
             }
         }
         self.ins.fixes.check(t.tick)
+    }
+}
+
+impl Simulator {
+    /// The evolving numbers within what the configuration allows, so that an
+    /// accepted state steps: speeds (internal truth, INS, their Earth nodes,
+    /// the segment's target) up to [`MAX_STATE_SPEED_MPS`] or ten times
+    /// `plausibility.speed_max`; specific forces (increments per tick, Earth
+    /// terms, means) up to [`MAX_STATE_ACCEL_MPS2`] or ten times
+    /// `plausibility.accel_max`; rotations (increments, rates, Earth rates,
+    /// the gyro Gauss-Markov bias) up to half a turn per tick; heights within
+    /// ten times the truth's ±100 km; the external reference within
+    /// `plausibility.speed_max`, as its setter. A bit flip in an exponent
+    /// (6e197 m/s, 7e99 m/s) is refused by name instead of breaking the
+    /// next ticks.
+    ///
+    /// [`MAX_STATE_SPEED_MPS`]: crate::limits::MAX_STATE_SPEED_MPS
+    /// [`MAX_STATE_ACCEL_MPS2`]: crate::limits::MAX_STATE_ACCEL_MPS2
+    fn check_bounds(&self) -> Result<()> {
+        use crate::limits::{MAX_STATE_ACCEL_MPS2, MAX_STATE_SPEED_MPS};
+        let p = &self.cfg.plausibility;
+        let dt = self.dt_s();
+        let speed = MAX_STATE_SPEED_MPS.max(10.0 * p.speed_max_mps);
+        let accel = MAX_STATE_ACCEL_MPS2.max(10.0 * p.accel_max_mps2);
+        let turn = std::f64::consts::PI;
+        let height = 10.0 * crate::truth::MAX_ABS_HEIGHT_M;
+        let within = |what: &str, xs: &[f64], max: f64, unit: &str| -> Result<()> {
+            // The largest component: no overflow on the way, unlike a norm.
+            let x = xs.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            if x <= max {
+                return Ok(());
+            }
+            Err(Error::State {
+                reason: format!(
+                    "{what} {} {unit} is beyond the {} {unit} the configuration allows",
+                    Num(x),
+                    Num(max)
+                ),
+            })
+        };
+        let v3 = |v: &Vector3<f64>| [v.x, v.y, v.z];
+        let t = &self.truth.now;
+        let i = &self.ins;
+        for (what, k) in [("internal truth", &t.kin), ("INS", &i.kin)] {
+            within(&format!("{what} velocity"), &v3(&k.v_eb_n), speed, "m/s")?;
+            within(&format!("{what} height"), &[k.h_m], height, "m")?;
+        }
+        for (what, inc) in [("truth", &t.prev), ("INS", &i.prev)] {
+            within(
+                &format!("{what} increments"),
+                &v3(&inc.dtheta_rad),
+                turn,
+                "rad",
+            )?;
+            within(
+                &format!("{what} increments"),
+                &v3(&inc.dv_mps),
+                accel * dt,
+                "m/s",
+            )?;
+            if let Some(n) = &inc.node {
+                let node = format!("{what} Earth node");
+                within(&node, &v3(&n.v_eb_n), speed, "m/s")?;
+                within(&node, &[n.h_m], height, "m")?;
+                within(&node, &[n.lat_rad], std::f64::consts::FRAC_PI_2, "rad")?;
+            }
+            let e = &inc.earth;
+            let terms = format!("{what} Earth terms");
+            within(&terms, &v3(&e.omega_in_n), turn / dt, "rad/s")?;
+            within(&terms, &v3(&e.accel_n), accel, "m/s²")?;
+            within(&terms, &[e.inv_rm_h, e.inv_rn_h_cos], 1.0, "1/m")?;
+        }
+        let s = &i.sums;
+        let n = s.count as f64;
+        within("means", &v3(&s.mean_gyro), turn / dt, "rad/s")?;
+        within("means", &v3(&s.mean_accel), accel, "m/s²")?;
+        within(
+            "sums",
+            &[n],
+            crate::limits::MAX_TICKS_PER_CALL as f64,
+            "ticks",
+        )?;
+        within("sums", &v3(&s.gyro), n * turn, "rad")?;
+        within("sums", &v3(&s.accel), n * accel * dt, "m/s")?;
+        within(
+            "truth attitude rates",
+            &t.euler_rate_rad_s,
+            turn / dt,
+            "rad/s",
+        )?;
+        let e = &t.euler;
+        within(
+            "truth attitude",
+            &[e.roll_rad, e.pitch_rad],
+            2.0 * turn,
+            "rad",
+        )?;
+        let max_heading = 2.0 * crate::truth::MAX_ABS_HEADING_DEG * crate::units::DEG;
+        within("truth attitude", &[e.heading_rad], max_heading, "rad")?;
+        let noise = i.imu.noise_streams();
+        if let Some((b, _)) = &noise.gm_gyro {
+            within("gyro Gauss-Markov state", &v3(b), turn / dt, "rad/s")?;
+        }
+        if let Some((b, _)) = &noise.gm_accel {
+            within("accel Gauss-Markov state", &v3(b), accel, "m/s²")?;
+        }
+        if let Some(r) = i.external_ref {
+            within("external reference velocity", &r, p.speed_max_mps, "m/s")?;
+        }
+        if let Some(seg) = &t.segment {
+            within(
+                "truth segment target velocity",
+                &seg.target.v_eb_n,
+                speed,
+                "m/s",
+            )?;
+        }
+        if !(self.tracking_error_m >= 0.0) {
+            return Err(Error::State {
+                reason: format!("tracking error {} m is negative", self.tracking_error_m),
+            });
+        }
+        Ok(())
     }
 }
 
@@ -371,4 +491,79 @@ pub fn decode_state<T: serde::de::DeserializeOwned>(bytes: &[u8]) -> Result<T> {
                 },
             }
         })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::units::DEG;
+
+    fn running() -> Simulator {
+        let level = Euler {
+            roll_rad: 0.0,
+            pitch_rad: 0.0,
+            heading_rad: 0.0,
+        };
+        let s0 = TruthSample::stationary(0.0, 30.0 * DEG, 114.0 * DEG, 0.0, level);
+        let cfg = SimConfig {
+            imu_rate_hz: 50.0,
+            ..SimConfig::default()
+        };
+        let mut sim = Simulator::new(&cfg, &s0).unwrap();
+        sim.advance_to(&TruthSample { t_s: 1.0, ..s0 }).unwrap();
+        sim
+    }
+
+    /// A finite but absurd evolving number (a velocity of 6e197 m/s, an
+    /// increment of 7e99 m/s: what bit flips make of ordinary values) is
+    /// refused by name: before, it passed and the next ticks went non-finite.
+    #[test]
+    fn absurd_finite_evolving_numbers_are_refused_by_name() {
+        type Edit = fn(&mut Simulator);
+        let cases: [(&str, Edit); 10] = [
+            ("INS velocity", |s| s.ins.kin.v_eb_n.x = 6e197),
+            ("internal truth velocity", |s| {
+                s.truth.now.kin.v_eb_n.y = -3e40
+            }),
+            ("INS height", |s| s.ins.kin.h_m = 1e30),
+            ("INS increments", |s| s.ins.prev.dv_mps.z = 7e99),
+            ("truth increments", |s| s.truth.now.prev.dtheta_rad.x = 1e10),
+            ("INS Earth node", |s| {
+                s.ins.prev.node = Some(crate::mechanization::EarthNode {
+                    lat_rad: 0.5,
+                    h_m: 0.0,
+                    v_eb_n: Vector3::new(1e197, 0.0, 0.0),
+                })
+            }),
+            ("INS Earth terms", |s| s.ins.prev.earth.accel_n.z = 1e200),
+            ("means", |s| s.ins.sums.mean_accel.x = 1e120),
+            ("truth attitude rates", |s| {
+                s.truth.now.euler_rate_rad_s[2] = 1e80
+            }),
+            ("external reference", |s| {
+                s.ins.external_ref = Some([0.0, 1e300])
+            }),
+        ];
+        for (what, edit) in cases {
+            let mut sim = running();
+            sim.check_state().unwrap();
+            edit(&mut sim);
+            let e = sim.check_state().unwrap_err().to_string();
+            assert!(e.contains(what), "{what}: {e}");
+            let e = Simulator::from_bytes(&sim.to_bytes())
+                .unwrap_err()
+                .to_string();
+            assert!(e.contains(what), "{what}: {e}");
+        }
+    }
+
+    /// A restored state at a time beyond ±1e10 s is refused, like a start
+    /// time there.
+    #[test]
+    fn restored_time_beyond_the_limit_is_refused() {
+        let mut sim = running();
+        sim.truth.now.tick = (1.1e10 * sim.cfg.imu_rate_hz) as u64;
+        let e = sim.check_state().unwrap_err().to_string();
+        assert!(e.contains("tick count"), "{e}");
+    }
 }

@@ -188,7 +188,8 @@ impl Truth {
     }
 
     /// The tick `n` ticks on, checked: at most
-    /// [`MAX_TICKS_PER_CALL`](crate::limits::MAX_TICKS_PER_CALL) ticks, and
+    /// [`MAX_TICKS_PER_CALL`](crate::limits::MAX_TICKS_PER_CALL) ticks, its
+    /// time within [`MAX_ABS_TIME_S`](crate::limits::MAX_ABS_TIME_S), and
     /// not past the current segment (the truth beyond it is unknown).
     pub(crate) fn end_of_run(&self, n: u64) -> Result<u64> {
         if n > crate::limits::MAX_TICKS_PER_CALL {
@@ -203,6 +204,16 @@ impl Truth {
         }
         let end = self.now.tick + n; // no overflow: tick is bounded by the check above and in new/restore
         let t_end = self.t0_s + end as f64 * self.dt_s;
+        if t_end.abs() > crate::limits::MAX_ABS_TIME_S {
+            return Err(Error::input(
+                "time",
+                format!(
+                    "cannot run to t = {} s: the simulator time is limited to ±{:e} s",
+                    crate::error::Num(t_end),
+                    crate::limits::MAX_ABS_TIME_S
+                ),
+            ));
+        }
         match &self.now.segment {
             Some(seg) if t_end <= seg.t_end_s + TICK_SNAP * self.dt_s => Ok(end),
             Some(seg) => Err(Error::Sequence {
