@@ -315,7 +315,8 @@ mod tests {
             let refused = |x: f64| {
                 let e = with(row, x).expect_err(&format!("{} = {x} accepted", row.key));
                 assert!(
-                    e.contains(&format!("`{}`", row.key)) && e.contains(&format!("got {x}")),
+                    e.contains(&format!("`{}`", row.key))
+                        && e.contains(&format!("got {}", crate::error::Num(x))),
                     "{e}"
                 );
             };

@@ -269,7 +269,11 @@ impl Range {
         let why = self.because.map(|w| format!(" ({w})")).unwrap_or_default();
         Err(Error::config(
             key,
-            format!("must be {}, got {x}{why}", self.describe(kind)),
+            format!(
+                "must be {}, got {}{why}",
+                self.describe(kind),
+                crate::error::Num(x)
+            ),
         ))
     }
 }

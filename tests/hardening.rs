@@ -603,3 +603,76 @@ fn l13_running_past_the_time_limit_is_refused() {
     })
     .unwrap();
 }
+
+// ---- second round: M5, L14 — inputs the core refuses by name ----
+
+/// An external fix's longitude is range-checked: beyond one turn (±360°)
+/// it is refused by name and nothing changes (1e300, 1e6 and 3600 were
+/// applied, moving the INS 355 km to 15 900 km).
+#[test]
+fn m5_fix_longitude_beyond_one_turn_is_refused() {
+    use drins::units::DEG;
+    let mut cfg = SimConfig::default();
+    cfg.reset.method = drins::reset::ResetMethod::Conventional;
+    let mut sim = Simulator::new(&cfg, &wuhan_at_rest()).unwrap();
+    sim.advance_to(&TruthSample {
+        t_s: 10.0,
+        ..wuhan_at_rest()
+    })
+    .unwrap();
+    let before = sim.to_bytes();
+    for lon in [1e300, 1e6, 3600.0, -360.5, f64::NAN] {
+        let m = err(sim.apply_fix(WUHAN_LAT_DEG * DEG, lon * DEG));
+        assert!(m.contains("fix.longitude"), "{lon}: {m}");
+        assert!(!m.contains("00000000000"), "{lon}: {m}");
+        assert_eq!(
+            sim.to_bytes(),
+            before,
+            "{lon}: the refused fix changed the state"
+        );
+    }
+    for lon in [WUHAN_LON_DEG, WUHAN_LON_DEG - 360.0, 360.0] {
+        sim.apply_fix(WUHAN_LAT_DEG * DEG, lon * DEG).unwrap();
+    }
+    assert_eq!(sim.reset_state().count, 3);
+}
+
+/// L14: an external damping reference beyond `plausibility.speed_max` is
+/// refused by name (1e300 was accepted and the next step failed as
+/// non-finite without naming it); huge values print short; a speed that
+/// overflows its norm is printed, not "inf m/s".
+#[test]
+fn l14_reference_velocity_and_message_numbers() {
+    let mut sim = Simulator::new(&SimConfig::default(), &wuhan_at_rest()).unwrap();
+    for r in [[1e300, 0.0], [0.0, -500.0]] {
+        let m = err(sim.set_reference_velocity(Some(r)));
+        assert!(
+            m.contains("ref.v_") && m.contains("plausibility.speed_max"),
+            "{r:?}: {m}"
+        );
+        assert!(!m.contains("00000000000"), "{m}");
+    }
+    sim.set_reference_velocity(Some([10.0, -3.0])).unwrap();
+    sim.set_reference_velocity(None).unwrap();
+    let fast = TruthSample {
+        t_s: 1.0,
+        v_eb_n: [1e200, 1e200, 0.0],
+        ..wuhan_at_rest()
+    };
+    let m = err(sim.check_inputs(None, &fast));
+    assert!(m.contains("e200 m/s") && !m.contains("inf"), "{m}");
+    let far = TruthSample {
+        lon_rad: 1e308,
+        ..wuhan_at_rest()
+    };
+    let m = err(far.validate());
+    assert!(
+        m.contains("truth.longitude") && !m.contains("00000000000"),
+        "{m}"
+    );
+    let m = err(Scenario::from_toml(
+        "[sim.damping]\nratio = 1e308\n",
+        "s.toml",
+    ));
+    assert!(m.contains("got 1e308"), "{m}");
+}

@@ -87,11 +87,28 @@ pub struct Fix {
     pub lon_rad: f64,
 }
 
+/// Largest |longitude| of a position fix (deg): a fix reports where the
+/// vehicle is, within one turn (a truth input may be unwrapped further).
+pub const MAX_ABS_FIX_LON_DEG: f64 = 360.0;
+
 impl Fix {
+    /// Finite, the latitude within the mechanization's range, the longitude
+    /// within ±[`MAX_ABS_FIX_LON_DEG`].
     pub fn validate(&self) -> Result<()> {
         finite("fix.latitude", self.lat_rad)?;
         finite("fix.longitude", self.lon_rad)?;
-        crate::truth::check_latitude("fix.latitude", self.lat_rad)
+        crate::truth::check_latitude("fix.latitude", self.lat_rad)?;
+        let lon_deg = self.lon_rad.to_degrees();
+        if lon_deg.abs() > MAX_ABS_FIX_LON_DEG {
+            return Err(crate::Error::input(
+                "fix.longitude",
+                format!(
+                    "{} deg is outside [-{MAX_ABS_FIX_LON_DEG}, {MAX_ABS_FIX_LON_DEG}] deg (a fix's longitude is within one turn)",
+                    crate::error::Num(lon_deg)
+                ),
+            ));
+        }
+        Ok(())
     }
 }
 

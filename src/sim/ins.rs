@@ -298,10 +298,14 @@ impl Ins {
     }
 
     /// A reset moves the INS state: the mid-interval Earth terms restart from
-    /// the new state instead of extrapolating across the jump.
+    /// the new state instead of extrapolating across the jump. A fix refused
+    /// before it moved anything (a bad fix) changes nothing.
     pub(crate) fn apply_reset(&mut self, fix: &Fix, t_s: f64) -> Result<()> {
+        let before = self.kin;
         let r = self.reset.apply(&mut self.kin, fix, t_s);
-        self.prev.restart_earth();
+        if r.is_ok() || self.kin != before {
+            self.prev.restart_earth();
+        }
         r
     }
 

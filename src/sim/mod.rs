@@ -141,12 +141,13 @@ impl Simulator {
             crate::error::finite("truth.velocity", v)?;
         }
         crate::error::finite("truth.time", target.t_s)?;
-        let speed = |s: &TruthSample| Vector3::from(s.v_eb_n).norm();
+        let speed = |s: &TruthSample| norm_no_overflow(&Vector3::from(s.v_eb_n));
         let h = target.t_s - self.time_s();
         let m = Measured {
             speed_mps: at_start.map_or(0.0, speed).max(speed(target)),
-            accel_mps2: (h >= self.dt_s())
-                .then(|| (Vector3::from(target.v_eb_n) - self.truth.now.kin.v_eb_n).norm() / h),
+            accel_mps2: (h >= self.dt_s()).then(|| {
+                norm_no_overflow(&(Vector3::from(target.v_eb_n) - self.truth.now.kin.v_eb_n)) / h
+            }),
             jump_m: self.tracking_error_to(at_start.unwrap_or(target)),
         };
         let mut ep = self.episodes;
@@ -216,11 +217,23 @@ impl Simulator {
     }
 
     /// Sets (Some) or clears (None) an external horizontal damping reference
-    /// velocity [east, north] (m/s).
+    /// velocity [east, north] (m/s); each component within
+    /// `plausibility.speed_max` (a reference is a vehicle's velocity).
     pub fn set_reference_velocity(&mut self, v: Option<[f64; 2]>) -> Result<()> {
         if let Some(r) = v {
-            crate::error::finite("ref.v_east", r[0])?;
-            crate::error::finite("ref.v_north", r[1])?;
+            let max = self.cfg.plausibility.speed_max_mps;
+            for (field, x) in [("ref.v_east", r[0]), ("ref.v_north", r[1])] {
+                crate::error::finite(field, x)?;
+                if x.abs() > max {
+                    return Err(Error::input(
+                        field,
+                        format!(
+                            "{} m/s is beyond plausibility.speed_max = {max} m/s (a damping reference is a vehicle velocity; other units?)",
+                            crate::error::Num(x)
+                        ),
+                    ));
+                }
+            }
         }
         self.ins.external_ref = v;
         Ok(())
@@ -283,6 +296,17 @@ impl Simulator {
         let mut truth_att = crate::attitude::euler_from_q_b_n(&self.truth.now.q_b_n);
         truth_att.heading_rad = truth_att.heading_rad.rem_euclid(std::f64::consts::TAU);
         nav_errors(&self.ins.kin, &self.truth.now.kin, &ins_att, &truth_att)
+    }
+}
+
+/// |v|, also where the sum of squares overflows (then from `hypot`): a
+/// message says 1.4e200 m/s, not inf m/s. The same bits as `norm` otherwise.
+fn norm_no_overflow(v: &Vector3<f64>) -> f64 {
+    let n = v.norm();
+    if n.is_finite() {
+        n
+    } else {
+        v.x.hypot(v.y).hypot(v.z)
     }
 }
 

@@ -20,7 +20,7 @@ pub mod source;
 
 use crate::attitude::{q_b_n_from_euler, Euler};
 use crate::earth::{radii, Radii};
-use crate::error::{finite, Error, Result};
+use crate::error::{finite, Error, Num, Result};
 use nalgebra::{UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 
@@ -132,7 +132,7 @@ impl TruthSample {
                 "truth.height",
                 format!(
                     "{} m is outside [-{MAX_ABS_HEIGHT_M}, {MAX_ABS_HEIGHT_M}] m",
-                    self.h_m
+                    Num(self.h_m)
                 ),
             ));
         }
@@ -141,7 +141,7 @@ impl TruthSample {
                 "truth.pitch",
                 format!(
                     "{} deg is outside [-{MAX_ABS_PITCH_DEG}, {MAX_ABS_PITCH_DEG}] deg (Euler singularity at 90)",
-                    self.euler.pitch_rad.to_degrees()
+                    Num(self.euler.pitch_rad.to_degrees())
                 ),
             ));
         }
@@ -153,7 +153,7 @@ impl TruthSample {
             if v.abs() > max * crate::units::DEG {
                 return Err(Error::input(
                     field,
-                    format!("{} deg is outside [-{max}, {max}] deg", v.to_degrees()),
+                    format!("{} deg is outside [-{max}, {max}] deg", Num(v.to_degrees())),
                 ));
             }
         }
@@ -166,7 +166,7 @@ pub fn check_latitude(field: &str, lat_rad: f64) -> Result<()> {
     if lat_rad.abs() > std::f64::consts::FRAC_PI_2 {
         return Err(Error::input(
             field,
-            format!("{} deg is outside [-90, 90] deg", lat_rad.to_degrees()),
+            format!("{} deg is outside [-90, 90] deg", Num(lat_rad.to_degrees())),
         ));
     }
     if lat_rad.abs() > MAX_ABS_LAT_RAD {

@@ -9,7 +9,7 @@
 //! braking hard is ~10 m/s²; a fast ferry is 25 m/s. Aircraft-like inputs
 //! need larger limits (`sim.plausibility.*`, FMU `plausibility.*`).
 
-use crate::error::{Error, Result};
+use crate::error::{Error, Num, Result};
 use crate::params::{params, Range};
 use serde::{Deserialize, Serialize};
 
@@ -103,9 +103,9 @@ pub fn check(
         return Err(Error::input(
             "truth.latitude/longitude/height",
             format!(
-                "the inputs are {:.0} m from the internal truth (limit plausibility.jump_max = {} m); {}? \
+                "the inputs are {} m from the internal truth (limit plausibility.jump_max = {} m); {}? \
                  (the internal truth starts at the inputs given before fmi2ExitInitializationMode)",
-                m.jump_m, cfg.jump_max_m, init_hint
+                Num(m.jump_m.round()), cfg.jump_max_m, init_hint
             ),
         ));
     }
