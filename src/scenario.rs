@@ -91,9 +91,9 @@ impl Scenario {
             reason,
         };
         // A scenario is an object; serde would also take a JSON array as a
-        // struct by position (`[]` = all defaults), which is never meant.
-        let value: serde_json::Value =
-            serde_json::from_str(text).map_err(|e| parse(e.to_string()))?;
+        // struct by position (`[]` = all defaults), which is never meant. A
+        // key twice is refused (`Strict`), as TOML refuses it.
+        let Strict(value) = serde_json::from_str(text).map_err(|e| parse(e.to_string()))?;
         if !value.is_object() {
             return Err(parse(format!(
                 "expected a JSON object {{\"run\": …, \"truth\": …, \"sim\": …}} but the document is {}",
@@ -193,6 +193,74 @@ impl Scenario {
             ));
         }
         Ok(())
+    }
+}
+
+/// A JSON value read with no object key twice: serde_json's own `Value`
+/// keeps the last of a repeated key, silently; this refuses it by name
+/// (serde_json adds the line and column). Otherwise the same value.
+struct Strict(serde_json::Value);
+
+impl<'de> Deserialize<'de> for Strict {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        d.deserialize_any(StrictVisitor).map(Strict)
+    }
+}
+
+struct StrictVisitor;
+
+impl<'de> serde::de::Visitor<'de> for StrictVisitor {
+    type Value = serde_json::Value;
+
+    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str("a JSON value")
+    }
+    fn visit_bool<E>(self, v: bool) -> std::result::Result<Self::Value, E> {
+        Ok(v.into())
+    }
+    fn visit_i64<E>(self, v: i64) -> std::result::Result<Self::Value, E> {
+        Ok(v.into())
+    }
+    fn visit_u64<E>(self, v: u64) -> std::result::Result<Self::Value, E> {
+        Ok(v.into())
+    }
+    fn visit_f64<E>(self, v: f64) -> std::result::Result<Self::Value, E> {
+        Ok(serde_json::Number::from_f64(v).map_or(serde_json::Value::Null, Into::into))
+    }
+    fn visit_str<E>(self, v: &str) -> std::result::Result<Self::Value, E> {
+        Ok(v.into())
+    }
+    fn visit_string<E>(self, v: String) -> std::result::Result<Self::Value, E> {
+        Ok(v.into())
+    }
+    fn visit_unit<E>(self) -> std::result::Result<Self::Value, E> {
+        Ok(serde_json::Value::Null)
+    }
+    fn visit_seq<A: serde::de::SeqAccess<'de>>(
+        self,
+        mut seq: A,
+    ) -> std::result::Result<Self::Value, A::Error> {
+        let mut v = Vec::new();
+        while let Some(Strict(x)) = seq.next_element()? {
+            v.push(x);
+        }
+        Ok(v.into())
+    }
+    fn visit_map<A: serde::de::MapAccess<'de>>(
+        self,
+        mut map: A,
+    ) -> std::result::Result<Self::Value, A::Error> {
+        let mut m = serde_json::Map::new();
+        while let Some(k) = map.next_key::<String>()? {
+            if m.contains_key(&k) {
+                return Err(serde::de::Error::custom(format!(
+                    "duplicate key `{k}` (each key once)"
+                )));
+            }
+            let Strict(x) = map.next_value()?;
+            m.insert(k, x);
+        }
+        Ok(m.into())
     }
 }
 

@@ -676,3 +676,37 @@ fn l14_reference_velocity_and_message_numbers() {
     ));
     assert!(m.contains("got 1e308"), "{m}");
 }
+
+// ---- second round: L2, JSON scenarios refuse duplicate keys ----
+
+/// A key given twice in a JSON scenario is refused by name (serde_json
+/// kept the last one; TOML refuses, and so did the earlier JSON parser).
+#[test]
+fn l2_duplicate_json_keys_are_refused() {
+    for (text, key) in [
+        (r#"{"sim": {"seed": 1, "seed": 2}}"#, "seed"),
+        (
+            r#"{"run": {}, "truth": {}, "run": {"duration_h": 2.0}}"#,
+            "run",
+        ),
+        (
+            r#"{"sim": {"reset": {"method": "tpr", "fix_times_h": [1.0, 5.0], "method": "none"}}}"#,
+            "method",
+        ),
+    ] {
+        let m = err(Scenario::from_json(text, "s.json"));
+        assert!(
+            m.contains(&format!("duplicate key `{key}`")) && m.contains("s.json"),
+            "{text}: {m}"
+        );
+    }
+    let m = err(Scenario::from_toml("[sim]\nseed = 1\nseed = 2\n", "s.toml"));
+    assert!(m.contains("seed"), "{m}");
+    // Keys that differ are fine, also when they repeat across objects.
+    let s = Scenario::from_json(
+        r#"{"run": {"duration_h": 2.0}, "sim": {"seed": 4, "reset": {"method": "tpr", "fix_times_h": [1.0, 5.0]}, "gyro": {"arw_deg_per_sqrt_h": 0.001}}}"#,
+        "s.json",
+    )
+    .unwrap();
+    assert_eq!((s.run.duration_h, s.sim.seed), (2.0, 4));
+}
