@@ -710,3 +710,170 @@ fn l2_duplicate_json_keys_are_refused() {
     .unwrap();
     assert_eq!((s.run.duration_h, s.sim.seed), (2.0, 4));
 }
+
+// ---- second round: H2, L8, L10 — what `--out` may name ----
+
+fn tmp_files(dir: &std::path::Path) -> Vec<String> {
+    std::fs::read_dir(dir)
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .filter(|n| n.contains(".tmp-"))
+        .collect()
+}
+
+fn cli_dir(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("drins-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(
+        dir.join("ok.toml"),
+        "[run]\nduration_h = 0.01\n[sim]\nimu_rate_hz = 10.0\n",
+    )
+    .unwrap();
+    // Tens of seconds of work: only a check before the run fails fast.
+    std::fs::write(dir.join("long.toml"), "[run]\nduration_h = 1000.0\n").unwrap();
+    dir
+}
+
+/// H2: `--out` is renamed over only when it names a regular file (or
+/// nothing): a symlink is followed to its file and stays a symlink, a FIFO
+/// is written through and stays a FIFO, a device is written through (and
+/// a write error on it is reported); before, each was replaced by a
+/// regular file (as root `--out /dev/full` replaced the device node).
+/// L10: a directory, a missing directory or a dangling symlink is refused
+/// before the run (it failed only after the whole run).
+#[cfg(unix)]
+#[test]
+fn h2_l10_out_never_replaces_a_symlink_fifo_or_device_and_fails_first() {
+    use std::os::unix::fs::FileTypeExt;
+    let dir = cli_dir("out");
+    std::fs::create_dir(dir.join("res")).unwrap();
+    std::fs::write(dir.join("res/target.csv"), "old\n").unwrap();
+    std::os::unix::fs::symlink("res/target.csv", dir.join("link.csv")).unwrap();
+    let (code, e) = drins(&["run", "ok.toml", "--out", "link.csv", "--quiet"], &dir);
+    assert_eq!(code, 0, "{e}");
+    let link = std::fs::symlink_metadata(dir.join("link.csv")).unwrap();
+    assert!(link.file_type().is_symlink(), "the symlink was replaced");
+    let text = std::fs::read_to_string(dir.join("res/target.csv")).unwrap();
+    assert!(text.starts_with("time_h,"), "{text}");
+    assert!(tmp_files(&dir).is_empty() && tmp_files(&dir.join("res")).is_empty());
+
+    let fifo = dir.join("pipe");
+    let st = Command::new("mkfifo").arg(&fifo).status().unwrap();
+    assert!(st.success());
+    let reader = Command::new("cat")
+        .arg(&fifo)
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let (code, e) = drins(&["run", "ok.toml", "--out", "pipe", "--quiet"], &dir);
+    let is_fifo = std::fs::symlink_metadata(&fifo)
+        .unwrap()
+        .file_type()
+        .is_fifo();
+    if !is_fifo {
+        // Unblock the reader before failing.
+        let _ = std::fs::remove_file(&fifo);
+        let mut reader = reader;
+        let _ = reader.kill();
+        panic!("the FIFO was replaced by a regular file (exit {code}: {e})");
+    }
+    assert_eq!(code, 0, "{e}");
+    let got = reader.wait_with_output().unwrap();
+    assert!(String::from_utf8_lossy(&got.stdout).starts_with("time_h,"));
+
+    let o = Command::new(env!("CARGO_BIN_EXE_drins"))
+        .args(["run", "ok.toml", "--out", "/dev/stdout", "--quiet"])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{o:?}");
+    let summary = text.find("max radial error").expect("the summary");
+    assert!(text.starts_with("time_h,") && summary > 1000, "{text}");
+    let (code, e) = drins(&["run", "ok.toml", "--out", "/dev/null", "--quiet"], &dir);
+    assert_eq!(code, 0, "{e}");
+    let null = std::fs::metadata("/dev/null").unwrap();
+    assert!(null.file_type().is_char_device());
+    if std::path::Path::new("/dev/full").exists() {
+        let (code, e) = drins(&["run", "ok.toml", "--out", "/dev/full", "--quiet"], &dir);
+        assert!(code == 1 && e.contains("/dev/full"), "{code} {e}");
+        let full = std::fs::metadata("/dev/full").unwrap();
+        assert!(full.file_type().is_char_device());
+    }
+
+    // L10: refused before the run, naming --out.
+    std::os::unix::fs::symlink("nowhere/x.csv", dir.join("dangling.csv")).unwrap();
+    for (out, says) in [
+        ("res", "is a directory"),
+        ("missing/r.csv", "missing/r.csv"),
+        ("dangling.csv", "missing file"),
+    ] {
+        for cmd in [
+            &["run", "long.toml", "--quiet", "--out", out][..],
+            &["montecarlo", "long.toml", "--runs", "4", "--out", out],
+            &["covariance", "long.toml", "--out", out],
+        ] {
+            let t = std::time::Instant::now();
+            let (code, e) = drins(cmd, &dir);
+            assert!(code == 1 && e.contains(says), "{cmd:?}: {code} {e}");
+            assert!(t.elapsed().as_secs_f64() < 5.0, "{cmd:?} ran first");
+        }
+    }
+    assert!(std::fs::symlink_metadata(dir.join("res")).unwrap().is_dir());
+    assert!(tmp_files(&dir).is_empty());
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// L8: the temporary file is removed when SIGINT, SIGTERM or SIGXFSZ ends
+/// the run (`.out.csv.tmp-PID` was left behind), and the previous results
+/// stay.
+#[cfg(unix)]
+#[test]
+fn l8_signals_leave_no_temporary_file() {
+    use std::os::unix::process::ExitStatusExt;
+    let dir = cli_dir("sig");
+    std::fs::write(dir.join("r.csv"), "previous\n").unwrap();
+    for sig in ["INT", "TERM"] {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_drins"))
+            .args(["run", "long.toml", "--quiet", "--out", "r.csv"])
+            .current_dir(&dir)
+            .spawn()
+            .unwrap();
+        let t = std::time::Instant::now();
+        while tmp_files(&dir).is_empty() && t.elapsed().as_secs_f64() < 20.0 {
+            std::thread::sleep(std::time::Duration::from_millis(5));
+        }
+        assert!(!tmp_files(&dir).is_empty(), "no temporary file appeared");
+        let st = Command::new("kill")
+            .args([format!("-{sig}"), child.id().to_string()])
+            .status()
+            .unwrap();
+        assert!(st.success());
+        let st = child.wait().unwrap();
+        assert!(st.signal().is_some(), "{sig}: {st:?}");
+        assert_eq!(tmp_files(&dir), Vec::<String>::new(), "SIG{sig}");
+        assert_eq!(
+            std::fs::read_to_string(dir.join("r.csv")).unwrap(),
+            "previous\n"
+        );
+    }
+    // A file size limit of 1 block: SIGXFSZ at the first write past it.
+    let bin = env!("CARGO_BIN_EXE_drins");
+    let st = Command::new("sh")
+        .arg("-c")
+        .arg(format!(
+            "ulimit -f 1 && exec '{bin}' run ok.toml --quiet --out r.csv"
+        ))
+        .current_dir(&dir)
+        .status()
+        .unwrap();
+    assert!(!st.success(), "{st:?}");
+    assert_eq!(tmp_files(&dir), Vec::<String>::new(), "SIGXFSZ");
+    assert_eq!(
+        std::fs::read_to_string(dir.join("r.csv")).unwrap(),
+        "previous\n"
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -10,7 +10,9 @@
 //! Arguments are parsed by clap: `--help` on every subcommand, unknown
 //! options and bad values exit 2 with a message. Results are written to a
 //! temporary file next to `--out` and renamed over it only when the command
-//! succeeds, so a failing run never truncates or half-writes earlier results.
+//! succeeds, so a failing run never truncates or half-writes earlier results;
+//! a device, FIFO or descriptor (`/dev/null`, `/dev/stdout`) is written
+//! through, never replaced (`AtomicOut`).
 
 use clap::{Args, Parser, Subcommand};
 use drins::covariance;
@@ -22,6 +24,8 @@ use drins::runner::{run_threads, Record};
 use drins::units::ARCMIN;
 use drins::Scenario;
 use std::io::Write;
+#[cfg(unix)]
+use std::os::fd::AsFd;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -149,30 +153,137 @@ fn main() -> ExitCode {
     }
 }
 
-/// An output file written under a temporary name in the same directory and
-/// renamed over the target by [`commit`](Self::commit); dropped uncommitted,
-/// the temporary file is removed and the target is untouched.
+/// An output file. `--out` naming a regular file or nothing is written
+/// under a temporary name in the directory of the file it names (a symlink
+/// followed to its file, so the link stays) and renamed over it by
+/// [`commit`](Self::commit); dropped uncommitted, or at SIGINT, SIGTERM,
+/// SIGHUP or SIGXFSZ ([`cleanup`]), the temporary file is removed and the
+/// target is untouched. Anything else that can be written (a device such as
+/// `/dev/null`, a FIFO, a socket, a descriptor such as `/dev/stdout`) is
+/// written through and never replaced; a directory or a dangling symlink is
+/// refused. Either way `--out` is opened before the command runs, so an
+/// unwritable target fails before the work, not after it.
 struct AtomicOut {
-    target: PathBuf,
-    tmp: PathBuf,
+    /// `--out` as given (for messages).
+    shown: String,
+    /// The file renamed over, and the temporary file (`None`: written through).
+    replace: Option<(PathBuf, PathBuf)>,
     committed: bool,
+}
+
+/// What `--out` names, symlinks followed.
+enum Target {
+    /// A regular file or nothing yet: written to a temporary file, renamed over it.
+    Replace(PathBuf),
+    /// A device, FIFO, socket or descriptor: opened and written through.
+    Through,
+    /// `/dev/stdout` or `/dev/stderr` (through `/proc/self/fd/1` or `2`):
+    /// written to the process's own descriptor, so the results and the
+    /// summary lines follow each other as printed, whatever it is redirected to.
+    Std(u8),
+}
+
+fn out_target(target: &Path) -> Result<Target, String> {
+    let shown = target.display();
+    let meta = match std::fs::symlink_metadata(target) {
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+            return Ok(Target::Replace(target.into()))
+        }
+        Err(e) => return Err(format!("--out {shown}: {e}")),
+        Ok(m) => m,
+    };
+    // A descriptor (/dev/stdout -> /proc/self/fd/1 -> the file or pipe of
+    // the shell's redirection) is never replaced: renaming over the file it
+    // shows would leave the descriptor on the old one.
+    let (mut proc, mut std_fd) = (false, None);
+    if meta.file_type().is_symlink() {
+        let mut p = target.to_path_buf();
+        for _ in 0..40 {
+            let Ok(next) = std::fs::read_link(&p) else {
+                break;
+            };
+            p = p.parent().unwrap_or(Path::new("/")).join(next);
+            proc |= p.starts_with("/proc");
+            for (fd, name) in [(1, "/proc/self/fd/1"), (2, "/proc/self/fd/2")] {
+                if p == Path::new(name) {
+                    std_fd = Some(fd);
+                }
+            }
+        }
+    }
+    let followed = match std::fs::metadata(target) {
+        Ok(m) => m,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+            return Err(format!(
+                "--out {shown}: a symlink to a missing file (name the file itself)"
+            ))
+        }
+        Err(e) => return Err(format!("--out {shown}: {e}")),
+    };
+    if followed.is_dir() {
+        Err(format!("--out {shown} is a directory (name a file in it)"))
+    } else if let Some(fd) = std_fd {
+        Ok(Target::Std(fd))
+    } else if !followed.is_file() || proc {
+        Ok(Target::Through)
+    } else if meta.file_type().is_symlink() {
+        std::fs::canonicalize(target)
+            .map(Target::Replace)
+            .map_err(|e| format!("--out {shown}: {e}"))
+    } else {
+        Ok(Target::Replace(target.into()))
+    }
 }
 
 impl AtomicOut {
     fn create(target: &Path) -> Result<(Self, std::fs::File), String> {
-        let name = target
+        let shown = target.display().to_string();
+        let through =
+            |f: std::io::Result<std::fs::File>| f.map_err(|e| format!("cannot write {shown}: {e}"));
+        let file = match out_target(target)? {
+            Target::Replace(file) => file,
+            other => {
+                let f = match other {
+                    #[cfg(unix)]
+                    Target::Std(1) => through(
+                        std::io::stdout()
+                            .as_fd()
+                            .try_clone_to_owned()
+                            .map(Into::into),
+                    )?,
+                    #[cfg(unix)]
+                    Target::Std(_) => through(
+                        std::io::stderr()
+                            .as_fd()
+                            .try_clone_to_owned()
+                            .map(Into::into),
+                    )?,
+                    _ => through(std::fs::OpenOptions::new().write(true).open(target))?,
+                };
+                return Ok((
+                    AtomicOut {
+                        shown,
+                        replace: None,
+                        committed: false,
+                    },
+                    f,
+                ));
+            }
+        };
+        let name = file
             .file_name()
-            .ok_or_else(|| format!("--out {}: not a file name", target.display()))?;
+            .ok_or_else(|| format!("--out {shown}: not a file name"))?;
         let mut tmp_name = std::ffi::OsString::from(".");
         tmp_name.push(name);
         tmp_name.push(format!(".tmp-{}", std::process::id()));
-        let tmp = target.with_file_name(tmp_name);
+        let tmp = file.with_file_name(tmp_name);
         let f = std::fs::File::create(&tmp)
-            .map_err(|e| format!("cannot write {}: {e}", tmp.display()))?;
+            .map_err(|e| format!("cannot write {shown} (temporary {}): {e}", tmp.display()))?;
+        cleanup::arm(&tmp);
         Ok((
             AtomicOut {
-                target: target.to_path_buf(),
-                tmp,
+                shown,
+                replace: Some((file, tmp)),
                 committed: false,
             },
             f,
@@ -180,16 +291,16 @@ impl AtomicOut {
     }
 
     fn commit(mut self, f: std::fs::File) -> Result<(), String> {
+        let Some((file, tmp)) = &self.replace else {
+            self.committed = true;
+            return Ok(());
+        };
         f.sync_all()
-            .map_err(|e| format!("writing {}: {e}", self.tmp.display()))?;
+            .map_err(|e| format!("writing {}: {e}", self.shown))?;
         drop(f);
-        std::fs::rename(&self.tmp, &self.target).map_err(|e| {
-            format!(
-                "cannot rename {} to {}: {e}",
-                self.tmp.display(),
-                self.target.display()
-            )
-        })?;
+        std::fs::rename(tmp, file)
+            .map_err(|e| format!("cannot rename {} to {}: {e}", tmp.display(), file.display()))?;
+        cleanup::disarm();
         self.committed = true;
         Ok(())
     }
@@ -197,10 +308,75 @@ impl AtomicOut {
 
 impl Drop for AtomicOut {
     fn drop(&mut self) {
-        if !self.committed {
-            let _ = std::fs::remove_file(&self.tmp);
+        if let Some((_, tmp)) = &self.replace {
+            if !self.committed {
+                let _ = std::fs::remove_file(tmp);
+                cleanup::disarm();
+            }
         }
     }
+}
+
+/// Removes the temporary output file when the process is ended by SIGINT,
+/// SIGTERM, SIGHUP or SIGXFSZ (file size limit), then ends it by the same
+/// signal: the handler only unlinks one path (async-signal-safe) and
+/// re-raises with the default action.
+#[cfg(unix)]
+mod cleanup {
+    use std::ffi::{c_char, c_int, CString};
+    use std::os::unix::ffi::OsStrExt;
+    use std::path::Path;
+    use std::sync::atomic::{AtomicPtr, Ordering};
+    use std::sync::Once;
+
+    static TMP: AtomicPtr<c_char> = AtomicPtr::new(std::ptr::null_mut());
+    const SIGNALS: [c_int; 4] = [libc::SIGINT, libc::SIGTERM, libc::SIGHUP, libc::SIGXFSZ];
+
+    extern "C" fn on_signal(sig: c_int) {
+        let p = TMP.swap(std::ptr::null_mut(), Ordering::SeqCst);
+        // SAFETY: unlink, signal and raise are async-signal-safe; `p` is a
+        // NUL-terminated path leaked by `arm` and never freed once taken here.
+        unsafe {
+            if !p.is_null() {
+                libc::unlink(p);
+            }
+            libc::signal(sig, libc::SIG_DFL);
+            libc::raise(sig);
+        }
+    }
+
+    /// Remove `tmp` if a signal ends the process before [`disarm`].
+    pub fn arm(tmp: &Path) {
+        static INSTALL: Once = Once::new();
+        INSTALL.call_once(|| {
+            for sig in SIGNALS {
+                // SAFETY: installs a handler that only does async-signal-safe calls.
+                unsafe {
+                    libc::signal(sig, on_signal as extern "C" fn(c_int) as libc::sighandler_t)
+                };
+            }
+        });
+        let Ok(c) = CString::new(tmp.as_os_str().as_bytes()) else {
+            return;
+        };
+        disarm();
+        TMP.store(c.into_raw(), Ordering::SeqCst);
+    }
+
+    /// The temporary file was renamed or removed.
+    pub fn disarm() {
+        let p = TMP.swap(std::ptr::null_mut(), Ordering::SeqCst);
+        if !p.is_null() {
+            // SAFETY: `p` came from CString::into_raw in `arm` and the swap made it ours.
+            drop(unsafe { CString::from_raw(p) });
+        }
+    }
+}
+
+#[cfg(not(unix))]
+mod cleanup {
+    pub fn arm(_: &std::path::Path) {}
+    pub fn disarm() {}
 }
 
 /// A CSV writer on an [`AtomicOut`]; `finish` flushes and renames.
@@ -210,7 +386,7 @@ fn csv_out(target: &Path) -> Result<(AtomicOut, csv::Writer<std::fs::File>), Str
 }
 
 fn finish(a: AtomicOut, w: csv::Writer<std::fs::File>) -> Result<(), String> {
-    let name = a.target.display().to_string();
+    let name = a.shown.clone();
     let mut f = w
         .into_inner()
         .map_err(|e| format!("writing {name}: {}", e.error()))?;
@@ -307,6 +483,7 @@ fn cmd_montecarlo(args: &McArgs) -> Result<(), String> {
     }
     let (shard, shards) = args.shard.unwrap_or((0, 1));
     let seeds = shard_seeds(base, runs, shard, shards);
+    let (atomic, mut w) = csv_out(&args.out)?;
     let fix_times_h = &scenario.sim.reset.fix_times_h;
     // The seeds run in batches advancing together (drins::montecarlo::run_scenario);
     // the two-fix figures over the same record points (drins::metrics).
@@ -327,7 +504,6 @@ fn cmd_montecarlo(args: &McArgs) -> Result<(), String> {
             .map_err(|e| e.to_string())
     })
     .collect();
-    let (atomic, mut w) = csv_out(&args.out)?;
     let out = args.out.display().to_string();
     w.write_record(MC_HEADER).map_err(|e| e.to_string())?;
     let mut radial = Vec::new();
@@ -428,10 +604,10 @@ fn merge_rows(inputs: &[(String, String)]) -> Result<Vec<(u64, csv::StringRecord
 /// Covariance analysis (`drins::covariance`): one CSV with a `method` column.
 fn cmd_covariance(args: &CovArgs) -> Result<(), String> {
     let scenario = Scenario::from_path(&args.scenario).map_err(|e| e.to_string())?;
+    let (atomic, mut f) = AtomicOut::create(&args.out)?;
     let t = std::time::Instant::now();
     let results = covariance::analyse(&scenario, &args.methods).map_err(|e| e.to_string())?;
     let out = args.out.display().to_string();
-    let (atomic, mut f) = AtomicOut::create(&args.out)?;
     {
         let mut w = std::io::BufWriter::new(&mut f);
         covariance::write_csv(&mut w, &results).map_err(|e| format!("writing {out}: {e}"))?;
@@ -460,8 +636,8 @@ fn cmd_merge(args: &MergeArgs) -> Result<(), String> {
                 .map_err(|e| format!("cannot read {p}: {e}"))
         })
         .collect::<Result<Vec<_>, _>>()?;
-    let rows = merge_rows(&inputs)?;
     let (atomic, mut w) = csv_out(&args.out)?;
+    let rows = merge_rows(&inputs)?;
     let out = args.out.display().to_string();
     w.write_record(MC_HEADER).map_err(|e| e.to_string())?;
     let mut radial = Vec::new();
