@@ -24,7 +24,10 @@ pub const MIN_COMM_STEP_S: f64 = 1.0e-4;
 /// Most communication steps of one scenario run.
 pub const MAX_COMM_STEPS: f64 = 1.0e9;
 
-/// Most runs of one Monte Carlo campaign (each run keeps one summary row).
+/// Most runs of one Monte Carlo campaign. The rows are streamed to the
+/// output; each run keeps 8 bytes (its max radial error, for the exact
+/// median and 90th percentile, sorted in a copy at the end): 160 MB at
+/// this limit.
 pub const MAX_RUNS: u64 = 10_000_000;
 
 /// Most worker threads of a Monte Carlo campaign.

@@ -1,6 +1,7 @@
 //! Monte Carlo campaigns: many runs of one scenario with seeds base+0..N−1,
 //! in parallel (rayon). Results are collected in seed order, so statistics do
-//! not depend on the number of threads; `--shard i/N` runs a slice of seeds.
+//! not depend on the number of threads; `--shard i/N` runs a slice of seeds;
+//! [`for_each_run`] streams them chunk by chunk in bounded memory.
 
 use crate::error::Result;
 use crate::runner::{self, Summary};
@@ -44,10 +45,7 @@ pub fn run_batches<I: Sync, T: Send>(
     threads: usize,
     f: impl Fn(&[I]) -> Vec<T> + Sync + Send,
 ) -> Vec<T> {
-    let workers = match threads {
-        0 => std::thread::available_parallelism().map_or(1, |n| n.get()),
-        t => t.min(crate::limits::MAX_THREADS),
-    };
+    let workers = workers(threads);
     let batches = items.len().div_ceil(MAX_BATCH).div_ceil(workers) * workers;
     let size = items.len().div_ceil(batches.max(1)).max(1);
     let batches: Vec<&[I]> = items.chunks(size).collect();
@@ -56,6 +54,47 @@ pub fn run_batches<I: Sync, T: Send>(
         .into_iter()
         .flatten()
         .collect()
+}
+
+/// The worker threads `threads` stands for (0 = all cores).
+fn workers(threads: usize) -> usize {
+    match threads {
+        0 => std::thread::available_parallelism().map_or(1, |n| n.get()),
+        t => t.min(crate::limits::MAX_THREADS),
+    }
+}
+
+/// Runs [`for_each_run`] holds at once per worker thread: four full
+/// batches, so the threads stay busy while a chunk's results are written.
+pub const STREAM_RUNS_PER_THREAD: usize = 4 * MAX_BATCH;
+
+/// [`run_scenario`] in consecutive chunks of seeds of
+/// [`STREAM_RUNS_PER_THREAD`] per worker thread, each chunk's results handed
+/// to `each(seed, result)` in seed order before the next chunk runs: memory
+/// holds one chunk's final simulators (a few kB each), not the campaign's,
+/// so a campaign of any length runs in the same memory. The results are
+/// those of [`run_scenario`], bit for bit (they do not depend on how the
+/// seeds are batched). Stops at the first error `each` returns.
+pub fn for_each_run<O: Send, E>(
+    scenario: &Scenario,
+    seeds: impl IntoIterator<Item = u64>,
+    threads: usize,
+    observer: impl Fn(u64) -> O + Sync + Send,
+    observe: impl Fn(&mut O, &Simulator) + Sync + Send,
+    mut each: impl FnMut(u64, Result<ScenarioRun<O>>) -> std::result::Result<(), E>,
+) -> std::result::Result<(), E> {
+    let chunk = (workers(threads) * STREAM_RUNS_PER_THREAD).max(1);
+    let mut seeds = seeds.into_iter();
+    loop {
+        let part: Vec<u64> = seeds.by_ref().take(chunk).collect();
+        if part.is_empty() {
+            return Ok(());
+        }
+        let runs = run_scenario(scenario, &part, threads, &observer, &observe);
+        for (&seed, r) in part.iter().zip(runs) {
+            each(seed, r)?;
+        }
+    }
 }
 
 /// One run of [`run_scenarios`]: the final simulator, the summary and the
@@ -124,7 +163,10 @@ pub fn run_scenario<O: Send>(
 
 /// Median and quantiles of a sample (linear interpolation between order statistics).
 pub fn quantile(values: &[f64], q: f64) -> f64 {
-    let mut v: Vec<f64> = values.iter().copied().filter(|x| x.is_finite()).collect();
+    // One exact-size copy (a filtered collect grows by doubling: 3x the
+    // sample at the peak of a 10⁶-run campaign).
+    let mut v = values.to_vec();
+    v.retain(|x| x.is_finite());
     if v.is_empty() {
         return f64::NAN;
     }
@@ -137,10 +179,19 @@ pub fn quantile(values: &[f64], q: f64) -> f64 {
 
 /// The seeds of shard `i` of `n` (0-based) out of `base..base+count`.
 pub fn shard_seeds(base: u64, count: u64, shard: u64, shards: u64) -> Vec<u64> {
+    shard_seed_iter(base, count, shard, shards).collect()
+}
+
+/// [`shard_seeds`] one by one (a campaign of 10⁷ seeds need not hold them).
+pub fn shard_seed_iter(
+    base: u64,
+    count: u64,
+    shard: u64,
+    shards: u64,
+) -> impl Iterator<Item = u64> {
     (0..count)
-        .filter(|k| k % shards == shard)
-        .map(|k| base + k)
-        .collect()
+        .filter(move |k| k % shards == shard)
+        .map(move |k| base + k)
 }
 
 #[cfg(test)]
@@ -160,6 +211,49 @@ mod tests {
         let seeds: Vec<u64> = (0..64).collect();
         let f = |s: u64| (s as f64).sqrt() * 3.0;
         assert_eq!(run_seeds(&seeds, 1, f), run_seeds(&seeds, 2, f));
+    }
+
+    /// M1: the results are handed over chunk by chunk, in seed order and
+    /// equal to run_scenario's, while later runs have not started (all
+    /// runs' simulators were held to the end: 8.4 kB per run).
+    #[test]
+    fn for_each_run_streams_in_seed_order_in_bounded_chunks() {
+        use std::sync::atomic::{AtomicUsize, Ordering};
+        let scenario = Scenario::from_toml(
+            "[run]\nduration_h = 0.0005\n[sim]\nimu_rate_hz = 10.0\n",
+            "t.toml",
+        )
+        .unwrap();
+        let seeds: Vec<u64> = (1..=600).collect();
+        let started = AtomicUsize::new(0);
+        let chunk = 2 * STREAM_RUNS_PER_THREAD;
+        let mut got = Vec::new();
+        for_each_run(
+            &scenario,
+            seeds.iter().copied(),
+            2,
+            |_| started.fetch_add(1, Ordering::SeqCst),
+            |_, _| {},
+            |seed, r| {
+                let done = got.len() / chunk + 1;
+                assert!(
+                    started.load(Ordering::SeqCst) <= done * chunk,
+                    "seed {seed}"
+                );
+                let (sim, s, _) = r.map_err(|e| e.to_string())?;
+                got.push((seed, s.max_radial_m.to_bits(), sim.to_bytes()));
+                Ok::<(), String>(())
+            },
+        )
+        .unwrap();
+        let all = run_scenario(&scenario, &seeds, 2, |_| (), |_, _| {});
+        assert_eq!(got.len(), seeds.len());
+        for ((seed, radial, bytes), (k, r)) in got.iter().zip(all.into_iter().enumerate()) {
+            let (sim, s, _) = r.unwrap();
+            assert_eq!(*seed, seeds[k]);
+            assert_eq!(*radial, s.max_radial_m.to_bits());
+            assert!(*bytes == sim.to_bytes(), "seed {seed}");
+        }
     }
 
     #[test]

@@ -18,7 +18,7 @@ use clap::{Args, Parser, Subcommand};
 use drins::covariance;
 use drins::limits::{MAX_RUNS, MAX_THREADS};
 use drins::metrics::{TprMetricsBuilder, PAPER_WINDOW_H};
-use drins::montecarlo::{quantile, run_scenario, shard_seeds};
+use drins::montecarlo::{for_each_run, quantile, shard_seed_iter};
 use drins::reset::ResetMethod;
 use drins::runner::{run_threads, Record};
 use drins::units::ARCMIN;
@@ -482,14 +482,26 @@ fn cmd_montecarlo(args: &McArgs) -> Result<(), String> {
         ));
     }
     let (shard, shards) = args.shard.unwrap_or((0, 1));
-    let seeds = shard_seeds(base, runs, shard, shards);
+    let count = if runs > shard {
+        (runs - shard).div_ceil(shards)
+    } else {
+        0
+    };
+    let seeds = shard_seed_iter(base, runs, shard, shards);
     let (atomic, mut w) = csv_out(&args.out)?;
     let fix_times_h = &scenario.sim.reset.fix_times_h;
-    // The seeds run in batches advancing together (drins::montecarlo::run_scenario);
-    // the two-fix figures over the same record points (drins::metrics).
-    let results: Vec<_> = run_scenario(
+    let out = args.out.display().to_string();
+    let write_err = |e: csv::Error| format!("writing {out}: {e}");
+    w.write_record(MC_HEADER).map_err(write_err)?;
+    // One number per run is kept for the quantiles (8 bytes a run); the rows
+    // are written as the chunks of runs finish, in seed order
+    // (drins::montecarlo::for_each_run: the seeds of a chunk run in batches
+    // advancing together), the two-fix figures over the same record points
+    // (drins::metrics).
+    let mut radial = Vec::with_capacity(count as usize);
+    for_each_run(
         &scenario,
-        &seeds,
+        seeds,
         args.threads as usize,
         |_| TprMetricsBuilder::for_fix_times(fix_times_h, &[PAPER_WINDOW_H]),
         |m, sim| {
@@ -497,43 +509,35 @@ fn cmd_montecarlo(args: &McArgs) -> Result<(), String> {
                 m.observe(sim)
             }
         },
-    )
-    .into_iter()
-    .map(|r| {
-        r.map(|(sim, s, m)| (s, m.map(|m| m.finish(&sim))))
-            .map_err(|e| e.to_string())
-    })
-    .collect();
-    let out = args.out.display().to_string();
-    w.write_record(MC_HEADER).map_err(|e| e.to_string())?;
-    let mut radial = Vec::new();
-    for (seed, r) in seeds.iter().zip(&results) {
-        let (s, m) = r.as_ref().map_err(|e| format!("seed {seed}: {e}"))?;
-        radial.push(s.max_radial_m);
-        let (window, after) = match m {
-            Some(m) => (
-                format!("{:.6}", m.max_radial_m[0]),
-                format!("{:.6}", m.phi_up_after_t2_rad / ARCMIN),
-            ),
-            None => Default::default(),
-        };
-        w.write_record([
-            seed.to_string(),
-            format!("{:.6}", s.max_radial_m),
-            format!("{:.6}", s.final_radial_m),
-            format!("{:.6}", s.final_phi_up_arcmin),
-            s.tpr_azimuth_estimate_arcmin
-                .map(|x| format!("{x:.6}"))
-                .unwrap_or_default(),
-            window,
-            after,
-        ])
-        .map_err(|e| e.to_string())?;
-    }
+        |seed, r| {
+            let (sim, s, m) = r.map_err(|e| format!("seed {seed}: {e}"))?;
+            let m = m.map(|m| m.finish(&sim));
+            radial.push(s.max_radial_m);
+            let (window, after) = match m {
+                Some(m) => (
+                    format!("{:.6}", m.max_radial_m[0]),
+                    format!("{:.6}", m.phi_up_after_t2_rad / ARCMIN),
+                ),
+                None => Default::default(),
+            };
+            w.write_record([
+                seed.to_string(),
+                format!("{:.6}", s.max_radial_m),
+                format!("{:.6}", s.final_radial_m),
+                format!("{:.6}", s.final_phi_up_arcmin),
+                s.tpr_azimuth_estimate_arcmin
+                    .map(|x| format!("{x:.6}"))
+                    .unwrap_or_default(),
+                window,
+                after,
+            ])
+            .map_err(write_err)
+        },
+    )?;
     finish(atomic, w)?;
     println!(
         "runs {} (shard {shard}/{shards}), results in {out}",
-        seeds.len()
+        radial.len()
     );
     print_stats(&radial);
     Ok(())
