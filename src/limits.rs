@@ -8,6 +8,13 @@
 /// minute, and at 200 Hz it is 277 h of simulated time in one call.
 pub const MAX_TICKS_PER_CALL: u64 = 200_000_000;
 
+/// Most communication points a single call may cross
+/// (`drins_sim_step_source`): each samples the truth source and sets a
+/// segment (~0.4 µs), so 1e8 points is about the work of
+/// [`MAX_TICKS_PER_CALL`] ticks. The tick bound alone let a 1e-4-s step with a
+/// 1-Hz IMU (both legal) make a legal 2e8-s call run for 214 h.
+pub const MAX_POINTS_PER_CALL: u64 = 100_000_000;
+
 /// Longest scenario run (h): 100 000 h (11 years) catches unit mistakes
 /// (seconds typed as hours) without limiting any real campaign.
 pub const MAX_DURATION_H: f64 = 100_000.0;

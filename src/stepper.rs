@@ -10,7 +10,7 @@
 //! saved with the simulator, a restore at or between communication points
 //! continues bit-identically.
 
-use crate::error::{Error, Result};
+use crate::error::{Error, Num, Result};
 use crate::limits;
 use crate::sim::Simulator;
 use crate::truth::source::TruthSource;
@@ -23,6 +23,35 @@ struct Cursor {
     reached: u64,
     /// True if the simulator's segment targets point `reached + 1`.
     targeting: bool,
+}
+
+/// Why `sim` cannot be driven by `source` from where it stands, if it
+/// cannot: its internal truth is more than `plausibility.jump_max_m` from
+/// the source at the simulator's time (a state saved with another truth
+/// source, or a simulator that external truth took elsewhere). Driving it
+/// on would move the internal truth the whole distance in one step (11 000
+/// km in 1 s). A source that cannot be sampled there is not checked here
+/// (sampling it fails by name when the simulator steps).
+pub fn source_mismatch(sim: &Simulator, source: &TruthSource) -> Option<String> {
+    use crate::units::DEG;
+    let t = sim.time_s();
+    let sample = source.try_sample(t).ok()?;
+    let d = sim.tracking_error_to(&sample);
+    let max = sim.config().plausibility.jump_max_m;
+    if d <= max {
+        return None;
+    }
+    let k = sim.truth_kinematics();
+    Some(format!(
+        "at t = {} s the internal truth is at ({:.4}, {:.4}) deg, {} m from the handle's truth source there ({:.4}, {:.4}) deg: more than plausibility.jump_max_m = {} m (a state saved with another truth source, or external truth fed elsewhere?)",
+        Num(t),
+        k.lat_rad / DEG,
+        k.lon_rad / DEG,
+        Num(d.round()),
+        sample.lat_rad / DEG,
+        sample.lon_rad / DEG,
+        Num(max)
+    ))
 }
 
 /// The communication-point clock of a run. Its saved form is its
@@ -123,10 +152,14 @@ impl SourceStepper {
     }
 
     /// Synchronizes with a simulator driven by something else: the last point
-    /// at or before its time counts as reached.
-    fn sync(&mut self, sim: &Simulator) -> Result<Cursor> {
+    /// at or before its time counts as reached; its internal truth must be
+    /// where `source` is ([`source_mismatch`]).
+    fn sync(&mut self, sim: &Simulator, source: &TruthSource) -> Result<Cursor> {
         if let Some(c) = self.cursor {
             return Ok(c);
+        }
+        if let Some(m) = source_mismatch(sim, source) {
+            return Err(Error::input("truth source", m));
         }
         let now = sim.time_s();
         if now < 0.0 {
@@ -154,7 +187,7 @@ impl SourceStepper {
     /// Runs to the next communication point (all its ticks). Returns false,
     /// doing nothing, at the end of a bounded run.
     pub fn step_point(&mut self, sim: &mut Simulator, source: &TruthSource) -> Result<bool> {
-        let c = self.sync(sim)?;
+        let c = self.sync(sim, source)?;
         let i = c.reached + 1;
         if self.points().is_some_and(|n| i > n) {
             return Ok(false);
@@ -186,7 +219,8 @@ impl SourceStepper {
     /// Runs every tick with t_k <= `t_end_s`, crossing communication points
     /// on the way; a call ending between two points leaves the simulator
     /// heading for the next one, which the following call continues. The
-    /// whole call may run at most [`MAX_TICKS_PER_CALL`](limits::MAX_TICKS_PER_CALL) ticks.
+    /// whole call may run at most [`MAX_TICKS_PER_CALL`](limits::MAX_TICKS_PER_CALL) ticks
+    /// and cross at most [`MAX_POINTS_PER_CALL`](limits::MAX_POINTS_PER_CALL) points.
     pub fn advance_until(
         &mut self,
         sim: &mut Simulator,
@@ -205,11 +239,23 @@ impl SourceStepper {
                 ),
             ));
         }
+        let points = (t_end_s - now) / self.comm_step_s;
+        if points > limits::MAX_POINTS_PER_CALL as f64 {
+            return Err(Error::input(
+                "seconds",
+                format!(
+                    "{} s is {points:.3e} communication points of {} s, more than the {:e} one call may cross; split the step",
+                    Num(t_end_s - now),
+                    Num(self.comm_step_s),
+                    limits::MAX_POINTS_PER_CALL as f64
+                ),
+            ));
+        }
         // A point this close after t_end belongs to this call (masters summing
         // steps land within ~1e-12 s of it); 1e-6 of a tick never skips a tick.
         let snap = 1e-6 * sim.dt_s();
         loop {
-            let c = self.sync(sim)?;
+            let c = self.sync(sim, source)?;
             let i = c.reached.checked_add(1).ok_or_else(|| Error::State {
                 reason: "communication point counter overflow".into(),
             })?;

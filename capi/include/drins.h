@@ -425,9 +425,11 @@ enum drins_status drins_sim_step_ticks(struct drins_sim *sim, uint64_t ticks);
  * on the following call, bit-identically to one longer call (also across
  * `drins_sim_save_state` / `drins_sim_restore_state`).
  *
- * Errors: `DRINS_INVALID_ARGUMENT` (seconds negative, non-finite or more
- * than the per-call tick limit; a CSV truth source asked for a time outside
- * its rows), `DRINS_NON_FINITE`.
+ * Errors: `DRINS_INVALID_ARGUMENT` (seconds negative, non-finite, more
+ * than the per-call tick limit (2e8 ticks) or crossing more than 1e8
+ * communication points; a CSV truth source asked for a time outside its
+ * rows; after external truth, an internal truth more than
+ * `plausibility.jump_max_m` from the source), `DRINS_NON_FINITE`.
  *
  * # Safety
  * `sim` is a live handle.
@@ -554,7 +556,9 @@ enum drins_status drins_sim_save_state(struct drins_sim *sim,
  *
  * Errors: `DRINS_NULL_POINTER` (buf with len > 0), `DRINS_STATE` (bad magic,
  * other version, truncated, corrupt or inconsistent bytes, trailing bytes,
- * a state saved with another `run.comm_step_s`).
+ * a state saved with another `run.comm_step_s`, a state whose internal
+ * truth is more than `plausibility.jump_max_m` from this handle's truth
+ * source at the state's time: the message names both positions).
  *
  * # Safety
  * `sim` is a live handle; `buf` is readable for `len` bytes.

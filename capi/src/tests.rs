@@ -699,3 +699,93 @@ fn h1_fixes_on_one_tick_are_refused_at_creation() {
         );
     }
 }
+
+/// M2: one call's work is bounded in communication points as well as in
+/// ticks: a 1e-4-s comm step with a 1-Hz IMU (both legal) made a legal 2e8-s
+/// call run about 214 h; it is refused at once, naming the limit.
+#[test]
+fn m2_step_source_bounds_communication_points() {
+    let (st, h) = new(Some(
+        r#"{"run": {"comm_step_s": 1e-4}, "sim": {"imu_rate_hz": 1.0}}"#,
+    ));
+    assert_eq!(st, DRINS_OK, "{}", msg(null()));
+    let t = std::time::Instant::now();
+    unsafe {
+        assert_eq!(drins_sim_step_source(h, 2e8), DRINS_INVALID_ARGUMENT);
+        let m = msg(h);
+        assert!(
+            m.contains("`seconds`") && m.contains("communication points") && m.contains("1e8"),
+            "{m}"
+        );
+        assert_eq!(errors_bits(h).0, 0, "nothing ran");
+        assert_eq!(drins_sim_step_source(h, 2.0), DRINS_OK, "{}", msg(h));
+        assert_eq!(errors_bits(h).0, 2);
+        drins_sim_free(h);
+    }
+    assert!(t.elapsed().as_secs_f64() < 5.0);
+}
+
+/// M3: a state is checked against the handle's truth source: restored into
+/// a handle whose source is elsewhere it is refused naming both positions
+/// (it returned OK, and the next step_source moved the internal truth
+/// 11 000 km in 1 s); so is step_source on a simulator that other truth
+/// took away from its source.
+#[test]
+fn m3_state_and_truth_source_must_agree() {
+    let wuhan_json = r#"{"run": {"comm_step_s": 0.5}}"#;
+    let equator = r#"{"run": {"comm_step_s": 0.5}, "truth": {"kind": "stationary", "latitude_deg": 0.0, "longitude_deg": 0.0}}"#;
+    let (_, a) = new(Some(wuhan_json));
+    let (_, b) = new(Some(equator));
+    unsafe {
+        assert_eq!(drins_sim_step_source(a, 1.0), DRINS_OK);
+        let bytes = save(a);
+        let before = save(b);
+        assert_eq!(
+            drins_sim_restore_state(b, bytes.as_ptr(), bytes.len()),
+            DRINS_STATE
+        );
+        let m = msg(b);
+        assert!(
+            m.contains("truth source")
+                && m.contains("30.39")
+                && m.contains("114.3")
+                && m.contains("0, 0"),
+            "{m}"
+        );
+        assert_eq!(save(b), before, "the handle is unchanged");
+        // The same bytes into a handle with the same source restore.
+        let (_, c) = new(Some(wuhan_json));
+        assert_eq!(
+            drins_sim_restore_state(c, bytes.as_ptr(), bytes.len()),
+            DRINS_OK,
+            "{}",
+            msg(c)
+        );
+        // External truth far from the source, then step_source.
+        let mut far = null_mut();
+        let json = CString::new(wuhan_json).unwrap();
+        assert_eq!(
+            drins_sim_new_with_truth(json.as_ptr(), &wuhan(0.0), &mut far),
+            DRINS_OK
+        );
+        // 10 m/s² north for 30 s, then 300 m/s: 25.5 km from the source at 100 s.
+        for k in 1..=100 {
+            let t = k as f64;
+            let (north, v) = if t <= 30.0 {
+                (5.0 * t * t, 10.0 * t)
+            } else {
+                (4500.0 + 300.0 * (t - 30.0), 300.0)
+            };
+            let mut s = wuhan(t);
+            s.latitude_deg += north / 110_860.0;
+            s.v_north_mps = v;
+            assert_eq!(drins_sim_advance(far, &s), DRINS_OK, "{}", msg(far));
+        }
+        assert_eq!(drins_sim_step_source(far, 1.0), DRINS_INVALID_ARGUMENT);
+        let m = msg(far);
+        assert!(m.contains("truth source") && m.contains("jump_max"), "{m}");
+        for h in [a, b, c, far] {
+            drins_sim_free(h);
+        }
+    }
+}
