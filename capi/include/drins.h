@@ -536,7 +536,8 @@ enum drins_status drins_sim_get_outputs(struct drins_sim *sim, double *values, s
  * `*out_len` receives the size in bytes: on `DRINS_OK` the number written,
  * on `DRINS_BUFFER_TOO_SMALL` the size needed (and `buf` is untouched). Pass
  * `buf = NULL, len = 0` to query the size. The handle's scenario (run and
- * truth source) is not part of the state.
+ * truth source) is not part of the state. A state larger than a restore
+ * accepts (16 MiB) is not saved: `DRINS_STATE` naming the size.
  *
  * # Safety
  * `sim` is a live handle; `buf` is NULL or writable for `len` bytes;

@@ -597,8 +597,7 @@ pub unsafe extern "C" fn drins_sim_set_truth(
     unsafe {
         with_sim(sim, |h| {
             let s = read_sample(sample, "sample")?;
-            let w = h.sim.check_inputs(None, &s)?;
-            h.sim.set_target(&s)?;
+            let ((), w) = h.sim.with_checked_inputs(&s, |sim| sim.set_target(&s))?;
             h.stepper.detach();
             h.last_warning = to_cstring(&w.join("; "));
             Ok(())
@@ -620,10 +619,11 @@ pub unsafe extern "C" fn drins_sim_advance(
     unsafe {
         with_sim(sim, |h| {
             let s = read_sample(sample, "sample")?;
-            let w = h.sim.check_inputs(None, &s)?;
+            // Detached even if the advance fails part-way (ticks may have run).
             h.stepper.detach();
+            let ((), w) = h.sim.with_checked_inputs(&s, |sim| sim.advance_to(&s))?;
             h.last_warning = to_cstring(&w.join("; "));
-            Ok(h.sim.advance_to(&s)?)
+            Ok(())
         })
     }
 }
@@ -952,7 +952,8 @@ pub unsafe extern "C" fn drins_sim_get_outputs(
 /// `*out_len` receives the size in bytes: on `DRINS_OK` the number written,
 /// on `DRINS_BUFFER_TOO_SMALL` the size needed (and `buf` is untouched). Pass
 /// `buf = NULL, len = 0` to query the size. The handle's scenario (run and
-/// truth source) is not part of the state.
+/// truth source) is not part of the state. A state larger than a restore
+/// accepts (16 MiB) is not saved: `DRINS_STATE` naming the size.
 ///
 /// # Safety
 /// `sim` is a live handle; `buf` is NULL or writable for `len` bytes;
@@ -971,6 +972,16 @@ pub unsafe extern "C" fn drins_sim_save_state(
                 return Err(Fail::null("out_len"));
             }
             let bytes = stepper::save(&h.sim, &h.stepper);
+            if bytes.len() as u64 > drins_core::limits::MAX_STATE_BYTES {
+                return Err(Fail::new(
+                    drins_status::DRINS_STATE,
+                    format!(
+                        "the state is {} bytes, more than the {} bytes a restore accepts (limits::MAX_STATE_BYTES); not saved",
+                        bytes.len(),
+                        drins_core::limits::MAX_STATE_BYTES
+                    ),
+                ));
+            }
             if buf.is_null() || len < bytes.len() {
                 *out_len = bytes.len();
                 return Err(Fail::new(

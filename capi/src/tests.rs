@@ -789,3 +789,67 @@ fn m3_state_and_truth_source_must_agree() {
         }
     }
 }
+
+/// L1: a failed drins_sim_set_truth or drins_sim_advance changes no
+/// plausibility episode and no warning: the next good call that exceeds the
+/// soft bound still warns, and the last warning stays that of the latest
+/// successful call.
+#[test]
+fn l1_failed_calls_change_no_warning_episode() {
+    let warning = |h| unsafe {
+        CStr::from_ptr(drins_sim_last_warning(h))
+            .to_string_lossy()
+            .into_owned()
+    };
+    let off = |t: f64| {
+        let mut s = wuhan(t);
+        s.latitude_deg += 500.0 / 111_000.0;
+        s
+    };
+    let (_, h) = new(None);
+    unsafe {
+        assert_eq!(drins_sim_advance(h, &wuhan(10.0)), DRINS_OK);
+        // 500 m off (soft bound) but before the simulator time: refused.
+        assert_eq!(drins_sim_set_truth(h, &off(5.0)), DRINS_SEQUENCE);
+        assert_eq!(warning(h), "");
+        assert_eq!(drins_sim_set_truth(h, &off(20.0)), DRINS_OK, "{}", msg(h));
+        assert!(warning(h).contains("jump_warn"), "{}", warning(h));
+        drins_sim_step(h, 10.0);
+        // Back on the source: the episode ends.
+        assert_eq!(drins_sim_advance(h, &wuhan(30.0)), DRINS_OK);
+        assert_eq!(drins_sim_advance(h, &wuhan(35.0)), DRINS_OK);
+        assert_eq!(warning(h), "");
+        // 500 m off but too far ahead to run in one call: refused.
+        assert_eq!(drins_sim_advance(h, &off(1e9)), DRINS_INVALID_ARGUMENT);
+        assert_eq!(warning(h), "", "a failed advance set the warning");
+        assert_eq!(drins_sim_advance(h, &off(40.0)), DRINS_OK, "{}", msg(h));
+        assert!(warning(h).contains("jump_warn"), "{}", warning(h));
+        drins_sim_free(h);
+    }
+}
+
+/// L12: a state larger than a restore accepts (16 MiB) is refused when it
+/// is saved, naming the size (it was saved with OK and refused on restore).
+#[test]
+fn l12_a_state_too_large_to_restore_is_not_saved() {
+    let times: Vec<String> = (1..=2_200_000)
+        .map(|k| format!("{}", k as f64 * 0.01))
+        .collect();
+    let json = format!(
+        r#"{{"sim": {{"reset": {{"method": "conventional", "fix_times_h": [{}]}}}}}}"#,
+        times.join(",")
+    );
+    let (st, h) = new(Some(&json));
+    assert_eq!(st, DRINS_OK, "{}", msg(null()));
+    unsafe {
+        let mut need = 0usize;
+        assert_eq!(
+            drins_sim_save_state(h, null_mut(), 0, &mut need),
+            DRINS_STATE
+        );
+        let m = msg(h);
+        assert!(m.contains("16777216") && m.contains("bytes"), "{m}");
+        assert_eq!(need, 0, "no size written");
+        drins_sim_free(h);
+    }
+}

@@ -157,6 +157,26 @@ impl Simulator {
         Ok(warnings)
     }
 
+    /// [`check_inputs`](Self::check_inputs) of `target`, then `f`; if `f`
+    /// fails, the plausibility episodes are those before the check, so a
+    /// refused call consumes no warning episode. Returns `f`'s value and the
+    /// warnings.
+    pub fn with_checked_inputs<T>(
+        &mut self,
+        target: &TruthSample,
+        f: impl FnOnce(&mut Self) -> Result<T>,
+    ) -> Result<(T, Vec<String>)> {
+        let before = self.episodes;
+        let warnings = self.check_inputs(None, target)?;
+        match f(self) {
+            Ok(t) => Ok((t, warnings)),
+            Err(e) => {
+                self.episodes = before;
+                Err(e)
+            }
+        }
+    }
+
     /// Sets the next truth sample: the internal truth will run from its
     /// current state toward it (a new C¹ segment starting now).
     pub fn set_target(&mut self, target: &TruthSample) -> Result<()> {
