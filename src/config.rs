@@ -141,7 +141,7 @@ impl SimConfig {
     /// The one validation of a configuration: every row's range
     /// ([`table`](Self::table)), then the rules across fields: the custom
     /// turntable steps ([`TurntableConfig::check_steps`]) and the reset's fix
-    /// times ([`ResetConfig::check_fix_times`]).
+    /// times at the IMU rate ([`ResetConfig::check_fix_times`]).
     pub fn validate(&self) -> Result<()> {
         // The rows are built here rather than read from the cached table: a
         // static's heap memory is never freed when a host unloads the FMU
@@ -150,7 +150,7 @@ impl SimConfig {
             row.check(self)?;
         }
         self.turntable.check_steps()?;
-        self.reset.check_fix_times()
+        self.reset.check_fix_times(self.imu_rate_hz)
     }
 
     /// The configuration in SI, validated: what every consumer of a
@@ -322,7 +322,8 @@ mod tests {
             let refused = |x: f64| {
                 let e = with(row, x).expect_err(&format!("{} = {x} accepted", row.key));
                 assert!(
-                    e.contains(&format!("`{}`", row.key)) && e.contains(&format!("got {x}")),
+                    e.contains(&format!("`{}`", row.key))
+                        && e.contains(&format!("got {}", crate::error::Num(x))),
                     "{e}"
                 );
             };

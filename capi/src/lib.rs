@@ -694,8 +694,7 @@ pub unsafe extern "C" fn drins_sim_set_truth(
     unsafe {
         with_sim(sim, |h| {
             let s = read_sample(sample, "sample")?;
-            let w = h.sim.check_inputs(None, &s)?;
-            h.sim.set_target(&s)?;
+            let ((), w) = h.sim.with_checked_inputs(&s, |sim| sim.set_target(&s))?;
             h.stepper.detach();
             h.last_warning = to_cstring(&w.join("; "));
             Ok(())
@@ -717,10 +716,11 @@ pub unsafe extern "C" fn drins_sim_advance(
     unsafe {
         with_sim(sim, |h| {
             let s = read_sample(sample, "sample")?;
-            let w = h.sim.check_inputs(None, &s)?;
+            // Detached even if the advance fails part-way (ticks may have run).
             h.stepper.detach();
+            let ((), w) = h.sim.with_checked_inputs(&s, |sim| sim.advance_to(&s))?;
             h.last_warning = to_cstring(&w.join("; "));
-            Ok(h.sim.advance_to(&s)?)
+            Ok(())
         })
     }
 }
@@ -838,9 +838,11 @@ pub unsafe extern "C" fn drins_sim_step_ticks(sim: *mut drins_sim, ticks: u64) -
 /// on the following call, bit-identically to one longer call (also across
 /// `drins_sim_save_state` / `drins_sim_restore_state`).
 ///
-/// Errors: `DRINS_INVALID_ARGUMENT` (seconds negative, non-finite or more
-/// than the per-call tick limit; a CSV truth source asked for a time outside
-/// its rows), `DRINS_NON_FINITE`.
+/// Errors: `DRINS_INVALID_ARGUMENT` (seconds negative, non-finite, more
+/// than the per-call tick limit (2e8 ticks) or crossing more than 1e8
+/// communication points; a CSV truth source asked for a time outside its
+/// rows; after external truth, an internal truth more than
+/// `plausibility.jump_max_m` from the source), `DRINS_NON_FINITE`.
 ///
 /// # Safety
 /// `sim` is a live handle.
@@ -1121,7 +1123,8 @@ pub unsafe extern "C" fn drins_sim_get_outputs(
 /// `*out_len` receives the size in bytes: on `DRINS_OK` the number written,
 /// on `DRINS_BUFFER_TOO_SMALL` the size needed (and `buf` is untouched). Pass
 /// `buf = NULL, len = 0` to query the size. The handle's scenario (run and
-/// truth source) is not part of the state.
+/// truth source) is not part of the state. A state larger than a restore
+/// accepts (16 MiB) is not saved: `DRINS_STATE` naming the size.
 ///
 /// # Safety
 /// `sim` is a live handle; `buf` is NULL or writable for `len` bytes;
@@ -1140,6 +1143,16 @@ pub unsafe extern "C" fn drins_sim_save_state(
                 return Err(Fail::null("out_len"));
             }
             let bytes = stepper::save(&h.sim, &h.stepper);
+            if bytes.len() as u64 > drins_core::limits::MAX_STATE_BYTES {
+                return Err(Fail::new(
+                    drins_status::DRINS_STATE,
+                    format!(
+                        "the state is {} bytes, more than the {} bytes a restore accepts (limits::MAX_STATE_BYTES); not saved",
+                        bytes.len(),
+                        drins_core::limits::MAX_STATE_BYTES
+                    ),
+                ));
+            }
             if buf.is_null() || len < bytes.len() {
                 *out_len = bytes.len();
                 return Err(Fail::new(
@@ -1166,7 +1179,9 @@ pub unsafe extern "C" fn drins_sim_save_state(
 ///
 /// Errors: `DRINS_NULL_POINTER` (buf with len > 0), `DRINS_STATE` (bad magic,
 /// other version, truncated, corrupt or inconsistent bytes, trailing bytes,
-/// a state saved with another `run.comm_step_s`).
+/// a state saved with another `run.comm_step_s`, a state whose internal
+/// truth is more than `plausibility.jump_max_m` from this handle's truth
+/// source at the state's time: the message names both positions).
 ///
 /// # Safety
 /// `sim` is a live handle; `buf` is readable for `len` bytes.
@@ -1187,6 +1202,12 @@ pub unsafe extern "C" fn drins_sim_restore_state(
                 std::slice::from_raw_parts(buf, len)
             };
             let (sim, stepper) = stepper::restore(bytes)?;
+            if let Some(m) = stepper::source_mismatch(&sim, &h.source) {
+                return Err(Fail::new(
+                    drins_status::DRINS_STATE,
+                    format!("bad simulator state for this handle's truth source: {m}"),
+                ));
+            }
             let comm = h.scenario.run.comm_step_s;
             let stepper = match stepper {
                 Some(st) if st.comm_step_s() != comm => {

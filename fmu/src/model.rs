@@ -124,7 +124,7 @@ impl Model for DualAxisIns {
         let frame = &ctx.params.cfg.truth;
         let (given, _) = ctx.inputs.given(frame.frame, &[]);
         let sim = Simulator::start(&ctx.params.sim_config(), ctx.start_time_s, given)
-            .map_err(|e| e.to_string())?;
+            .map_err(|e| ctx.params.interface_names(&e.to_string()))?;
         let place = if frame.frame.is_local() {
             format!(
                 ", truth.frame {} at origin ({}, {}) deg, {} m",

@@ -51,7 +51,10 @@ pub(crate) fn loops(cfg: &SimSi, lat_rad: f64, h_m: f64) -> (Damping, ResetConte
 }
 
 /// The scheduled fixes: their ticks (from `reset.fix_times_h`, each at least
-/// tick 1) and the next one to take.
+/// tick 1 and each after the one before: [`ResetConfig::check_fix_times`]
+/// refuses two on one tick) and the next one to take.
+///
+/// [`ResetConfig::check_fix_times`]: crate::reset::ResetConfig::check_fix_times
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct FixSchedule {
     ticks: Vec<u64>,
@@ -64,7 +67,7 @@ impl FixSchedule {
             .reset
             .fix_times_s
             .iter()
-            .map(|t| ((t / dt_s).round() as u64).max(1))
+            .map(|t| crate::reset::fix_tick(*t, dt_s))
             .collect();
         FixSchedule { ticks, next: 0 }
     }
@@ -295,10 +298,14 @@ impl Ins {
     }
 
     /// A reset moves the INS state: the mid-interval Earth terms restart from
-    /// the new state instead of extrapolating across the jump.
+    /// the new state instead of extrapolating across the jump. A fix refused
+    /// before it moved anything (a bad fix) changes nothing.
     pub(crate) fn apply_reset(&mut self, fix: &Fix, t_s: f64) -> Result<()> {
+        let before = self.kin;
         let r = self.reset.apply(&mut self.kin, fix, t_s);
-        self.prev.restart_earth();
+        if r.is_ok() || self.kin != before {
+            self.prev.restart_earth();
+        }
         r
     }
 

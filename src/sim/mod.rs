@@ -213,12 +213,13 @@ impl Simulator {
             crate::error::finite("truth.velocity", v)?;
         }
         crate::error::finite("truth.time", target.t_s)?;
-        let speed = |s: &TruthSample| Vector3::from(s.v_eb_n).norm();
+        let speed = |s: &TruthSample| norm_no_overflow(&Vector3::from(s.v_eb_n));
         let h = target.t_s - self.time_s();
         let m = Measured {
             speed_mps: at_start.map_or(0.0, speed).max(speed(target)),
-            accel_mps2: (h >= self.dt_s())
-                .then(|| (Vector3::from(target.v_eb_n) - self.truth.now.kin.v_eb_n).norm() / h),
+            accel_mps2: (h >= self.dt_s()).then(|| {
+                norm_no_overflow(&(Vector3::from(target.v_eb_n) - self.truth.now.kin.v_eb_n)) / h
+            }),
             jump_m: self.tracking_error_to(at_start.unwrap_or(target)),
         };
         let mut ep = self.episodes;
@@ -226,6 +227,26 @@ impl Simulator {
         target.validate()?;
         self.episodes = ep;
         Ok(warnings)
+    }
+
+    /// [`check_inputs`](Self::check_inputs) of `target`, then `f`; if `f`
+    /// fails, the plausibility episodes are those before the check, so a
+    /// refused call consumes no warning episode. Returns `f`'s value and the
+    /// warnings.
+    pub fn with_checked_inputs<T>(
+        &mut self,
+        target: &TruthSample,
+        f: impl FnOnce(&mut Self) -> Result<T>,
+    ) -> Result<(T, Vec<String>)> {
+        let before = self.episodes;
+        let warnings = self.check_inputs(None, target)?;
+        match f(self) {
+            Ok(t) => Ok((t, warnings)),
+            Err(e) => {
+                self.episodes = before;
+                Err(e)
+            }
+        }
     }
 
     /// Sets the next truth sample: the internal truth will run from its
@@ -288,11 +309,23 @@ impl Simulator {
     }
 
     /// Sets (Some) or clears (None) an external horizontal damping reference
-    /// velocity [east, north] (m/s).
+    /// velocity [east, north] (m/s); each component within
+    /// `plausibility.speed_max` (a reference is a vehicle's velocity).
     pub fn set_reference_velocity(&mut self, v: Option<[f64; 2]>) -> Result<()> {
         if let Some(r) = v {
-            crate::error::finite("ref.v_east", r[0])?;
-            crate::error::finite("ref.v_north", r[1])?;
+            let max = self.cfg.plausibility.speed_max_mps;
+            for (field, x) in [("ref.v_east", r[0]), ("ref.v_north", r[1])] {
+                crate::error::finite(field, x)?;
+                if x.abs() > max {
+                    return Err(Error::input(
+                        field,
+                        format!(
+                            "{} m/s is beyond plausibility.speed_max = {max} m/s (a damping reference is a vehicle velocity; other units?)",
+                            crate::error::Num(x)
+                        ),
+                    ));
+                }
+            }
         }
         self.ins.external_ref = v;
         Ok(())
@@ -355,6 +388,17 @@ impl Simulator {
         let mut truth_att = crate::attitude::euler_from_q_b_n(&self.truth.now.q_b_n);
         truth_att.heading_rad = truth_att.heading_rad.rem_euclid(std::f64::consts::TAU);
         nav_errors(&self.ins.kin, &self.truth.now.kin, &ins_att, &truth_att)
+    }
+}
+
+/// |v|, also where the sum of squares overflows (then from `hypot`): a
+/// message says 1.4e200 m/s, not inf m/s. The same bits as `norm` otherwise.
+fn norm_no_overflow(v: &Vector3<f64>) -> f64 {
+    let n = v.norm();
+    if n.is_finite() {
+        n
+    } else {
+        v.x.hypot(v.y).hypot(v.z)
     }
 }
 
