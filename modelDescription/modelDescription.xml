@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from the variable table in fmu/src/vars.rs by `cargo xtask fmu`. Do not edit. -->
-<fmiModelDescription fmiVersion="2.0" modelName="DualAxisINS" guid="{483c38dc-7a31-0a95-5724-edb8d096b1de}" description="Dual-axis rotational INS simulator (Zheng et al. 2015): turntable, IMU errors, damped strapdown, TPR resets" generationTool="drins-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="DualAxisINS" guid="{cdac74ee-7ea7-642f-ae91-86cc62374e18}" description="Dual-axis rotational INS simulator (Zheng et al. 2015): turntable, IMU errors, damped strapdown, TPR resets" generationTool="drins-fmu 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="DualAxisINS" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="deg">
@@ -370,297 +370,300 @@
       <Real unit="s" min="10" start="100"/>
     </ScalarVariable>
     <!-- index 76 -->
+    <ScalarVariable name="damping.vertical_mode" valueReference="198" description="Vertical channel [sim] damping.vertical_mode: loop = 0, hold = 1, free = 2" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="0"/>
+    </ScalarVariable>
+    <!-- index 77 -->
     <ScalarVariable name="reset.method" valueReference="136" description="Position reset method [sim] reset.method: none = 0, conventional = 1, tpr = 2, tpr_lag = 3, tpr_ls = 4, kalman = 5" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="5" start="0"/>
     </ScalarVariable>
-    <!-- index 77 -->
+    <!-- index 78 -->
     <ScalarVariable name="reset.t1" valueReference="137" description="First scheduled fix (0 = none) [sim] reset.fix_times_h[0]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="h" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 78 -->
+    <!-- index 79 -->
     <ScalarVariable name="reset.t2" valueReference="138" description="Second scheduled fix (0 = none) [sim] reset.fix_times_h[1]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="h" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 79 -->
+    <!-- index 80 -->
     <ScalarVariable name="reset.t3" valueReference="184" description="Scheduled fix 3 (0 = none; the nonzero reset.t* in order are the fix times) [sim] reset.fix_times_h[2]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="h" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 80 -->
+    <!-- index 81 -->
     <ScalarVariable name="reset.t4" valueReference="185" description="Scheduled fix 4 (0 = none; the nonzero reset.t* in order are the fix times) [sim] reset.fix_times_h[3]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="h" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 81 -->
+    <!-- index 82 -->
     <ScalarVariable name="reset.t5" valueReference="186" description="Scheduled fix 5 (0 = none; the nonzero reset.t* in order are the fix times) [sim] reset.fix_times_h[4]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="h" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 82 -->
+    <!-- index 83 -->
     <ScalarVariable name="reset.t6" valueReference="187" description="Scheduled fix 6 (0 = none; the nonzero reset.t* in order are the fix times) [sim] reset.fix_times_h[5]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="h" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 83 -->
+    <!-- index 84 -->
     <ScalarVariable name="reset.t7" valueReference="188" description="Scheduled fix 7 (0 = none; the nonzero reset.t* in order are the fix times) [sim] reset.fix_times_h[6]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="h" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 84 -->
+    <!-- index 85 -->
     <ScalarVariable name="reset.t8" valueReference="189" description="Scheduled fix 8 (0 = none; the nonzero reset.t* in order are the fix times) [sim] reset.fix_times_h[7]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="h" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 85 -->
+    <!-- index 86 -->
     <ScalarVariable name="reset.t9" valueReference="190" description="Scheduled fix 9 (0 = none; the nonzero reset.t* in order are the fix times) [sim] reset.fix_times_h[8]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="h" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 86 -->
+    <!-- index 87 -->
     <ScalarVariable name="reset.t10" valueReference="191" description="Scheduled fix 10 (0 = none; the nonzero reset.t* in order are the fix times) [sim] reset.fix_times_h[9]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="h" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 87 -->
+    <!-- index 88 -->
     <ScalarVariable name="reset.t11" valueReference="192" description="Scheduled fix 11 (0 = none; the nonzero reset.t* in order are the fix times) [sim] reset.fix_times_h[10]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="h" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 88 -->
+    <!-- index 89 -->
     <ScalarVariable name="reset.t12" valueReference="193" description="Scheduled fix 12 (0 = none; the nonzero reset.t* in order are the fix times) [sim] reset.fix_times_h[11]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="h" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 89 -->
+    <!-- index 90 -->
     <ScalarVariable name="reset.t13" valueReference="194" description="Scheduled fix 13 (0 = none; the nonzero reset.t* in order are the fix times) [sim] reset.fix_times_h[12]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="h" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 90 -->
+    <!-- index 91 -->
     <ScalarVariable name="reset.t14" valueReference="195" description="Scheduled fix 14 (0 = none; the nonzero reset.t* in order are the fix times) [sim] reset.fix_times_h[13]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="h" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 91 -->
+    <!-- index 92 -->
     <ScalarVariable name="reset.t15" valueReference="196" description="Scheduled fix 15 (0 = none; the nonzero reset.t* in order are the fix times) [sim] reset.fix_times_h[14]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="h" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 92 -->
+    <!-- index 93 -->
     <ScalarVariable name="reset.t16" valueReference="197" description="Scheduled fix 16 (0 = none; the nonzero reset.t* in order are the fix times) [sim] reset.fix_times_h[15]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="h" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 93 -->
+    <!-- index 94 -->
     <ScalarVariable name="fix.noise" valueReference="139" description="Horizontal noise of the scheduled fixes, 1 sigma per axis [sim] reset.fix_noise_m" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 94 -->
+    <!-- index 95 -->
     <ScalarVariable name="seed" valueReference="140" description="Seed of every random stream [sim] seed" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" start="1"/>
     </ScalarVariable>
-    <!-- index 95 -->
+    <!-- index 96 -->
     <ScalarVariable name="metrics.t2" valueReference="147" description="Second fix time t2 of the metrics.* outputs (0 = the second scheduled fix reset.t*; set it for external fixes)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="h" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 96 -->
+    <!-- index 97 -->
     <ScalarVariable name="metrics.window" valueReference="148" description="Window W after t2 of metrics.max_radial_window (the paper's 51 h)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="h" min="0" start="51"/>
     </ScalarVariable>
-    <!-- index 97 -->
+    <!-- index 98 -->
     <ScalarVariable name="plausibility.speed_warn" valueReference="141" description="Ground speed of the truth inputs above which fmi2Warning is returned (once per episode) [sim] plausibility.speed_warn_mps" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0.001" start="100"/>
     </ScalarVariable>
-    <!-- index 98 -->
+    <!-- index 99 -->
     <ScalarVariable name="plausibility.speed_max" valueReference="142" description="Ground speed of the truth inputs above which fmi2DoStep fails [sim] plausibility.speed_max_mps" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0.001" start="400"/>
     </ScalarVariable>
-    <!-- index 99 -->
+    <!-- index 100 -->
     <ScalarVariable name="plausibility.accel_warn" valueReference="143" description="Acceleration implied by the velocity inputs over a step, warning bound [sim] plausibility.accel_warn_mps2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0.001" start="20"/>
     </ScalarVariable>
-    <!-- index 100 -->
+    <!-- index 101 -->
     <ScalarVariable name="plausibility.accel_max" valueReference="144" description="Acceleration implied by the velocity inputs over a step, error bound [sim] plausibility.accel_max_mps2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0.001" start="100"/>
     </ScalarVariable>
-    <!-- index 101 -->
+    <!-- index 102 -->
     <ScalarVariable name="plausibility.jump_warn" valueReference="145" description="Distance of the truth inputs from the internal truth, warning bound [sim] plausibility.jump_warn_m" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" start="100"/>
     </ScalarVariable>
-    <!-- index 102 -->
+    <!-- index 103 -->
     <ScalarVariable name="plausibility.jump_max" valueReference="146" description="Distance of the truth inputs from the internal truth, error bound (inputs not connected at initialization?) [sim] plausibility.jump_max_m" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.001" start="10000"/>
     </ScalarVariable>
-    <!-- index 103 -->
+    <!-- index 104 -->
     <ScalarVariable name="ins.latitude" valueReference="200" description="INS latitude" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- index 104 -->
+    <!-- index 105 -->
     <ScalarVariable name="ins.longitude" valueReference="201" description="INS longitude in [-180, 180)" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- index 105 -->
+    <!-- index 106 -->
     <ScalarVariable name="ins.height" valueReference="202" description="INS height" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 106 -->
+    <!-- index 107 -->
     <ScalarVariable name="ins.v_east" valueReference="203" description="INS velocity, east" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 107 -->
+    <!-- index 108 -->
     <ScalarVariable name="ins.v_north" valueReference="204" description="INS velocity, north" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 108 -->
+    <!-- index 109 -->
     <ScalarVariable name="ins.v_up" valueReference="205" description="INS velocity, up" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 109 -->
+    <!-- index 110 -->
     <ScalarVariable name="ins.roll" valueReference="206" description="INS vehicle roll" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- index 110 -->
+    <!-- index 111 -->
     <ScalarVariable name="ins.pitch" valueReference="207" description="INS vehicle pitch" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- index 111 -->
+    <!-- index 112 -->
     <ScalarVariable name="ins.heading" valueReference="208" description="INS vehicle heading in [0, 360)" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- index 112 -->
+    <!-- index 113 -->
     <ScalarVariable name="error.north" valueReference="210" description="Position error north (INS - truth)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 113 -->
+    <!-- index 114 -->
     <ScalarVariable name="error.east" valueReference="211" description="Position error east (INS - truth)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 114 -->
+    <!-- index 115 -->
     <ScalarVariable name="error.up" valueReference="233" description="Height error (INS - truth)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 115 -->
+    <!-- index 116 -->
     <ScalarVariable name="error.radial" valueReference="212" description="Horizontal radial position error" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 116 -->
+    <!-- index 117 -->
     <ScalarVariable name="error.delta_latitude" valueReference="234" description="Latitude error delta-L (INS - truth)" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 117 -->
+    <!-- index 118 -->
     <ScalarVariable name="error.delta_longitude" valueReference="235" description="Longitude error delta-lambda (INS - truth)" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 118 -->
+    <!-- index 119 -->
     <ScalarVariable name="error.phi_east" valueReference="213" description="Attitude error phi_E" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 119 -->
+    <!-- index 120 -->
     <ScalarVariable name="error.phi_north" valueReference="214" description="Attitude error phi_N" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 120 -->
+    <!-- index 121 -->
     <ScalarVariable name="error.phi_up" valueReference="215" description="Attitude error phi_U (&gt; 0: INS heading too large)" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 121 -->
+    <!-- index 122 -->
     <ScalarVariable name="error.psi_east" valueReference="236" description="Psi-angle error psi_E = phi_E - delta-theta_E (eq 8)" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 122 -->
+    <!-- index 123 -->
     <ScalarVariable name="error.psi_north" valueReference="237" description="Psi-angle error psi_N = phi_N - delta-theta_N (eq 8)" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 123 -->
+    <!-- index 124 -->
     <ScalarVariable name="error.psi_up" valueReference="216" description="Psi-angle error psi_U = phi_U - delta-theta_U" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 124 -->
+    <!-- index 125 -->
     <ScalarVariable name="error.roll" valueReference="238" description="Vehicle roll error, INS - truth (wrapped to [-180, 180) deg)" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 125 -->
+    <!-- index 126 -->
     <ScalarVariable name="error.pitch" valueReference="239" description="Vehicle pitch error, INS - truth" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 126 -->
+    <!-- index 127 -->
     <ScalarVariable name="error.heading" valueReference="217" description="Vehicle heading error, INS - truth" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 127 -->
+    <!-- index 128 -->
     <ScalarVariable name="error.v_east" valueReference="218" description="Velocity error east (INS - truth)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 128 -->
+    <!-- index 129 -->
     <ScalarVariable name="error.v_north" valueReference="219" description="Velocity error north (INS - truth)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 129 -->
+    <!-- index 130 -->
     <ScalarVariable name="error.v_up" valueReference="240" description="Velocity error up (INS - truth)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 130 -->
+    <!-- index 131 -->
     <ScalarVariable name="turntable.inner" valueReference="220" description="Inner (azimuth) gimbal angle, encoder reading" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- index 131 -->
+    <!-- index 132 -->
     <ScalarVariable name="turntable.outer" valueReference="221" description="Outer (roll) gimbal angle, encoder reading" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- index 132 -->
+    <!-- index 133 -->
     <ScalarVariable name="turntable.position" valueReference="222" description="Index of the current scheme position" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 133 -->
+    <!-- index 134 -->
     <ScalarVariable name="tpr.azimuth_estimate" valueReference="223" description="TPR azimuth error estimate of the last reset pair (0 before the first)" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 134 -->
+    <!-- index 135 -->
     <ScalarVariable name="reset.count" valueReference="224" description="Number of position resets applied" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 135 -->
+    <!-- index 136 -->
     <ScalarVariable name="reset.last_time" valueReference="225" description="Time of the last reset (-1 before the first)" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 136 -->
+    <!-- index 137 -->
     <ScalarVariable name="truth.tracking_error" valueReference="226" description="Distance of the internal truth from the truth inputs at the start of the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 137 -->
+    <!-- index 138 -->
     <ScalarVariable name="imu.gyro_x" valueReference="227" description="Mean measured angular rate over the last step, sensor x" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg/h"/>
     </ScalarVariable>
-    <!-- index 138 -->
+    <!-- index 139 -->
     <ScalarVariable name="imu.gyro_y" valueReference="228" description="Mean measured angular rate over the last step, sensor y" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg/h"/>
     </ScalarVariable>
-    <!-- index 139 -->
+    <!-- index 140 -->
     <ScalarVariable name="imu.gyro_z" valueReference="229" description="Mean measured angular rate over the last step, sensor z" causality="output" variability="continuous" initial="calculated">
       <Real unit="deg/h"/>
     </ScalarVariable>
-    <!-- index 140 -->
+    <!-- index 141 -->
     <ScalarVariable name="imu.accel_x" valueReference="230" description="Mean measured specific force over the last step, sensor x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 141 -->
+    <!-- index 142 -->
     <ScalarVariable name="imu.accel_y" valueReference="231" description="Mean measured specific force over the last step, sensor y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 142 -->
+    <!-- index 143 -->
     <ScalarVariable name="imu.accel_z" valueReference="232" description="Mean measured specific force over the last step, sensor z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 143 -->
+    <!-- index 144 -->
     <ScalarVariable name="metrics.phi_up_before_t2" valueReference="300" description="phi_U at the last communication point before t2 (drins::metrics)" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 144 -->
+    <!-- index 145 -->
     <ScalarVariable name="metrics.phi_up_after_t2" valueReference="301" description="phi_U at the first communication point at or after t2: the residual azimuth error (0 before)" causality="output" variability="continuous" initial="calculated">
       <Real unit="arcmin"/>
     </ScalarVariable>
-    <!-- index 145 -->
+    <!-- index 146 -->
     <ScalarVariable name="metrics.max_radial_window" valueReference="302" description="Max radial error over t2 &lt;= t &lt;= t2 + metrics.window" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 146 -->
+    <!-- index 147 -->
     <ScalarVariable name="metrics.max_radial_after_t2" valueReference="303" description="Max radial error over t &gt;= t2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 147 -->
+    <!-- index 148 -->
     <ScalarVariable name="metrics.rms_radial_after_t2" valueReference="304" description="RMS radial error over the communication points t &gt;= t2 (0 before)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="103" dependencies=""/>
       <Unknown index="104" dependencies=""/>
       <Unknown index="105" dependencies=""/>
       <Unknown index="106" dependencies=""/>
@@ -705,9 +708,9 @@
       <Unknown index="145" dependencies=""/>
       <Unknown index="146" dependencies=""/>
       <Unknown index="147" dependencies=""/>
+      <Unknown index="148" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="103" dependencies=""/>
       <Unknown index="104" dependencies=""/>
       <Unknown index="105" dependencies=""/>
       <Unknown index="106" dependencies=""/>
@@ -752,6 +755,7 @@
       <Unknown index="145" dependencies=""/>
       <Unknown index="146" dependencies=""/>
       <Unknown index="147" dependencies=""/>
+      <Unknown index="148" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

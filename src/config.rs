@@ -11,6 +11,7 @@ use crate::reset::ResetConfig;
 use crate::truth::plausibility::PlausibilityConfig;
 use crate::turntable::TurntableConfig;
 use crate::units::{ARCMIN, PPM};
+use serde::{Deserialize, Serialize};
 use std::sync::LazyLock;
 
 /// Slowest IMU rate (Hz): below 1 Hz the two-sample coning and sculling
@@ -23,6 +24,89 @@ pub const MAX_IMU_RATE_HZ: f64 = 100_000.0;
 pub const MIN_VERTICAL_TIME_CONSTANT_S: f64 = 10.0;
 /// Largest damping ratio ζ.
 pub const MAX_DAMPING_RATIO: f64 = 5.0;
+
+/// How the vertical channel is held (its description: [`VerticalMode::spec`];
+/// docs/model.md, "Vertical channel").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum VerticalMode {
+    /// The second-order loop on the height reference (time constant
+    /// `damping.vertical_time_constant_s`).
+    #[default]
+    Loop,
+    /// Height and vertical velocity taken from the height reference each tick.
+    Hold,
+    /// Pure inertial: no vertical correction (diverges).
+    Free,
+}
+
+/// The description of one vertical mode.
+#[derive(Debug, Clone, Copy)]
+pub struct VerticalModeSpec {
+    pub mode: VerticalMode,
+    /// The name in scenario files.
+    pub name: &'static str,
+    /// The FMU Integer value (= the position in [`VerticalMode::ALL`]).
+    pub value: i32,
+    /// One line, ASCII (the FMU's choice list).
+    pub description: &'static str,
+    /// What the covariance analysis assumes of the vertical channel in this
+    /// mode (one line, ASCII; `drins covariance` prints it).
+    pub covariance: &'static str,
+}
+
+impl VerticalMode {
+    /// Every mode, in the order of their FMU values.
+    pub const ALL: [VerticalMode; 3] = [VerticalMode::Loop, VerticalMode::Hold, VerticalMode::Free];
+
+    /// The description of the mode (the only `match` over the modes besides
+    /// the INS's vertical correction and the psi model's vertical rows).
+    pub const fn spec(self) -> VerticalModeSpec {
+        let (name, value, description, covariance) = match self {
+            VerticalMode::Loop => (
+                "loop",
+                0,
+                "Second-order loop on the height reference (damping.vertical_time_constant)",
+                "vertical channel: the loop, dh' = dv_U - k1 dh, dv_U' = ... - k2 dh, as the simulator",
+            ),
+            VerticalMode::Hold => (
+                "hold",
+                1,
+                "Height and vertical velocity taken from the height reference each tick",
+                "vertical channel: held (dh = dv_U = 0); the height reference noise is not modelled",
+            ),
+            VerticalMode::Free => (
+                "free",
+                2,
+                "Pure inertial, no vertical correction (diverges; for analysis)",
+                "vertical channel: free inertial, dv_U' = (2g/R) dh + ..., as the simulator",
+            ),
+        };
+        VerticalModeSpec {
+            mode: self,
+            name,
+            value,
+            description,
+            covariance,
+        }
+    }
+
+    pub const fn name(self) -> &'static str {
+        self.spec().name
+    }
+}
+
+// `damping.vertical_mode` of the FMU: every mode.
+crate::params::choice!(VerticalMode, VerticalMode::ALL);
+
+// The values are positions in ALL.
+const _: () = {
+    let mut i = 0;
+    while i < VerticalMode::ALL.len() {
+        assert!(VerticalMode::ALL[i].spec().value == i as i32);
+        i += 1;
+    }
+};
 
 params! {
     /// Initial alignment error φ(0) (arcmin).
@@ -81,11 +165,16 @@ params! {
             range: Range::at_least(0.0),
             fmu: (Damping, "damping.height_noise", 134, "m", "Height reference noise, 1 sigma per tick"),
         };
-        /// Time constant of the vertical-channel loop (s). Default 100.
+        /// Time constant of the vertical-channel loop (s), `vertical_mode =
+        /// "loop"` only. Default 100.
         vertical_time_constant_s: f64 = 100.0 => vertical_time_constant_s, value {
             range: Range::at_least(MIN_VERTICAL_TIME_CONSTANT_S)
                 .because("the explicit vertical loop needs tau >> one IMU tick"),
             fmu: (Damping, "damping.vertical_time_constant", 135, "s", "Time constant of the vertical-channel loop"),
+        };
+        /// The vertical channel: `loop` (default), `hold` or `free` ([`VerticalMode`]).
+        vertical_mode: VerticalMode = VerticalMode::Loop => vertical_mode, value {
+            fmu: (Damping, "damping.vertical_mode", 198, -, "Vertical channel"),
         };
     }
 }

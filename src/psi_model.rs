@@ -8,9 +8,12 @@
 //! with δg^n = −(g/R)[δE, δN, −2δU] (the psi form of the gravity error); the
 //! (2δω_ie + δω_en)×v term is dropped (zero for a vehicle at rest, second
 //! order for slow vehicles). The damping loops of the mechanization appear as
-//! −k_h δv_h in (2) and −k₁δU, −k₂δU in the vertical channel.
+//! −k_h δv_h in (2) and, with `damping.vertical_mode = "loop"`, −k₁δU, −k₂δU
+//! in the vertical channel; `free` has no vertical term, and `hold` pins
+//! δU = δv_U = 0 (their rows and columns of the system are zero).
 //! φ = ψ + δθ with δθ = [−δL, δλ cos L, δλ sin L] (eqs 8, 9).
 
+use crate::config::VerticalMode;
 use crate::earth::EarthAt;
 use nalgebra::{SMatrix, SVector, Vector3};
 
@@ -20,8 +23,10 @@ type State = SVector<f64, 9>;
 #[derive(Debug, Clone, Copy, Default)]
 pub struct Gains {
     pub k_h: f64,
+    /// The vertical loop's gains (read with [`VerticalMode::Loop`] only).
     pub k1: f64,
     pub k2: f64,
+    pub vertical: VerticalMode,
 }
 
 /// What the model needs of the nominal trajectory and the sensors at time t.
@@ -69,8 +74,14 @@ impl PsiModel {
 
     fn deriv(&self, x: &State, u: &Inputs) -> State {
         let psi: Vector3<f64> = x.fixed_rows::<3>(0).into();
-        let dv: Vector3<f64> = x.fixed_rows::<3>(3).into();
-        let dr: Vector3<f64> = x.fixed_rows::<3>(6).into();
+        let mut dv: Vector3<f64> = x.fixed_rows::<3>(3).into();
+        let mut dr: Vector3<f64> = x.fixed_rows::<3>(6).into();
+        let hold = self.gains.vertical == VerticalMode::Hold;
+        if hold {
+            // Held to the references: no vertical error enters anything.
+            dv.z = 0.0;
+            dr.z = 0.0;
+        }
         let e = &u.earth;
         let w_in = e.omega_in_n();
         let r = (e.r_m_m * e.r_n_m).sqrt();
@@ -81,9 +92,18 @@ impl PsiModel {
             u.f_n.cross(&psi) - (2.0 * e.omega_ie_n + e.omega_en_n).cross(&dv) + dg + u.nabla_n;
         ddv.x -= self.gains.k_h * dv.x;
         ddv.y -= self.gains.k_h * dv.y;
-        ddv.z -= self.gains.k2 * dr.z;
         let mut ddr = -e.omega_en_n.cross(&dr) + dv;
-        ddr.z -= self.gains.k1 * dr.z;
+        match self.gains.vertical {
+            VerticalMode::Loop => {
+                ddv.z -= self.gains.k2 * dr.z;
+                ddr.z -= self.gains.k1 * dr.z;
+            }
+            VerticalMode::Hold => {
+                ddv.z = 0.0;
+                ddr.z = 0.0;
+            }
+            VerticalMode::Free => {}
+        }
         let mut out = State::zeros();
         out.fixed_rows_mut::<3>(0).copy_from(&dpsi);
         out.fixed_rows_mut::<3>(3).copy_from(&ddv);

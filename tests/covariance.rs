@@ -7,7 +7,8 @@
 
 mod common;
 use common::*;
-use drins::covariance::{analyse, CovRow};
+use drins::config::VerticalMode;
+use drins::covariance::{analyse, notes, write_csv, CovRow};
 use drins::earth::EarthAt;
 use drins::montecarlo::{run_scenario, run_seeds};
 use drins::psi_model::{Gains, Inputs, PsiModel};
@@ -60,6 +61,7 @@ fn mean_matches_the_psi_model_with_a_locked_table() {
         k_h: 0.0,
         k1: 2.0 / tau,
         k2: 1.0 / (tau * tau) + 2.0 * e.g_mps2 / drins::earth::A_M,
+        vertical: drins::config::VerticalMode::Loop,
     };
     let phi0 = Vector3::new(0.3, -0.2, 1.0) * ARCMIN;
     let mut model = PsiModel::new(phi0, gains);
@@ -377,15 +379,22 @@ accel_mps2 = 1.0
 lateral_accel_mps2 = 2.0
 initial_stop_s = 300.0
 "#;
-    let mut s = Scenario::from_toml(text, "route").unwrap();
-    let b = noise_free_biased();
-    s.sim = b.sim.clone();
-    s.sim.imu_rate_hz = 50.0;
-    s.sim.reset.fix_times_h.clear();
-    let cov = one(&s, ResetMethod::None);
+    for vertical in [VerticalMode::Loop, VerticalMode::Hold] {
+        let mut s = Scenario::from_toml(text, "route").unwrap();
+        let b = noise_free_biased();
+        s.sim = b.sim.clone();
+        s.sim.imu_rate_hz = 50.0;
+        s.sim.reset.fix_times_h.clear();
+        s.sim.damping.vertical_mode = vertical;
+        moving_mean_matches(&s);
+    }
+}
+
+fn moving_mean_matches(s: &Scenario) {
+    let cov = one(s, ResetMethod::None);
     let mut sim = Vec::new();
     run(
-        &s,
+        s,
         |x: &Simulator| {
             let e = x.errors();
             sim.push([e.phi_n.z / ARCMIN, e.north_m, e.east_m]);
@@ -404,7 +413,126 @@ initial_stop_s = 300.0
                 (lin - r[i]).abs()
             })
             .fold(0.0, f64::max);
-        eprintln!("moving, channel {i}: peak {peak:.4}, worst {worst:.4}");
+        eprintln!(
+            "moving, vertical {}, channel {i}: peak {peak:.4}, worst {worst:.4}",
+            s.sim.damping.vertical_mode.name()
+        );
         assert!(worst < 0.01 * peak, "channel {i}: {worst} vs peak {peak}");
     }
+}
+
+/// `free`: the analysis follows the vertical channel up to its divergence
+/// time (here ≈ 44 min, from the accelerometer's VRW), says so in its notes
+/// and in the CSV's head, and gives no values after it; `loop` has no head,
+/// `hold` states its assumption.
+#[test]
+fn a_free_vertical_channel_is_followed_up_to_its_divergence_time() {
+    let mut s = stationary_scenario();
+    s.sim.damping.vertical_mode = VerticalMode::Free;
+    s.sim.reset.fix_times_h = vec![0.5, 1.5];
+    s.run.duration_h = 2.0;
+    s.run.output_interval_s = 60.0;
+    let t_div =
+        drins::sim::vertical_divergence_time_s(&s.sim.si().unwrap(), WUHAN_LAT_DEG * DEG, 0.0);
+    assert!(t_div > 1800.0 && t_div < 3600.0, "{t_div}");
+    let n = notes(&s).unwrap();
+    assert!(n.vertical.contains("free") && !n.default_vertical);
+    assert_eq!(n.limits.len(), 1);
+    assert!(
+        n.limits[0].contains(&format!("not followed after {t_div:.0} s")),
+        "{:?}",
+        n.limits
+    );
+    let results = analyse(&s, &[ResetMethod::Tpr]).unwrap();
+    let rows = &results[0].1;
+    let mut followed = 0;
+    for r in rows {
+        if r.time_h * HOUR_S <= t_div {
+            assert!(r.followed && r.sigma_north_m.is_finite(), "{r:?}");
+            followed += 1;
+        } else {
+            assert!(
+                !r.followed && r.sigma_north_m.is_nan() && r.mean_east_m.is_nan(),
+                "{r:?}"
+            );
+        }
+    }
+    assert!(followed > 5 && followed < rows.len());
+    let mut csv = Vec::new();
+    write_csv(&mut csv, &results, &n).unwrap();
+    let csv = String::from_utf8(csv).unwrap();
+    let lines: Vec<&str> = csv.lines().collect();
+    assert!(
+        lines[0].starts_with("# vertical channel: free"),
+        "{}",
+        lines[0]
+    );
+    assert!(lines[1].starts_with("# not followed after"), "{}", lines[1]);
+    assert!(lines[2].starts_with("method,time_h,"));
+    assert!(
+        lines.last().unwrap().starts_with("tpr,2.000000000e0,,"),
+        "{}",
+        lines.last().unwrap()
+    );
+    // The defaults: no head; hold: its assumption.
+    let mut s = stationary_scenario();
+    let n = notes(&s).unwrap();
+    assert!(n.default_vertical && n.header().is_empty(), "{n:?}");
+    s.sim.damping.vertical_mode = VerticalMode::Hold;
+    let n = notes(&s).unwrap();
+    assert_eq!(n.header(), vec![n.vertical.clone()]);
+    assert!(n.vertical.contains("held"));
+}
+
+fn drins(args: &[&str], dir: &std::path::Path) -> String {
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_drins"))
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .unwrap();
+    assert!(
+        o.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+/// A free vertical channel: `drins covariance` puts its notes on stdout and
+/// at the head of the CSV, and `drins run` warns when the run is longer than
+/// its divergence time; the defaults print no note.
+#[test]
+fn the_cli_states_the_notes_and_warns() {
+    let dir = std::env::temp_dir().join(format!("drins-cov-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let read = |f: &str| std::fs::read(dir.join(f)).unwrap();
+    std::fs::write(
+        dir.join("loop.toml"),
+        "[run]\nduration_h = 1.0\n[sim]\nimu_rate_hz = 10.0\n",
+    )
+    .unwrap();
+    let a = drins(&["covariance", "loop.toml", "--out", "a.csv"], &dir);
+    assert!(!a.contains("note:"), "{a}");
+    assert!(String::from_utf8(read("a.csv"))
+        .unwrap()
+        .starts_with("method,"));
+    std::fs::write(
+        dir.join("free.toml"),
+        "[run]\nduration_h = 0.25\n[sim]\nimu_rate_hz = 10.0\n[sim.damping]\nvertical_mode = \"free\"\n",
+    )
+    .unwrap();
+    let f = drins(&["covariance", "free.toml", "--out", "f.csv"], &dir);
+    assert!(
+        f.contains("note: vertical channel: free") && f.contains("note: not followed after"),
+        "{f}"
+    );
+    let csv = String::from_utf8(read("f.csv")).unwrap();
+    assert!(csv.starts_with("# vertical channel: free"), "{csv}");
+    let r = drins(&["run", "free.toml", "--out", "r.csv", "--quiet"], &dir);
+    assert!(
+        r.contains("warning               damping.vertical_mode = free"),
+        "{r}"
+    );
+    let l = drins(&["run", "loop.toml", "--out", "r.csv", "--quiet"], &dir);
+    assert!(!l.contains("warning"), "{l}");
+    std::fs::remove_dir_all(&dir).ok();
 }

@@ -27,6 +27,7 @@ fn linear_psi_model_matches_full_mechanization_over_24h() {
         k_h: 0.0,
         k1: 2.0 / tau,
         k2: 1.0 / (tau * tau) + 2.0 * e.g_mps2 / drins::earth::A_M,
+        vertical: drins::config::VerticalMode::Loop,
     };
     let mut model = PsiModel::new(phi0, gains);
     let u = Inputs {

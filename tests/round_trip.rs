@@ -1,8 +1,10 @@
 //! Round trip: an error-free IMU on a moving, swinging vehicle with the
-//! 16-position turntable rotating navigates without error (docs/validation.md#round-trip).
+//! 16-position turntable rotating navigates without error, in every vertical
+//! mode (docs/validation.md#round-trip).
 
 mod common;
 use common::*;
+use drins::config::VerticalMode;
 use drins::truth::source::TruthSource;
 use drins::units::{ARCSEC, DEG, HOUR_S};
 use drins::{SimConfig, Simulator};
@@ -20,9 +22,10 @@ fn long_route() -> drins::truth::source::TruthSourceConfig {
     TruthSourceConfig::Route(r)
 }
 
-fn round_trip(damping: bool, hours: f64) {
+fn round_trip(damping: bool, hours: f64, vertical: VerticalMode) {
     let mut cfg = SimConfig::error_free();
     cfg.damping.enabled = damping;
+    cfg.damping.vertical_mode = vertical;
     let source = TruthSource::new(&long_route()).unwrap();
     if let TruthSource::Route(r) = &source {
         assert!(
@@ -42,7 +45,7 @@ fn round_trip(damping: bool, hours: f64) {
         max_speed = max_speed.max(s.truth_kinematics().v_eb_n.norm());
         rotated |= s.gimbals().outer_rad.abs() > 90.0 * DEG;
     });
-    eprintln!("round trip (damping {damping}): max position error {max_pos:.3e} m, attitude {:.3e}\", tracking {max_track:.3e} m", max_att / ARCSEC);
+    eprintln!("round trip (damping {damping}, vertical {}): max position error {max_pos:.3e} m, attitude {:.3e}\", tracking {max_track:.3e} m", vertical.name(), max_att / ARCSEC);
     assert!(
         rotated && max_speed > 10.0,
         "the test must exercise rotation and motion"
@@ -61,10 +64,22 @@ fn round_trip(damping: bool, hours: f64) {
 
 #[test]
 fn error_free_imu_navigates_without_error_damping_on() {
-    round_trip(true, 24.0);
+    round_trip(true, 24.0, VerticalMode::Loop);
 }
 
 #[test]
 fn error_free_imu_navigates_without_error_damping_off() {
-    round_trip(false, 24.0);
+    round_trip(false, 24.0, VerticalMode::Loop);
+}
+
+#[test]
+fn error_free_imu_navigates_without_error_vertical_held() {
+    round_trip(true, 24.0, VerticalMode::Hold);
+}
+
+/// Free inertial: below the error-free IMU's divergence time (≈ 4.2 h,
+/// tests/vertical.rs) the rounding has grown e^{t/570 s}: 2 h is ×3·10⁵.
+#[test]
+fn error_free_imu_navigates_without_error_vertical_free() {
+    round_trip(true, 2.0, VerticalMode::Free);
 }

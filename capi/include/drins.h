@@ -10,8 +10,9 @@
 #include <stdint.h>
 
 /**
- * Status returned by every `drins_*` function (except `drins_sim_last_error`
- * and `drins_version_string`, which return strings).
+ * Status returned by every `drins_*` function (except those that return
+ * strings: `drins_sim_last_error`, `drins_sim_last_warning`,
+ * `drins_version_string`, `drins_output_name|unit|description`).
  */
 typedef enum drins_status {
   /**
@@ -348,8 +349,10 @@ const char *drins_sim_last_error(const struct drins_sim *sim);
  * none). A warning is raised once when an input first exceeds a soft bound
  * (`sim.plausibility.*_warn`: speed, implied acceleration, distance from the
  * internal truth); above the hard bounds (`*_max`) the call fails with
- * `DRINS_INVALID_ARGUMENT` instead. Never NULL; valid until the next call on
- * `sim`; do not free.
+ * `DRINS_INVALID_ARGUMENT` instead. With `sim.damping.vertical_mode =
+ * "free"`, the call that runs past the vertical channel's divergence time
+ * (any call that steps) leaves the run-length warning here instead, once.
+ * Never NULL; valid until the next call on `sim`; do not free.
  *
  * # Safety
  * `sim` is NULL or a live handle.

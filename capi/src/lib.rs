@@ -35,8 +35,9 @@ use std::cell::RefCell;
 use std::ffi::{c_char, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-/// Status returned by every `drins_*` function (except `drins_sim_last_error`
-/// and `drins_version_string`, which return strings).
+/// Status returned by every `drins_*` function (except those that return
+/// strings: `drins_sim_last_error`, `drins_sim_last_warning`,
+/// `drins_version_string`, `drins_output_name|unit|description`).
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum drins_status {
@@ -288,8 +289,15 @@ unsafe fn with_sim(
                 "the handle is poisoned by an earlier internal error; free it",
             ));
         }
+        let from_s = h.sim.time_s();
         match f(h) {
-            Ok(()) => drins_status::DRINS_OK,
+            Ok(()) => {
+                // A call that runs past the free vertical channel's divergence time.
+                if let Some(w) = h.sim.vertical_warning(from_s) {
+                    h.last_warning = to_cstring(&w);
+                }
+                drins_status::DRINS_OK
+            }
             Err(e) => h.record(e),
         }
     }));
@@ -517,8 +525,10 @@ pub unsafe extern "C" fn drins_sim_last_error(sim: *const drins_sim) -> *const c
 /// none). A warning is raised once when an input first exceeds a soft bound
 /// (`sim.plausibility.*_warn`: speed, implied acceleration, distance from the
 /// internal truth); above the hard bounds (`*_max`) the call fails with
-/// `DRINS_INVALID_ARGUMENT` instead. Never NULL; valid until the next call on
-/// `sim`; do not free.
+/// `DRINS_INVALID_ARGUMENT` instead. With `sim.damping.vertical_mode =
+/// "free"`, the call that runs past the vertical channel's divergence time
+/// (any call that steps) leaves the run-length warning here instead, once.
+/// Never NULL; valid until the next call on `sim`; do not free.
 ///
 /// # Safety
 /// `sim` is NULL or a live handle.

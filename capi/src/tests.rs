@@ -679,3 +679,36 @@ fn output_table_queries_and_structs_agree_with_the_core_table() {
         drins_sim_free(h);
     }
 }
+
+/// `vertical_mode = "free"`: the call that runs past the vertical channel's
+/// divergence time leaves the run-length warning, once.
+#[test]
+fn a_free_vertical_channel_warns_once_past_its_divergence_time() {
+    let (st, h) = new(Some(
+        r#"{"sim": {"imu_rate_hz": 10.0, "damping": {"vertical_mode": "free"}}}"#,
+    ));
+    assert_eq!(st, DRINS_OK, "{}", msg(null()));
+    unsafe {
+        let warning = || {
+            CStr::from_ptr(drins_sim_last_warning(h))
+                .to_string_lossy()
+                .into_owned()
+        };
+        // Table 1's accelerometer: the channel diverges within minutes.
+        let mut crossed = 0;
+        for _ in 0..30 {
+            assert_eq!(drins_sim_step_source(h, 60.0), DRINS_OK, "{}", msg(h));
+            if warning().contains("damping.vertical_mode = free") {
+                crossed += 1;
+                // The next call that steps is not the one that crossed.
+                assert_eq!(
+                    drins_sim_advance(h, &wuhan((31.0 + crossed as f64) * 60.0)),
+                    DRINS_OK
+                );
+                assert_eq!(warning(), "");
+            }
+        }
+        assert_eq!(crossed, 1);
+        drins_sim_free(h);
+    }
+}

@@ -107,7 +107,8 @@ impl Model for DualAxisIns {
     }
 
     /// fmi2DoStep(t, h): see fmu/README.md. A truth plausibility warning is
-    /// a [`LOG_WARNING`] event (the call returns fmi2Warning).
+    /// a [`LOG_WARNING`] event (the call returns fmi2Warning), and so is the
+    /// step that passes the free vertical channel's divergence time.
     fn step(
         &mut self,
         ctx: &Ctx<Self>,
@@ -159,7 +160,11 @@ impl Model for DualAxisIns {
         }
         self.metrics_pending = true;
         sim.set_target(&target).map_err(|e| e.to_string())?;
+        let from_s = sim.time_s();
         sim.run_until(t_s + h_s).map_err(|e| e.to_string())?;
+        if let Some(w) = sim.vertical_warning(from_s) {
+            events.push(LOG_WARNING, format!("fmi2DoStep: at t = {t_s} s: {w}"));
+        }
         self.fix_valid_prev = inputs.fix_valid;
         if let Some(m) = fix_event {
             events.push(LOG_EVENTS, m);

@@ -425,3 +425,41 @@ fn finding8_every_declared_bound_initializes_and_steps() {
         }
     }
 }
+
+/// `damping.vertical_mode = 2` (free): the step that passes the vertical
+/// channel's divergence time (Table 1's accelerometer: a few minutes)
+/// returns a warning, once; the default loop never does.
+#[test]
+fn a_free_vertical_channel_warns_once() {
+    for (mode, expected) in [(2.0, 1), (0.0, 0)] {
+        let mut i = Instance::new();
+        i.setup_experiment(0.0, None).unwrap();
+        i.enter_initialization_mode().unwrap();
+        i.set(vr("imu.rate"), "Real", 10.0).unwrap();
+        i.set(vr("damping.vertical_mode"), "Integer", mode).unwrap();
+        i.exit_initialization_mode().unwrap();
+        let vertical = |i: &Instance| {
+            i.events()
+                .iter()
+                .filter(|e| {
+                    e.0 == drins_fmi2_shell::LOG_WARNING && e.1.contains("vertical_mode = free")
+                })
+                .count()
+        };
+        let mut t = 0.0;
+        for _ in 0..30 {
+            i.do_step(t, 60.0).unwrap();
+            t += 60.0;
+        }
+        assert_eq!(vertical(&i), expected, "mode {mode}");
+    }
+    let mut i = Instance::new();
+    i.enter_initialization_mode().unwrap();
+    let e = i
+        .set(vr("damping.vertical_mode"), "Integer", 3.0)
+        .unwrap_err();
+    assert!(
+        e.contains("damping.vertical_mode") && e.contains('3'),
+        "{e}"
+    );
+}

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Generated from the variable table in fmu/src/vars.rs by `cargo xtask fmu`. Do not edit. -->
-<fmiModelDescription fmiVersion="3.0" modelName="DualAxisINS" instantiationToken="{64402e09-a0f2-791f-02da-0616bbf7d946}" description="Dual-axis rotational INS simulator (Zheng et al. 2015): turntable, IMU errors, damped strapdown, TPR resets" generationTool="drins-fmu 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="DualAxisINS" instantiationToken="{be889391-1f01-001e-74eb-07bdfa16019f}" description="Dual-axis rotational INS simulator (Zheng et al. 2015): turntable, IMU errors, damped strapdown, TPR resets" generationTool="drins-fmu 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="DualAxisINS" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="deg">
@@ -146,6 +146,7 @@
     <Float64 name="damping.log_noise" valueReference="133" description="White noise of the internal velocity reference, 1 sigma per tick [sim] damping.log.noise_mps" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="0" start="0"/>
     <Float64 name="damping.height_noise" valueReference="134" description="Height reference noise, 1 sigma per tick [sim] damping.height_noise_m" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="0"/>
     <Float64 name="damping.vertical_time_constant" valueReference="135" description="Time constant of the vertical-channel loop [sim] damping.vertical_time_constant_s" causality="parameter" variability="fixed" initial="exact" unit="s" min="10" start="100"/>
+    <Int32 name="damping.vertical_mode" valueReference="198" description="Vertical channel [sim] damping.vertical_mode: loop = 0, hold = 1, free = 2" causality="parameter" variability="fixed" initial="exact" min="0" max="2" start="0"/>
     <Int32 name="reset.method" valueReference="136" description="Position reset method [sim] reset.method: none = 0, conventional = 1, tpr = 2, tpr_lag = 3, tpr_ls = 4, kalman = 5" causality="parameter" variability="fixed" initial="exact" min="0" max="5" start="0"/>
     <Float64 name="reset.t1" valueReference="137" description="First scheduled fix (0 = none) [sim] reset.fix_times_h[0]" causality="parameter" variability="fixed" initial="exact" unit="h" min="0" start="0"/>
     <Float64 name="reset.t2" valueReference="138" description="Second scheduled fix (0 = none) [sim] reset.fix_times_h[1]" causality="parameter" variability="fixed" initial="exact" unit="h" min="0" start="0"/>

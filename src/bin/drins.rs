@@ -239,7 +239,7 @@ fn cmd_run(args: &RunArgs) -> Result<(), String> {
     if let Err(e) = writer.write_record(Record::header()) {
         write_err.get_or_insert(e.to_string());
     }
-    let (_sim, summary) = run_threads(
+    let (sim, summary) = run_threads(
         &scenario,
         args.threads as usize,
         |sim| {
@@ -293,6 +293,14 @@ fn cmd_run(args: &RunArgs) -> Result<(), String> {
         "max tracking error    {:.2e} m",
         summary.max_tracking_error_m
     );
+    if let Some(t) = sim.vertical_divergence_time_s() {
+        if summary.duration_h * drins::units::HOUR_S > t {
+            println!(
+                "warning               {}",
+                drins::sim::vertical_warning_text(t)
+            );
+        }
+    }
     Ok(())
 }
 
@@ -426,25 +434,45 @@ fn merge_rows(inputs: &[(String, String)]) -> Result<Vec<(u64, csv::StringRecord
 }
 
 /// Covariance analysis (`drins::covariance`): one CSV with a `method` column.
+/// The model's vertical assumption goes to stderr; the lines of
+/// `Notes::header` (a vertical mode other than `loop`, the model's limits)
+/// to stdout and to the head of the CSV.
 fn cmd_covariance(args: &CovArgs) -> Result<(), String> {
     let scenario = Scenario::from_path(&args.scenario).map_err(|e| e.to_string())?;
     let t = std::time::Instant::now();
+    let notes = covariance::notes(&scenario).map_err(|e| e.to_string())?;
     let results = covariance::analyse(&scenario, &args.methods).map_err(|e| e.to_string())?;
     let out = args.out.display().to_string();
     let (atomic, mut f) = AtomicOut::create(&args.out)?;
     {
         let mut w = std::io::BufWriter::new(&mut f);
-        covariance::write_csv(&mut w, &results).map_err(|e| format!("writing {out}: {e}"))?;
+        covariance::write_csv(&mut w, &results, &notes)
+            .map_err(|e| format!("writing {out}: {e}"))?;
         w.flush().map_err(|e| format!("writing {out}: {e}"))?;
     }
     atomic.commit(f)?;
+    eprintln!("model: {}", notes.vertical);
+    for line in notes.header() {
+        println!("note: {line}");
+    }
     for (m, rows) in &results {
-        let last = rows.last().map(|r| r.sigma_radial_m).unwrap_or(f64::NAN);
-        println!(
-            "{:<13} {} rows, final sigma_radial {last:.1} m",
-            m.name(),
-            rows.len()
-        );
+        let last = rows.iter().rev().find(|r| r.followed);
+        match last {
+            Some(r) if r.time_h == rows[rows.len() - 1].time_h => println!(
+                "{:<13} {} rows, final sigma_radial {:.1} m",
+                m.name(),
+                rows.len(),
+                r.sigma_radial_m
+            ),
+            Some(r) => println!(
+                "{:<13} {} rows, sigma_radial {:.1} m at {:.3} h, the last row followed",
+                m.name(),
+                rows.len(),
+                r.sigma_radial_m,
+                r.time_h
+            ),
+            None => println!("{:<13} {} rows, none followed", m.name(), rows.len()),
+        }
     }
     println!("results in {out} ({:.3} s)", t.elapsed().as_secs_f64());
     Ok(())

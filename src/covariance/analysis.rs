@@ -6,7 +6,7 @@ use super::resets::MethodState;
 use super::sensors::{constants, Const};
 use super::*;
 use crate::attitude::{q_b_n_from_euler, q_s_b_from_gimbals};
-use crate::config::SimSi;
+use crate::config::{SimSi, VerticalMode};
 use crate::earth::EarthAt;
 use crate::psi_model::Gains;
 use crate::reset::ResetContext;
@@ -53,6 +53,8 @@ pub(super) struct Analysis {
     pub(super) p: DMatrix<f64>,
     pub(super) method_state: MethodState,
     pub(super) cache: DiscCache,
+    /// Rows after this time (s) are not followed ([`CovRow::followed`]).
+    pub(super) follow_until_s: f64,
 }
 
 impl Analysis {
@@ -68,6 +70,13 @@ impl Analysis {
             k_h: if damping.enabled { damping.k_h } else { 0.0 },
             k1: damping.k1,
             k2: damping.k2,
+            vertical: damping.vertical,
+        };
+        // Free: the linear propagation follows the simulator up to the
+        // divergence time only (module docs, "Where the model cannot follow").
+        let follow_until_s = match damping.vertical {
+            VerticalMode::Free => crate::sim::vertical_divergence_time_s(cfg, t0.lat_rad, t0.h_m),
+            VerticalMode::Loop | VerticalMode::Hold => f64::INFINITY,
         };
         let ctx = ctx.floored(&cfg.reset);
         let mut m = 9;
@@ -98,13 +107,20 @@ impl Analysis {
             qc[(DV, DV)] += q_log;
             qc[(DV + 1, DV + 1)] += q_log;
         }
-        // Height reference h + w: ḣ −= k1(δh − w), v̇_U −= k2(δh − w).
-        let qh = d.height_noise_m.powi(2) * dt_imu;
         let (iu, ivu) = (DR + 2, DV + 2);
-        qc[(iu, iu)] += gains.k1 * gains.k1 * qh;
-        qc[(ivu, ivu)] += gains.k2 * gains.k2 * qh;
-        qc[(iu, ivu)] += gains.k1 * gains.k2 * qh;
-        qc[(ivu, iu)] += gains.k1 * gains.k2 * qh;
+        match gains.vertical {
+            VerticalMode::Loop => {
+                // Height reference h + w: ḣ −= k1(δh − w), v̇_U −= k2(δh − w).
+                let qh = d.height_noise_m.powi(2) * dt_imu;
+                qc[(iu, iu)] += gains.k1 * gains.k1 * qh;
+                qc[(ivu, ivu)] += gains.k2 * gains.k2 * qh;
+                qc[(iu, ivu)] += gains.k1 * gains.k2 * qh;
+                qc[(ivu, iu)] += gains.k1 * gains.k2 * qh;
+            }
+            // Held: δh = δv_U = 0 (`propagate` keeps them there); the
+            // reference's noise on δh is not modelled. Free: no reference.
+            VerticalMode::Hold | VerticalMode::Free => {}
+        }
         let log_bias_n = if gains.k_h > 0.0 {
             Vector3::new(d.log.bias_east_mps, d.log.bias_north_mps, 0.0) * gains.k_h
         } else {
@@ -167,6 +183,7 @@ impl Analysis {
             p,
             method_state,
             cache: DiscCache::default(),
+            follow_until_s,
         })
     }
 
@@ -217,6 +234,9 @@ impl Analysis {
 
     /// The output row at `t_s`.
     fn row(&self, t_s: f64) -> CovRow {
+        if t_s > self.follow_until_s {
+            return CovRow::not_followed(t_s / HOUR_S);
+        }
         let e = self.frame(t_s).earth;
         let d = Self::dtheta_of_dr(&e);
         let m = self.m;
@@ -253,6 +273,7 @@ impl Analysis {
             rms_radial_m: (mu[3] * mu[3] + mu[4] * mu[4] + cov[(3, 3)] + cov[(4, 4)])
                 .max(0.0)
                 .sqrt(),
+            followed: true,
         }
     }
 
@@ -294,10 +315,17 @@ impl Analysis {
             } else {
                 t + limit
             };
-            self.propagate(t, t_next);
+            // Nothing is propagated past what the model follows (a free
+            // vertical channel would overflow).
+            let followed = t_next <= self.follow_until_s;
+            if followed {
+                self.propagate(t, t_next);
+            }
             t = t_next;
             while next_fix < fixes.len() && fixes[next_fix] <= t + 1e-9 {
-                self.fix(t)?;
+                if followed {
+                    self.fix(t)?;
+                }
                 next_fix += 1;
             }
             if t >= t_out - 1e-9 {

@@ -97,6 +97,7 @@ mod sensors;
 use crate::error::Result;
 use crate::reset::ResetMethod;
 use crate::scenario::Scenario;
+use crate::units::HOUR_S;
 use analysis::Analysis;
 use nalgebra::SMatrix;
 
@@ -138,6 +139,10 @@ pub struct CovRow {
     pub sigma_radial_m: f64,
     /// √(μ_N² + μ_E² + σ_N² + σ_E²): the rms radial error (m).
     pub rms_radial_m: f64,
+    /// False where the linear model does not follow the simulator (see
+    /// [`Notes::limits`]): every field but `time_h` is then NaN and the CSV
+    /// leaves them empty.
+    pub followed: bool,
 }
 
 impl CovRow {
@@ -157,6 +162,27 @@ impl CovRow {
         "sigma_radial_m",
         "rms_radial_m",
     ];
+    /// A row at `time_h` the model does not follow.
+    pub(crate) fn not_followed(time_h: f64) -> Self {
+        let n = f64::NAN;
+        CovRow {
+            time_h,
+            mean_phi_east_arcmin: n,
+            sigma_phi_east_arcmin: n,
+            mean_phi_north_arcmin: n,
+            sigma_phi_north_arcmin: n,
+            mean_phi_up_arcmin: n,
+            sigma_phi_up_arcmin: n,
+            mean_north_m: n,
+            sigma_north_m: n,
+            mean_east_m: n,
+            sigma_east_m: n,
+            sigma_radial_m: n,
+            rms_radial_m: n,
+            followed: false,
+        }
+    }
+
     pub fn values(&self) -> [f64; 13] {
         [
             self.time_h,
@@ -201,11 +227,69 @@ pub fn analyse(
         .collect()
 }
 
-/// Writes the rows of [`analyse`] as CSV: a `method` column, then [`CovRow::HEADER`].
+/// What the analysis of a scenario assumes and where it does not follow the
+/// simulator (module docs, "Where the model cannot follow").
+#[derive(Debug, Clone, PartialEq)]
+pub struct Notes {
+    /// The vertical channel the model assumes: the configured
+    /// `damping.vertical_mode`'s [`covariance`](crate::config::VerticalModeSpec::covariance) line.
+    pub vertical: String,
+    /// Whether that is the default mode (`loop`).
+    pub default_vertical: bool,
+    /// Each limit of the model for this scenario, one line: what it does not
+    /// follow and why. Rows it does not follow have no values
+    /// ([`CovRow::followed`]).
+    pub limits: Vec<String>,
+}
+
+impl Notes {
+    /// The lines a CSV of [`write_csv`] starts with (each after `# `): the
+    /// vertical assumption when the mode is not the default one, and every
+    /// limit; none for a scenario the model follows with the default mode.
+    pub fn header(&self) -> Vec<String> {
+        let vertical = (!self.default_vertical).then(|| self.vertical.clone());
+        vertical
+            .into_iter()
+            .chain(self.limits.iter().cloned())
+            .collect()
+    }
+}
+
+/// The [`Notes`] of the analysis of `scenario`.
+pub fn notes(scenario: &Scenario) -> Result<Notes> {
+    let si = scenario.sim.si()?;
+    let mode = si.damping.vertical_mode;
+    let mut limits = Vec::new();
+    if mode == crate::config::VerticalMode::Free {
+        let t0 = crate::truth::source::TruthSource::new(&scenario.truth)?.try_sample(0.0)?;
+        let t = crate::sim::vertical_divergence_time_s(&si, t0.lat_rad, t0.h_m);
+        limits.push(format!(
+            "not followed after {t:.0} s ({:.3} h), the free vertical channel's divergence time \
+             (1-sigma height error {} m from the accelerometer): beyond it the errors grow \
+             e-fold every 570 s and the linearization does not hold; those rows have no values",
+            t / HOUR_S,
+            crate::sim::VERTICAL_DIVERGENCE_M
+        ));
+    }
+    Ok(Notes {
+        vertical: mode.spec().covariance.to_string(),
+        default_vertical: mode == crate::config::VerticalMode::default(),
+        limits,
+    })
+}
+
+/// Writes the rows of [`analyse`] as CSV: the lines of
+/// [`Notes::header`] as `# ` comments (none for the defaults), then a
+/// `method` column and [`CovRow::HEADER`]; a row the model does not follow
+/// has its time only.
 pub fn write_csv<W: std::io::Write>(
-    out: W,
+    mut out: W,
     results: &[(ResetMethod, Vec<CovRow>)],
+    notes: &Notes,
 ) -> std::io::Result<()> {
+    for line in notes.header() {
+        writeln!(out, "# {line}")?;
+    }
     let mut w = csv::Writer::from_writer(out);
     let mut header = vec!["method"];
     header.extend(CovRow::HEADER);
@@ -213,7 +297,12 @@ pub fn write_csv<W: std::io::Write>(
     for (m, rows) in results {
         for r in rows {
             let mut rec = vec![m.name().to_string()];
-            rec.extend(r.values().iter().map(|v| format!("{v:.9e}")));
+            if r.followed {
+                rec.extend(r.values().iter().map(|v| format!("{v:.9e}")));
+            } else {
+                rec.push(format!("{:.9e}", r.time_h));
+                rec.extend(std::iter::repeat_n(String::new(), CovRow::HEADER.len() - 1));
+            }
             w.write_record(&rec)?;
         }
     }

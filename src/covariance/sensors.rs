@@ -3,8 +3,8 @@
 //! inputs integrated over each step through C_s^n(t).
 
 use super::analysis::Analysis;
-use super::{DV, MOVE_QUADRATURE_S, PSI, V9};
-use crate::config::SimSi;
+use super::{DR, DV, MOVE_QUADRATURE_S, PSI, V9};
+use crate::config::{SimSi, VerticalMode};
 use crate::psi_model::PsiModel;
 use nalgebra::{DMatrix, Matrix3, SMatrix};
 
@@ -201,5 +201,16 @@ impl Analysis {
             top += b;
         }
         self.p = &a * &self.p * a.transpose() + q;
+        if self.gains.vertical == VerticalMode::Hold {
+            // Held: the vertical inputs and noise integrated into δh, δv_U
+            // (which nothing reads: their rows and columns of F are zero)
+            // are dropped.
+            for i in [DV + 2, DR + 2] {
+                self.mean[i] = 0.0;
+                self.gamma.row_mut(i).fill(0.0);
+                self.p.row_mut(i).fill(0.0);
+                self.p.column_mut(i).fill(0.0);
+            }
+        }
     }
 }

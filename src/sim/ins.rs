@@ -5,7 +5,7 @@
 //! fixes, so one truth can drive many of them (a batch).
 
 use super::truth::{Truth, TruthTick};
-use crate::config::{LogSi, SimSi};
+use crate::config::{LogSi, SimSi, VerticalMode};
 use crate::error::{Error, Result};
 use crate::imu::ImuErrors;
 use crate::mechanization::{update, Corrections, Increments, Kinematics};
@@ -21,9 +21,62 @@ pub(crate) struct Damping {
     pub(crate) enabled: bool,
     /// 2ζω_s (1/s).
     pub(crate) k_h: f64,
-    /// Vertical loop gains: ḣ −= k1 δh, v̇_U −= k2 δh.
+    /// How the vertical channel is held.
+    pub(crate) vertical: VerticalMode,
+    /// Vertical loop gains (`loop`): ḣ −= k1 δh, v̇_U −= k2 δh.
     pub(crate) k1: f64,
     pub(crate) k2: f64,
+}
+
+/// Height error (m) at which the free vertical channel counts as diverged
+/// ([`vertical_divergence_time_s`]).
+pub const VERTICAL_DIVERGENCE_M: f64 = 100.0;
+
+/// The divergence time of the free vertical channel (s): the time at which
+/// the 1σ height error driven by the accelerometer reaches
+/// [`VERTICAL_DIVERGENCE_M`] (docs/model.md, "Vertical channel"). With
+/// ω_v = √(2g/R) (R = the semi-major axis, as the loop's k₂), the free
+/// channel δḧ = ω_v² δh + b + w gives from rest
+///
+///   σ_h²(t) = (b/ω_v²)² (cosh ω_vt − 1)² + q/ω_v² · (sinh(2ω_vt)/(4ω_v) − t/2),
+///
+/// b = √(|b_fixed|² + σ_b² + σ_GM² + (max|S_fixed|·g)² + (σ_S·g)²) (the fixed
+/// bias vector as if it pointed up, the random constant, the Gauss-Markov 1σ,
+/// and the scale factors on gravity), at least g·2⁻⁵² (the
+/// rounding of one velocity increment, so that an error-free IMU has a
+/// finite time too), and q = VRW² (m²/s³). Solved for σ_h = 100 m by
+/// bisection. Beyond it the error grows e-fold every 1/ω_v ≈ 570 s.
+pub fn vertical_divergence_time_s(cfg: &SimSi, lat_rad: f64, h_m: f64) -> f64 {
+    let e = crate::earth::EarthAt::new(lat_rad, h_m, &Vector3::zeros());
+    let w = (2.0 * e.g_mps2 / crate::earth::A_M).sqrt();
+    let a = &cfg.accel;
+    let fixed = Vector3::from(a.bias_mps2).norm_squared();
+    let scale = a.scale_factor.iter().fold(0.0f64, |m, s| m.max(s.abs()));
+    let b = (fixed
+        + a.bias_sigma_mps2.powi(2)
+        + a.gm_sigma_mps2.powi(2)
+        + (scale * e.g_mps2).powi(2)
+        + (a.scale_factor_sigma * e.g_mps2).powi(2))
+    .sqrt()
+    .max(e.g_mps2 * f64::EPSILON);
+    let q = a.vrw_mps_per_sqrt_s.powi(2);
+    let var = |t: f64| {
+        let x = w * t;
+        let bias = b / (w * w) * (x.cosh() - 1.0);
+        bias * bias + q / (w * w) * ((2.0 * x).sinh() / (4.0 * w) - t / 2.0)
+    };
+    let target = VERTICAL_DIVERGENCE_M * VERTICAL_DIVERGENCE_M;
+    // σ_h(60/ω_v) > 100 m for any b ≥ g·2⁻⁵².
+    let (mut lo, mut hi) = (0.0, 60.0 / w);
+    for _ in 0..100 {
+        let mid = 0.5 * (lo + hi);
+        if var(mid) < target {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    hi
 }
 
 /// The damping gains and the reset context of `cfg` for a run starting at
@@ -34,6 +87,7 @@ pub(crate) fn loops(cfg: &SimSi, lat_rad: f64, h_m: f64) -> (Damping, ResetConte
     let damping = Damping {
         enabled: cfg.damping.enabled,
         k_h: 2.0 * cfg.damping.ratio * e.schuler_rad_s(),
+        vertical: cfg.damping.vertical_mode,
         k1: 2.0 / tau,
         // 1/τ² plus the 2g/R of the free-air gradient the loop must overcome.
         k2: 1.0 / (tau * tau) + 2.0 * e.g_mps2 / crate::earth::A_M,
@@ -213,11 +267,27 @@ impl Ins {
         );
     }
 
-    /// Damping references come from the truth at k−1, like the mechanization's terms.
+    /// Damping references come from the truth at k−1, like the mechanization's
+    /// terms. `hold` sets the height and vertical velocity at k−1 to the
+    /// references before the tick runs, so the tick's Earth terms and
+    /// Coriolis see no vertical error.
     #[inline]
     fn corrections(&mut self, t: &TruthTick) -> Corrections {
-        let dh = self.kin.h_m - self.height_reference(t.h_m);
-        let mut accel_n = Vector3::new(0.0, 0.0, -self.damping.k2 * dh);
+        let (mut accel_n, h_rate_mps) = match self.damping.vertical {
+            VerticalMode::Loop => {
+                let dh = self.kin.h_m - self.height_reference(t.h_m);
+                (
+                    Vector3::new(0.0, 0.0, -self.damping.k2 * dh),
+                    -self.damping.k1 * dh,
+                )
+            }
+            VerticalMode::Hold => {
+                self.kin.h_m = self.height_reference(t.h_m);
+                self.kin.v_eb_n.z = t.v_eb_n.z;
+                (Vector3::zeros(), 0.0)
+            }
+            VerticalMode::Free => (Vector3::zeros(), 0.0),
+        };
         if self.damping.enabled {
             let r = self.velocity_reference(&t.v_eb_n);
             accel_n.x = -self.damping.k_h * (self.kin.v_eb_n.x - r[0]);
@@ -225,7 +295,7 @@ impl Ins {
         }
         Corrections {
             accel_n,
-            h_rate_mps: -self.damping.k1 * dh,
+            h_rate_mps,
         }
     }
 

@@ -27,6 +27,7 @@ mod truth;
 
 pub use batch::Batch;
 pub(crate) use ins::loops;
+pub use ins::{vertical_divergence_time_s, VERTICAL_DIVERGENCE_M};
 pub use state::decode_state;
 
 use ins::Ins;
@@ -109,6 +110,39 @@ impl Simulator {
         self.tracking_error_m
     }
 
+    /// With `damping.vertical_mode = "free"`, the time after the start at
+    /// which the free vertical channel diverges (s,
+    /// [`vertical_divergence_time_s`](crate::sim::vertical_divergence_time_s));
+    /// None in the other modes.
+    pub fn vertical_divergence_time_s(&self) -> Option<f64> {
+        (self.cfg.damping.vertical_mode == crate::config::VerticalMode::Free).then(|| {
+            ins::vertical_divergence_time_s(&self.cfg.to_si(), self.start.lat_rad, self.start.h_m)
+        })
+    }
+
+    /// The run-length warning of a call that advanced the simulator from
+    /// `from_s` to now: Some once, on the call that passes the free vertical
+    /// channel's divergence time ([`vertical_divergence_time_s`](Self::vertical_divergence_time_s)).
+    pub fn vertical_warning(&self, from_s: f64) -> Option<String> {
+        let t = self.start.t_s + self.vertical_divergence_time_s()?;
+        (from_s < t && self.time_s() >= t).then(|| vertical_warning_text(t - self.start.t_s))
+    }
+}
+
+/// The warning of a run longer than the free vertical channel's divergence
+/// time `t_div_s` (CLI summary, C API, FMU).
+pub fn vertical_warning_text(t_div_s: f64) -> String {
+    format!(
+        "damping.vertical_mode = free: the run is longer than the vertical channel's divergence \
+         time {t_div_s:.0} s ({:.2} h; the 1-sigma height error from the accelerometer reaches {} m \
+         there and grows e-fold every sqrt(R/2g) = 570 s), so its errors beyond it are no longer \
+         a navigation result",
+        t_div_s / crate::units::HOUR_S,
+        ins::VERTICAL_DIVERGENCE_M
+    )
+}
+
+impl Simulator {
     /// Runs every IMU tick up to `target.t_s`, the internal truth tracking
     /// `target` from its own current state. Equivalent to
     /// [`set_target`](Self::set_target) + [`run_until`](Self::run_until)`(target.t_s)`.

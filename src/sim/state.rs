@@ -26,8 +26,9 @@ use std::borrow::Cow;
 /// Magic and version of the state bytes (`to_bytes`/`from_bytes`).
 const STATE_MAGIC: &[u8; 8] = b"DRINSST\0";
 /// 6: the configuration, the start sample and the evolving fields only (the
-/// reset's evolving part, [`ResetProgress`], included).
-const STATE_VERSION: u32 = 6;
+/// reset's evolving part, [`ResetProgress`], included); 7: the configuration
+/// has `damping.vertical_mode`.
+const STATE_VERSION: u32 = 7;
 
 #[derive(Serialize, Deserialize)]
 struct Saved<'a> {
