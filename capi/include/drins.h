@@ -12,7 +12,8 @@
 /**
  * Status returned by every `drins_*` function (except those that return
  * strings: `drins_sim_last_error`, `drins_sim_last_warning`,
- * `drins_version_string`, `drins_output_name|unit|description`).
+ * `drins_version_string`, `drins_output_name|unit|description`,
+ * `drins_covariance_method|csv|notes`).
  */
 typedef enum drins_status {
   /**
@@ -58,6 +59,13 @@ typedef enum drins_status {
    */
   DRINS_PANIC = 8,
 } drins_status;
+
+/**
+ * The result of `drins_covariance` (opaque): the rows of each method, the
+ * CSV of `drins covariance` and the model's notes. Release with
+ * `drins_covariance_free`.
+ */
+typedef struct drins_cov_result drins_cov_result;
 
 /**
  * The simulator handle (opaque). Create with `drins_sim_new`, release with
@@ -283,6 +291,69 @@ typedef struct drins_errors {
    */
   double heading_arcmin;
 } drins_errors;
+
+/**
+ * One row of the analysis: mean and 1σ of each error (datasheet units).
+ */
+typedef struct drins_cov_row {
+  /**
+   * Time since the start (h).
+   */
+  double time_h;
+  /**
+   * Nonzero where the linear model follows the simulator; 0 where it does
+   * not (then every field below is NaN; `drins_covariance_notes` says why).
+   */
+  int32_t followed;
+  /**
+   * Mean of φ east (arcmin).
+   */
+  double mean_phi_east_arcmin;
+  /**
+   * 1σ of φ east (arcmin).
+   */
+  double sigma_phi_east_arcmin;
+  /**
+   * Mean of φ north (arcmin).
+   */
+  double mean_phi_north_arcmin;
+  /**
+   * 1σ of φ north (arcmin).
+   */
+  double sigma_phi_north_arcmin;
+  /**
+   * Mean of φ up, the azimuth error (arcmin).
+   */
+  double mean_phi_up_arcmin;
+  /**
+   * 1σ of φ up (arcmin).
+   */
+  double sigma_phi_up_arcmin;
+  /**
+   * Mean north position error (m).
+   */
+  double mean_north_m;
+  /**
+   * 1σ of the north position error (m).
+   */
+  double sigma_north_m;
+  /**
+   * Mean east position error (m).
+   */
+  double mean_east_m;
+  /**
+   * 1σ of the east position error (m).
+   */
+  double sigma_east_m;
+  /**
+   * √(σ_N² + σ_E²): the rms radial scatter about the mean (m).
+   */
+  double sigma_radial_m;
+  /**
+   * √(μ_N² + μ_E² + σ_N² + σ_E²): the rms radial error (m).
+   */
+  double rms_radial_m;
+} drins_cov_row;
 
 #ifdef __cplusplus
 extern "C" {
@@ -563,6 +634,92 @@ enum drins_status drins_sim_save_state(struct drins_sim *sim,
  * `sim` is a live handle; `buf` is readable for `len` bytes.
  */
 enum drins_status drins_sim_restore_state(struct drins_sim *sim, const uint8_t *buf, size_t len);
+
+/**
+ * Runs the covariance analysis of a scenario (`drins covariance`; the same
+ * JSON schema as `drins_sim_new`, NULL = every default) for the reset
+ * methods in `methods` (comma-separated names, e.g. "conventional,tpr";
+ * NULL or "" = the scenario's `sim.reset.method`): the mean and 1σ of φ and
+ * of the north/east error at t = 0, every `run.output_interval_s` and at the
+ * end, in one linear propagation (no Monte Carlo).
+ *
+ * On success `*out` receives a new result (free it with
+ * `drins_covariance_free`). Errors: `DRINS_NULL_POINTER` (out),
+ * `DRINS_INVALID_CONFIG` (the scenario), `DRINS_INVALID_ARGUMENT` (an
+ * unknown method, a fix schedule the method rejects); the message is
+ * `drins_sim_last_error(NULL)` on the calling thread.
+ *
+ * # Safety
+ * `json` and `methods` are NULL or NUL-terminated UTF-8 strings; `out` is writable.
+ */
+enum drins_status drins_covariance(const char *json,
+                                   const char *methods,
+                                   struct drins_cov_result **out);
+
+/**
+ * The number of methods and of rows per method of a result (every method
+ * has the same rows) into `*methods` and `*rows`.
+ *
+ * Errors: `DRINS_NULL_POINTER`.
+ *
+ * # Safety
+ * `cov` is a live result; `methods` and `rows` are writable.
+ */
+enum drins_status drins_covariance_size(const struct drins_cov_result *cov,
+                                        size_t *methods,
+                                        size_t *rows);
+
+/**
+ * The name of method `index` of a result ("tpr", …), owned by the result;
+ * NULL if `cov` is NULL or `index` is out of range. Do not free.
+ *
+ * # Safety
+ * `cov` is NULL or a live result.
+ */
+const char *drins_covariance_method(const struct drins_cov_result *cov, size_t index);
+
+/**
+ * Row `row` of method `method` into `*out`.
+ *
+ * Errors: `DRINS_NULL_POINTER`, `DRINS_INVALID_ARGUMENT` (an index out of
+ * range, naming it and the size).
+ *
+ * # Safety
+ * `cov` is a live result; `out` is writable.
+ */
+enum drins_status drins_covariance_row(const struct drins_cov_result *cov,
+                                       size_t method,
+                                       size_t row,
+                                       struct drins_cov_row *out);
+
+/**
+ * The result as the CSV of `drins covariance` (a `method` column, then the
+ * row fields; `# ` lines first when the notes have something to say beyond
+ * the defaults), owned by the result; "" if `cov` is NULL. Do not free.
+ *
+ * # Safety
+ * `cov` is NULL or a live result.
+ */
+const char *drins_covariance_csv(const struct drins_cov_result *cov);
+
+/**
+ * What the model assumed and where it does not follow the simulator, one
+ * line each: `model: ` the vertical channel it assumes, then `limit: ` each
+ * limit (rows with `followed == 0`). Owned by the result; "" if `cov` is
+ * NULL. Do not free.
+ *
+ * # Safety
+ * `cov` is NULL or a live result.
+ */
+const char *drins_covariance_notes(const struct drins_cov_result *cov);
+
+/**
+ * Frees a result. NULL is allowed (no-op). Always returns `DRINS_OK`.
+ *
+ * # Safety
+ * `cov` is NULL or a live result, not used again after this call.
+ */
+enum drins_status drins_covariance_free(struct drins_cov_result *cov);
 
 #ifdef __cplusplus
 }  // extern "C"

@@ -37,7 +37,8 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 
 /// Status returned by every `drins_*` function (except those that return
 /// strings: `drins_sim_last_error`, `drins_sim_last_warning`,
-/// `drins_version_string`, `drins_output_name|unit|description`).
+/// `drins_version_string`, `drins_output_name|unit|description`,
+/// `drins_covariance_method|csv|notes`).
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum drins_status {
@@ -1050,6 +1051,9 @@ pub unsafe extern "C" fn drins_sim_restore_state(
         })
     }
 }
+
+mod covariance;
+pub use covariance::*;
 
 #[cfg(test)]
 mod tests;

@@ -294,6 +294,49 @@ fn csv_truth_matches_core_shared_and_static() {
     }
 }
 
+/// The covariance of the stationary scenario through `drins_covariance`
+/// from C: every σ it prints is the core's (`covariance::analyse`).
+#[test]
+fn covariance_matches_core_shared_and_static() {
+    let json_path = examples().join("stationary_tpr.json");
+    let json = std::fs::read_to_string(&json_path).unwrap();
+    let sc = Scenario::from_json(&json, "stationary_tpr.json").unwrap();
+    use drins_core::reset::ResetMethod;
+    let methods = [ResetMethod::Conventional, ResetMethod::Tpr];
+    let reference: Vec<Vec<f64>> = drins_core::covariance::analyse(&sc, &methods)
+        .unwrap()
+        .iter()
+        .enumerate()
+        .flat_map(|(m, (_, rows))| {
+            rows.iter().map(move |r| {
+                vec![
+                    m as f64,
+                    r.time_h,
+                    r.sigma_phi_up_arcmin,
+                    r.sigma_north_m,
+                    r.sigma_east_m,
+                    r.rms_radial_m,
+                ]
+            })
+        })
+        .collect();
+    assert_eq!(reference.len(), 2 * 73);
+    for static_link in [false, true] {
+        let exe = build_c(&examples().join("covariance.c"), static_link);
+        let out = run_checked(Command::new(&exe).arg(&json_path).arg("conventional,tpr"));
+        assert!(
+            out.starts_with("# model: vertical channel: the loop"),
+            "{out}"
+        );
+        assert!(out.contains("# method 1: tpr"), "{out}");
+        assert_same(
+            &rows(&out),
+            &reference,
+            &format!("covariance (static={static_link})"),
+        );
+    }
+}
+
 #[test]
 fn header_compiles_as_cpp17_and_c99() {
     let cpp = work().join("header_check.cpp");
@@ -370,4 +413,6 @@ fn valgrind_finds_no_leaks_or_invalid_accesses() {
         cfg.as_os_str(),
         "20".as_ref(),
     ]);
+    let cov = build_c(&examples().join("covariance.c"), false);
+    valgrind(&[cov.as_os_str(), json.as_os_str(), "tpr".as_ref()]);
 }

@@ -8,7 +8,7 @@ LIBDIR  ?= ../../target/$(PROFILE)
 INCDIR  ?= ../../capi/include
 CC      ?= gcc
 CFLAGS  ?= -std=c99 -Wall -Wextra -Werror -pedantic -O2 -g
-EXAMPLES = stationary_tpr csv_truth
+EXAMPLES = stationary_tpr csv_truth covariance
 
 all: $(EXAMPLES)
 static: $(EXAMPLES:%=%_static)
@@ -25,6 +25,7 @@ truth.csv: gen_truth_csv.py
 run: all
 	./stationary_tpr stationary_tpr.json 3
 	./csv_truth truth.csv csv_truth.json
+	./covariance stationary_tpr.json conventional,tpr
 
 clean:
 	rm -f $(EXAMPLES) $(EXAMPLES:%=%_static)
