@@ -536,3 +536,84 @@ fn the_cli_states_the_notes_and_warns() {
     assert!(!l.contains("warning"), "{l}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// `drins covariance --from-fmu-params`: the §4.3 configuration given as
+/// DualAxisINS.fmu parameter values (an fmpy start_values dict) gives the
+/// same CSV, byte for byte, as the scenario file; the FMU's own metrics.*
+/// parameters are reported as ignored; a free vertical channel given as FMU
+/// parameters has its notes.
+#[test]
+fn the_cli_takes_fmu_parameters() {
+    let dir = std::env::temp_dir().join(format!("drins-cov-fmu-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let scenario = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/stationary_tpr/scenario.toml"
+    );
+    let text = std::fs::read_to_string(scenario).unwrap();
+    std::fs::write(
+        dir.join("s.toml"),
+        text.replace("duration_h = 72.0", "duration_h = 22.0"),
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join("p.json"),
+        r#"{"seed": 1, "imu.rate": 200, "gyro.bias_sigma": 0, "gyro.arw": 0.003,
+            "gyro.scale_factor_sigma": 0, "gyro.misalignment_sigma": 0, "gyro.g_sensitivity_sigma": 0,
+            "accel.bias_sigma": 0, "accel.vrw": 20, "accel.scale_factor_sigma": 0,
+            "accel.misalignment_sigma": 0, "turntable.scheme": 2, "turntable.encoder_noise": 18,
+            "align.error_up": 1, "damping.enabled": true, "damping.ratio": 0.707,
+            "reset.method": "tpr", "reset.t1": 17, "reset.t2": 21, "fix.noise": 0, "metrics.window": 51}"#,
+    )
+    .unwrap();
+    let a = drins(
+        &[
+            "covariance",
+            "s.toml",
+            "--out",
+            "a.csv",
+            "--methods",
+            "conventional,tpr",
+        ],
+        &dir,
+    );
+    let b = drins(
+        &[
+            "covariance",
+            "--from-fmu-params",
+            "p.json",
+            "--hours",
+            "22",
+            "--out",
+            "b.csv",
+            "--methods",
+            "conventional,tpr",
+        ],
+        &dir,
+    );
+    assert!(b.contains("ignored               metrics.window"), "{b}");
+    let read = |f: &str| std::fs::read(dir.join(f)).unwrap();
+    assert!(read("a.csv") == read("b.csv"), "{a}\n{b}");
+    std::fs::write(
+        dir.join("free.json"),
+        r#"{"damping.vertical_mode": 2, "imu.rate": 10}"#,
+    )
+    .unwrap();
+    let f = drins(
+        &[
+            "covariance",
+            "--from-fmu-params",
+            "free.json",
+            "--hours",
+            "1",
+            "--out",
+            "f.csv",
+        ],
+        &dir,
+    );
+    assert!(
+        f.contains("note: vertical channel: free") && f.contains("note: not followed after"),
+        "{f}"
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -186,7 +186,7 @@ impl Params {
     /// The configuration the simulator is built from.
     pub fn sim_config(&self) -> SimConfig {
         let mut cfg = self.cfg.clone();
-        cfg.reset.fix_times_h = self.reset_t_h.into_iter().filter(|t| *t != 0.0).collect();
+        cfg.reset.fix_times_h = drins::reset::ResetConfig::fix_times_from_slots(&self.reset_t_h);
         cfg
     }
 

@@ -100,14 +100,25 @@ struct MergeArgs {
 
 #[derive(Args, Debug)]
 struct CovArgs {
-    /// Scenario file (.toml, or .json).
-    scenario: String,
+    /// Scenario file (.toml, or .json); with --from-fmu-params its [run] and
+    /// [truth] only (default: the default scenario, at rest in Wuhan for 24 h).
+    #[arg(required_unless_present = "from_fmu_params")]
+    scenario: Option<String>,
     /// Results CSV with a `method` column (written to a temporary file, renamed on success).
     #[arg(long)]
     out: PathBuf,
     /// Reset methods, comma-separated (default: the scenario's).
     #[arg(long, value_delimiter = ',', value_parser = parse_method)]
     methods: Vec<ResetMethod>,
+    /// The [sim] of DualAxisINS.fmu's parameters: a JSON object of FMU
+    /// variable names and values (an fmpy `start_values` dict written with
+    /// json.dump), on top of the FMU's defaults; each name is mapped to its
+    /// scenario key as the FMU's modelDescription.xml states it.
+    #[arg(long, value_name = "FILE")]
+    from_fmu_params: Option<PathBuf>,
+    /// Run length (h), instead of the scenario's `run.duration_h`.
+    #[arg(long)]
+    hours: Option<f64>,
 }
 
 fn parse_method(s: &str) -> Result<ResetMethod, String> {
@@ -438,7 +449,27 @@ fn merge_rows(inputs: &[(String, String)]) -> Result<Vec<(u64, csv::StringRecord
 /// `Notes::header` (a vertical mode other than `loop`, the model's limits)
 /// to stdout and to the head of the CSV.
 fn cmd_covariance(args: &CovArgs) -> Result<(), String> {
-    let scenario = Scenario::from_path(&args.scenario).map_err(|e| e.to_string())?;
+    let mut scenario = match &args.scenario {
+        Some(p) => Scenario::from_path(p).map_err(|e| e.to_string())?,
+        None => Scenario::default(),
+    };
+    if let Some(path) = &args.from_fmu_params {
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+        let (sim, ignored) = fmu_params::sim_config(&text)
+            .map_err(|e| format!("--from-fmu-params {}: {e}", path.display()))?;
+        scenario.sim = sim;
+        println!("FMU parameters        {}", path.display());
+        if !ignored.is_empty() {
+            println!(
+                "ignored               {} (they configure the FMU's metrics.* outputs, not the INS)",
+                ignored.join(", ")
+            );
+        }
+    }
+    if let Some(h) = args.hours {
+        scenario.run.duration_h = h;
+    }
     let t = std::time::Instant::now();
     let notes = covariance::notes(&scenario).map_err(|e| e.to_string())?;
     let results = covariance::analyse(&scenario, &args.methods).map_err(|e| e.to_string())?;
@@ -476,6 +507,156 @@ fn cmd_covariance(args: &CovArgs) -> Result<(), String> {
     }
     println!("results in {out} ({:.3} s)", t.elapsed().as_secs_f64());
     Ok(())
+}
+
+/// `drins covariance --from-fmu-params`: DualAxisINS.fmu's parameter values
+/// as a [sim] configuration. Each FMU variable is mapped to its scenario key
+/// as the FMU's own modelDescription.xml states it (the description of every
+/// parameter that lands on the configuration ends with `[sim] key`), and set
+/// through the core's parameter table (`SimConfig::table`), so the mapping
+/// is the FMU's and cannot drift from it.
+mod fmu_params {
+    use drins::params::{Access, Kind};
+    use drins::reset::ResetConfig;
+    use drins::SimConfig;
+    use serde_json::Value;
+
+    /// The FMU's model description, as committed (`cargo xtask generate`).
+    const MODEL_DESCRIPTION: &str = include_str!(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/modelDescription/modelDescription.xml"
+    ));
+
+    /// One ScalarVariable: name, causality, scenario key (if its description has one).
+    pub(super) struct FmuVar {
+        pub name: String,
+        pub causality: String,
+        pub key: Option<String>,
+    }
+
+    fn unescape(s: &str) -> String {
+        s.replace("&quot;", "\"")
+            .replace("&apos;", "'")
+            .replace("&lt;", "<")
+            .replace("&gt;", ">")
+            .replace("&amp;", "&")
+    }
+
+    fn attribute(tag: &str, name: &str) -> Option<String> {
+        let start = tag.find(&format!(" {name}=\""))? + name.len() + 3;
+        let len = tag[start..].find('"')?;
+        Some(unescape(&tag[start..start + len]))
+    }
+
+    /// The ScalarVariables of a model description.
+    pub(super) fn variables(xml: &str) -> Vec<FmuVar> {
+        xml.split("<ScalarVariable ")
+            .skip(1)
+            .filter_map(|rest| {
+                let tag = format!(" {}", &rest[..rest.find('>')?]);
+                let description = attribute(&tag, "description").unwrap_or_default();
+                let key = description
+                    .rsplit_once("[sim] ")
+                    .map(|(_, k)| k.split(':').next().unwrap_or(k).trim().to_string());
+                Some(FmuVar {
+                    name: attribute(&tag, "name")?,
+                    causality: attribute(&tag, "causality").unwrap_or_default(),
+                    key,
+                })
+            })
+            .collect()
+    }
+
+    /// The configuration of the FMU parameters in `json` (an object of
+    /// names and values) on top of the FMU's defaults, validated, and the
+    /// names of the given parameters that have no scenario key.
+    pub(super) fn sim_config(json: &str) -> Result<(SimConfig, Vec<String>), String> {
+        sim_config_from(MODEL_DESCRIPTION, json)
+    }
+
+    pub(super) fn sim_config_from(
+        xml: &str,
+        json: &str,
+    ) -> Result<(SimConfig, Vec<String>), String> {
+        let values: serde_json::Map<String, Value> =
+            serde_json::from_str(json).map_err(|e| format!("expected a JSON object: {e}"))?;
+        let vars = variables(xml);
+        let slots: Vec<&str> = vars
+            .iter()
+            .filter_map(|v| v.key.as_deref())
+            .filter(|k| k.starts_with("reset.fix_times_h["))
+            .collect();
+        let mut fix_slots = vec![0.0; slots.len()];
+        let mut cfg = SimConfig::default();
+        let mut ignored = Vec::new();
+        for (name, value) in &values {
+            let var = vars.iter().find(|v| v.name == *name).ok_or_else(|| {
+                format!(
+                    "`{name}` is not a variable of DualAxisINS.fmu (see its modelDescription.xml)"
+                )
+            })?;
+            if var.causality != "parameter" {
+                return Err(format!(
+                    "`{name}` is not a parameter of DualAxisINS.fmu (causality {})",
+                    var.causality
+                ));
+            }
+            let Some(key) = &var.key else {
+                ignored.push(name.clone());
+                continue;
+            };
+            let bad = |why: String| format!("`{name}` ([sim] {key}) = {value}: {why}");
+            if let Some(k) = slots.iter().position(|s| s == key) {
+                fix_slots[k] = number(value).ok_or_else(|| bad("expected a number".into()))?;
+                continue;
+            }
+            let row = SimConfig::table()
+                .iter()
+                .find(|r| r.key == *key)
+                .ok_or_else(|| bad("no such row in the parameter table".into()))?;
+            let Access::Value { kind, get, set } = row.access else {
+                return Err(bad("not a scalar".into()));
+            };
+            let x = match (kind, value) {
+                (Kind::Boolean, Value::Bool(b)) => f64::from(u8::from(*b)),
+                (Kind::Choice(items), Value::String(s)) => items
+                    .iter()
+                    .find(|i| i.0 == s)
+                    .map(|i| f64::from(i.1))
+                    .ok_or_else(|| {
+                        let names: Vec<&str> = items.iter().map(|i| i.0).collect();
+                        bad(format!("expected one of {}", names.join(", ")))
+                    })?,
+                _ => number(value).ok_or_else(|| bad("expected a number".into()))?,
+            };
+            set(&mut cfg, x);
+            if get(&cfg) != x {
+                let why = match kind {
+                    Kind::Choice(items) => {
+                        let v: Vec<String> =
+                            items.iter().map(|i| format!("{} = {}", i.0, i.1)).collect();
+                        format!("expected one of {}", v.join(", "))
+                    }
+                    Kind::Boolean => "expected true, false, 0 or 1".into(),
+                    Kind::Integer => "expected an integer >= 0".into(),
+                    Kind::Real => "not representable".into(),
+                };
+                return Err(bad(why));
+            }
+        }
+        cfg.reset.fix_times_h = ResetConfig::fix_times_from_slots(&fix_slots);
+        cfg.validate().map_err(|e| e.to_string())?;
+        Ok((cfg, ignored))
+    }
+
+    fn number(v: &Value) -> Option<f64> {
+        match v {
+            Value::Number(n) => n.as_f64(),
+            Value::Bool(b) => Some(f64::from(u8::from(*b))),
+            Value::String(s) => s.trim().parse().ok(),
+            _ => None,
+        }
+    }
 }
 
 fn cmd_merge(args: &MergeArgs) -> Result<(), String> {
@@ -546,6 +727,91 @@ mod tests {
             e.contains("seed 7") && e.contains("a.csv") && e.contains("b.csv"),
             "{e}"
         );
+    }
+
+    /// `--from-fmu-params`: names map onto their scenario keys as the FMU's
+    /// modelDescription.xml states them, the fix slots onto the fix times
+    /// (the nonzero ones in order), choices by value or name; the FMU's own
+    /// metrics.* are reported as ignored.
+    #[test]
+    fn fmu_parameters_land_on_their_scenario_keys() {
+        let (cfg, ignored) = fmu_params::sim_config(
+            r#"{"reset.method": 2, "reset.t1": 17, "reset.t2": 0, "reset.t3": 21.0,
+                "gyro.arw": 0.003, "damping.vertical_mode": "hold", "damping.enabled": false,
+                "accel.bias_z": "12.5", "seed": 7, "metrics.t2": 21}"#,
+        )
+        .unwrap();
+        assert_eq!(cfg.reset.method, ResetMethod::Tpr);
+        assert_eq!(cfg.reset.fix_times_h, vec![17.0, 21.0]);
+        assert_eq!(cfg.gyro.arw_deg_per_sqrt_h, 0.003);
+        assert_eq!(cfg.damping.vertical_mode, drins::config::VerticalMode::Hold);
+        assert!(!cfg.damping.enabled);
+        assert_eq!(cfg.accel.bias_ug, [0.0, 0.0, 12.5]);
+        assert_eq!(cfg.seed, 7);
+        assert_eq!(ignored, vec!["metrics.t2".to_string()]);
+        // Everything not given is the FMU's default.
+        let (d, _) = fmu_params::sim_config("{}").unwrap();
+        assert_eq!(d, drins::SimConfig::default());
+    }
+
+    #[test]
+    fn every_core_row_with_an_fmu_variable_is_in_the_model_description() {
+        let xml = std::fs::read_to_string(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/modelDescription/modelDescription.xml"
+        ))
+        .unwrap();
+        let vars = fmu_params::variables(&xml);
+        for row in drins::SimConfig::table() {
+            let Some(f) = row.fmu else { continue };
+            let v = vars
+                .iter()
+                .find(|v| v.name == f.name)
+                .unwrap_or_else(|| panic!("{}", f.name));
+            assert_eq!(v.key.as_deref(), Some(row.key.as_str()), "{}", f.name);
+            assert_eq!(v.causality, "parameter");
+        }
+        let slots = vars
+            .iter()
+            .filter(|v| {
+                v.key
+                    .as_deref()
+                    .is_some_and(|k| k.starts_with("reset.fix_times_h["))
+            })
+            .count();
+        assert_eq!(slots, 16);
+    }
+
+    #[test]
+    fn bad_fmu_parameters_are_named() {
+        let err = |json: &str| fmu_params::sim_config(json).unwrap_err();
+        let e = err(r#"{"gyro.arww": 1}"#);
+        assert!(e.contains("`gyro.arww` is not a variable"), "{e}");
+        let e = err(r#"{"truth.latitude": 1}"#);
+        assert!(e.contains("not a parameter") && e.contains("input"), "{e}");
+        let e = err(r#"{"reset.method": 9}"#);
+        assert!(
+            e.contains("`reset.method` ([sim] reset.method) = 9") && e.contains("tpr = 2"),
+            "{e}"
+        );
+        let e = err(r#"{"damping.vertical_mode": "sideways"}"#);
+        assert!(e.contains("expected one of loop, hold, free"), "{e}");
+        let e = err(r#"{"seed": 1.5}"#);
+        assert!(e.contains("`seed`") && e.contains("integer"), "{e}");
+        let e = err(r#"{"gyro.arw": "fast"}"#);
+        assert!(
+            e.contains("`gyro.arw`") && e.contains("expected a number"),
+            "{e}"
+        );
+        let e = err(r#"{"gyro.arw": -1}"#);
+        assert!(
+            e.contains("gyro.arw_deg_per_sqrt_h") && e.contains("-1"),
+            "{e}"
+        );
+        let e = err(r#"{"reset.method": 2, "reset.t1": 17, "reset.t2": 17.1}"#);
+        assert!(e.contains("reset.fix_times_h"), "{e}");
+        let e = err("[1, 2]");
+        assert!(e.contains("expected a JSON object"), "{e}");
     }
 
     #[test]

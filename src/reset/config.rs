@@ -49,6 +49,12 @@ params! {
 }
 
 impl ResetConfig {
+    /// The fix times of the FMU's scheduled-fix slots (`reset.t1` … in
+    /// order, 0 = none): the nonzero ones, in slot order.
+    pub fn fix_times_from_slots(slots: &[f64]) -> Vec<f64> {
+        slots.iter().copied().filter(|t| *t != 0.0).collect()
+    }
+
     /// The rules on the fix times across fields (each time's range is the
     /// table's): each after the one before it, and the method's rules
     /// ([`MethodSpec::check_fix_times`](super::MethodSpec::check_fix_times)).
