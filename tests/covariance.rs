@@ -266,12 +266,47 @@ const SHORT_MC_SEEDS: u64 = 48;
 fn sigma_matches_a_short_seeded_monte_carlo() {
     let mut s = stationary_scenario();
     s.sim.imu_rate_hz = 5.0;
+    short_monte_carlo(&s, &[ResetMethod::Conventional, ResetMethod::Tpr]);
+}
+
+/// The short version of the validation cases of examples/covariance (its
+/// README has the 300-seed table): (a) Gauss–Markov gyro and accelerometer
+/// terms, (c) the Kalman reset, (d) a noisy log and height reference in the
+/// damping loops, each at rest at 2 Hz (the validation's rate), as
+/// [`sigma_matches_a_short_seeded_monte_carlo`].
+#[test]
+fn sigma_matches_a_short_monte_carlo_of_the_validation_cases() {
+    let mut base = stationary_scenario();
+    base.sim.imu_rate_hz = 2.0;
+    let mut a = base.clone();
+    a.sim.gyro.arw_deg_per_sqrt_h = 0.0007;
+    a.sim.gyro.gm_sigma_deg_per_h = 0.01;
+    a.sim.gyro.gm_tau_s = 3600.0;
+    a.sim.accel.gm_sigma_ug = 100.0;
+    a.sim.accel.gm_tau_s = 1800.0;
+    short_monte_carlo(&a, &[ResetMethod::Tpr]);
+    let mut c = base.clone();
+    c.sim.gyro.arw_deg_per_sqrt_h = 0.0007;
+    short_monte_carlo(&c, &[ResetMethod::Kalman]);
+    let mut d = base;
+    d.sim.gyro.arw_deg_per_sqrt_h = 0.0;
+    d.sim.accel.vrw_ug_per_sqrt_hz = 0.0;
+    d.sim.damping.log.noise_mps = 1.0;
+    d.sim.damping.height_noise_m = 10.0;
+    short_monte_carlo(&d, &[ResetMethod::Conventional]);
+}
+
+/// `s` with fixes at 1 h and 5 h, 11 h in all: σ φ_U at t₂ and σ north, east
+/// at t₂ + 6 h of the covariance analysis against [`SHORT_MC_SEEDS`] seeds
+/// of each method, within 3 standard errors plus 3 %.
+fn short_monte_carlo(s: &Scenario, methods: &[ResetMethod]) {
+    let mut s = s.clone();
     s.sim.reset.fix_times_h = vec![1.0, 5.0];
     s.run.duration_h = 11.0;
     s.run.output_interval_s = 900.0;
     s.run.comm_step_s = 900.0;
     let t2 = 5.0 * HOUR_S;
-    for m in [ResetMethod::Conventional, ResetMethod::Tpr] {
+    for &m in methods {
         let mut sc = s.clone();
         sc.sim.reset.method = m;
         let cov = one(&sc, m);

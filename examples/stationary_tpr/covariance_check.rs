@@ -29,6 +29,11 @@ use drins::units::{ARCMIN, HOUR_S};
 use drins::{Scenario, Simulator};
 use std::fmt::Write as _;
 use std::time::Instant;
+// The sample statistics of the validation table (examples/covariance).
+#[allow(dead_code)]
+#[path = "../covariance/table.rs"]
+mod table;
+use table::{stat, Stat};
 
 const SCENARIO: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
@@ -70,29 +75,6 @@ fn observe(rows: &mut Vec<[f64; 5]>, sim: &Simulator) {
             e.north_m,
             e.east_m,
         ]);
-    }
-}
-
-/// Sample statistics of one channel at one time.
-#[derive(Debug, Clone, Copy)]
-struct Stat {
-    mean: f64,
-    sigma: f64,
-    /// Standard error of `sigma`.
-    sigma_se: f64,
-}
-
-fn stat(v: &[f64]) -> Stat {
-    let n = v.len() as f64;
-    let mean = v.iter().sum::<f64>() / n;
-    let m2 = v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n;
-    let m4 = v.iter().map(|x| (x - mean).powi(4)).sum::<f64>() / n;
-    let sigma = (m2 * n / (n - 1.0)).sqrt();
-    let rel = ((m4 / (m2 * m2) - 1.0).max(0.0) / (4.0 * n)).sqrt();
-    Stat {
-        mean,
-        sigma,
-        sigma_se: rel * sigma,
     }
 }
 
