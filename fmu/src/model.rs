@@ -156,9 +156,10 @@ impl Model for DualAxisIns {
         })
     }
 
-    /// fmi2DoStep(t, h): see fmu/README.md. A truth plausibility warning and
-    /// a warning of the input watch ([`crate::watch`]) are [`LOG_WARNING`]
-    /// events (the call returns fmi2Warning).
+    /// fmi2DoStep(t, h): see fmu/README.md. A truth plausibility warning, a
+    /// warning of the input watch ([`crate::watch`]) and the step that passes
+    /// the free vertical channel's divergence time are [`LOG_WARNING`] events
+    /// (the call returns fmi2Warning).
     fn step(
         &mut self,
         ctx: &Ctx<Self>,
@@ -227,7 +228,11 @@ impl Model for DualAxisIns {
         sim.accept(&resolved);
         sim.set_target(&target).map_err(|e| e.to_string())?;
         let resets_before = sim.reset_state().count;
+        let from_s = sim.time_s();
         sim.run_until(t_s + h_s).map_err(|e| e.to_string())?;
+        if let Some(w) = sim.vertical_warning(from_s) {
+            events.push(LOG_WARNING, format!("fmi2DoStep: at t = {t_s} s: {w}"));
+        }
         self.fix_valid_prev = inputs.fix_valid;
         if !self.other_frame_warned {
             if let Some((name, value)) = inputs.other_frame_input(frame) {

@@ -56,6 +56,12 @@ pub(crate) fn fix_tick(t_s: f64, dt_s: f64) -> u64 {
 }
 
 impl ResetConfig {
+    /// The fix times of the FMU's scheduled-fix slots (`reset.t1` … in
+    /// order, 0 = none): the nonzero ones, in slot order.
+    pub fn fix_times_from_slots(slots: &[f64]) -> Vec<f64> {
+        slots.iter().copied().filter(|t| *t != 0.0).collect()
+    }
+
     /// The rules on the fix times across fields (each time's range is the
     /// table's): each after the one before it and on a later IMU tick at
     /// `imu_rate_hz` ([`fix_tick`]: one fix per tick), and the method's

@@ -28,7 +28,8 @@ use std::borrow::Cow;
 const STATE_MAGIC: &[u8; 8] = b"DRINSST\0";
 /// 6: the configuration, the start sample and the evolving fields only (the
 /// reset's evolving part, [`ResetProgress`], included).
-/// 7: the local frame's anchor and the last input point (`derive_velocity`).
+/// 7: the local frame's anchor and the last input point (`derive_velocity`),
+/// and the configuration's `damping.vertical_mode`.
 const STATE_VERSION: u32 = 7;
 
 #[derive(Serialize, Deserialize)]
