@@ -61,6 +61,14 @@ typedef enum drins_status {
 /**
  * The simulator handle (opaque). Create with `drins_sim_new`, release with
  * `drins_sim_free`.
+ *
+ * Threads: a handle may be moved between threads but used by one thread at
+ * a time (different handles are independent). A call on a handle that
+ * another thread is inside is detected where it is cheap: it returns
+ * `DRINS_SEQUENCE` and does nothing, its message in
+ * `drins_sim_last_error(NULL)` on the calling thread. The detection is a
+ * safety net, not a lock (`drins_sim_free` and the message getters are not
+ * covered): serialize the calls on one handle (a mutex).
  */
 typedef struct drins_sim drins_sim;
 

@@ -34,6 +34,7 @@ use drins_core::{Error, Scenario, Simulator, TruthSample};
 use std::cell::RefCell;
 use std::ffi::{c_char, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Status returned by every `drins_*` function (except `drins_sim_last_error`
 /// and `drins_version_string`, which return strings).
@@ -68,7 +69,18 @@ pub enum drins_status {
 
 /// The simulator handle (opaque). Create with `drins_sim_new`, release with
 /// `drins_sim_free`.
+///
+/// Threads: a handle may be moved between threads but used by one thread at
+/// a time (different handles are independent). A call on a handle that
+/// another thread is inside is detected where it is cheap: it returns
+/// `DRINS_SEQUENCE` and does nothing, its message in
+/// `drins_sim_last_error(NULL)` on the calling thread. The detection is a
+/// safety net, not a lock (`drins_sim_free` and the message getters are not
+/// covered): serialize the calls on one handle (a mutex).
 pub struct drins_sim {
+    /// True while a call runs on this handle (the cheap detection of use
+    /// from two threads at once).
+    busy: AtomicBool,
     scenario: Scenario,
     source: TruthSource,
     sim: Simulator,
@@ -276,6 +288,19 @@ unsafe fn with_sim(
     sim: *mut drins_sim,
     f: impl FnOnce(&mut drins_sim) -> Result<(), Fail>,
 ) -> drins_status {
+    if sim.is_null() {
+        set_thread_error("`sim` is NULL");
+        return drins_status::DRINS_NULL_POINTER;
+    }
+    // SAFETY: `sim` is a live handle (caller guarantee); only the atomic
+    // field is borrowed, shared, to detect a second thread inside.
+    let busy = |sim: *mut drins_sim| unsafe { &*std::ptr::addr_of!((*sim).busy) };
+    if busy(sim).swap(true, Ordering::Acquire) {
+        set_thread_error(
+            "the handle is in use by another thread (a handle is used by one thread at a time: serialize the calls)",
+        );
+        return drins_status::DRINS_SEQUENCE;
+    }
     let r = catch_unwind(AssertUnwindSafe(|| {
         // SAFETY: the caller guarantees `sim` is NULL or a live, unaliased handle.
         let Some(h) = (unsafe { sim.as_mut() }) else {
@@ -293,7 +318,7 @@ unsafe fn with_sim(
             Err(e) => h.record(e),
         }
     }));
-    r.unwrap_or_else(|p| {
+    let status = r.unwrap_or_else(|p| {
         let msg = panic_message(&*p);
         // SAFETY: as above; the closure has returned, so no borrow is live.
         match unsafe { sim.as_mut() } {
@@ -304,7 +329,9 @@ unsafe fn with_sim(
             None => set_thread_error(&msg),
         }
         drins_status::DRINS_PANIC
-    })
+    });
+    busy(sim).store(false, Ordering::Release);
+    status
 }
 
 /// Panic boundary for calls without a handle; failures go to the thread's
@@ -417,6 +444,7 @@ unsafe fn create(
         source,
         sim,
         stepper,
+        busy: AtomicBool::new(false),
         poisoned: false,
         last_error: RefCell::new(CString::default()),
         last_warning: CString::default(),

@@ -853,3 +853,49 @@ fn l12_a_state_too_large_to_restore_is_not_saved() {
         drins_sim_free(h);
     }
 }
+
+/// L3: one handle used by two threads at once is detected (the second
+/// call returns DRINS_SEQUENCE naming the rule, the first runs) instead of
+/// racing (tick 37 771 after 600 000 single-tick calls).
+#[test]
+fn l3_a_handle_used_by_two_threads_at_once_is_detected() {
+    struct Shared(*mut drins_sim);
+    // SAFETY: the test's point: the handle is shared; the library detects it.
+    unsafe impl Sync for Shared {}
+    impl Shared {
+        fn get(&self) -> *mut drins_sim {
+            self.0
+        }
+    }
+    let (_, h) = new(None);
+    unsafe { assert_eq!(drins_sim_set_truth(h, &wuhan(1e5)), DRINS_OK) };
+    let shared = Shared(h);
+    let calls = 300_000;
+    let (oks, busy) = std::thread::scope(|s| {
+        let run = || {
+            let (mut ok, mut busy) = (0u64, 0u64);
+            for _ in 0..calls {
+                // SAFETY: a live handle (shared on purpose).
+                match unsafe { drins_sim_step_ticks(shared.get(), 1) } {
+                    DRINS_OK => ok += 1,
+                    DRINS_SEQUENCE => {
+                        assert!(msg(null()).contains("another thread"), "{}", msg(null()));
+                        busy += 1
+                    }
+                    st => panic!("{st:?}"),
+                }
+            }
+            (ok, busy)
+        };
+        let a = s.spawn(run);
+        let b = s.spawn(run);
+        let (a, b) = (a.join().unwrap(), b.join().unwrap());
+        (a.0 + b.0, a.1 + b.1)
+    });
+    assert_eq!(oks + busy, 2 * calls);
+    assert_eq!(errors_bits(h).0, oks, "{busy} calls refused");
+    println!("two threads on one handle: {oks} calls ran, {busy} refused");
+    // The threads overlap thousands of times in 2 x 300 000 calls.
+    assert!(busy > 0, "no overlap detected");
+    unsafe { drins_sim_free(h) };
+}
