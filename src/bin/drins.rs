@@ -545,6 +545,10 @@ fn cmd_montecarlo(args: &McArgs) -> Result<(), String> {
 
 /// The statistics line shared by `montecarlo` and `merge`.
 fn print_stats(radial: &[f64]) {
+    if radial.is_empty() {
+        println!("max radial error: no runs");
+        return;
+    }
     println!(
         "max radial error: median {:.1} m, 90th percentile {:.1} m",
         quantile(radial, 0.5),
@@ -587,9 +591,7 @@ fn merge_rows(inputs: &[(String, String)]) -> Result<Vec<(u64, csv::StringRecord
             let seed: u64 = rec[0]
                 .parse()
                 .map_err(|e| format!("{name}, row {}: seed {:?}: {e}", line + 1, &rec[0]))?;
-            rec[1]
-                .parse::<f64>()
-                .map_err(|e| format!("{name}, seed {seed}: max_radial_m {:?}: {e}", &rec[1]))?;
+            check_row(&rec).map_err(|e| format!("{name}, seed {seed}: {e}"))?;
             rows.push((seed, rec, name.clone()));
         }
     }
@@ -603,6 +605,36 @@ fn merge_rows(inputs: &[(String, String)]) -> Result<Vec<(u64, csv::StringRecord
         }
     }
     Ok(rows.into_iter().map(|(s, r, _)| (s, r)).collect())
+}
+
+/// The numbers of one `drins montecarlo` row: each column after the seed a
+/// finite number (the last three may be empty: no TPR estimate, fewer than
+/// two fixes), the radial errors not negative.
+fn check_row(rec: &csv::StringRecord) -> Result<(), String> {
+    if rec.len() != MC_HEADER.len() {
+        return Err(format!(
+            "{} columns, expected {}",
+            rec.len(),
+            MC_HEADER.len()
+        ));
+    }
+    for (k, (field, col)) in rec.iter().zip(MC_HEADER).enumerate().skip(1) {
+        if k >= 4 && field.is_empty() {
+            continue;
+        }
+        let x: f64 = field.parse().map_err(|e| format!("{col} {field:?}: {e}"))?;
+        if !x.is_finite() || (col.contains("radial") && x < 0.0) {
+            return Err(format!(
+                "{col} {field:?}: expected a finite{} number",
+                if col.contains("radial") {
+                    ", non-negative"
+                } else {
+                    ""
+                }
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// Covariance analysis (`drins::covariance`): one CSV with a `method` column.
@@ -698,6 +730,33 @@ mod tests {
             e.contains("seed 7") && e.contains("a.csv") && e.contains("b.csv"),
             "{e}"
         );
+    }
+
+    /// L9: merge refuses NaN, inf, negative radial errors and non-numeric
+    /// columns, naming the file, the seed and the column (they were
+    /// accepted); an empty result prints "no runs", not "median NaN m".
+    #[test]
+    fn l9_merge_refuses_bad_numbers_by_column() {
+        for (row, col) in [
+            ("1,NaN,1,0.1,,,", "max_radial_m"),
+            ("1,inf,1,0.1,,,", "max_radial_m"),
+            ("1,-3.0,1,0.1,,,", "max_radial_m"),
+            ("1,3.0,-1,0.1,,,", "final_radial_m"),
+            ("1,3.0,1,abc,,,", "final_phi_up_arcmin"),
+            ("1,3.0,1,0.1,,x,", "max_radial_51h_after_t2_m"),
+            ("1,3.0,1,0.1,,,inf", "phi_up_after_t2_arcmin"),
+        ] {
+            let e = merge_rows(&[file("s.csv", &[row])]).unwrap_err();
+            assert!(
+                e.contains("s.csv") && e.contains("seed 1") && e.contains(col),
+                "{row}: {e}"
+            );
+        }
+        assert!(merge_rows(&[file(
+            "s.csv",
+            &["1,3.0,1,0.1,,,", "2,3.5,1,-0.2,0.1,2.0,-0.3"]
+        )])
+        .is_ok());
     }
 
     #[test]
