@@ -767,9 +767,17 @@ mod fmu_params {
             .filter_map(|rest| {
                 let tag = format!(" {}", &rest[..rest.find('>')?]);
                 let description = attribute(&tag, "description").unwrap_or_default();
-                let key = description
-                    .rsplit_once("[sim] ")
-                    .map(|(_, k)| k.split(':').next().unwrap_or(k).trim().to_string());
+                // "… [sim] gyro.arw_deg_per_sqrt_h" or "… [truth] frame" (the
+                // key truth.frame): the table the key is written in.
+                let key = [("[sim] ", ""), ("[truth] ", "truth.")]
+                    .iter()
+                    .filter_map(|(mark, prefix)| {
+                        let (head, k) = description.rsplit_once(mark)?;
+                        let k = k.split(':').next().unwrap_or(k).trim();
+                        Some((head.len(), format!("{prefix}{k}")))
+                    })
+                    .max_by_key(|(at, _)| *at)
+                    .map(|(_, k)| k);
                 Some(FmuVar {
                     name: attribute(&tag, "name")?,
                     causality: attribute(&tag, "causality").unwrap_or_default(),
@@ -817,7 +825,11 @@ mod fmu_params {
                 ignored.push(name.clone());
                 continue;
             };
-            let bad = |why: String| format!("`{name}` ([sim] {key}) = {value}: {why}");
+            let place = match key.strip_prefix("truth.") {
+                Some(k) => format!("[truth] {k}"),
+                None => format!("[sim] {key}"),
+            };
+            let bad = |why: String| format!("`{name}` ({place}) = {value}: {why}");
             if let Some(k) = slots.iter().position(|s| s == key) {
                 fix_slots[k] = number(value).ok_or_else(|| bad("expected a number".into()))?;
                 continue;
@@ -950,7 +962,8 @@ mod tests {
         let (cfg, ignored) = fmu_params::sim_config(
             r#"{"reset.method": 2, "reset.t1": 17, "reset.t2": 0, "reset.t3": 21.0,
                 "gyro.arw": 0.003, "damping.vertical_mode": "hold", "damping.enabled": false,
-                "accel.bias_z": "12.5", "seed": 7, "metrics.t2": 21}"#,
+                "accel.bias_z": "12.5", "seed": 7, "metrics.t2": 21,
+                "truth.frame": "local_ned", "origin.latitude": 59.9}"#,
         )
         .unwrap();
         assert_eq!(cfg.reset.method, ResetMethod::Tpr);
@@ -960,6 +973,8 @@ mod tests {
         assert!(!cfg.damping.enabled);
         assert_eq!(cfg.accel.bias_ug, [0.0, 0.0, 12.5]);
         assert_eq!(cfg.seed, 7);
+        assert_eq!(cfg.truth.frame, drins::truth::Frame::LocalNed);
+        assert_eq!(cfg.truth.origin_latitude_deg, 59.9);
         assert_eq!(ignored, vec!["metrics.t2".to_string()]);
         // Everything not given is the FMU's default.
         let (d, _) = fmu_params::sim_config("{}").unwrap();
