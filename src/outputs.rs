@@ -5,7 +5,7 @@
 //! stable number and a getter that returns the value *in that unit*. The
 //! shells are mechanical mappings of this table:
 //!
-//! - the FMU's output variables (fmu/src/vars.rs): name, unit, description,
+//! - the FMU's output variables (fmu/src/vars/output_rows.rs): name, unit, description,
 //!   kind, and [`Output::id`] as the value reference;
 //! - the CLI's results CSV ([`crate::runner::Record`]): one column per row,
 //!   named by [`Output::column`] (`error.north` in m → `error_north_m`);

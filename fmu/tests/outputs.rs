@@ -140,7 +140,7 @@ fn fmu_outputs_equal_the_cli_record_of_the_same_name() {
     for (rec, row) in cli.iter().zip(&fmu) {
         for (name, x) in row {
             // The FMU measures the tracking error at the start of a step
-            // against its inputs (fmu/src/vars.rs: output_var).
+            // against its inputs (fmu/src/vars/output_rows.rs: output_var).
             if *name == "truth.tracking_error" || name.starts_with("metrics.") {
                 continue;
             }
