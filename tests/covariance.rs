@@ -652,3 +652,41 @@ fn the_cli_takes_fmu_parameters() {
     );
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// L7: sensor errors whose variances overflow f64 (the simulator fails on
+/// them with a non-finite INS state) are an error naming the sensor errors,
+/// not σ = 0 or inf with success; large but representable ones still give
+/// finite figures.
+#[test]
+fn overflowing_sensor_errors_are_refused_not_printed_as_zero() {
+    let mut s = stationary_scenario();
+    s.run.duration_h = 0.1;
+    s.run.output_interval_s = 60.0;
+    s.sim.reset.fix_times_h.clear();
+    s.sim.reset.method = ResetMethod::None;
+    for (what, set) in [
+        (
+            "gyro.arw",
+            (|s: &mut Scenario| s.sim.gyro.arw_deg_per_sqrt_h = 1e200) as fn(&mut Scenario),
+        ),
+        ("gyro.bias_sigma", |s: &mut Scenario| {
+            s.sim.gyro.bias_sigma_deg_per_h = 1e200
+        }),
+        ("accel.vrw", |s: &mut Scenario| {
+            s.sim.accel.vrw_ug_per_sqrt_hz = 1e250
+        }),
+    ] {
+        let mut bad = s.clone();
+        set(&mut bad);
+        let e = analyse(&bad, &[]).unwrap_err().to_string();
+        assert!(
+            e.contains("sensor errors") && e.contains("not finite"),
+            "{what}: {e}"
+        );
+    }
+    let mut big = s.clone();
+    big.sim.gyro.arw_deg_per_sqrt_h = 1e3;
+    let rows = one(&big, ResetMethod::None);
+    assert!(rows.iter().all(|r| r.sigma_radial_m.is_finite()));
+    assert!(rows.last().unwrap().sigma_radial_m > 0.0);
+}

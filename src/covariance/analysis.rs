@@ -256,7 +256,7 @@ impl Analysis {
                 DVector::from_iterator(self.consts.len(), self.consts.iter().map(|c| c.1 * c.1));
             cov += &lg * DMatrix::from_diagonal(&sig2) * lg.transpose();
         }
-        let sd = |i: usize| cov[(i, i)].max(0.0).sqrt();
+        let sd = |i: usize| root(cov[(i, i)]);
         CovRow {
             time_h: t_s / HOUR_S,
             mean_phi_east_arcmin: mu[0] / ARCMIN,
@@ -269,10 +269,8 @@ impl Analysis {
             sigma_north_m: sd(3),
             mean_east_m: mu[4],
             sigma_east_m: sd(4),
-            sigma_radial_m: (cov[(3, 3)] + cov[(4, 4)]).max(0.0).sqrt(),
-            rms_radial_m: (mu[3] * mu[3] + mu[4] * mu[4] + cov[(3, 3)] + cov[(4, 4)])
-                .max(0.0)
-                .sqrt(),
+            sigma_radial_m: root(cov[(3, 3)] + cov[(4, 4)]),
+            rms_radial_m: root(mu[3] * mu[3] + mu[4] * mu[4] + cov[(3, 3)] + cov[(4, 4)]),
             followed: true,
         }
     }
@@ -333,6 +331,48 @@ impl Analysis {
                 next_out += 1;
             }
         }
+        rows.iter().try_for_each(check_finite)?;
         Ok(rows)
     }
+}
+
+/// √x of a variance, rounding errors below 0 read as 0; a NaN stays NaN (so
+/// that [`check_finite`] sees it: `f64::max` would turn it into 0).
+fn root(x: f64) -> f64 {
+    if x.is_nan() {
+        x
+    } else {
+        x.max(0.0).sqrt()
+    }
+}
+
+/// A followed row must be finite: sensor errors so large that their
+/// variances overflow f64 make the simulator fail too (a non-finite INS
+/// state at its first ticks), and the analysis says so instead of printing
+/// σ = 0 or inf.
+fn check_finite(r: &CovRow) -> Result<()> {
+    let values = [
+        r.mean_phi_east_arcmin,
+        r.sigma_phi_east_arcmin,
+        r.mean_phi_north_arcmin,
+        r.sigma_phi_north_arcmin,
+        r.mean_phi_up_arcmin,
+        r.sigma_phi_up_arcmin,
+        r.mean_north_m,
+        r.sigma_north_m,
+        r.mean_east_m,
+        r.sigma_east_m,
+        r.sigma_radial_m,
+        r.rms_radial_m,
+    ];
+    if !r.followed || values.iter().all(|x| x.is_finite()) {
+        return Ok(());
+    }
+    Err(crate::Error::config(
+        "sim (sensor errors)",
+        format!(
+            "the covariance is not finite at t = {} h: a sensor error's variance overflows f64 (drins run fails on this configuration too, with a non-finite INS state)",
+            r.time_h
+        ),
+    ))
 }
