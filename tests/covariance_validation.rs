@@ -62,8 +62,8 @@ fn the_readme_quotes_the_validation_table_and_its_verdicts_hold() {
         outside += usize::from(!within);
         rows += 1;
     }
-    // (a) 2 methods, (b) 2, (c) 3, (d) 2; 7 figures each.
-    assert_eq!(rows, 7 * 9, "rows of the table");
+    // (a) 2 methods, (b) 2, (c) 3, (d) 2, (e) 2; 7 figures each.
+    assert_eq!(rows, 7 * 11, "rows of the table");
     let summary = format!("Outside the tolerance: {outside} of {rows}.");
     assert!(out.contains(&summary), "{summary}");
     for case in [
