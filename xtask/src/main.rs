@@ -806,7 +806,9 @@ fn generate() -> Result<Vec<PathBuf>, String> {
 
 /// `cargo xtask ssp`: builds both FMUs, then writes `target/ssp/<Name>.ssp`
 /// (SystemStructure.ssd + resources/*.fmu) and
-/// `target/ssp/<Name>/OspSystemStructure.xml` for each packaged system.
+/// `target/ssp/<Name>/OspSystemStructure.xml` for each packaged system, and
+/// `target/ssp/DPVessel.ssp` of examples/dp_vessel when pythonfmu is found
+/// (.venv/bin or PATH) to build its vessel FMU.
 fn ssp(selection: Selection) -> Result<Vec<PathBuf>, String> {
     let fmus = fmu(selection)?;
     let find = |id: &str| {
@@ -821,40 +823,96 @@ fn ssp(selection: Selection) -> Result<Vec<PathBuf>, String> {
     let mut written = Vec::new();
     for sys in [ssp::wuhan_kaifeng(), ssp::ship()] {
         let ssd = ssp::ssd(&sys)?;
-        let out = out_dir.join(format!("{}.ssp", sys.name));
-        let tmp = out_dir.join(format!("{}.ssp.tmp", sys.name));
-        std::fs::create_dir_all(&out_dir).map_err(|e| e.to_string())?;
-        {
-            let f = std::fs::File::create(&tmp).map_err(|e| e.to_string())?;
-            let mut z = zip::ZipWriter::new(f);
-            let opts = zip::write::SimpleFileOptions::default()
-                .compression_method(zip::CompressionMethod::Deflated);
-            let entries: [(&str, &[u8]); 3] = [
+        let out = write_ssp(
+            &out_dir,
+            sys.name,
+            &[
                 ("SystemStructure.ssd", ssd.as_bytes()),
                 ("resources/Trajectory.fmu", &traj_bytes),
                 ("resources/DualAxisINS.fmu", &ins_bytes),
-            ];
-            for (name, data) in entries {
-                z.start_file(name, opts).map_err(|e| e.to_string())?;
-                z.write_all(data).map_err(|e| e.to_string())?;
-            }
-            z.finish().map_err(|e| e.to_string())?;
-        }
-        std::fs::rename(&tmp, &out).map_err(|e| e.to_string())?;
-        let osp_dir = out_dir.join(sys.name);
-        std::fs::create_dir_all(&osp_dir).map_err(|e| e.to_string())?;
+            ],
+        )?;
         let osp = ssp::osp(
             &sys,
             "../../fmu/Trajectory.fmu",
             "../../fmu/DualAxisINS.fmu",
         )?;
-        let osp_path = osp_dir.join("OspSystemStructure.xml");
-        std::fs::write(&osp_path, osp).map_err(|e| e.to_string())?;
+        let osp_path = write_osp(&out_dir, sys.name, &osp)?;
         eprintln!("wrote {} and {}", out.display(), osp_path.display());
         written.push(out);
         written.push(osp_path);
     }
+    let pythonfmu = [root().join(".venv/bin/pythonfmu")]
+        .into_iter()
+        .find(|p| p.is_file())
+        .or_else(|| on_path("pythonfmu"));
+    let Some(pythonfmu) = pythonfmu else {
+        loud("pythonfmu not found (.venv/bin or PATH): DPVessel.ssp (examples/dp_vessel) not written");
+        return Ok(written);
+    };
+    let name = ssp::dp_vessel::NAME;
+    let build = out_dir.join(name).join("build");
+    let status = Command::new(&pythonfmu)
+        .args(["build", "-f"])
+        .arg(root().join("examples/dp_vessel/vessel.py"))
+        .arg("-d")
+        .arg(&build)
+        .stdout(std::process::Stdio::null())
+        .status()
+        .map_err(|e| format!("{}: {e}", pythonfmu.display()))?;
+    if !status.success() {
+        return Err(format!(
+            "pythonfmu build of examples/dp_vessel/vessel.py: {status}"
+        ));
+    }
+    let vessel_fmu = build.join("DPVessel.fmu");
+    let vessel_bytes =
+        std::fs::read(&vessel_fmu).map_err(|e| format!("{}: {e}", vessel_fmu.display()))?;
+    let ssd = ssp::dp_vessel::ssd();
+    let out = write_ssp(
+        &out_dir,
+        name,
+        &[
+            ("SystemStructure.ssd", ssd.as_bytes()),
+            ("resources/DPVessel.fmu", &vessel_bytes),
+            ("resources/DualAxisINS.fmu", &ins_bytes),
+        ],
+    )?;
+    let osp = ssp::dp_vessel::osp("build/DPVessel.fmu", "../../fmu/DualAxisINS.fmu");
+    let osp_path = write_osp(&out_dir, name, &osp)?;
+    eprintln!("wrote {} and {}", out.display(), osp_path.display());
+    written.push(out);
+    written.push(osp_path);
     Ok(written)
+}
+
+/// `<out_dir>/<name>.ssp` holding `entries` (written to a temporary file, then renamed).
+fn write_ssp(out_dir: &Path, name: &str, entries: &[(&str, &[u8])]) -> Result<PathBuf, String> {
+    let out = out_dir.join(format!("{name}.ssp"));
+    let tmp = out_dir.join(format!("{name}.ssp.tmp"));
+    std::fs::create_dir_all(out_dir).map_err(|e| e.to_string())?;
+    {
+        let f = std::fs::File::create(&tmp).map_err(|e| e.to_string())?;
+        let mut z = zip::ZipWriter::new(f);
+        let opts = zip::write::SimpleFileOptions::default()
+            .compression_method(zip::CompressionMethod::Deflated);
+        for (entry, data) in entries {
+            z.start_file(*entry, opts).map_err(|e| e.to_string())?;
+            z.write_all(data).map_err(|e| e.to_string())?;
+        }
+        z.finish().map_err(|e| e.to_string())?;
+    }
+    std::fs::rename(&tmp, &out).map_err(|e| e.to_string())?;
+    Ok(out)
+}
+
+/// `<out_dir>/<name>/OspSystemStructure.xml`.
+fn write_osp(out_dir: &Path, name: &str, osp: &str) -> Result<PathBuf, String> {
+    let osp_dir = out_dir.join(name);
+    std::fs::create_dir_all(&osp_dir).map_err(|e| e.to_string())?;
+    let osp_path = osp_dir.join("OspSystemStructure.xml");
+    std::fs::write(&osp_path, osp).map_err(|e| e.to_string())?;
+    Ok(osp_path)
 }
 
 const USAGE: &str = "usage: cargo xtask fmu [--host] | cargo xtask ssp [--host] | cargo xtask generate | cargo xtask vars-md";
