@@ -49,6 +49,17 @@ def stats(rec, t0=0.0, t1=math.inf):
     return max(err), math.sqrt(sum(e * e for e in err) / len(err))
 
 
+def finish(plt, fig, ax, xlabel, ylabel, title, path: Path):
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.grid(True)
+    ax.legend(fontsize=8)
+    ax.set_title(title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def plots(runs, out: Path):
     import matplotlib
     matplotlib.use("Agg")
@@ -62,28 +73,16 @@ def plots(runs, out: Path):
                 label=f"vessel (low-frequency), {LABEL[fb]}")
     ax.plot(runs["nav"]["ins.nav.y"], runs["nav"]["ins.nav.x"], "C3:", lw=1,
             label="INS nav.x/nav.y, nav fed back")
-    ax.set_xlabel("east [m]")
-    ax.set_ylabel("north [m]")
     ax.set_aspect("equal", "datalim")
-    ax.grid(True)
-    ax.legend(fontsize=8)
-    ax.set_title("DP vessel tracks (flat NED at the origin)")
-    fig.tight_layout()
-    fig.savefig(out / "dp_tracks.png", dpi=110)
-    plt.close(fig)
+    finish(plt, fig, ax, "east [m]", "north [m]", "DP vessel tracks (flat NED at the origin)",
+           out / "dp_tracks.png")
 
     fig, ax = plt.subplots(figsize=(9, 4))
     for fb, c in (("true", "C0"), ("nav", "C3")):
         t = [x / 60 for x in runs[fb]["time"]]
         ax.plot(t, dp.station_error(runs[fb]), c, lw=1, label=LABEL[fb])
-    ax.set_xlabel("time [min]")
-    ax.set_ylabel("|low-frequency position - set point| [m]")
-    ax.grid(True)
-    ax.legend()
-    ax.set_title("Station-keeping / tracking error")
-    fig.tight_layout()
-    fig.savefig(out / "dp_station_error.png", dpi=110)
-    plt.close(fig)
+    finish(plt, fig, ax, "time [min]", "|low-frequency position - set point| [m]",
+           "Station-keeping / tracking error", out / "dp_station_error.png")
 
     fig, ax = plt.subplots(figsize=(9, 4))
     r = runs["nav"]
@@ -94,14 +93,8 @@ def plots(runs, out: Path):
     de = [a - b for a, b in zip(runs["nav"]["vessel.lf.east"], runs["true"]["vessel.lf.east"])]
     ax.plot(t, [-x for x in dn], "C0:", lw=1, label="-(north nav run - north true run)")
     ax.plot(t, [-x for x in de], "C1:", lw=1, label="-(east nav run - east true run)")
-    ax.set_xlabel("time [min]")
-    ax.set_ylabel("[m]")
-    ax.grid(True)
-    ax.legend(fontsize=8)
-    ax.set_title("INS position error (nav run) and the track offset it causes")
-    fig.tight_layout()
-    fig.savefig(out / "dp_ins_error.png", dpi=110)
-    plt.close(fig)
+    finish(plt, fig, ax, "time [min]", "[m]",
+           "INS position error (nav run) and the track offset it causes", out / "dp_ins_error.png")
 
 
 def summary(runs, seconds, walls, settled_s, hold_s, out: Path):
