@@ -31,7 +31,8 @@ from __future__ import annotations
 
 import math
 
-from pythonfmu import Boolean, Fmi2Causality, Fmi2Slave, Fmi2Variability, Integer, Real
+from pythonfmu import (Boolean, DefaultExperiment, Fmi2Causality, Fmi2Initial, Fmi2Slave,
+                       Fmi2Variability, Integer, Real)
 
 
 def _wrap(a: float) -> float:
@@ -43,6 +44,7 @@ class DPVessel(Fmi2Slave):
     description = ("3-DOF DP vessel (mass, added mass, linear damping, first-order wave motion) "
                    "with a PID DP controller: station keeping, then waypoints; outputs north, "
                    "east [m], yaw [rad] in a flat local NED frame")
+    default_experiment = DefaultExperiment(start_time=0.0, stop_time=3600.0, step_size=0.04)
 
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
@@ -149,7 +151,9 @@ class DPVessel(Fmi2Slave):
             ("sway", "sway", "sway velocity [m/s]"),
             ("yaw_rate", "yaw_rate", "yaw rate [rad/s]"),
         ]:
-            self.register_variable(Real(name, causality=Fmi2Causality.output, description=desc,
+            # initial = exact: the outputs start at the origin, at rest (waves and load ramp in)
+            self.register_variable(Real(name, causality=Fmi2Causality.output,
+                                        initial=Fmi2Initial.exact, description=desc,
                                         getter=self._get(attr)))
         self._state = None
 

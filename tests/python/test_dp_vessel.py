@@ -59,11 +59,17 @@ def system(fmu_path, tmp_path_factory):
         subprocess.run(["cargo", "xtask", "ssp"], cwd=ROOT, check=True, stdout=subprocess.DEVNULL)
     assert (SSP_DIR / "DPVessel.ssp").exists(), "DPVessel.ssp was not built by cargo xtask ssp"
     runs["ssp", "nav"] = dp.run_libcosim(SSP_DIR / "DPVessel", SECONDS)
-    return runs, osps
+    return runs, osps, vessel
+
+
+def test_vessel_fmu_validates(system):
+    from fmpy.validation import validate_fmu
+    problems = validate_fmu(str(system[2]))
+    assert problems == [], problems
 
 
 def test_osp_connects_the_vessel_to_the_ins_with_no_adapter(system):
-    _, osps = system
+    osps = system[1]
     for fb, path in osps.items():
         root = ET.parse(path).getroot()
         sims = {s.get("name"): s.get("source") for s in root.iter(NS + "Simulator")}
