@@ -9,13 +9,14 @@
 #   ./test.sh --quick   the inner loop: the same without cross builds and without the slow files:
 #                       bash scripts/setup.sh --dev, fmt, the FMUs for this machine only (cargo
 #                       xtask fmu --host), clippy, every Rust test, and the Python files but
-#                       $SLOW (engines and SSP, dask campaigns, the three platforms)
+#                       $SLOW (engines and SSP, the local frames and the DP vessel in libcosim,
+#                       dask campaigns, the three platforms)
 #
 # The committed generated files (modelDescription/*.xml, fmu/README.md's table, capi/include/drins.h)
 # are compared by their Rust tests, which fail when one is stale and name `cargo xtask generate`.
 set -euo pipefail
 cd "$(dirname "$0")"
-SLOW="tests/python/test_engines.py tests/python/test_campaigns.py tests/python/test_platforms.py"
+SLOW="tests/python/test_engines.py tests/python/test_frames.py tests/python/test_dp_vessel.py tests/python/test_campaigns.py tests/python/test_platforms.py"
 case "${1:-}" in
   "") QUICK=0 ;;
   --quick) QUICK=1 ;;
