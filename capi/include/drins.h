@@ -10,8 +10,10 @@
 #include <stdint.h>
 
 /**
- * Status returned by every `drins_*` function (except `drins_sim_last_error`
- * and `drins_version_string`, which return strings).
+ * Status returned by every `drins_*` function (except those that return
+ * strings: `drins_sim_last_error`, `drins_sim_last_warning`,
+ * `drins_version_string`, `drins_output_name|unit|description`,
+ * `drins_covariance_method|csv|notes`).
  */
 typedef enum drins_status {
   /**
@@ -59,8 +61,23 @@ typedef enum drins_status {
 } drins_status;
 
 /**
+ * The result of `drins_covariance` (opaque): the rows of each method, the
+ * CSV of `drins covariance` and the model's notes. Release with
+ * `drins_covariance_free`.
+ */
+typedef struct drins_cov_result drins_cov_result;
+
+/**
  * The simulator handle (opaque). Create with `drins_sim_new`, release with
  * `drins_sim_free`.
+ *
+ * Threads: a handle may be moved between threads but used by one thread at
+ * a time (different handles are independent). A call on a handle that
+ * another thread is inside is detected where it is cheap: it returns
+ * `DRINS_SEQUENCE` and does nothing, its message in
+ * `drins_sim_last_error(NULL)` on the calling thread. The detection is a
+ * safety net, not a lock (`drins_sim_free` and the message getters are not
+ * covered): serialize the calls on one handle (a mutex).
  */
 typedef struct drins_sim drins_sim;
 
@@ -126,6 +143,59 @@ typedef struct drins_truth_sample {
    */
   double heading_rate_deg_s;
 } drins_truth_sample;
+
+/**
+ * One truth sample in the local frame of the scenario's `truth.frame`
+ * (`"local_ned"` or `"local_enu"` in the scenario JSON's `truth` object,
+ * with `origin_latitude_deg`, `origin_longitude_deg`, `origin_height_m`),
+ * in metres and radians (docs/conventions.md "Local frames"). The core maps
+ * it to geodetic truth along the path, as DualAxisINS.fmu maps its
+ * `local.*` inputs. Also the navigation solution in that frame
+ * (`drins_sim_get_local_nav`).
+ */
+typedef struct drins_local_sample {
+  /**
+   * Time of the sample (s), on the simulator's time axis.
+   */
+  double time_s;
+  /**
+   * Position x (m) from the origin: local_ned north, local_enu east.
+   */
+  double x_m;
+  /**
+   * Position y (m): local_ned east, local_enu north.
+   */
+  double y_m;
+  /**
+   * Position z (m): local_ned down, local_enu up; 0 = the origin's height.
+   */
+  double z_m;
+  /**
+   * Roll (rad), Z-Y-X Euler angles of an FRD body (NED) or an FLU body (ENU).
+   */
+  double roll_rad;
+  /**
+   * Pitch (rad): NED nose up positive, ENU (FLU body) nose down positive.
+   */
+  double pitch_rad;
+  /**
+   * Yaw (rad): NED clockwise from north, ENU counter-clockwise from east;
+   * may be unwrapped.
+   */
+  double yaw_rad;
+  /**
+   * Velocity along x (m/s); ignored with `truth.derive_velocity`.
+   */
+  double vx_mps;
+  /**
+   * Velocity along y (m/s); ignored with `truth.derive_velocity`.
+   */
+  double vy_mps;
+  /**
+   * Velocity along z (m/s); ignored with `truth.derive_velocity`.
+   */
+  double vz_mps;
+} drins_local_sample;
 
 /**
  * The navigation solution and the simulator's bookkeeping at the current tick.
@@ -283,6 +353,69 @@ typedef struct drins_errors {
   double heading_arcmin;
 } drins_errors;
 
+/**
+ * One row of the analysis: mean and 1σ of each error (datasheet units).
+ */
+typedef struct drins_cov_row {
+  /**
+   * Time since the start (h).
+   */
+  double time_h;
+  /**
+   * Nonzero where the linear model follows the simulator; 0 where it does
+   * not (then every field below is NaN; `drins_covariance_notes` says why).
+   */
+  int32_t followed;
+  /**
+   * Mean of φ east (arcmin).
+   */
+  double mean_phi_east_arcmin;
+  /**
+   * 1σ of φ east (arcmin).
+   */
+  double sigma_phi_east_arcmin;
+  /**
+   * Mean of φ north (arcmin).
+   */
+  double mean_phi_north_arcmin;
+  /**
+   * 1σ of φ north (arcmin).
+   */
+  double sigma_phi_north_arcmin;
+  /**
+   * Mean of φ up, the azimuth error (arcmin).
+   */
+  double mean_phi_up_arcmin;
+  /**
+   * 1σ of φ up (arcmin).
+   */
+  double sigma_phi_up_arcmin;
+  /**
+   * Mean north position error (m).
+   */
+  double mean_north_m;
+  /**
+   * 1σ of the north position error (m).
+   */
+  double sigma_north_m;
+  /**
+   * Mean east position error (m).
+   */
+  double mean_east_m;
+  /**
+   * 1σ of the east position error (m).
+   */
+  double sigma_east_m;
+  /**
+   * √(σ_N² + σ_E²): the rms radial scatter about the mean (m).
+   */
+  double sigma_radial_m;
+  /**
+   * √(μ_N² + μ_E² + σ_N² + σ_E²): the rms radial error (m).
+   */
+  double rms_radial_m;
+} drins_cov_row;
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
@@ -319,6 +452,23 @@ enum drins_status drins_sim_new_with_truth(const char *json,
                                            struct drins_sim **out);
 
 /**
+ * Like `drins_sim_new_with_truth`, with the initial truth in the local
+ * frame of the scenario's `truth.frame` (`local_ned` or `local_enu`, at
+ * `truth.origin_*`): mapped to geodetic truth by the core.
+ *
+ * Errors as `drins_sim_new`, plus `DRINS_NULL_POINTER` (initial),
+ * `DRINS_INVALID_ARGUMENT` (non-finite or out-of-range sample, a position
+ * that maps beyond the latitude limit) and `DRINS_INVALID_CONFIG` (the
+ * scenario's `truth.frame` is geodetic).
+ *
+ * # Safety
+ * As `drins_sim_new`; `initial` points to a readable sample.
+ */
+enum drins_status drins_sim_new_with_local_truth(const char *json,
+                                                 const struct drins_local_sample *initial,
+                                                 struct drins_sim **out);
+
+/**
  * Frees a handle. NULL is allowed (no-op). Always returns `DRINS_OK`
  * (or `DRINS_PANIC` if dropping failed, which would be a bug).
  *
@@ -348,8 +498,10 @@ const char *drins_sim_last_error(const struct drins_sim *sim);
  * none). A warning is raised once when an input first exceeds a soft bound
  * (`sim.plausibility.*_warn`: speed, implied acceleration, distance from the
  * internal truth); above the hard bounds (`*_max`) the call fails with
- * `DRINS_INVALID_ARGUMENT` instead. Never NULL; valid until the next call on
- * `sim`; do not free.
+ * `DRINS_INVALID_ARGUMENT` instead. With `sim.damping.vertical_mode =
+ * "free"`, the call that runs past the vertical channel's divergence time
+ * (any call that steps) leaves the run-length warning here instead, once.
+ * Never NULL; valid until the next call on `sim`; do not free.
  *
  * # Safety
  * `sim` is NULL or a live handle.
@@ -395,6 +547,35 @@ enum drins_status drins_sim_set_truth(struct drins_sim *sim,
 enum drins_status drins_sim_advance(struct drins_sim *sim, const struct drins_truth_sample *sample);
 
 /**
+ * `drins_sim_advance` with a sample in the local frame of the scenario's
+ * `truth.frame`: the core maps it to geodetic truth along the path (with
+ * `truth.derive_velocity`, the velocity from the difference to the
+ * previous local sample and the velocity fields ignored), then steps to
+ * `sample->time_s`.
+ *
+ * Errors as `drins_sim_advance`, plus `DRINS_INVALID_CONFIG` (the
+ * scenario's `truth.frame` is geodetic) and `DRINS_INVALID_ARGUMENT` (a
+ * position that maps beyond the latitude limit).
+ *
+ * # Safety
+ * `sim` is a live handle; `sample` points to a readable sample.
+ */
+enum drins_status drins_sim_advance_local(struct drins_sim *sim,
+                                          const struct drins_local_sample *sample);
+
+/**
+ * Writes the navigation solution in the local frame of the scenario's
+ * `truth.frame` (the geodetic frame: ENU at the start point) at the
+ * current tick, the yaw in (-pi, pi]: the `nav.*` outputs.
+ *
+ * Errors: `DRINS_NULL_POINTER`.
+ *
+ * # Safety
+ * `sim` is a live handle; `out` is writable.
+ */
+enum drins_status drins_sim_get_local_nav(struct drins_sim *sim, struct drins_local_sample *out);
+
+/**
  * Runs the IMU ticks in the next `seconds` (>= 0) toward the truth sample
  * set by `drins_sim_set_truth`: every tick t_k <= now + seconds.
  *
@@ -425,9 +606,11 @@ enum drins_status drins_sim_step_ticks(struct drins_sim *sim, uint64_t ticks);
  * on the following call, bit-identically to one longer call (also across
  * `drins_sim_save_state` / `drins_sim_restore_state`).
  *
- * Errors: `DRINS_INVALID_ARGUMENT` (seconds negative, non-finite or more
- * than the per-call tick limit; a CSV truth source asked for a time outside
- * its rows), `DRINS_NON_FINITE`.
+ * Errors: `DRINS_INVALID_ARGUMENT` (seconds negative, non-finite, more
+ * than the per-call tick limit (2e8 ticks) or crossing more than 1e8
+ * communication points; a CSV truth source asked for a time outside its
+ * rows; after external truth, an internal truth more than
+ * `plausibility.jump_max_m` from the source), `DRINS_NON_FINITE`.
  *
  * # Safety
  * `sim` is a live handle.
@@ -534,7 +717,8 @@ enum drins_status drins_sim_get_outputs(struct drins_sim *sim, double *values, s
  * `*out_len` receives the size in bytes: on `DRINS_OK` the number written,
  * on `DRINS_BUFFER_TOO_SMALL` the size needed (and `buf` is untouched). Pass
  * `buf = NULL, len = 0` to query the size. The handle's scenario (run and
- * truth source) is not part of the state.
+ * truth source) is not part of the state. A state larger than a restore
+ * accepts (16 MiB) is not saved: `DRINS_STATE` naming the size.
  *
  * # Safety
  * `sim` is a live handle; `buf` is NULL or writable for `len` bytes;
@@ -554,12 +738,100 @@ enum drins_status drins_sim_save_state(struct drins_sim *sim,
  *
  * Errors: `DRINS_NULL_POINTER` (buf with len > 0), `DRINS_STATE` (bad magic,
  * other version, truncated, corrupt or inconsistent bytes, trailing bytes,
- * a state saved with another `run.comm_step_s`).
+ * a state saved with another `run.comm_step_s`, a state whose internal
+ * truth is more than `plausibility.jump_max_m` from this handle's truth
+ * source at the state's time: the message names both positions).
  *
  * # Safety
  * `sim` is a live handle; `buf` is readable for `len` bytes.
  */
 enum drins_status drins_sim_restore_state(struct drins_sim *sim, const uint8_t *buf, size_t len);
+
+/**
+ * Runs the covariance analysis of a scenario (`drins covariance`; the same
+ * JSON schema as `drins_sim_new`, NULL = every default) for the reset
+ * methods in `methods` (comma-separated names, e.g. "conventional,tpr";
+ * NULL or "" = the scenario's `sim.reset.method`): the mean and 1σ of φ and
+ * of the north/east error at t = 0, every `run.output_interval_s` and at the
+ * end, in one linear propagation (no Monte Carlo).
+ *
+ * On success `*out` receives a new result (free it with
+ * `drins_covariance_free`). Errors: `DRINS_NULL_POINTER` (out),
+ * `DRINS_INVALID_CONFIG` (the scenario), `DRINS_INVALID_ARGUMENT` (an
+ * unknown method, a fix schedule the method rejects); the message is
+ * `drins_sim_last_error(NULL)` on the calling thread.
+ *
+ * # Safety
+ * `json` and `methods` are NULL or NUL-terminated UTF-8 strings; `out` is writable.
+ */
+enum drins_status drins_covariance(const char *json,
+                                   const char *methods,
+                                   struct drins_cov_result **out);
+
+/**
+ * The number of methods and of rows per method of a result (every method
+ * has the same rows) into `*methods` and `*rows`.
+ *
+ * Errors: `DRINS_NULL_POINTER`.
+ *
+ * # Safety
+ * `cov` is a live result; `methods` and `rows` are writable.
+ */
+enum drins_status drins_covariance_size(const struct drins_cov_result *cov,
+                                        size_t *methods,
+                                        size_t *rows);
+
+/**
+ * The name of method `index` of a result ("tpr", …), owned by the result;
+ * NULL if `cov` is NULL or `index` is out of range. Do not free.
+ *
+ * # Safety
+ * `cov` is NULL or a live result.
+ */
+const char *drins_covariance_method(const struct drins_cov_result *cov, size_t index);
+
+/**
+ * Row `row` of method `method` into `*out`.
+ *
+ * Errors: `DRINS_NULL_POINTER`, `DRINS_INVALID_ARGUMENT` (an index out of
+ * range, naming it and the size).
+ *
+ * # Safety
+ * `cov` is a live result; `out` is writable.
+ */
+enum drins_status drins_covariance_row(const struct drins_cov_result *cov,
+                                       size_t method,
+                                       size_t row,
+                                       struct drins_cov_row *out);
+
+/**
+ * The result as the CSV of `drins covariance` (a `method` column, then the
+ * row fields; `# ` lines first when the notes have something to say beyond
+ * the defaults), owned by the result; "" if `cov` is NULL. Do not free.
+ *
+ * # Safety
+ * `cov` is NULL or a live result.
+ */
+const char *drins_covariance_csv(const struct drins_cov_result *cov);
+
+/**
+ * What the model assumed and where it does not follow the simulator, one
+ * line each: `model: ` the vertical channel it assumes, then `limit: ` each
+ * limit (rows with `followed == 0`). Owned by the result; "" if `cov` is
+ * NULL. Do not free.
+ *
+ * # Safety
+ * `cov` is NULL or a live result.
+ */
+const char *drins_covariance_notes(const struct drins_cov_result *cov);
+
+/**
+ * Frees a result. NULL is allowed (no-op). Always returns `DRINS_OK`.
+ *
+ * # Safety
+ * `cov` is NULL or a live result, not used again after this call.
+ */
+enum drins_status drins_covariance_free(struct drins_cov_result *cov);
 
 #ifdef __cplusplus
 }  // extern "C"

@@ -27,16 +27,20 @@
 
 use drins_core::outputs::{self as out, Output, OUTPUTS};
 use drins_core::stepper::{self, SourceStepper};
+use drins_core::truth::frames::Given;
 use drins_core::truth::source::TruthSource;
-use drins_core::truth::TruthInputs;
+use drins_core::truth::{LocalInputs, TruthInputs};
 use drins_core::units::DEG;
 use drins_core::{Error, Scenario, Simulator, TruthSample};
 use std::cell::RefCell;
 use std::ffi::{c_char, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::atomic::{AtomicBool, Ordering};
 
-/// Status returned by every `drins_*` function (except `drins_sim_last_error`
-/// and `drins_version_string`, which return strings).
+/// Status returned by every `drins_*` function (except those that return
+/// strings: `drins_sim_last_error`, `drins_sim_last_warning`,
+/// `drins_version_string`, `drins_output_name|unit|description`,
+/// `drins_covariance_method|csv|notes`).
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum drins_status {
@@ -68,7 +72,18 @@ pub enum drins_status {
 
 /// The simulator handle (opaque). Create with `drins_sim_new`, release with
 /// `drins_sim_free`.
+///
+/// Threads: a handle may be moved between threads but used by one thread at
+/// a time (different handles are independent). A call on a handle that
+/// another thread is inside is detected where it is cheap: it returns
+/// `DRINS_SEQUENCE` and does nothing, its message in
+/// `drins_sim_last_error(NULL)` on the calling thread. The detection is a
+/// safety net, not a lock (`drins_sim_free` and the message getters are not
+/// covered): serialize the calls on one handle (a mutex).
 pub struct drins_sim {
+    /// True while a call runs on this handle (the cheap detection of use
+    /// from two threads at once).
+    busy: AtomicBool,
     scenario: Scenario,
     source: TruthSource,
     sim: Simulator,
@@ -115,6 +130,39 @@ pub struct drins_truth_sample {
     pub pitch_rate_deg_s: f64,
     /// d(heading)/dt (deg/s), read only if `has_rates`.
     pub heading_rate_deg_s: f64,
+}
+
+/// One truth sample in the local frame of the scenario's `truth.frame`
+/// (`"local_ned"` or `"local_enu"` in the scenario JSON's `truth` object,
+/// with `origin_latitude_deg`, `origin_longitude_deg`, `origin_height_m`),
+/// in metres and radians (docs/conventions.md "Local frames"). The core maps
+/// it to geodetic truth along the path, as DualAxisINS.fmu maps its
+/// `local.*` inputs. Also the navigation solution in that frame
+/// (`drins_sim_get_local_nav`).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct drins_local_sample {
+    /// Time of the sample (s), on the simulator's time axis.
+    pub time_s: f64,
+    /// Position x (m) from the origin: local_ned north, local_enu east.
+    pub x_m: f64,
+    /// Position y (m): local_ned east, local_enu north.
+    pub y_m: f64,
+    /// Position z (m): local_ned down, local_enu up; 0 = the origin's height.
+    pub z_m: f64,
+    /// Roll (rad), Z-Y-X Euler angles of an FRD body (NED) or an FLU body (ENU).
+    pub roll_rad: f64,
+    /// Pitch (rad): NED nose up positive, ENU (FLU body) nose down positive.
+    pub pitch_rad: f64,
+    /// Yaw (rad): NED clockwise from north, ENU counter-clockwise from east;
+    /// may be unwrapped.
+    pub yaw_rad: f64,
+    /// Velocity along x (m/s); ignored with `truth.derive_velocity`.
+    pub vx_mps: f64,
+    /// Velocity along y (m/s); ignored with `truth.derive_velocity`.
+    pub vy_mps: f64,
+    /// Velocity along z (m/s); ignored with `truth.derive_velocity`.
+    pub vz_mps: f64,
 }
 
 /// The navigation solution and the simulator's bookkeeping at the current tick.
@@ -276,6 +324,19 @@ unsafe fn with_sim(
     sim: *mut drins_sim,
     f: impl FnOnce(&mut drins_sim) -> Result<(), Fail>,
 ) -> drins_status {
+    if sim.is_null() {
+        set_thread_error("`sim` is NULL");
+        return drins_status::DRINS_NULL_POINTER;
+    }
+    // SAFETY: `sim` is a live handle (caller guarantee); only the atomic
+    // field is borrowed, shared, to detect a second thread inside.
+    let busy = |sim: *mut drins_sim| unsafe { &*std::ptr::addr_of!((*sim).busy) };
+    if busy(sim).swap(true, Ordering::Acquire) {
+        set_thread_error(
+            "the handle is in use by another thread (a handle is used by one thread at a time: serialize the calls)",
+        );
+        return drins_status::DRINS_SEQUENCE;
+    }
     let r = catch_unwind(AssertUnwindSafe(|| {
         // SAFETY: the caller guarantees `sim` is NULL or a live, unaliased handle.
         let Some(h) = (unsafe { sim.as_mut() }) else {
@@ -288,12 +349,19 @@ unsafe fn with_sim(
                 "the handle is poisoned by an earlier internal error; free it",
             ));
         }
+        let from_s = h.sim.time_s();
         match f(h) {
-            Ok(()) => drins_status::DRINS_OK,
+            Ok(()) => {
+                // A call that runs past the free vertical channel's divergence time.
+                if let Some(w) = h.sim.vertical_warning(from_s) {
+                    h.last_warning = to_cstring(&w);
+                }
+                drins_status::DRINS_OK
+            }
             Err(e) => h.record(e),
         }
     }));
-    r.unwrap_or_else(|p| {
+    let status = r.unwrap_or_else(|p| {
         let msg = panic_message(&*p);
         // SAFETY: as above; the closure has returned, so no borrow is live.
         match unsafe { sim.as_mut() } {
@@ -304,7 +372,9 @@ unsafe fn with_sim(
             None => set_thread_error(&msg),
         }
         drins_status::DRINS_PANIC
-    })
+    });
+    busy(sim).store(false, Ordering::Release);
+    status
 }
 
 /// Panic boundary for calls without a handle; failures go to the thread's
@@ -392,22 +462,61 @@ unsafe fn read_sample(p: *const drins_truth_sample, name: &str) -> Result<TruthS
 }
 
 /// # Safety
+/// `p` is NULL or points to a readable `drins_local_sample`.
+unsafe fn read_local(p: *const drins_local_sample, name: &str) -> Result<(f64, LocalInputs), Fail> {
+    // SAFETY: the caller guarantees `p` is NULL or valid.
+    let s = unsafe { p.as_ref() }.ok_or_else(|| Fail::null(name))?;
+    if !s.time_s.is_finite() {
+        return Err(Fail::new(
+            drins_status::DRINS_INVALID_ARGUMENT,
+            format!(
+                "invalid argument `{name}.time_s`: must be finite, got {}",
+                s.time_s
+            ),
+        ));
+    }
+    let l = LocalInputs::from_array([
+        s.x_m,
+        s.y_m,
+        s.z_m,
+        s.roll_rad,
+        s.pitch_rad,
+        s.yaw_rad,
+        s.vx_mps,
+        s.vy_mps,
+        s.vz_mps,
+    ]);
+    l.validate()?;
+    Ok((s.time_s, l))
+}
+
+/// Where a new simulator's internal truth starts.
+enum Initial {
+    /// The scenario's truth source at t = 0.
+    Source,
+    /// A geodetic sample.
+    Sample(TruthSample),
+    /// A sample in the scenario's local frame, at a time.
+    Local(f64, LocalInputs),
+}
+
+/// # Safety
 /// `out` must be NULL or a valid, writable `drins_sim *` location.
 unsafe fn create(
     scenario: Scenario,
-    initial: Option<TruthSample>,
+    initial: Initial,
     out: *mut *mut drins_sim,
 ) -> Result<(), Fail> {
     if out.is_null() {
         return Err(Fail::null("out"));
     }
-    let source = TruthSource::new(&scenario.truth)?;
-    let from_source = initial.is_none();
-    let initial = match initial {
-        Some(s) => s,
-        None => source.try_sample(0.0)?,
+    let source = scenario.truth_source()?;
+    let from_source = matches!(initial, Initial::Source);
+    let sim = match initial {
+        Initial::Source => Simulator::new(&scenario.sim, &source.try_sample(0.0)?)?,
+        Initial::Sample(s) => Simulator::new(&scenario.sim, &s)?,
+        Initial::Local(t_s, l) => Simulator::start(&scenario.sim, t_s, Given::Local(&l))?,
     };
-    let sim = Simulator::new(&scenario.sim, &initial)?;
     let mut stepper = SourceStepper::new(scenario.run.comm_step_s, None)?;
     if !from_source {
         stepper.detach();
@@ -417,6 +526,7 @@ unsafe fn create(
         source,
         sim,
         stepper,
+        busy: AtomicBool::new(false),
         poisoned: false,
         last_error: RefCell::new(CString::default()),
         last_warning: CString::default(),
@@ -447,7 +557,7 @@ pub unsafe extern "C" fn drins_sim_new(
     out: *mut *mut drins_sim,
 ) -> drins_status {
     // SAFETY: forwarded caller guarantees.
-    guard(|| unsafe { create(parse_scenario(json)?, None, out) })
+    guard(|| unsafe { create(parse_scenario(json)?, Initial::Source, out) })
 }
 
 /// Like `drins_sim_new`, but the internal truth starts at `initial` (the
@@ -468,7 +578,31 @@ pub unsafe extern "C" fn drins_sim_new_with_truth(
     guard(|| {
         // SAFETY: forwarded caller guarantees.
         let initial = unsafe { read_sample(initial, "initial") }?;
-        unsafe { create(parse_scenario(json)?, Some(initial), out) }
+        unsafe { create(parse_scenario(json)?, Initial::Sample(initial), out) }
+    })
+}
+
+/// Like `drins_sim_new_with_truth`, with the initial truth in the local
+/// frame of the scenario's `truth.frame` (`local_ned` or `local_enu`, at
+/// `truth.origin_*`): mapped to geodetic truth by the core.
+///
+/// Errors as `drins_sim_new`, plus `DRINS_NULL_POINTER` (initial),
+/// `DRINS_INVALID_ARGUMENT` (non-finite or out-of-range sample, a position
+/// that maps beyond the latitude limit) and `DRINS_INVALID_CONFIG` (the
+/// scenario's `truth.frame` is geodetic).
+///
+/// # Safety
+/// As `drins_sim_new`; `initial` points to a readable sample.
+#[no_mangle]
+pub unsafe extern "C" fn drins_sim_new_with_local_truth(
+    json: *const c_char,
+    initial: *const drins_local_sample,
+    out: *mut *mut drins_sim,
+) -> drins_status {
+    guard(|| {
+        // SAFETY: forwarded caller guarantees.
+        let (t_s, l) = unsafe { read_local(initial, "initial") }?;
+        unsafe { create(parse_scenario(json)?, Initial::Local(t_s, l), out) }
     })
 }
 
@@ -517,8 +651,10 @@ pub unsafe extern "C" fn drins_sim_last_error(sim: *const drins_sim) -> *const c
 /// none). A warning is raised once when an input first exceeds a soft bound
 /// (`sim.plausibility.*_warn`: speed, implied acceleration, distance from the
 /// internal truth); above the hard bounds (`*_max`) the call fails with
-/// `DRINS_INVALID_ARGUMENT` instead. Never NULL; valid until the next call on
-/// `sim`; do not free.
+/// `DRINS_INVALID_ARGUMENT` instead. With `sim.damping.vertical_mode =
+/// "free"`, the call that runs past the vertical channel's divergence time
+/// (any call that steps) leaves the run-length warning here instead, once.
+/// Never NULL; valid until the next call on `sim`; do not free.
 ///
 /// # Safety
 /// `sim` is NULL or a live handle.
@@ -597,8 +733,7 @@ pub unsafe extern "C" fn drins_sim_set_truth(
     unsafe {
         with_sim(sim, |h| {
             let s = read_sample(sample, "sample")?;
-            let w = h.sim.check_inputs(None, &s)?;
-            h.sim.set_target(&s)?;
+            let ((), w) = h.sim.with_checked_inputs(&s, |sim| sim.set_target(&s))?;
             h.stepper.detach();
             h.last_warning = to_cstring(&w.join("; "));
             Ok(())
@@ -620,10 +755,85 @@ pub unsafe extern "C" fn drins_sim_advance(
     unsafe {
         with_sim(sim, |h| {
             let s = read_sample(sample, "sample")?;
+            // Detached even if the advance fails part-way (ticks may have run).
+            h.stepper.detach();
+            let ((), w) = h.sim.with_checked_inputs(&s, |sim| sim.advance_to(&s))?;
+            h.last_warning = to_cstring(&w.join("; "));
+            Ok(())
+        })
+    }
+}
+
+/// `drins_sim_advance` with a sample in the local frame of the scenario's
+/// `truth.frame`: the core maps it to geodetic truth along the path (with
+/// `truth.derive_velocity`, the velocity from the difference to the
+/// previous local sample and the velocity fields ignored), then steps to
+/// `sample->time_s`.
+///
+/// Errors as `drins_sim_advance`, plus `DRINS_INVALID_CONFIG` (the
+/// scenario's `truth.frame` is geodetic) and `DRINS_INVALID_ARGUMENT` (a
+/// position that maps beyond the latitude limit).
+///
+/// # Safety
+/// `sim` is a live handle; `sample` points to a readable sample.
+#[no_mangle]
+pub unsafe extern "C" fn drins_sim_advance_local(
+    sim: *mut drins_sim,
+    sample: *const drins_local_sample,
+) -> drins_status {
+    // SAFETY: forwarded caller guarantees.
+    unsafe {
+        with_sim(sim, |h| {
+            let (t_s, l) = read_local(sample, "sample")?;
+            let r = h.sim.resolve(t_s, Given::Local(&l), &[])?;
+            let s = r.sample(t_s);
+            s.validate()?;
             let w = h.sim.check_inputs(None, &s)?;
             h.stepper.detach();
             h.last_warning = to_cstring(&w.join("; "));
-            Ok(h.sim.advance_to(&s)?)
+            h.sim.advance_to(&s)?;
+            h.sim.accept(&r);
+            Ok(())
+        })
+    }
+}
+
+/// Writes the navigation solution in the local frame of the scenario's
+/// `truth.frame` (the geodetic frame: ENU at the start point) at the
+/// current tick, the yaw in (-pi, pi]: the `nav.*` outputs.
+///
+/// Errors: `DRINS_NULL_POINTER`.
+///
+/// # Safety
+/// `sim` is a live handle; `out` is writable.
+#[no_mangle]
+pub unsafe extern "C" fn drins_sim_get_local_nav(
+    sim: *mut drins_sim,
+    out: *mut drins_local_sample,
+) -> drins_status {
+    // SAFETY: forwarded caller guarantees.
+    unsafe {
+        with_sim(sim, |h| {
+            if out.is_null() {
+                return Err(Fail::null("out"));
+            }
+            let view = out::View::new(&h.sim);
+            let v = |o: &Output| o.in_view(&view);
+            let nav = drins_local_sample {
+                time_s: h.sim.time_s(),
+                x_m: v(&out::NAV_X),
+                y_m: v(&out::NAV_Y),
+                z_m: v(&out::NAV_Z),
+                roll_rad: v(&out::NAV_ROLL),
+                pitch_rad: v(&out::NAV_PITCH),
+                yaw_rad: v(&out::NAV_YAW),
+                vx_mps: v(&out::NAV_VX),
+                vy_mps: v(&out::NAV_VY),
+                vz_mps: v(&out::NAV_VZ),
+            };
+            // SAFETY: checked non-NULL; the caller guarantees it is writable.
+            *out = nav;
+            Ok(())
         })
     }
 }
@@ -667,9 +877,11 @@ pub unsafe extern "C" fn drins_sim_step_ticks(sim: *mut drins_sim, ticks: u64) -
 /// on the following call, bit-identically to one longer call (also across
 /// `drins_sim_save_state` / `drins_sim_restore_state`).
 ///
-/// Errors: `DRINS_INVALID_ARGUMENT` (seconds negative, non-finite or more
-/// than the per-call tick limit; a CSV truth source asked for a time outside
-/// its rows), `DRINS_NON_FINITE`.
+/// Errors: `DRINS_INVALID_ARGUMENT` (seconds negative, non-finite, more
+/// than the per-call tick limit (2e8 ticks) or crossing more than 1e8
+/// communication points; a CSV truth source asked for a time outside its
+/// rows; after external truth, an internal truth more than
+/// `plausibility.jump_max_m` from the source), `DRINS_NON_FINITE`.
 ///
 /// # Safety
 /// `sim` is a live handle.
@@ -950,7 +1162,8 @@ pub unsafe extern "C" fn drins_sim_get_outputs(
 /// `*out_len` receives the size in bytes: on `DRINS_OK` the number written,
 /// on `DRINS_BUFFER_TOO_SMALL` the size needed (and `buf` is untouched). Pass
 /// `buf = NULL, len = 0` to query the size. The handle's scenario (run and
-/// truth source) is not part of the state.
+/// truth source) is not part of the state. A state larger than a restore
+/// accepts (16 MiB) is not saved: `DRINS_STATE` naming the size.
 ///
 /// # Safety
 /// `sim` is a live handle; `buf` is NULL or writable for `len` bytes;
@@ -969,6 +1182,16 @@ pub unsafe extern "C" fn drins_sim_save_state(
                 return Err(Fail::null("out_len"));
             }
             let bytes = stepper::save(&h.sim, &h.stepper);
+            if bytes.len() as u64 > drins_core::limits::MAX_STATE_BYTES {
+                return Err(Fail::new(
+                    drins_status::DRINS_STATE,
+                    format!(
+                        "the state is {} bytes, more than the {} bytes a restore accepts (limits::MAX_STATE_BYTES); not saved",
+                        bytes.len(),
+                        drins_core::limits::MAX_STATE_BYTES
+                    ),
+                ));
+            }
             if buf.is_null() || len < bytes.len() {
                 *out_len = bytes.len();
                 return Err(Fail::new(
@@ -995,7 +1218,9 @@ pub unsafe extern "C" fn drins_sim_save_state(
 ///
 /// Errors: `DRINS_NULL_POINTER` (buf with len > 0), `DRINS_STATE` (bad magic,
 /// other version, truncated, corrupt or inconsistent bytes, trailing bytes,
-/// a state saved with another `run.comm_step_s`).
+/// a state saved with another `run.comm_step_s`, a state whose internal
+/// truth is more than `plausibility.jump_max_m` from this handle's truth
+/// source at the state's time: the message names both positions).
 ///
 /// # Safety
 /// `sim` is a live handle; `buf` is readable for `len` bytes.
@@ -1016,6 +1241,12 @@ pub unsafe extern "C" fn drins_sim_restore_state(
                 std::slice::from_raw_parts(buf, len)
             };
             let (sim, stepper) = stepper::restore(bytes)?;
+            if let Some(m) = stepper::source_mismatch(&sim, &h.source) {
+                return Err(Fail::new(
+                    drins_status::DRINS_STATE,
+                    format!("bad simulator state for this handle's truth source: {m}"),
+                ));
+            }
             let comm = h.scenario.run.comm_step_s;
             let stepper = match stepper {
                 Some(st) if st.comm_step_s() != comm => {
@@ -1041,5 +1272,10 @@ pub unsafe extern "C" fn drins_sim_restore_state(
     }
 }
 
+mod covariance;
+pub use covariance::*;
+
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod tests_frames;

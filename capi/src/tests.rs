@@ -679,3 +679,256 @@ fn output_table_queries_and_structs_agree_with_the_core_table() {
         drins_sim_free(h);
     }
 }
+
+// ---- second round ----
+
+/// H1 through the C API: two scheduled fixes on one IMU tick are refused at
+/// creation naming both (before, the handle ran with one reset of four and
+/// could not restore its own saved state).
+#[test]
+fn h1_fixes_on_one_tick_are_refused_at_creation() {
+    for method in ["none", "conventional", "kalman"] {
+        let (st, h) = new(Some(&format!(
+            r#"{{"sim": {{"reset": {{"method": "{method}", "fix_times_h": [0.001, 0.0010001, 0.002, 0.003]}}}}}}"#
+        )));
+        assert_eq!((st, h), (DRINS_INVALID_CONFIG, null_mut()), "{method}");
+        let m = msg(null());
+        assert!(
+            m.contains("`reset.fix_times_h[1]`") && m.contains("`reset.fix_times_h[0]`"),
+            "{m}"
+        );
+    }
+}
+
+/// M2: one call's work is bounded in communication points as well as in
+/// ticks: a 1e-4-s comm step with a 1-Hz IMU (both legal) made a legal 2e8-s
+/// call run about 214 h; it is refused at once, naming the limit.
+#[test]
+fn m2_step_source_bounds_communication_points() {
+    let (st, h) = new(Some(
+        r#"{"run": {"comm_step_s": 1e-4}, "sim": {"imu_rate_hz": 1.0}}"#,
+    ));
+    assert_eq!(st, DRINS_OK, "{}", msg(null()));
+    let t = std::time::Instant::now();
+    unsafe {
+        assert_eq!(drins_sim_step_source(h, 2e8), DRINS_INVALID_ARGUMENT);
+        let m = msg(h);
+        assert!(
+            m.contains("`seconds`") && m.contains("communication points") && m.contains("1e8"),
+            "{m}"
+        );
+        assert_eq!(errors_bits(h).0, 0, "nothing ran");
+        assert_eq!(drins_sim_step_source(h, 2.0), DRINS_OK, "{}", msg(h));
+        assert_eq!(errors_bits(h).0, 2);
+        drins_sim_free(h);
+    }
+    assert!(t.elapsed().as_secs_f64() < 5.0);
+}
+
+/// M3: a state is checked against the handle's truth source: restored into
+/// a handle whose source is elsewhere it is refused naming both positions
+/// (it returned OK, and the next step_source moved the internal truth
+/// 11 000 km in 1 s); so is step_source on a simulator that other truth
+/// took away from its source.
+#[test]
+fn m3_state_and_truth_source_must_agree() {
+    let wuhan_json = r#"{"run": {"comm_step_s": 0.5}}"#;
+    let equator = r#"{"run": {"comm_step_s": 0.5}, "truth": {"kind": "stationary", "latitude_deg": 0.0, "longitude_deg": 0.0}}"#;
+    let (_, a) = new(Some(wuhan_json));
+    let (_, b) = new(Some(equator));
+    unsafe {
+        assert_eq!(drins_sim_step_source(a, 1.0), DRINS_OK);
+        let bytes = save(a);
+        let before = save(b);
+        assert_eq!(
+            drins_sim_restore_state(b, bytes.as_ptr(), bytes.len()),
+            DRINS_STATE
+        );
+        let m = msg(b);
+        assert!(
+            m.contains("truth source")
+                && m.contains("30.39")
+                && m.contains("114.3")
+                && m.contains("0, 0"),
+            "{m}"
+        );
+        assert_eq!(save(b), before, "the handle is unchanged");
+        // The same bytes into a handle with the same source restore.
+        let (_, c) = new(Some(wuhan_json));
+        assert_eq!(
+            drins_sim_restore_state(c, bytes.as_ptr(), bytes.len()),
+            DRINS_OK,
+            "{}",
+            msg(c)
+        );
+        // External truth far from the source, then step_source.
+        let mut far = null_mut();
+        let json = CString::new(wuhan_json).unwrap();
+        assert_eq!(
+            drins_sim_new_with_truth(json.as_ptr(), &wuhan(0.0), &mut far),
+            DRINS_OK
+        );
+        // 10 m/s² north for 30 s, then 300 m/s: 25.5 km from the source at 100 s.
+        for k in 1..=100 {
+            let t = k as f64;
+            let (north, v) = if t <= 30.0 {
+                (5.0 * t * t, 10.0 * t)
+            } else {
+                (4500.0 + 300.0 * (t - 30.0), 300.0)
+            };
+            let mut s = wuhan(t);
+            s.latitude_deg += north / 110_860.0;
+            s.v_north_mps = v;
+            assert_eq!(drins_sim_advance(far, &s), DRINS_OK, "{}", msg(far));
+        }
+        assert_eq!(drins_sim_step_source(far, 1.0), DRINS_INVALID_ARGUMENT);
+        let m = msg(far);
+        assert!(m.contains("truth source") && m.contains("jump_max"), "{m}");
+        for h in [a, b, c, far] {
+            drins_sim_free(h);
+        }
+    }
+}
+
+/// L1: a failed drins_sim_set_truth or drins_sim_advance changes no
+/// plausibility episode and no warning: the next good call that exceeds the
+/// soft bound still warns, and the last warning stays that of the latest
+/// successful call.
+#[test]
+fn l1_failed_calls_change_no_warning_episode() {
+    let warning = |h| unsafe {
+        CStr::from_ptr(drins_sim_last_warning(h))
+            .to_string_lossy()
+            .into_owned()
+    };
+    let off = |t: f64| {
+        let mut s = wuhan(t);
+        s.latitude_deg += 500.0 / 111_000.0;
+        s
+    };
+    let (_, h) = new(None);
+    unsafe {
+        assert_eq!(drins_sim_advance(h, &wuhan(10.0)), DRINS_OK);
+        // 500 m off (soft bound) but before the simulator time: refused.
+        assert_eq!(drins_sim_set_truth(h, &off(5.0)), DRINS_SEQUENCE);
+        assert_eq!(warning(h), "");
+        assert_eq!(drins_sim_set_truth(h, &off(20.0)), DRINS_OK, "{}", msg(h));
+        assert!(warning(h).contains("jump_warn"), "{}", warning(h));
+        drins_sim_step(h, 10.0);
+        // Back on the source: the episode ends.
+        assert_eq!(drins_sim_advance(h, &wuhan(30.0)), DRINS_OK);
+        assert_eq!(drins_sim_advance(h, &wuhan(35.0)), DRINS_OK);
+        assert_eq!(warning(h), "");
+        // 500 m off but too far ahead to run in one call: refused.
+        assert_eq!(drins_sim_advance(h, &off(1e9)), DRINS_INVALID_ARGUMENT);
+        assert_eq!(warning(h), "", "a failed advance set the warning");
+        assert_eq!(drins_sim_advance(h, &off(40.0)), DRINS_OK, "{}", msg(h));
+        assert!(warning(h).contains("jump_warn"), "{}", warning(h));
+        drins_sim_free(h);
+    }
+}
+
+/// L12: a state larger than a restore accepts (16 MiB) is refused when it
+/// is saved, naming the size (it was saved with OK and refused on restore).
+#[test]
+fn l12_a_state_too_large_to_restore_is_not_saved() {
+    let times: Vec<String> = (1..=2_200_000)
+        .map(|k| format!("{}", k as f64 * 0.01))
+        .collect();
+    let json = format!(
+        r#"{{"sim": {{"reset": {{"method": "conventional", "fix_times_h": [{}]}}}}}}"#,
+        times.join(",")
+    );
+    let (st, h) = new(Some(&json));
+    assert_eq!(st, DRINS_OK, "{}", msg(null()));
+    unsafe {
+        let mut need = 0usize;
+        assert_eq!(
+            drins_sim_save_state(h, null_mut(), 0, &mut need),
+            DRINS_STATE
+        );
+        let m = msg(h);
+        assert!(m.contains("16777216") && m.contains("bytes"), "{m}");
+        assert_eq!(need, 0, "no size written");
+        drins_sim_free(h);
+    }
+}
+
+/// `vertical_mode = "free"`: the call that runs past the vertical channel's
+/// divergence time leaves the run-length warning, once.
+#[test]
+fn a_free_vertical_channel_warns_once_past_its_divergence_time() {
+    let (st, h) = new(Some(
+        r#"{"sim": {"imu_rate_hz": 10.0, "damping": {"vertical_mode": "free"}}}"#,
+    ));
+    assert_eq!(st, DRINS_OK, "{}", msg(null()));
+    unsafe {
+        let warning = || {
+            CStr::from_ptr(drins_sim_last_warning(h))
+                .to_string_lossy()
+                .into_owned()
+        };
+        // Table 1's accelerometer: the channel diverges within minutes.
+        let mut crossed = 0;
+        for _ in 0..30 {
+            assert_eq!(drins_sim_step_source(h, 60.0), DRINS_OK, "{}", msg(h));
+            if warning().contains("damping.vertical_mode = free") {
+                crossed += 1;
+                // The next call that steps is not the one that crossed.
+                assert_eq!(
+                    drins_sim_advance(h, &wuhan((31.0 + crossed as f64) * 60.0)),
+                    DRINS_OK
+                );
+                assert_eq!(warning(), "");
+            }
+        }
+        assert_eq!(crossed, 1);
+        drins_sim_free(h);
+    }
+}
+
+/// L3: one handle used by two threads at once is detected (the second
+/// call returns DRINS_SEQUENCE naming the rule, the first runs) instead of
+/// racing (tick 37 771 after 600 000 single-tick calls).
+#[test]
+fn l3_a_handle_used_by_two_threads_at_once_is_detected() {
+    struct Shared(*mut drins_sim);
+    // SAFETY: the test's point: the handle is shared; the library detects it.
+    unsafe impl Sync for Shared {}
+    impl Shared {
+        fn get(&self) -> *mut drins_sim {
+            self.0
+        }
+    }
+    let (_, h) = new(None);
+    unsafe { assert_eq!(drins_sim_set_truth(h, &wuhan(1e5)), DRINS_OK) };
+    let shared = Shared(h);
+    let calls = 300_000;
+    let (oks, busy) = std::thread::scope(|s| {
+        let run = || {
+            let (mut ok, mut busy) = (0u64, 0u64);
+            for _ in 0..calls {
+                // SAFETY: a live handle (shared on purpose).
+                match unsafe { drins_sim_step_ticks(shared.get(), 1) } {
+                    DRINS_OK => ok += 1,
+                    DRINS_SEQUENCE => {
+                        assert!(msg(null()).contains("another thread"), "{}", msg(null()));
+                        busy += 1
+                    }
+                    st => panic!("{st:?}"),
+                }
+            }
+            (ok, busy)
+        };
+        let a = s.spawn(run);
+        let b = s.spawn(run);
+        let (a, b) = (a.join().unwrap(), b.join().unwrap());
+        (a.0 + b.0, a.1 + b.1)
+    });
+    assert_eq!(oks + busy, 2 * calls);
+    assert_eq!(errors_bits(h).0, oks, "{busy} calls refused");
+    println!("two threads on one handle: {oks} calls ran, {busy} refused");
+    // The threads overlap thousands of times in 2 x 300 000 calls.
+    assert!(busy > 0, "no overlap detected");
+    unsafe { drins_sim_free(h) };
+}

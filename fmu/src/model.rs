@@ -4,9 +4,9 @@
 //! call, its state and the communication point before [`Model::step`] runs.
 
 use crate::vars::{self, Getter, Inputs, OutputCtx, Params};
+use crate::watch::InputWatch;
 use drins::metrics::TprMetricsBuilder;
-use drins::truth::InputDerivatives;
-use drins::units::{DEG, HOUR_S};
+use drins::units::{ARCMIN, ARCSEC, DEG, HOUR_S};
 use drins::Simulator;
 use drins_fmi2_shell::{Ctx, Events, Identity, Model, LOG_EVENTS, LOG_WARNING, R, TIME_TOL_S};
 use serde::{Deserialize, Serialize};
@@ -25,6 +25,12 @@ pub struct DualAxisIns {
     /// by `metrics`: it is at the start of the next step, after an external
     /// fix taken there (or by an output read before that).
     pub metrics_pending: bool,
+    /// The truth inputs from one communication point to the next
+    /// (unconnected or held inputs, [`crate::watch`]).
+    pub watch: InputWatch,
+    /// An input of the frame `truth.frame` does not read was found set (the
+    /// warning is given once).
+    pub other_frame_warned: bool,
 }
 
 /// The reset metrics the parameters ask for (None: no t₂).
@@ -32,6 +38,32 @@ fn metrics_for(p: &Params, start_time_s: f64) -> Option<TprMetricsBuilder> {
     let t2_h = p.metrics_t2_h();
     (t2_h > 0.0)
         .then(|| TprMetricsBuilder::new(start_time_s + t2_h * HOUR_S, &[p.metrics_window_h]))
+}
+
+/// The [`LOG_EVENTS`] line of the scheduled fixes the core applied in a
+/// step (its reset state after the step, and the reset count before it;
+/// the external fix, applied before the step runs, is logged on its own):
+/// the count, and the time, the INS − fix offset and the azimuth estimate of
+/// the last one.
+fn scheduled_resets(r: &drins::reset::ResetState, count_before: u32) -> Option<String> {
+    let n = r.count.checked_sub(count_before).filter(|n| *n > 0)?;
+    let e = r.last_event.as_ref()?;
+    let what = if n == 1 {
+        "scheduled fix applied".to_string()
+    } else {
+        format!("{n} scheduled fixes applied in the step, the last")
+    };
+    let azimuth = e
+        .azimuth_estimate_rad
+        .map(|a| format!(", azimuth estimate {:.4} arcmin", a / ARCMIN))
+        .unwrap_or_default();
+    Some(format!(
+        "{what} at t = {} s: INS - fix latitude {:.3} arcsec, longitude {:.3} arcsec{azimuth} (reset count {})",
+        e.t_s,
+        e.dlat_rad / ARCSEC,
+        e.dlon_rad / ARCSEC,
+        r.count
+    ))
 }
 
 impl DualAxisIns {
@@ -76,22 +108,38 @@ impl Model for DualAxisIns {
     type Getter = Getter;
     type View<'a> = OutputCtx<'a>;
     type Saved = DualAxisIns;
-    /// 1: the evolving part of the generic shell's state (the layout of the
-    /// simulator's serde form included: bump with it).
-    const STATE_VERSION: u32 = 1;
+    /// 2: the evolving part of the generic shell's state (the layout of the
+    /// simulator's serde form included: bump with it); 2 added the input
+    /// watch, the local frame's anchor and input point, the other-frame
+    /// warning.
+    const STATE_VERSION: u32 = 2;
 
     fn identity() -> &'static Identity<Self> {
         vars::identity()
     }
 
-    /// The simulator from the parameters and the truth inputs at the start time.
+    /// The simulator from the parameters and the truth inputs at the start
+    /// time, in the frame of `truth.frame`.
     fn init(ctx: &Ctx<Self>, events: &mut Events) -> R<Self> {
-        let sample = ctx.inputs.truth.to_sample(ctx.start_time_s, None);
-        let sim = Simulator::new(&ctx.params.sim_config(), &sample).map_err(|e| e.to_string())?;
+        let frame = &ctx.params.cfg.truth;
+        let (given, _) = ctx.inputs.given(frame.frame, &[]);
+        let sim = Simulator::start(&ctx.params.sim_config(), ctx.start_time_s, given)
+            .map_err(|e| ctx.params.interface_names(&e.to_string()))?;
+        let place = if frame.frame.is_local() {
+            format!(
+                ", truth.frame {} at origin ({}, {}) deg, {} m",
+                frame.frame.name(),
+                frame.origin_latitude_deg,
+                frame.origin_longitude_deg,
+                frame.origin_height_m
+            )
+        } else {
+            String::new()
+        };
         events.push(
             LOG_EVENTS,
             format!(
-                "initialized at t = {} s (seed {})",
+                "initialized at t = {} s (seed {}{place})",
                 ctx.start_time_s, ctx.params.cfg.seed
             ),
         );
@@ -103,11 +151,15 @@ impl Model for DualAxisIns {
             tracking_error_m: 0.0,
             metrics: metrics_for(ctx.params, ctx.start_time_s),
             metrics_pending: true,
+            watch: InputWatch::new(ctx.start_time_s),
+            other_frame_warned: false,
         })
     }
 
-    /// fmi2DoStep(t, h): see fmu/README.md. A truth plausibility warning is
-    /// a [`LOG_WARNING`] event (the call returns fmi2Warning).
+    /// fmi2DoStep(t, h): see fmu/README.md. A truth plausibility warning, a
+    /// warning of the input watch ([`crate::watch`]) and the step that passes
+    /// the free vertical channel's divergence time are [`LOG_WARNING`] events
+    /// (the call returns fmi2Warning).
     fn step(
         &mut self,
         ctx: &Ctx<Self>,
@@ -117,12 +169,24 @@ impl Model for DualAxisIns {
         events: &mut Events,
     ) -> R {
         let inputs = ctx.inputs;
-        let sample = inputs.truth.to_sample(t_s, None);
-        sample.validate().map_err(|e| e.to_string())?;
-        // The continuous inputs of the table are the fields of TruthInputs in array order.
-        let der: InputDerivatives = std::array::from_fn(|k| derivatives.get(k).copied().flatten());
-        let target = inputs.truth.extrapolate(&der, t_s, h_s);
+        let frame = ctx.params.cfg.truth.frame;
+        // The continuous inputs of the table: truth.* then local.*, each in array order.
+        let (given, der) = inputs.given(frame, derivatives);
         let sim = &mut self.sim;
+        let resolved = sim.resolve(t_s, given, der).map_err(|e| e.to_string())?;
+        let mapped = |e: drins::Error| {
+            if frame.is_local() {
+                format!(
+                    "{e} (the local.* inputs of {} mapped to geodetic truth)",
+                    frame.name()
+                )
+            } else {
+                e.to_string()
+            }
+        };
+        let sample = resolved.inputs.to_sample(t_s, None);
+        sample.validate().map_err(mapped)?;
+        let target = resolved.inputs.extrapolate(&resolved.derivatives, t_s, h_s);
         let ticks = h_s / sim.dt_s();
         if ticks > drins::limits::MAX_TICKS_PER_CALL as f64 {
             return Err(format!(
@@ -131,12 +195,15 @@ impl Model for DualAxisIns {
                 drins::limits::MAX_TICKS_PER_CALL
             ));
         }
-        let warnings = sim.check_inputs(Some(&sample), &target).map_err(|e| {
+        let mut warnings = sim.check_inputs(Some(&sample), &target).map_err(|e| {
             format!(
-                "{e} (inputs at t = {t_s} s extrapolated to t + h = {} s)",
+                "{} (inputs at t = {t_s} s extrapolated to t + h = {} s)",
+                mapped(e),
                 t_s + h_s
             )
         })?;
+        let mut watch = self.watch;
+        let held = watch.observe(&sample);
         let mut fix_event = None;
         if inputs.fix_valid && !self.fix_valid_prev {
             sim.apply_fix(inputs.fix_lat_deg * DEG, inputs.fix_lon_deg * DEG)
@@ -158,13 +225,34 @@ impl Model for DualAxisIns {
             m.observe(sim);
         }
         self.metrics_pending = true;
+        sim.accept(&resolved);
         sim.set_target(&target).map_err(|e| e.to_string())?;
+        let resets_before = sim.reset_state().count;
+        let from_s = sim.time_s();
         sim.run_until(t_s + h_s).map_err(|e| e.to_string())?;
+        if let Some(w) = sim.vertical_warning(from_s) {
+            events.push(LOG_WARNING, format!("fmi2DoStep: at t = {t_s} s: {w}"));
+        }
         self.fix_valid_prev = inputs.fix_valid;
+        if !self.other_frame_warned {
+            if let Some((name, value)) = inputs.other_frame_input(frame) {
+                self.other_frame_warned = true;
+                warnings.push(format!(
+                    "{name} = {value} is set but truth.frame = {} ({}) reads the {} inputs: {name} is ignored (a wiring for another truth.frame?)",
+                    frame.name(),
+                    frame.spec().value,
+                    if frame.is_local() { "local.*" } else { "truth.*" }
+                ));
+            }
+        }
         if let Some(m) = fix_event {
             events.push(LOG_EVENTS, m);
         }
-        for w in warnings {
+        if let Some(m) = scheduled_resets(sim.reset_state(), resets_before) {
+            events.push(LOG_EVENTS, m);
+        }
+        self.watch = watch;
+        for w in warnings.into_iter().chain(held) {
             events.push(LOG_WARNING, format!("fmi2DoStep: at t = {t_s} s: {w}"));
         }
         Ok(())
@@ -209,6 +297,7 @@ impl Model for DualAxisIns {
             ));
         }
         s.check_metrics(ctx.params, ctx.start_time_s)?;
+        s.watch.check()?;
         Ok(s)
     }
 }

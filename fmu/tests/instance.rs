@@ -203,7 +203,8 @@ fn fix_is_taken_on_the_rising_edge_only() {
 #[test]
 fn derivatives_extrapolate_linearly_and_are_cleared() {
     // The continuous inputs, in table order, are the fields of
-    // TruthInputs in array order: derivative i belongs to field i.
+    // TruthInputs, then those of LocalInputs, in array order: derivative i
+    // belongs to field i.
     let mut inputs = Inputs::default();
     let continuous: Vec<_> = vars::VARS
         .iter()
@@ -216,7 +217,9 @@ fn derivatives_extrapolate_linearly_and_are_cleared() {
         }
     }
     let expect: Vec<f64> = (0..N_TRUTH).map(|k| k as f64).collect();
-    assert_eq!(inputs.truth.to_array().to_vec(), expect);
+    let mut got = inputs.truth.to_array().to_vec();
+    got.extend(inputs.local.to_array());
+    assert_eq!(got, expect);
     let mut i = ready();
     i.set_input_derivative(vr("truth.heading"), 1, 0.0).unwrap();
     assert!(i.set_input_derivative(vr("fix.latitude"), 1, 0.0).is_err());
@@ -424,4 +427,42 @@ fn finding8_every_declared_bound_initializes_and_steps() {
             }
         }
     }
+}
+
+/// `damping.vertical_mode = 2` (free): the step that passes the vertical
+/// channel's divergence time (Table 1's accelerometer: a few minutes)
+/// returns a warning, once; the default loop never does.
+#[test]
+fn a_free_vertical_channel_warns_once() {
+    for (mode, expected) in [(2.0, 1), (0.0, 0)] {
+        let mut i = Instance::new();
+        i.setup_experiment(0.0, None).unwrap();
+        i.enter_initialization_mode().unwrap();
+        i.set(vr("imu.rate"), "Real", 10.0).unwrap();
+        i.set(vr("damping.vertical_mode"), "Integer", mode).unwrap();
+        i.exit_initialization_mode().unwrap();
+        let vertical = |i: &Instance| {
+            i.events()
+                .iter()
+                .filter(|e| {
+                    e.0 == drins_fmi2_shell::LOG_WARNING && e.1.contains("vertical_mode = free")
+                })
+                .count()
+        };
+        let mut t = 0.0;
+        for _ in 0..30 {
+            i.do_step(t, 60.0).unwrap();
+            t += 60.0;
+        }
+        assert_eq!(vertical(&i), expected, "mode {mode}");
+    }
+    let mut i = Instance::new();
+    i.enter_initialization_mode().unwrap();
+    let e = i
+        .set(vr("damping.vertical_mode"), "Integer", 3.0)
+        .unwrap_err();
+    assert!(
+        e.contains("damping.vertical_mode") && e.contains('3'),
+        "{e}"
+    );
 }

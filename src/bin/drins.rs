@@ -10,18 +10,22 @@
 //! Arguments are parsed by clap: `--help` on every subcommand, unknown
 //! options and bad values exit 2 with a message. Results are written to a
 //! temporary file next to `--out` and renamed over it only when the command
-//! succeeds, so a failing run never truncates or half-writes earlier results.
+//! succeeds, so a failing run never truncates or half-writes earlier results;
+//! a device, FIFO or descriptor (`/dev/null`, `/dev/stdout`) is written
+//! through, never replaced (`AtomicOut`).
 
 use clap::{Args, Parser, Subcommand};
 use drins::covariance;
 use drins::limits::{MAX_RUNS, MAX_THREADS};
 use drins::metrics::{TprMetricsBuilder, PAPER_WINDOW_H};
-use drins::montecarlo::{quantile, run_scenario, shard_seeds};
+use drins::montecarlo::{for_each_run, quantile, shard_seed_iter};
 use drins::reset::ResetMethod;
 use drins::runner::{run_threads, Record};
 use drins::units::ARCMIN;
 use drins::Scenario;
 use std::io::Write;
+#[cfg(unix)]
+use std::os::fd::AsFd;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -100,14 +104,25 @@ struct MergeArgs {
 
 #[derive(Args, Debug)]
 struct CovArgs {
-    /// Scenario file (.toml, or .json).
-    scenario: String,
+    /// Scenario file (.toml, or .json); with --from-fmu-params its [run] and
+    /// [truth] only (default: the default scenario, at rest in Wuhan for 24 h).
+    #[arg(required_unless_present = "from_fmu_params")]
+    scenario: Option<String>,
     /// Results CSV with a `method` column (written to a temporary file, renamed on success).
     #[arg(long)]
     out: PathBuf,
     /// Reset methods, comma-separated (default: the scenario's).
     #[arg(long, value_delimiter = ',', value_parser = parse_method)]
     methods: Vec<ResetMethod>,
+    /// The [sim] of DualAxisINS.fmu's parameters: a JSON object of FMU
+    /// variable names and values (an fmpy `start_values` dict written with
+    /// json.dump), on top of the FMU's defaults; each name is mapped to its
+    /// scenario key as the FMU's modelDescription.xml states it.
+    #[arg(long, value_name = "FILE")]
+    from_fmu_params: Option<PathBuf>,
+    /// Run length (h), instead of the scenario's `run.duration_h`.
+    #[arg(long)]
+    hours: Option<f64>,
 }
 
 fn parse_method(s: &str) -> Result<ResetMethod, String> {
@@ -149,30 +164,137 @@ fn main() -> ExitCode {
     }
 }
 
-/// An output file written under a temporary name in the same directory and
-/// renamed over the target by [`commit`](Self::commit); dropped uncommitted,
-/// the temporary file is removed and the target is untouched.
+/// An output file. `--out` naming a regular file or nothing is written
+/// under a temporary name in the directory of the file it names (a symlink
+/// followed to its file, so the link stays) and renamed over it by
+/// [`commit`](Self::commit); dropped uncommitted, or at SIGINT, SIGTERM,
+/// SIGHUP or SIGXFSZ ([`cleanup`]), the temporary file is removed and the
+/// target is untouched. Anything else that can be written (a device such as
+/// `/dev/null`, a FIFO, a socket, a descriptor such as `/dev/stdout`) is
+/// written through and never replaced; a directory or a dangling symlink is
+/// refused. Either way `--out` is opened before the command runs, so an
+/// unwritable target fails before the work, not after it.
 struct AtomicOut {
-    target: PathBuf,
-    tmp: PathBuf,
+    /// `--out` as given (for messages).
+    shown: String,
+    /// The file renamed over, and the temporary file (`None`: written through).
+    replace: Option<(PathBuf, PathBuf)>,
     committed: bool,
+}
+
+/// What `--out` names, symlinks followed.
+enum Target {
+    /// A regular file or nothing yet: written to a temporary file, renamed over it.
+    Replace(PathBuf),
+    /// A device, FIFO, socket or descriptor: opened and written through.
+    Through,
+    /// `/dev/stdout` or `/dev/stderr` (through `/proc/self/fd/1` or `2`):
+    /// written to the process's own descriptor, so the results and the
+    /// summary lines follow each other as printed, whatever it is redirected to.
+    Std(u8),
+}
+
+fn out_target(target: &Path) -> Result<Target, String> {
+    let shown = target.display();
+    let meta = match std::fs::symlink_metadata(target) {
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+            return Ok(Target::Replace(target.into()))
+        }
+        Err(e) => return Err(format!("--out {shown}: {e}")),
+        Ok(m) => m,
+    };
+    // A descriptor (/dev/stdout -> /proc/self/fd/1 -> the file or pipe of
+    // the shell's redirection) is never replaced: renaming over the file it
+    // shows would leave the descriptor on the old one.
+    let (mut proc, mut std_fd) = (false, None);
+    if meta.file_type().is_symlink() {
+        let mut p = target.to_path_buf();
+        for _ in 0..40 {
+            let Ok(next) = std::fs::read_link(&p) else {
+                break;
+            };
+            p = p.parent().unwrap_or(Path::new("/")).join(next);
+            proc |= p.starts_with("/proc");
+            for (fd, name) in [(1, "/proc/self/fd/1"), (2, "/proc/self/fd/2")] {
+                if p == Path::new(name) {
+                    std_fd = Some(fd);
+                }
+            }
+        }
+    }
+    let followed = match std::fs::metadata(target) {
+        Ok(m) => m,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+            return Err(format!(
+                "--out {shown}: a symlink to a missing file (name the file itself)"
+            ))
+        }
+        Err(e) => return Err(format!("--out {shown}: {e}")),
+    };
+    if followed.is_dir() {
+        Err(format!("--out {shown} is a directory (name a file in it)"))
+    } else if let Some(fd) = std_fd {
+        Ok(Target::Std(fd))
+    } else if !followed.is_file() || proc {
+        Ok(Target::Through)
+    } else if meta.file_type().is_symlink() {
+        std::fs::canonicalize(target)
+            .map(Target::Replace)
+            .map_err(|e| format!("--out {shown}: {e}"))
+    } else {
+        Ok(Target::Replace(target.into()))
+    }
 }
 
 impl AtomicOut {
     fn create(target: &Path) -> Result<(Self, std::fs::File), String> {
-        let name = target
+        let shown = target.display().to_string();
+        let through =
+            |f: std::io::Result<std::fs::File>| f.map_err(|e| format!("cannot write {shown}: {e}"));
+        let file = match out_target(target)? {
+            Target::Replace(file) => file,
+            other => {
+                let f = match other {
+                    #[cfg(unix)]
+                    Target::Std(1) => through(
+                        std::io::stdout()
+                            .as_fd()
+                            .try_clone_to_owned()
+                            .map(Into::into),
+                    )?,
+                    #[cfg(unix)]
+                    Target::Std(_) => through(
+                        std::io::stderr()
+                            .as_fd()
+                            .try_clone_to_owned()
+                            .map(Into::into),
+                    )?,
+                    _ => through(std::fs::OpenOptions::new().write(true).open(target))?,
+                };
+                return Ok((
+                    AtomicOut {
+                        shown,
+                        replace: None,
+                        committed: false,
+                    },
+                    f,
+                ));
+            }
+        };
+        let name = file
             .file_name()
-            .ok_or_else(|| format!("--out {}: not a file name", target.display()))?;
+            .ok_or_else(|| format!("--out {shown}: not a file name"))?;
         let mut tmp_name = std::ffi::OsString::from(".");
         tmp_name.push(name);
         tmp_name.push(format!(".tmp-{}", std::process::id()));
-        let tmp = target.with_file_name(tmp_name);
+        let tmp = file.with_file_name(tmp_name);
         let f = std::fs::File::create(&tmp)
-            .map_err(|e| format!("cannot write {}: {e}", tmp.display()))?;
+            .map_err(|e| format!("cannot write {shown} (temporary {}): {e}", tmp.display()))?;
+        cleanup::arm(&tmp);
         Ok((
             AtomicOut {
-                target: target.to_path_buf(),
-                tmp,
+                shown,
+                replace: Some((file, tmp)),
                 committed: false,
             },
             f,
@@ -180,16 +302,16 @@ impl AtomicOut {
     }
 
     fn commit(mut self, f: std::fs::File) -> Result<(), String> {
+        let Some((file, tmp)) = &self.replace else {
+            self.committed = true;
+            return Ok(());
+        };
         f.sync_all()
-            .map_err(|e| format!("writing {}: {e}", self.tmp.display()))?;
+            .map_err(|e| format!("writing {}: {e}", self.shown))?;
         drop(f);
-        std::fs::rename(&self.tmp, &self.target).map_err(|e| {
-            format!(
-                "cannot rename {} to {}: {e}",
-                self.tmp.display(),
-                self.target.display()
-            )
-        })?;
+        std::fs::rename(tmp, file)
+            .map_err(|e| format!("cannot rename {} to {}: {e}", tmp.display(), file.display()))?;
+        cleanup::disarm();
         self.committed = true;
         Ok(())
     }
@@ -197,10 +319,75 @@ impl AtomicOut {
 
 impl Drop for AtomicOut {
     fn drop(&mut self) {
-        if !self.committed {
-            let _ = std::fs::remove_file(&self.tmp);
+        if let Some((_, tmp)) = &self.replace {
+            if !self.committed {
+                let _ = std::fs::remove_file(tmp);
+                cleanup::disarm();
+            }
         }
     }
+}
+
+/// Removes the temporary output file when the process is ended by SIGINT,
+/// SIGTERM, SIGHUP or SIGXFSZ (file size limit), then ends it by the same
+/// signal: the handler only unlinks one path (async-signal-safe) and
+/// re-raises with the default action.
+#[cfg(unix)]
+mod cleanup {
+    use std::ffi::{c_char, c_int, CString};
+    use std::os::unix::ffi::OsStrExt;
+    use std::path::Path;
+    use std::sync::atomic::{AtomicPtr, Ordering};
+    use std::sync::Once;
+
+    static TMP: AtomicPtr<c_char> = AtomicPtr::new(std::ptr::null_mut());
+    const SIGNALS: [c_int; 4] = [libc::SIGINT, libc::SIGTERM, libc::SIGHUP, libc::SIGXFSZ];
+
+    extern "C" fn on_signal(sig: c_int) {
+        let p = TMP.swap(std::ptr::null_mut(), Ordering::SeqCst);
+        // SAFETY: unlink, signal and raise are async-signal-safe; `p` is a
+        // NUL-terminated path leaked by `arm` and never freed once taken here.
+        unsafe {
+            if !p.is_null() {
+                libc::unlink(p);
+            }
+            libc::signal(sig, libc::SIG_DFL);
+            libc::raise(sig);
+        }
+    }
+
+    /// Remove `tmp` if a signal ends the process before [`disarm`].
+    pub fn arm(tmp: &Path) {
+        static INSTALL: Once = Once::new();
+        INSTALL.call_once(|| {
+            for sig in SIGNALS {
+                // SAFETY: installs a handler that only does async-signal-safe calls.
+                unsafe {
+                    libc::signal(sig, on_signal as extern "C" fn(c_int) as libc::sighandler_t)
+                };
+            }
+        });
+        let Ok(c) = CString::new(tmp.as_os_str().as_bytes()) else {
+            return;
+        };
+        disarm();
+        TMP.store(c.into_raw(), Ordering::SeqCst);
+    }
+
+    /// The temporary file was renamed or removed.
+    pub fn disarm() {
+        let p = TMP.swap(std::ptr::null_mut(), Ordering::SeqCst);
+        if !p.is_null() {
+            // SAFETY: `p` came from CString::into_raw in `arm` and the swap made it ours.
+            drop(unsafe { CString::from_raw(p) });
+        }
+    }
+}
+
+#[cfg(not(unix))]
+mod cleanup {
+    pub fn arm(_: &std::path::Path) {}
+    pub fn disarm() {}
 }
 
 /// A CSV writer on an [`AtomicOut`]; `finish` flushes and renames.
@@ -210,7 +397,7 @@ fn csv_out(target: &Path) -> Result<(AtomicOut, csv::Writer<std::fs::File>), Str
 }
 
 fn finish(a: AtomicOut, w: csv::Writer<std::fs::File>) -> Result<(), String> {
-    let name = a.target.display().to_string();
+    let name = a.shown.clone();
     let mut f = w
         .into_inner()
         .map_err(|e| format!("writing {name}: {}", e.error()))?;
@@ -239,7 +426,7 @@ fn cmd_run(args: &RunArgs) -> Result<(), String> {
     if let Err(e) = writer.write_record(Record::header()) {
         write_err.get_or_insert(e.to_string());
     }
-    let (_sim, summary) = run_threads(
+    let (sim, summary) = run_threads(
         &scenario,
         args.threads as usize,
         |sim| {
@@ -293,6 +480,14 @@ fn cmd_run(args: &RunArgs) -> Result<(), String> {
         "max tracking error    {:.2e} m",
         summary.max_tracking_error_m
     );
+    if let Some(t) = sim.vertical_divergence_time_s() {
+        if summary.duration_h * drins::units::HOUR_S > t {
+            println!(
+                "warning               {}",
+                drins::sim::vertical_warning_text(t)
+            );
+        }
+    }
     Ok(())
 }
 
@@ -306,13 +501,26 @@ fn cmd_montecarlo(args: &McArgs) -> Result<(), String> {
         ));
     }
     let (shard, shards) = args.shard.unwrap_or((0, 1));
-    let seeds = shard_seeds(base, runs, shard, shards);
+    let count = if runs > shard {
+        (runs - shard).div_ceil(shards)
+    } else {
+        0
+    };
+    let seeds = shard_seed_iter(base, runs, shard, shards);
+    let (atomic, mut w) = csv_out(&args.out)?;
     let fix_times_h = &scenario.sim.reset.fix_times_h;
-    // The seeds run in batches advancing together (drins::montecarlo::run_scenario);
-    // the two-fix figures over the same record points (drins::metrics).
-    let results: Vec<_> = run_scenario(
+    let out = args.out.display().to_string();
+    let write_err = |e: csv::Error| format!("writing {out}: {e}");
+    w.write_record(MC_HEADER).map_err(write_err)?;
+    // One number per run is kept for the quantiles (8 bytes a run); the rows
+    // are written as the chunks of runs finish, in seed order
+    // (drins::montecarlo::for_each_run: the seeds of a chunk run in batches
+    // advancing together), the two-fix figures over the same record points
+    // (drins::metrics).
+    let mut radial = Vec::with_capacity(count as usize);
+    for_each_run(
         &scenario,
-        &seeds,
+        seeds,
         args.threads as usize,
         |_| TprMetricsBuilder::for_fix_times(fix_times_h, &[PAPER_WINDOW_H]),
         |m, sim| {
@@ -320,44 +528,35 @@ fn cmd_montecarlo(args: &McArgs) -> Result<(), String> {
                 m.observe(sim)
             }
         },
-    )
-    .into_iter()
-    .map(|r| {
-        r.map(|(sim, s, m)| (s, m.map(|m| m.finish(&sim))))
-            .map_err(|e| e.to_string())
-    })
-    .collect();
-    let (atomic, mut w) = csv_out(&args.out)?;
-    let out = args.out.display().to_string();
-    w.write_record(MC_HEADER).map_err(|e| e.to_string())?;
-    let mut radial = Vec::new();
-    for (seed, r) in seeds.iter().zip(&results) {
-        let (s, m) = r.as_ref().map_err(|e| format!("seed {seed}: {e}"))?;
-        radial.push(s.max_radial_m);
-        let (window, after) = match m {
-            Some(m) => (
-                format!("{:.6}", m.max_radial_m[0]),
-                format!("{:.6}", m.phi_up_after_t2_rad / ARCMIN),
-            ),
-            None => Default::default(),
-        };
-        w.write_record([
-            seed.to_string(),
-            format!("{:.6}", s.max_radial_m),
-            format!("{:.6}", s.final_radial_m),
-            format!("{:.6}", s.final_phi_up_arcmin),
-            s.tpr_azimuth_estimate_arcmin
-                .map(|x| format!("{x:.6}"))
-                .unwrap_or_default(),
-            window,
-            after,
-        ])
-        .map_err(|e| e.to_string())?;
-    }
+        |seed, r| {
+            let (sim, s, m) = r.map_err(|e| format!("seed {seed}: {e}"))?;
+            let m = m.map(|m| m.finish(&sim));
+            radial.push(s.max_radial_m);
+            let (window, after) = match m {
+                Some(m) => (
+                    format!("{:.6}", m.max_radial_m[0]),
+                    format!("{:.6}", m.phi_up_after_t2_rad / ARCMIN),
+                ),
+                None => Default::default(),
+            };
+            w.write_record([
+                seed.to_string(),
+                format!("{:.6}", s.max_radial_m),
+                format!("{:.6}", s.final_radial_m),
+                format!("{:.6}", s.final_phi_up_arcmin),
+                s.tpr_azimuth_estimate_arcmin
+                    .map(|x| format!("{x:.6}"))
+                    .unwrap_or_default(),
+                window,
+                after,
+            ])
+            .map_err(write_err)
+        },
+    )?;
     finish(atomic, w)?;
     println!(
         "runs {} (shard {shard}/{shards}), results in {out}",
-        seeds.len()
+        radial.len()
     );
     print_stats(&radial);
     Ok(())
@@ -365,6 +564,10 @@ fn cmd_montecarlo(args: &McArgs) -> Result<(), String> {
 
 /// The statistics line shared by `montecarlo` and `merge`.
 fn print_stats(radial: &[f64]) {
+    if radial.is_empty() {
+        println!("max radial error: no runs");
+        return;
+    }
     println!(
         "max radial error: median {:.1} m, 90th percentile {:.1} m",
         quantile(radial, 0.5),
@@ -407,9 +610,7 @@ fn merge_rows(inputs: &[(String, String)]) -> Result<Vec<(u64, csv::StringRecord
             let seed: u64 = rec[0]
                 .parse()
                 .map_err(|e| format!("{name}, row {}: seed {:?}: {e}", line + 1, &rec[0]))?;
-            rec[1]
-                .parse::<f64>()
-                .map_err(|e| format!("{name}, seed {seed}: max_radial_m {:?}: {e}", &rec[1]))?;
+            check_row(&rec).map_err(|e| format!("{name}, seed {seed}: {e}"))?;
             rows.push((seed, rec, name.clone()));
         }
     }
@@ -425,29 +626,261 @@ fn merge_rows(inputs: &[(String, String)]) -> Result<Vec<(u64, csv::StringRecord
     Ok(rows.into_iter().map(|(s, r, _)| (s, r)).collect())
 }
 
+/// The numbers of one `drins montecarlo` row: each column after the seed a
+/// finite number (the last three may be empty: no TPR estimate, fewer than
+/// two fixes), the radial errors not negative.
+fn check_row(rec: &csv::StringRecord) -> Result<(), String> {
+    if rec.len() != MC_HEADER.len() {
+        return Err(format!(
+            "{} columns, expected {}",
+            rec.len(),
+            MC_HEADER.len()
+        ));
+    }
+    for (k, (field, col)) in rec.iter().zip(MC_HEADER).enumerate().skip(1) {
+        if k >= 4 && field.is_empty() {
+            continue;
+        }
+        let x: f64 = field.parse().map_err(|e| format!("{col} {field:?}: {e}"))?;
+        if !x.is_finite() || (col.contains("radial") && x < 0.0) {
+            return Err(format!(
+                "{col} {field:?}: expected a finite{} number",
+                if col.contains("radial") {
+                    ", non-negative"
+                } else {
+                    ""
+                }
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// Covariance analysis (`drins::covariance`): one CSV with a `method` column.
+/// The model's vertical assumption goes to stderr; the lines of
+/// `Notes::header` (a vertical mode other than `loop`, the model's limits)
+/// to stdout and to the head of the CSV.
 fn cmd_covariance(args: &CovArgs) -> Result<(), String> {
-    let scenario = Scenario::from_path(&args.scenario).map_err(|e| e.to_string())?;
+    let mut scenario = match &args.scenario {
+        Some(p) => Scenario::from_path(p).map_err(|e| e.to_string())?,
+        None => Scenario::default(),
+    };
+    if let Some(path) = &args.from_fmu_params {
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+        let (sim, ignored) = fmu_params::sim_config(&text)
+            .map_err(|e| format!("--from-fmu-params {}: {e}", path.display()))?;
+        scenario.sim = sim;
+        println!("FMU parameters        {}", path.display());
+        if !ignored.is_empty() {
+            println!(
+                "ignored               {} (they configure the FMU's metrics.* outputs, not the INS)",
+                ignored.join(", ")
+            );
+        }
+    }
+    if let Some(h) = args.hours {
+        scenario.run.duration_h = h;
+    }
+    let (atomic, mut f) = AtomicOut::create(&args.out)?;
     let t = std::time::Instant::now();
+    let notes = covariance::notes(&scenario).map_err(|e| e.to_string())?;
     let results = covariance::analyse(&scenario, &args.methods).map_err(|e| e.to_string())?;
     let out = args.out.display().to_string();
-    let (atomic, mut f) = AtomicOut::create(&args.out)?;
     {
         let mut w = std::io::BufWriter::new(&mut f);
-        covariance::write_csv(&mut w, &results).map_err(|e| format!("writing {out}: {e}"))?;
+        covariance::write_csv(&mut w, &results, &notes)
+            .map_err(|e| format!("writing {out}: {e}"))?;
         w.flush().map_err(|e| format!("writing {out}: {e}"))?;
     }
     atomic.commit(f)?;
+    eprintln!("model: {}", notes.vertical);
+    for line in notes.header() {
+        println!("note: {line}");
+    }
     for (m, rows) in &results {
-        let last = rows.last().map(|r| r.sigma_radial_m).unwrap_or(f64::NAN);
-        println!(
-            "{:<13} {} rows, final sigma_radial {last:.1} m",
-            m.name(),
-            rows.len()
-        );
+        let last = rows.iter().rev().find(|r| r.followed);
+        match last {
+            Some(r) if r.time_h == rows[rows.len() - 1].time_h => println!(
+                "{:<13} {} rows, final sigma_radial {:.1} m",
+                m.name(),
+                rows.len(),
+                r.sigma_radial_m
+            ),
+            Some(r) => println!(
+                "{:<13} {} rows, sigma_radial {:.1} m at {:.3} h, the last row followed",
+                m.name(),
+                rows.len(),
+                r.sigma_radial_m,
+                r.time_h
+            ),
+            None => println!("{:<13} {} rows, none followed", m.name(), rows.len()),
+        }
     }
     println!("results in {out} ({:.3} s)", t.elapsed().as_secs_f64());
     Ok(())
+}
+
+/// `drins covariance --from-fmu-params`: DualAxisINS.fmu's parameter values
+/// as a [sim] configuration. Each FMU variable is mapped to its scenario key
+/// as the FMU's own modelDescription.xml states it (the description of every
+/// parameter that lands on the configuration ends with `[sim] key`), and set
+/// through the core's parameter table (`SimConfig::table`), so the mapping
+/// is the FMU's and cannot drift from it.
+mod fmu_params {
+    use drins::params::{Access, Kind};
+    use drins::reset::ResetConfig;
+    use drins::SimConfig;
+    use serde_json::Value;
+
+    /// The FMU's model description, as committed (`cargo xtask generate`).
+    const MODEL_DESCRIPTION: &str = include_str!(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/modelDescription/modelDescription.xml"
+    ));
+
+    /// One ScalarVariable: name, causality, scenario key (if its description has one).
+    pub(super) struct FmuVar {
+        pub name: String,
+        pub causality: String,
+        pub key: Option<String>,
+    }
+
+    fn unescape(s: &str) -> String {
+        s.replace("&quot;", "\"")
+            .replace("&apos;", "'")
+            .replace("&lt;", "<")
+            .replace("&gt;", ">")
+            .replace("&amp;", "&")
+    }
+
+    fn attribute(tag: &str, name: &str) -> Option<String> {
+        let start = tag.find(&format!(" {name}=\""))? + name.len() + 3;
+        let len = tag[start..].find('"')?;
+        Some(unescape(&tag[start..start + len]))
+    }
+
+    /// The ScalarVariables of a model description.
+    pub(super) fn variables(xml: &str) -> Vec<FmuVar> {
+        xml.split("<ScalarVariable ")
+            .skip(1)
+            .filter_map(|rest| {
+                let tag = format!(" {}", &rest[..rest.find('>')?]);
+                let description = attribute(&tag, "description").unwrap_or_default();
+                // "… [sim] gyro.arw_deg_per_sqrt_h" or "… [truth] frame" (the
+                // key truth.frame): the table the key is written in.
+                let key = [("[sim] ", ""), ("[truth] ", "truth.")]
+                    .iter()
+                    .filter_map(|(mark, prefix)| {
+                        let (head, k) = description.rsplit_once(mark)?;
+                        let k = k.split(':').next().unwrap_or(k).trim();
+                        Some((head.len(), format!("{prefix}{k}")))
+                    })
+                    .max_by_key(|(at, _)| *at)
+                    .map(|(_, k)| k);
+                Some(FmuVar {
+                    name: attribute(&tag, "name")?,
+                    causality: attribute(&tag, "causality").unwrap_or_default(),
+                    key,
+                })
+            })
+            .collect()
+    }
+
+    /// The configuration of the FMU parameters in `json` (an object of
+    /// names and values) on top of the FMU's defaults, validated, and the
+    /// names of the given parameters that have no scenario key.
+    pub(super) fn sim_config(json: &str) -> Result<(SimConfig, Vec<String>), String> {
+        sim_config_from(MODEL_DESCRIPTION, json)
+    }
+
+    pub(super) fn sim_config_from(
+        xml: &str,
+        json: &str,
+    ) -> Result<(SimConfig, Vec<String>), String> {
+        let values: serde_json::Map<String, Value> =
+            serde_json::from_str(json).map_err(|e| format!("expected a JSON object: {e}"))?;
+        let vars = variables(xml);
+        let slots: Vec<&str> = vars
+            .iter()
+            .filter_map(|v| v.key.as_deref())
+            .filter(|k| k.starts_with("reset.fix_times_h["))
+            .collect();
+        let mut fix_slots = vec![0.0; slots.len()];
+        let mut cfg = SimConfig::default();
+        let mut ignored = Vec::new();
+        for (name, value) in &values {
+            let var = vars.iter().find(|v| v.name == *name).ok_or_else(|| {
+                format!(
+                    "`{name}` is not a variable of DualAxisINS.fmu (see its modelDescription.xml)"
+                )
+            })?;
+            if var.causality != "parameter" {
+                return Err(format!(
+                    "`{name}` is not a parameter of DualAxisINS.fmu (causality {})",
+                    var.causality
+                ));
+            }
+            let Some(key) = &var.key else {
+                ignored.push(name.clone());
+                continue;
+            };
+            let place = match key.strip_prefix("truth.") {
+                Some(k) => format!("[truth] {k}"),
+                None => format!("[sim] {key}"),
+            };
+            let bad = |why: String| format!("`{name}` ({place}) = {value}: {why}");
+            if let Some(k) = slots.iter().position(|s| s == key) {
+                fix_slots[k] = number(value).ok_or_else(|| bad("expected a number".into()))?;
+                continue;
+            }
+            let row = SimConfig::table()
+                .iter()
+                .find(|r| r.key == *key)
+                .ok_or_else(|| bad("no such row in the parameter table".into()))?;
+            let Access::Value { kind, get, set } = row.access else {
+                return Err(bad("not a scalar".into()));
+            };
+            let x = match (kind, value) {
+                (Kind::Boolean, Value::Bool(b)) => f64::from(u8::from(*b)),
+                (Kind::Choice(items), Value::String(s)) => items
+                    .iter()
+                    .find(|i| i.0 == s)
+                    .map(|i| f64::from(i.1))
+                    .ok_or_else(|| {
+                        let names: Vec<&str> = items.iter().map(|i| i.0).collect();
+                        bad(format!("expected one of {}", names.join(", ")))
+                    })?,
+                _ => number(value).ok_or_else(|| bad("expected a number".into()))?,
+            };
+            set(&mut cfg, x);
+            if get(&cfg) != x {
+                let why = match kind {
+                    Kind::Choice(items) => {
+                        let v: Vec<String> =
+                            items.iter().map(|i| format!("{} = {}", i.0, i.1)).collect();
+                        format!("expected one of {}", v.join(", "))
+                    }
+                    Kind::Boolean => "expected true, false, 0 or 1".into(),
+                    Kind::Integer => "expected an integer >= 0".into(),
+                    Kind::Real => "not representable".into(),
+                };
+                return Err(bad(why));
+            }
+        }
+        cfg.reset.fix_times_h = ResetConfig::fix_times_from_slots(&fix_slots);
+        cfg.validate().map_err(|e| e.to_string())?;
+        Ok((cfg, ignored))
+    }
+
+    fn number(v: &Value) -> Option<f64> {
+        match v {
+            Value::Number(n) => n.as_f64(),
+            Value::Bool(b) => Some(f64::from(u8::from(*b))),
+            Value::String(s) => s.trim().parse().ok(),
+            _ => None,
+        }
+    }
 }
 
 fn cmd_merge(args: &MergeArgs) -> Result<(), String> {
@@ -460,8 +893,8 @@ fn cmd_merge(args: &MergeArgs) -> Result<(), String> {
                 .map_err(|e| format!("cannot read {p}: {e}"))
         })
         .collect::<Result<Vec<_>, _>>()?;
-    let rows = merge_rows(&inputs)?;
     let (atomic, mut w) = csv_out(&args.out)?;
+    let rows = merge_rows(&inputs)?;
     let out = args.out.display().to_string();
     w.write_record(MC_HEADER).map_err(|e| e.to_string())?;
     let mut radial = Vec::new();
@@ -518,6 +951,121 @@ mod tests {
             e.contains("seed 7") && e.contains("a.csv") && e.contains("b.csv"),
             "{e}"
         );
+    }
+
+    /// `--from-fmu-params`: names map onto their scenario keys as the FMU's
+    /// modelDescription.xml states them, the fix slots onto the fix times
+    /// (the nonzero ones in order), choices by value or name; the FMU's own
+    /// metrics.* are reported as ignored.
+    #[test]
+    fn fmu_parameters_land_on_their_scenario_keys() {
+        let (cfg, ignored) = fmu_params::sim_config(
+            r#"{"reset.method": 2, "reset.t1": 17, "reset.t2": 0, "reset.t3": 21.0,
+                "gyro.arw": 0.003, "damping.vertical_mode": "hold", "damping.enabled": false,
+                "accel.bias_z": "12.5", "seed": 7, "metrics.t2": 21,
+                "truth.frame": "local_ned", "origin.latitude": 59.9}"#,
+        )
+        .unwrap();
+        assert_eq!(cfg.reset.method, ResetMethod::Tpr);
+        assert_eq!(cfg.reset.fix_times_h, vec![17.0, 21.0]);
+        assert_eq!(cfg.gyro.arw_deg_per_sqrt_h, 0.003);
+        assert_eq!(cfg.damping.vertical_mode, drins::config::VerticalMode::Hold);
+        assert!(!cfg.damping.enabled);
+        assert_eq!(cfg.accel.bias_ug, [0.0, 0.0, 12.5]);
+        assert_eq!(cfg.seed, 7);
+        assert_eq!(cfg.truth.frame, drins::truth::Frame::LocalNed);
+        assert_eq!(cfg.truth.origin_latitude_deg, 59.9);
+        assert_eq!(ignored, vec!["metrics.t2".to_string()]);
+        // Everything not given is the FMU's default.
+        let (d, _) = fmu_params::sim_config("{}").unwrap();
+        assert_eq!(d, drins::SimConfig::default());
+    }
+
+    #[test]
+    fn every_core_row_with_an_fmu_variable_is_in_the_model_description() {
+        let xml = std::fs::read_to_string(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/modelDescription/modelDescription.xml"
+        ))
+        .unwrap();
+        let vars = fmu_params::variables(&xml);
+        for row in drins::SimConfig::table() {
+            let Some(f) = row.fmu else { continue };
+            let v = vars
+                .iter()
+                .find(|v| v.name == f.name)
+                .unwrap_or_else(|| panic!("{}", f.name));
+            assert_eq!(v.key.as_deref(), Some(row.key.as_str()), "{}", f.name);
+            assert_eq!(v.causality, "parameter");
+        }
+        let slots = vars
+            .iter()
+            .filter(|v| {
+                v.key
+                    .as_deref()
+                    .is_some_and(|k| k.starts_with("reset.fix_times_h["))
+            })
+            .count();
+        assert_eq!(slots, 16);
+    }
+
+    #[test]
+    fn bad_fmu_parameters_are_named() {
+        let err = |json: &str| fmu_params::sim_config(json).unwrap_err();
+        let e = err(r#"{"gyro.arww": 1}"#);
+        assert!(e.contains("`gyro.arww` is not a variable"), "{e}");
+        let e = err(r#"{"truth.latitude": 1}"#);
+        assert!(e.contains("not a parameter") && e.contains("input"), "{e}");
+        let e = err(r#"{"reset.method": 9}"#);
+        assert!(
+            e.contains("`reset.method` ([sim] reset.method) = 9") && e.contains("tpr = 2"),
+            "{e}"
+        );
+        let e = err(r#"{"damping.vertical_mode": "sideways"}"#);
+        assert!(e.contains("expected one of loop, hold, free"), "{e}");
+        let e = err(r#"{"seed": 1.5}"#);
+        assert!(e.contains("`seed`") && e.contains("integer"), "{e}");
+        let e = err(r#"{"gyro.arw": "fast"}"#);
+        assert!(
+            e.contains("`gyro.arw`") && e.contains("expected a number"),
+            "{e}"
+        );
+        let e = err(r#"{"gyro.arw": -1}"#);
+        assert!(
+            e.contains("gyro.arw_deg_per_sqrt_h") && e.contains("-1"),
+            "{e}"
+        );
+        let e = err(r#"{"reset.method": 2, "reset.t1": 17, "reset.t2": 17.1}"#);
+        assert!(e.contains("reset.fix_times_h"), "{e}");
+        let e = err("[1, 2]");
+        assert!(e.contains("expected a JSON object"), "{e}");
+    }
+
+    /// L9: merge refuses NaN, inf, negative radial errors and non-numeric
+    /// columns, naming the file, the seed and the column (they were
+    /// accepted); an empty result prints "no runs", not "median NaN m".
+    #[test]
+    fn l9_merge_refuses_bad_numbers_by_column() {
+        for (row, col) in [
+            ("1,NaN,1,0.1,,,", "max_radial_m"),
+            ("1,inf,1,0.1,,,", "max_radial_m"),
+            ("1,-3.0,1,0.1,,,", "max_radial_m"),
+            ("1,3.0,-1,0.1,,,", "final_radial_m"),
+            ("1,3.0,1,abc,,,", "final_phi_up_arcmin"),
+            ("1,3.0,1,0.1,,x,", "max_radial_51h_after_t2_m"),
+            ("1,3.0,1,0.1,,,inf", "phi_up_after_t2_arcmin"),
+        ] {
+            let e = merge_rows(&[file("s.csv", &[row])]).unwrap_err();
+            assert!(
+                e.contains("s.csv") && e.contains("seed 1") && e.contains(col),
+                "{row}: {e}"
+            );
+        }
+        assert!(merge_rows(&[file(
+            "s.csv",
+            &["1,3.0,1,0.1,,,", "2,3.5,1,-0.2,0.1,2.0,-0.3"]
+        )])
+        .is_ok());
     }
 
     #[test]

@@ -13,6 +13,7 @@ use crate::errors::{nav_errors, vehicle_euler, NavErrors};
 use crate::imu::ImuErrors;
 use crate::mechanization::Kinematics;
 use crate::reset::{Fix, ResetState};
+use crate::truth::frames::{self, Anchor, Given, InputPoint, LocalInputs, Resolved};
 use crate::truth::{target_rates, tracking_error_m, TruthSample, TruthState};
 use crate::turntable::{GimbalAngles, Turntable};
 use nalgebra::Vector3;
@@ -27,6 +28,7 @@ mod truth;
 
 pub use batch::Batch;
 pub(crate) use ins::loops;
+pub use ins::{vertical_divergence_time_s, VERTICAL_DIVERGENCE_M};
 pub use state::decode_state;
 
 use ins::Ins;
@@ -58,6 +60,9 @@ pub struct Simulator {
     tracking_error_m: f64,
     /// Soft-bound plausibility episodes in progress.
     episodes: crate::truth::plausibility::Episodes,
+    /// The inputs of the last communication point taken through
+    /// [`accept`](Self::accept), for `derive_velocity` (None without it).
+    inputs_prev: Option<InputPoint>,
 }
 
 impl Simulator {
@@ -77,7 +82,8 @@ impl Simulator {
         }
         let dt_s = 1.0 / si.imu_rate_hz;
         let turntable = Turntable::new(&si.turntable, si.seed)?;
-        let truth = Truth::new(turntable.clone(), dt_s, initial);
+        let anchor = Anchor::start(&cfg.truth, initial.lat_rad, initial.lon_rad, initial.h_m);
+        let truth = Truth::new(turntable.clone(), dt_s, initial, anchor);
         let ins = Ins::new(&si, dt_s, initial, &truth.now.kin, turntable);
         Ok(Simulator {
             cfg: cfg.clone(),
@@ -86,7 +92,74 @@ impl Simulator {
             ins,
             tracking_error_m: 0.0,
             episodes: Default::default(),
+            inputs_prev: None,
         })
+    }
+
+    /// The simulator of the truth inputs at the start time `t0_s`, in the
+    /// configured frame (`cfg.truth`): the inputs resolved from the origin
+    /// ([`frames::resolve`]), the internal truth started at them
+    /// ([`new`](Self::new)) and the point accepted ([`accept`](Self::accept)).
+    pub fn start(cfg: &SimConfig, t0_s: f64, given: Given) -> Result<Self> {
+        let r = frames::resolve(
+            &cfg.truth,
+            &Anchor::origin(&cfg.truth),
+            None,
+            t0_s,
+            given,
+            &[],
+        )?;
+        let mut sim = Simulator::new(cfg, &r.inputs.to_sample(t0_s, None))?;
+        sim.accept(&r);
+        Ok(sim)
+    }
+
+    /// The truth inputs of the communication point at `t_s` in the
+    /// configured frame, with their derivatives (`der`, in the order of the
+    /// input struct), resolved to geodetic inputs from the map's anchor and
+    /// the last accepted point ([`frames::resolve`]). Nothing changes: take
+    /// the point with [`accept`](Self::accept) once it is used.
+    pub fn resolve(&self, t_s: f64, given: Given, der: &[Option<f64>]) -> Result<Resolved> {
+        frames::resolve(
+            &self.cfg.truth,
+            &self.truth.now.anchor,
+            self.inputs_prev.as_ref(),
+            t_s,
+            given,
+            der,
+        )
+    }
+
+    /// Keeps the point of `r` for the velocity derivation of the next
+    /// communication point (with `derive_velocity`; otherwise nothing).
+    pub fn accept(&mut self, r: &Resolved) {
+        if self.cfg.truth.derive_velocity {
+            self.inputs_prev = Some(r.point);
+        }
+    }
+
+    /// The local frame's anchor: the local and geodetic coordinates of the
+    /// last truth sample handed in.
+    pub fn anchor(&self) -> &Anchor {
+        &self.truth.now.anchor
+    }
+
+    /// A navigation solution in the local frame of the configuration
+    /// (`truth.frame`; the geodetic frame: ENU at the start point), the yaw
+    /// wrapped to (−π, π].
+    pub fn local_nav(&self, nav: &NavSolution) -> LocalInputs {
+        let v = nav.v_eb_n;
+        let mut l = frames::local_state(
+            self.cfg.truth.frame,
+            &self.truth.now.anchor,
+            nav.lat_rad,
+            nav.lon_rad,
+            nav.h_m,
+            [v.x, v.y, v.z],
+            &nav.euler,
+        );
+        l.yaw_rad = crate::attitude::wrap_pi(l.yaw_rad);
+        l
     }
 
     pub fn config(&self) -> &SimConfig {
@@ -109,6 +182,39 @@ impl Simulator {
         self.tracking_error_m
     }
 
+    /// With `damping.vertical_mode = "free"`, the time after the start at
+    /// which the free vertical channel diverges (s,
+    /// [`vertical_divergence_time_s`](crate::sim::vertical_divergence_time_s));
+    /// None in the other modes.
+    pub fn vertical_divergence_time_s(&self) -> Option<f64> {
+        (self.cfg.damping.vertical_mode == crate::config::VerticalMode::Free).then(|| {
+            ins::vertical_divergence_time_s(&self.cfg.to_si(), self.start.lat_rad, self.start.h_m)
+        })
+    }
+
+    /// The run-length warning of a call that advanced the simulator from
+    /// `from_s` to now: Some once, on the call that passes the free vertical
+    /// channel's divergence time ([`vertical_divergence_time_s`](Self::vertical_divergence_time_s)).
+    pub fn vertical_warning(&self, from_s: f64) -> Option<String> {
+        let t = self.start.t_s + self.vertical_divergence_time_s()?;
+        (from_s < t && self.time_s() >= t).then(|| vertical_warning_text(t - self.start.t_s))
+    }
+}
+
+/// The warning of a run longer than the free vertical channel's divergence
+/// time `t_div_s` (CLI summary, C API, FMU).
+pub fn vertical_warning_text(t_div_s: f64) -> String {
+    format!(
+        "damping.vertical_mode = free: the run is longer than the vertical channel's divergence \
+         time {t_div_s:.0} s ({:.2} h; the 1-sigma height error from the accelerometer reaches {} m \
+         there and grows e-fold every sqrt(R/2g) = 570 s), so its errors beyond it are no longer \
+         a navigation result",
+        t_div_s / crate::units::HOUR_S,
+        ins::VERTICAL_DIVERGENCE_M
+    )
+}
+
+impl Simulator {
     /// Runs every IMU tick up to `target.t_s`, the internal truth tracking
     /// `target` from its own current state. Equivalent to
     /// [`set_target`](Self::set_target) + [`run_until`](Self::run_until)`(target.t_s)`.
@@ -141,12 +247,13 @@ impl Simulator {
             crate::error::finite("truth.velocity", v)?;
         }
         crate::error::finite("truth.time", target.t_s)?;
-        let speed = |s: &TruthSample| Vector3::from(s.v_eb_n).norm();
+        let speed = |s: &TruthSample| norm_no_overflow(&Vector3::from(s.v_eb_n));
         let h = target.t_s - self.time_s();
         let m = Measured {
             speed_mps: at_start.map_or(0.0, speed).max(speed(target)),
-            accel_mps2: (h >= self.dt_s())
-                .then(|| (Vector3::from(target.v_eb_n) - self.truth.now.kin.v_eb_n).norm() / h),
+            accel_mps2: (h >= self.dt_s()).then(|| {
+                norm_no_overflow(&(Vector3::from(target.v_eb_n) - self.truth.now.kin.v_eb_n)) / h
+            }),
             jump_m: self.tracking_error_to(at_start.unwrap_or(target)),
         };
         let mut ep = self.episodes;
@@ -154,6 +261,26 @@ impl Simulator {
         target.validate()?;
         self.episodes = ep;
         Ok(warnings)
+    }
+
+    /// [`check_inputs`](Self::check_inputs) of `target`, then `f`; if `f`
+    /// fails, the plausibility episodes are those before the check, so a
+    /// refused call consumes no warning episode. Returns `f`'s value and the
+    /// warnings.
+    pub fn with_checked_inputs<T>(
+        &mut self,
+        target: &TruthSample,
+        f: impl FnOnce(&mut Self) -> Result<T>,
+    ) -> Result<(T, Vec<String>)> {
+        let before = self.episodes;
+        let warnings = self.check_inputs(None, target)?;
+        match f(self) {
+            Ok(t) => Ok((t, warnings)),
+            Err(e) => {
+                self.episodes = before;
+                Err(e)
+            }
+        }
     }
 
     /// Sets the next truth sample: the internal truth will run from its
@@ -216,11 +343,23 @@ impl Simulator {
     }
 
     /// Sets (Some) or clears (None) an external horizontal damping reference
-    /// velocity [east, north] (m/s).
+    /// velocity [east, north] (m/s); each component within
+    /// `plausibility.speed_max` (a reference is a vehicle's velocity).
     pub fn set_reference_velocity(&mut self, v: Option<[f64; 2]>) -> Result<()> {
         if let Some(r) = v {
-            crate::error::finite("ref.v_east", r[0])?;
-            crate::error::finite("ref.v_north", r[1])?;
+            let max = self.cfg.plausibility.speed_max_mps;
+            for (field, x) in [("ref.v_east", r[0]), ("ref.v_north", r[1])] {
+                crate::error::finite(field, x)?;
+                if x.abs() > max {
+                    return Err(Error::input(
+                        field,
+                        format!(
+                            "{} m/s is beyond plausibility.speed_max = {max} m/s (a damping reference is a vehicle velocity; other units?)",
+                            crate::error::Num(x)
+                        ),
+                    ));
+                }
+            }
         }
         self.ins.external_ref = v;
         Ok(())
@@ -283,6 +422,17 @@ impl Simulator {
         let mut truth_att = crate::attitude::euler_from_q_b_n(&self.truth.now.q_b_n);
         truth_att.heading_rad = truth_att.heading_rad.rem_euclid(std::f64::consts::TAU);
         nav_errors(&self.ins.kin, &self.truth.now.kin, &ins_att, &truth_att)
+    }
+}
+
+/// |v|, also where the sum of squares overflows (then from `hypot`): a
+/// message says 1.4e200 m/s, not inf m/s. The same bits as `norm` otherwise.
+fn norm_no_overflow(v: &Vector3<f64>) -> f64 {
+    let n = v.norm();
+    if n.is_finite() {
+        n
+    } else {
+        v.x.hypot(v.y).hypot(v.z)
     }
 }
 
