@@ -9,9 +9,9 @@ use drins::params::{self, Lens};
 use drins::truth::{FrameConfig, LocalInputs};
 use drins::units::DEG;
 use drins_fmi2_shell::xml::{self, Unit};
-use drins_fmi2_shell::{Access, Choices, GuidCell, Identity, Table, Type};
+use drins_fmi2_shell::{Access, Choices, GuidCell, Identity, StaticRows, Table, Type};
 use serde::{Deserialize, Serialize};
-use std::sync::{LazyLock, OnceLock};
+use std::sync::OnceLock;
 
 /// A row of the table.
 pub type Var = drins_fmi2_shell::Var<TrajectoryModel>;
@@ -162,14 +162,18 @@ const fn real_param(
 
 /// The table. Order = order in ModelVariables: [`OWN`], the `local.*`
 /// outputs ([`LOCAL_OUT`]), then the frame parameters of the core's table
-/// ([`frame_params`]).
-pub static VARS: LazyLock<Vec<Var>> = LazyLock::new(|| {
+/// ([`frame_params`]), kept in static memory ([`StaticRows`]: nothing of
+/// the table stays on the heap when a host unloads the binary).
+pub static VARS: StaticRows<TrajectoryModel, MAX_VARS> = StaticRows::new(|| {
     OWN.iter()
         .chain(LOCAL_OUT.iter())
         .copied()
         .chain(frame_params())
         .collect()
 });
+
+/// Room for the rows of [`VARS`].
+pub const MAX_VARS: usize = 64;
 
 /// The trajectory in a local frame: outputs named like DualAxisINS's
 /// `local.*` inputs, so a master connects them one to one.
